@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(iq_coalition VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build for the whole stack. Configure with:
+#   cmake -S . -B build -G Ninja -DPYTHON_EXECUTABLE=/usr/bin/python3
+# (scripts/build.sh does this). Every executable lands in build/bin/.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Warnings for the project's own code (third-party headers are included as SYSTEM).
+add_library(iq_warnings INTERFACE)
+target_compile_options(iq_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                             -Wno-unused-parameter)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Dependencies)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(lcmtypes)
+add_subdirectory(robot_agent)
+add_subdirectory(auctioneer)
+add_subdirectory(perception)
+add_subdirectory(sim_ode)
+add_subdirectory(test)
