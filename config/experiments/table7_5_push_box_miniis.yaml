@@ -1,0 +1,20 @@
+description: Table 7.5 row 4 - push-box-to-goal with a kernel of its approximated MinIIS, {F_R(box, local), F_R(goal, local)} (dissertation 961/185/30).
+types: ../types/navigation.yaml
+costs: {rps: 0.5, es_eps: 1.0, cs: 2.0, ms: 4.0}
+objects: [goal, box]
+reasoning: {generality: positional, gi_scope: same_rps, gi_target: inputs}
+robot:
+  id: nav
+  sensors:
+    - {name: fiducial, yields: ["F_R(X, local)"]}
+    - {name: laser, yields: ["F_A(local)"]}
+    - {name: gps, yields: ["F_G(local)"]}
+  rules_file: ../rules/table3_1.rules   # all RPSs of Table 3.1, as in Sec. 7.2.1
+  ms_classes:
+    - name: push-box-to-goal
+      implementations:
+        # F_B (bumper) is left out, as in the text: only bumpers can give it.
+        - {name: push-box-global, requires: ["F_G(local)", "F_G(box)", "F_G(goal)"]}
+        - {name: push-box-relative, requires: ["F_R(box, local)", "F_R(goal, local)"]}
+ms_class: push-box-to-goal
+use_min_iis: true

@@ -1,0 +1,485 @@
+#include "iq/core/solution_space.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace iq {
+
+const char* SchemaKindName(SchemaKind kind) {
+  switch (kind) {
+    case SchemaKind::kMs: return "MS";
+    case SchemaKind::kCsRoot: return "CS-root";
+    case SchemaKind::kEsEps: return "EPS";
+    case SchemaKind::kRps: return "RPS";
+    case SchemaKind::kCs: return "CS";
+    case SchemaKind::kAPriori: return "a priori";
+  }
+  return "?";
+}
+
+bool IsInformative(const InformationInstance& info) {
+  for (size_t i = 0; i < info.referents.size(); ++i)
+    for (size_t j = i + 1; j < info.referents.size(); ++j)
+      if (info.referents[i] == info.referents[j]) return false;
+  return true;
+}
+
+namespace {
+
+using Substitution = std::map<std::string, Referent>;  // rule variable -> need-space referent
+
+/// Unifies a rule/sensor pattern with a required instance. Pattern variables bind to whatever
+/// the required instance holds; a pattern entity must meet the same entity. A variable of the
+/// required instance is never specialised here: it stays free until information instantiates it
+/// (specialising it would silently constrain sibling instances that share the label).
+bool Unify(const InformationInstance& pattern, const InformationInstance& target,
+           Substitution& subst) {
+  if (pattern.type != target.type || pattern.referents.size() != target.referents.size())
+    return false;
+  for (size_t k = 0; k < pattern.referents.size(); ++k) {
+    const Referent& p = pattern.referents[k];
+    const Referent& t = target.referents[k];
+    if (p.instantiated) {
+      if (t != p) return false;
+      continue;
+    }
+    auto it = subst.find(p.name);
+    if (it == subst.end()) subst.emplace(p.name, t);
+    else if (it->second != t) return false;
+  }
+  return true;
+}
+
+const char* kFreshNames[] = {"X", "Y", "Z", "W", "V", "U", "T", "S", "Q", "P"};
+
+std::string FreshName(int n) {
+  const int base = static_cast<int>(sizeof(kFreshNames) / sizeof(kFreshNames[0]));
+  if (n < base) return kFreshNames[n];
+  return std::string(kFreshNames[n % base]) + std::to_string(n / base);
+}
+
+}  // namespace
+
+SolutionSpaceBuilder::SolutionSpaceBuilder(const RobotCapabilities& robot, SchemaCosts costs,
+                                           EntityCatalog entities, ReasoningOptions options)
+    : robot_(robot), costs_(costs), entities_(std::move(entities)), options_(options) {}
+
+bool SolutionSpaceBuilder::LocalnessSatisfied(const InformationInstance& info) const {
+  if (info.MentionsLocal()) return true;
+  if (info.referents.empty()) return true;  // e.g. F_M: nobody's in particular
+  bool any_instantiated = false;
+  for (const auto& r : info.referents) {
+    if (r.instantiated) {
+      any_instantiated = true;
+      if (!entities_.IsObject(r)) return false;
+    } else if (options_.lr == LrReading::kAllReferents) {
+      return false;
+    }
+  }
+  return any_instantiated;
+}
+
+bool SolutionSpaceBuilder::ExternalCommunicationSatisfied(const InformationInstance& info) const {
+  for (const auto& r : info.referents)
+    if (!r.IsLocal()) return true;
+  return false;
+}
+
+bool SolutionSpaceBuilder::GiAllows(int rule_index, const InformationInstance& produced,
+                                    const std::vector<InformationInstance>& inputs,
+                                    const std::vector<PathEntry>& path) const {
+  // True when `now` is less general than, or as general as, `before`.
+  auto not_more_general = [&](const InformationInstance& now, const InformationInstance& before) {
+    if (now.type != before.type) return false;
+    if (options_.gi == GiReading::kPositional) {
+      const Generality g = CompareGenerality(now, before);
+      return g == Generality::kLessGeneral || g == Generality::kSame;
+    }
+    return now.NumInstantiated() >= before.NumInstantiated();
+  };
+  for (const auto& e : path) {
+    if (options_.gi_scope == GiScope::kSameRps && e.rule_index != rule_index) continue;
+    if (options_.gi_target == GiTarget::kOutput) {
+      if (not_more_general(produced, e.produced)) return false;
+    } else {
+      for (const auto& now : inputs)
+        for (const auto& before : e.inputs)
+          if (not_more_general(now, before)) return false;
+    }
+  }
+  return true;
+}
+
+/// Generates variable labels unique within one space and unused by its requirement.
+struct SolutionSpaceBuilder::FreshLabels {
+  std::set<std::string> used;
+  int next{0};
+  std::string Next() {
+    std::string name;
+    do name = FreshName(next++);
+    while (used.count(name));
+    return name;
+  }
+};
+
+int SolutionSpaceBuilder::Expand(SolutionSpace& space, const InformationInstance& info,
+                                 std::vector<PathEntry>& path, FreshLabels& fresh) const {
+  const int need_index = static_cast<int>(space.needs_.size());
+  space.needs_.push_back(NeedNode{info, {}});
+  auto add_leaf = [&](SchemaKind kind, const std::string& name, double cost) {
+    SchemaNode n;
+    n.kind = kind;
+    n.name = name;
+    n.output = info;
+    n.cost = cost;
+    space.needs_[need_index].options.push_back(static_cast<int>(space.nodes_.size()));
+    space.nodes_.push_back(std::move(n));
+  };
+
+  // Information given a priori: a dummy sensor of cost 0.
+  for (const auto& known : robot_.a_priori) {
+    if (known == info) {
+      add_leaf(SchemaKind::kAPriori, "a priori", costs_.a_priori);
+      if (options_.a_priori_exclusive) return need_index;
+    }
+  }
+
+  if (LocalnessSatisfied(info)) {
+    for (const auto& sensor : robot_.sensors) {
+      for (const auto& pattern : sensor.yields) {
+        Substitution s;
+        if (Unify(pattern, info, s) && IsInformative(info))
+          add_leaf(SchemaKind::kEsEps, sensor.name, sensor.cost.value_or(costs_.es_eps));
+      }
+    }
+    for (size_t ri = 0; ri < robot_.rules.size(); ++ri) {
+      const Rps& rule = robot_.rules[ri];
+      Substitution s;
+      if (!Unify(rule.output, info, s)) continue;
+      // Populate the instantiations of the rule from the label; free rule variables get fresh
+      // labels unique in this space.
+      std::vector<InformationInstance> inputs;
+      bool ok = true;
+      for (const auto& in : rule.inputs) {
+        InformationInstance x = in;
+        for (auto& r : x.referents) {
+          if (r.instantiated) continue;
+          auto it = s.find(r.name);
+          if (it == s.end()) it = s.emplace(r.name, Referent::Variable(fresh.Next())).first;
+          r = it->second;
+        }
+        if (!IsInformative(x)) ok = false;
+        inputs.push_back(std::move(x));
+      }
+      if (!ok) continue;
+      if (!GiAllows(static_cast<int>(ri), info, inputs, path)) continue;
+      if (space.nodes_.size() > options_.max_nodes)
+        throw std::runtime_error("solution space exceeds " + std::to_string(options_.max_nodes) +
+                                 " nodes; check the rule set");
+      // Remember sizes so a dead branch (an input nobody can provide) is cut off whole.
+      const size_t nodes_mark = space.nodes_.size(), needs_mark = space.needs_.size();
+      const int node_index = static_cast<int>(space.nodes_.size());
+      SchemaNode n;
+      n.kind = SchemaKind::kRps;
+      n.name = rule.ToString();
+      n.output = info;
+      n.cost = costs_.rps;
+      n.rule_index = static_cast<int>(ri);
+      space.nodes_.push_back(std::move(n));
+      path.push_back(PathEntry{static_cast<int>(ri), info, inputs});
+      bool alive = true;
+      std::vector<int> needs;
+      for (const auto& x : inputs) {
+        const int child = Expand(space, x, path, fresh);
+        if (space.needs_[child].options.empty()) { alive = false; break; }
+        needs.push_back(child);
+      }
+      path.pop_back();
+      if (!alive) {
+        space.nodes_.resize(nodes_mark);
+        space.needs_.resize(needs_mark);
+        continue;
+      }
+      space.nodes_[node_index].needs = std::move(needs);
+      space.needs_[need_index].options.push_back(node_index);
+    }
+  }
+
+  if (robot_.can_communicate && ExternalCommunicationSatisfied(info))
+    add_leaf(SchemaKind::kCs, "CS", costs_.cs);
+  return need_index;
+}
+
+SolutionSpace SolutionSpaceBuilder::Build(SchemaKind root_kind, const std::string& name,
+                                          const Iis& iis, double root_cost) const {
+  SolutionSpace space;
+  SchemaNode root;
+  root.kind = root_kind;
+  root.name = name;
+  root.cost = root_cost;
+  if (root_kind == SchemaKind::kCsRoot && !iis.empty()) root.output = iis.front();
+  space.nodes_.push_back(root);
+  space.root_ = 0;
+  // Fresh labels must not collide with the labels of the requirement.
+  FreshLabels fresh;
+  for (const auto& x : iis)
+    for (const auto& r : x.referents)
+      if (!r.instantiated) fresh.used.insert(r.name);
+  std::vector<int> needs;
+  for (const auto& x : iis) {
+    std::vector<PathEntry> path;
+    needs.push_back(Expand(space, x, path, fresh));
+  }
+  space.nodes_[0].needs = std::move(needs);
+  return space;
+}
+
+SolutionSpace SolutionSpaceBuilder::BuildForMs(const std::string& ms_name, const Iis& iis) const {
+  return Build(SchemaKind::kMs, ms_name, iis, costs_.ms);
+}
+
+SolutionSpace SolutionSpaceBuilder::BuildForCs(const InformationInstance& info) const {
+  return Build(SchemaKind::kCsRoot, "CS", Iis{info}, costs_.cs);
+}
+
+uint64_t SolutionSpace::CountPotentialSolutions() const {
+  constexpr uint64_t kMax = std::numeric_limits<uint64_t>::max();
+  std::function<uint64_t(int)> count_node, count_need;
+  count_need = [&](int need) -> uint64_t {
+    uint64_t total = 0;
+    for (int o : needs_[need].options) {
+      const uint64_t c = count_node(o);
+      total = (kMax - total < c) ? kMax : total + c;
+    }
+    return total;
+  };
+  count_node = [&](int node) -> uint64_t {
+    uint64_t product = 1;
+    for (int need : nodes_[node].needs) {
+      const uint64_t c = count_need(need);
+      if (c == 0) return 0;
+      product = (product > kMax / c) ? kMax : product * c;
+    }
+    return product;
+  };
+  return count_node(root_);
+}
+
+std::string SolutionSpace::LeafLabel(int node) const {
+  const SchemaNode& n = nodes_[node];
+  switch (n.kind) {
+    case SchemaKind::kEsEps: return "EPS(" + n.name + "): " + n.output.ToString();
+    case SchemaKind::kCs: return "CS: " + n.output.ToString();
+    case SchemaKind::kAPriori: return "a priori: " + n.output.ToString();
+    default: return std::string(SchemaKindName(n.kind)) + ": " + n.output.ToString();
+  }
+}
+
+std::string CanonicalLeafKey(std::vector<InformationInstance> instances,
+                             const std::vector<std::string>& prefixes) {
+  // Renders the set with variables renamed by `rename`, sorted and de-duplicated.
+  auto render = [&](const std::map<std::string, std::string>& rename) {
+    std::vector<std::string> items;
+    items.reserve(instances.size());
+    for (size_t i = 0; i < instances.size(); ++i) {
+      std::string s = prefixes[i] + instances[i].type + "(";
+      for (const auto& r : instances[i].referents)
+        s += (r.instantiated ? r.name : "?" + rename.at(r.name)) + ",";
+      items.push_back(s + ")");
+    }
+    std::sort(items.begin(), items.end());
+    items.erase(std::unique(items.begin(), items.end()), items.end());
+    std::string key;
+    for (const auto& s : items) key += s + ";";
+    return key;
+  };
+  // Fast path: order leaves by their text with every variable masked; when those masked texts
+  // are pairwise distinct, naming variables in order of first appearance is canonical.
+  std::vector<std::pair<std::string, size_t>> masked;
+  for (size_t i = 0; i < instances.size(); ++i) {
+    std::string s = prefixes[i] + instances[i].type + "(";
+    for (const auto& r : instances[i].referents) s += (r.instantiated ? r.name : "?") + ",";
+    masked.emplace_back(s, i);
+  }
+  std::sort(masked.begin(), masked.end());
+  masked.erase(std::unique(masked.begin(), masked.end(),
+                           [&](const auto& a, const auto& b) {
+                             return a.first == b.first &&
+                                    instances[a.second] == instances[b.second];
+                           }),
+               masked.end());
+  bool ties = false;
+  for (size_t i = 1; i < masked.size(); ++i)
+    if (masked[i].first == masked[i - 1].first) ties = true;
+  std::vector<std::string> vars;
+  for (const auto& m : masked)
+    for (const auto& r : instances[m.second].referents)
+      if (!r.instantiated && std::find(vars.begin(), vars.end(), r.name) == vars.end())
+        vars.push_back(r.name);
+  std::map<std::string, std::string> rename;
+  if (!ties) {
+    for (size_t i = 0; i < vars.size(); ++i) rename[vars[i]] = std::to_string(i);
+    return render(rename);
+  }
+  // Ties: a variable's signature is where it occurs (masked leaf text and position). Renamings
+  // that preserve the key can only permute variables of equal signature, so order variables by
+  // signature and try the permutations inside each group of equal signatures only.
+  std::map<std::string, std::vector<std::string>> signature;
+  for (const auto& m : masked) {
+    const auto& refs = instances[m.second].referents;
+    for (size_t k = 0; k < refs.size(); ++k)
+      if (!refs[k].instantiated) signature[refs[k].name].push_back(m.first + "#" + std::to_string(k));
+  }
+  for (auto& kv : signature) std::sort(kv.second.begin(), kv.second.end());
+  std::stable_sort(vars.begin(), vars.end(), [&](const std::string& a, const std::string& b) {
+    return signature[a] < signature[b];
+  });
+  std::vector<std::pair<size_t, size_t>> groups;  // [begin, end) of equal signatures
+  for (size_t i = 0; i < vars.size();) {
+    size_t j = i + 1;
+    while (j < vars.size() && signature[vars[j]] == signature[vars[i]]) ++j;
+    groups.emplace_back(i, j);
+    i = j;
+  }
+  std::vector<int> perm(vars.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::string best;
+  bool first = true;
+  size_t budget = 5040;  // beyond this many renamings, keep the best found (still a fine key)
+  std::function<void(size_t)> rec = [&](size_t g) {
+    if (budget == 0) return;
+    if (g == groups.size()) {
+      --budget;
+      for (size_t i = 0; i < vars.size(); ++i) rename[vars[i]] = std::to_string(perm[i]);
+      std::string key = render(rename);
+      if (first || key < best) best = std::move(key);
+      first = false;
+      return;
+    }
+    auto b = perm.begin() + groups[g].first, e = perm.begin() + groups[g].second;
+    std::sort(b, e);
+    do rec(g + 1);
+    while (std::next_permutation(b, e) && budget > 0);
+  };
+  rec(0);
+  return best;
+}
+
+std::vector<PotentialSolution> SolutionSpace::PotentialSolutions(size_t limit) const {
+  struct Partial {
+    std::vector<int> nodes;
+    double cost;
+  };
+  std::function<std::vector<Partial>(int)> of_node, of_need;
+  of_need = [&](int need) {
+    std::vector<Partial> out;
+    for (int o : needs_[need].options) {
+      auto v = of_node(o);
+      out.insert(out.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
+    }
+    return out;
+  };
+  of_node = [&](int node) {
+    std::vector<Partial> acc{Partial{{node}, nodes_[node].cost}};
+    for (int need : nodes_[node].needs) {
+      auto alts = of_need(need);
+      std::vector<Partial> next;
+      next.reserve(acc.size() * alts.size());
+      for (const auto& a : acc)
+        for (const auto& b : alts) {
+          Partial p{a.nodes, a.cost + b.cost};
+          p.nodes.insert(p.nodes.end(), b.nodes.begin(), b.nodes.end());
+          next.push_back(std::move(p));
+        }
+      acc = std::move(next);
+      if (acc.empty()) break;
+    }
+    return acc;
+  };
+  std::vector<PotentialSolution> out;
+  for (auto& p : of_node(root_)) {
+    PotentialSolution s;
+    s.nodes = std::move(p.nodes);
+    s.cost = p.cost;
+    std::vector<InformationInstance> leaf_info;
+    std::vector<std::string> prefixes;
+    for (int n : s.nodes) {
+      const auto k = nodes_[n].kind;
+      if (k == SchemaKind::kEsEps || k == SchemaKind::kCs || k == SchemaKind::kAPriori) {
+        s.leaves.push_back(n);
+        leaf_info.push_back(nodes_[n].output);
+        prefixes.push_back(std::string(SchemaKindName(k)) +
+                           (k == SchemaKind::kEsEps ? "(" + nodes_[n].name + ")" : "") + ":");
+      }
+    }
+    s.leaf_key = CanonicalLeafKey(std::move(leaf_info), prefixes);
+    out.push_back(std::move(s));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const PotentialSolution& a,
+                                              const PotentialSolution& b) {
+    if (a.cost != b.cost) return a.cost < b.cost;
+    return a.leaf_key < b.leaf_key;
+  });
+  if (out.size() > limit) out.resize(limit);
+  return out;
+}
+
+std::string SolutionSpace::ToTree() const {
+  std::ostringstream os;
+  std::function<void(int, int)> node_fn, need_fn;
+  node_fn = [&](int node, int depth) {
+    const SchemaNode& n = nodes_[node];
+    os << std::string(depth * 2, ' ') << SchemaKindName(n.kind);
+    if (n.kind == SchemaKind::kEsEps) os << "(" << n.name << ")";
+    if (n.kind == SchemaKind::kRps || n.kind == SchemaKind::kMs) os << " " << n.name;
+    else os << " " << n.output.ToString();
+    os << "  [cost " << n.cost << "]\n";
+    for (int need : n.needs) need_fn(need, depth + 1);
+  };
+  need_fn = [&](int need, int depth) {
+    const NeedNode& n = needs_[need];
+    os << std::string(depth * 2, ' ') << "needs " << n.info.ToString();
+    if (n.options.size() > 1) os << "  (tOR, " << n.options.size() << " options)";
+    os << "\n";
+    for (int o : n.options) node_fn(o, depth + 1);
+  };
+  node_fn(root_, 0);
+  return os.str();
+}
+
+std::string SolutionSpace::ToDot() const {
+  std::ostringstream os;
+  auto esc = [](std::string s) {
+    std::string out;
+    for (char c : s) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out;
+  };
+  os << "digraph solution_space {\n  rankdir=BT;\n  node [fontname=\"Helvetica\"];\n";
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const SchemaNode& n = nodes_[i];
+    std::string label = SchemaKindName(n.kind);
+    if (n.kind == SchemaKind::kEsEps) label += "(" + n.name + ")";
+    label += n.kind == SchemaKind::kRps || n.kind == SchemaKind::kMs ? "\\n" + esc(n.name)
+                                                                     : "\\n" + n.output.ToString();
+    os << "  s" << i << " [shape=box,label=\"" << label << "\"];\n";
+  }
+  for (size_t j = 0; j < needs_.size(); ++j) {
+    const NeedNode& n = needs_[j];
+    os << "  t" << j << " [shape=ellipse,label=\"tOR\\n" << n.info.ToString() << "\"];\n";
+    for (int o : n.options) os << "  s" << o << " -> t" << j << ";\n";
+  }
+  for (size_t i = 0; i < nodes_.size(); ++i)
+    for (int need : nodes_[i].needs) os << "  t" << need << " -> s" << i << ";\n";
+  os << "}\n";
+  return os.str();
+}
+
+}  // namespace iq
