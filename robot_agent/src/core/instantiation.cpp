@@ -1,0 +1,175 @@
+#include "iq/core/instantiation.hpp"
+
+#include <functional>
+
+namespace iq {
+
+namespace {
+
+using Binding = std::map<std::string, std::string>;
+
+bool Bind(const InformationInstance& leaf, const InformationInstance& obs, Binding& b) {
+  if (leaf.type != obs.type || leaf.referents.size() != obs.referents.size()) return false;
+  for (size_t k = 0; k < leaf.referents.size(); ++k) {
+    const Referent& l = leaf.referents[k];
+    const Referent& o = obs.referents[k];
+    if (!o.instantiated) return false;  // observations are actual information
+    if (l.instantiated) {
+      if (l.name != o.name) return false;
+      continue;
+    }
+    if (o.name == kLocal) return false;  // a variable stands for someone or something else
+    auto it = b.find(l.name);
+    if (it == b.end()) b.emplace(l.name, o.name);
+    else if (it->second != o.name) return false;  // referent instantiation constraint
+  }
+  return true;
+}
+
+bool SourceFits(const SchemaNode& leaf, const Observation& o) {
+  switch (leaf.kind) {
+    case SchemaKind::kEsEps: return o.source == Observation::Source::kSensor && o.sensor == leaf.name;
+    case SchemaKind::kCs: return o.source == Observation::Source::kCommunicated;
+    case SchemaKind::kAPriori: return o.source == Observation::Source::kAPriori;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
+                                                const PotentialSolution& pos,
+                                                const std::vector<Observation>& observations,
+                                                const std::string& local_id,
+                                                const InstantiationOptions& options) {
+  std::vector<LocalCoalitionSolution> out;
+  const auto& nodes = space.nodes();
+  // Candidates per leaf, filtered by source first.
+  std::vector<std::vector<int>> candidates(pos.leaves.size());
+  for (size_t i = 0; i < pos.leaves.size(); ++i) {
+    const SchemaNode& leaf = nodes[pos.leaves[i]];
+    for (size_t j = 0; j < observations.size(); ++j)
+      if (SourceFits(leaf, observations[j]) && observations[j].info.type == leaf.output.type)
+        candidates[i].push_back(static_cast<int>(j));
+    if (candidates[i].empty()) return out;  // some required information is not available
+  }
+  std::vector<int> chosen(pos.leaves.size(), -1);
+  std::function<void(size_t, Binding&)> rec = [&](size_t i, Binding& b) {
+    if (out.size() >= options.max_solutions) return;
+    if (i == pos.leaves.size()) {
+      LocalCoalitionSolution s;
+      s.binding = b;
+      s.leaf_observation = chosen;
+      s.cost = pos.cost;
+      s.members.insert(local_id);
+      std::set<int> distinct(chosen.begin(), chosen.end());
+      for (int j : distinct) {
+        const Observation& o = observations[j];
+        double q = o.quality;
+        if (o.source == Observation::Source::kCommunicated) {
+          s.members.insert(o.robot);
+          q *= options.communication_scale;
+        }
+        s.quality *= q;
+      }
+      out.push_back(std::move(s));
+      return;
+    }
+    const InformationInstance& leaf = nodes[pos.leaves[i]].output;
+    for (int j : candidates[i]) {
+      Binding nb = b;
+      if (!Bind(leaf, observations[j].info, nb)) continue;
+      chosen[i] = j;
+      rec(i + 1, nb);
+    }
+  };
+  Binding b;
+  rec(0, b);
+  // Every instance of the instantiated solution must still be informative (Sec. 3.2.5 (b)).
+  std::vector<LocalCoalitionSolution> valid;
+  for (auto& s : out) {
+    bool ok = true;
+    for (int n : pos.nodes) {
+      InformationInstance x = nodes[n].output;
+      for (auto& r : x.referents)
+        if (!r.instantiated) {
+          auto it = s.binding.find(r.name);
+          if (it != s.binding.end()) r = Referent::Entity(it->second);
+        }
+      if (!IsInformative(x)) ok = false;
+    }
+    if (ok) valid.push_back(std::move(s));
+  }
+  return valid;
+}
+
+double CoalitionQuality(const std::vector<double>& local_qualities) {
+  double q = 1.0;
+  for (double x : local_qualities) q *= x;
+  return q;
+}
+
+bool DistinctRequests::Covers(const InformationInstance& general,
+                              const InformationInstance& specific) {
+  if (general.type != specific.type || general.referents.size() != specific.referents.size())
+    return false;
+  std::map<std::string, Referent> b;
+  for (size_t k = 0; k < general.referents.size(); ++k) {
+    const Referent& g = general.referents[k];
+    const Referent& s = specific.referents[k];
+    if (g.instantiated) {
+      if (g != s) return false;
+      continue;
+    }
+    auto it = b.find(g.name);
+    if (it == b.end()) b.emplace(g.name, s);
+    else if (it->second != s) return false;
+  }
+  return true;
+}
+
+bool DistinctRequests::MaySend(const InformationInstance& info, double now_s) const {
+  for (const auto& s : sent_)
+    if (s.expires_s > now_s && Covers(s.info, info)) return false;
+  return true;
+}
+
+void DistinctRequests::Record(const InformationInstance& info, double now_s, double ttl_s) {
+  sent_.push_back(Sent{info, now_s + ttl_s});
+}
+
+size_t DistinctRequests::Expire(double now_s) {
+  const size_t before = sent_.size();
+  std::vector<Sent> keep;
+  for (auto& s : sent_)
+    if (s.expires_s > now_s) keep.push_back(std::move(s));
+  sent_ = std::move(keep);
+  return before - sent_.size();
+}
+
+std::vector<InformationInstance> LocalizeRequest(const InformationInstance& info,
+                                                 const std::string& self_id) {
+  InformationInstance own = info;
+  bool mentions_self = false;
+  for (auto& r : own.referents)
+    if (r.instantiated && r.name == self_id) {
+      r = Referent::Entity(kLocal);
+      mentions_self = true;
+    }
+  if (mentions_self || own.MentionsLocal()) return {own};
+  std::vector<InformationInstance> out;
+  std::set<std::string> done;
+  for (size_t k = 0; k < own.referents.size(); ++k) {
+    const Referent r = own.referents[k];
+    if (r.instantiated || done.count(r.name)) continue;
+    done.insert(r.name);
+    InformationInstance x = own;
+    for (auto& y : x.referents)
+      if (!y.instantiated && y.name == r.name) y = Referent::Entity(kLocal);
+    out.push_back(std::move(x));
+  }
+  if (out.empty()) out.push_back(own);
+  return out;
+}
+
+}  // namespace iq

@@ -1,0 +1,92 @@
+#include <gtest/gtest.h>
+
+#include "iq/core/config.hpp"
+#include "iq/core/instantiation.hpp"
+
+namespace iq {
+namespace {
+
+Observation Sensed(const std::string& sensor, const std::string& info, double q = 1.0) {
+  return Observation{ParseInstance(info), Observation::Source::kSensor, sensor, "", q};
+}
+Observation Heard(const std::string& robot, const std::string& info, double q = 1.0) {
+  return Observation{ParseInstance(info), Observation::Source::kCommunicated, "", robot, q};
+}
+
+class Figure35 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    experiment_ = LoadReasoningExperiment(std::string(IQ_SOURCE_DIR) +
+                                          "/config/experiments/table7_2.yaml");
+    experiment_.robot.sensors.erase(experiment_.robot.sensors.begin() + 2);  // no GPS: Fig. 3.3
+    builder_ = std::make_unique<SolutionSpaceBuilder>(experiment_.robot, experiment_.costs,
+                                                      experiment_.entities, experiment_.options);
+    space_ = builder_->BuildForMs("goto", experiment_.require);
+    pos_ = space_.PotentialSolutions();
+  }
+  ReasoningExperiment experiment_;
+  std::unique_ptr<SolutionSpaceBuilder> builder_;
+  SolutionSpace space_;
+  std::vector<PotentialSolution> pos_;
+};
+
+// Fig. 3.5: r1 sees r2 with its camera and r2 sends F_G(r2): the cheapest PoS instantiates with
+// X = r2 and a local coalition {r1, r2}.
+TEST_F(Figure35, CheapestSolutionIsExecutableWhenTheHelperIsInView) {
+  ASSERT_EQ(space_.LeafLabel(pos_[0].leaves[0]), "CS: F_G(X)");
+  const std::vector<Observation> obs{Sensed("fiducial", "F_R(r2, local)", 0.8),
+                                     Heard("r2", "F_G(r2)", 0.9), Heard("r3", "F_G(r3)", 0.9)};
+  const auto lcs = Instantiate(space_, pos_[0], obs, "r1");
+  ASSERT_EQ(lcs.size(), 1u);
+  EXPECT_EQ(lcs[0].binding.at("X"), "r2");
+  EXPECT_EQ(lcs[0].members, (std::set<std::string>{"r1", "r2"}));
+  EXPECT_DOUBLE_EQ(lcs[0].cost, 8.0);
+  EXPECT_DOUBLE_EQ(lcs[0].quality, 0.8 * 0.9);
+}
+
+// The referent instantiation constraint: r3's global position does not help with r2 in view.
+TEST_F(Figure35, MismatchedReferentsAreNotFeasible) {
+  const std::vector<Observation> obs{Sensed("fiducial", "F_R(r2, local)"), Heard("r3", "F_G(r3)")};
+  EXPECT_TRUE(Instantiate(space_, pos_[0], obs, "r1").empty());
+  // Nor does anything with no sensing at all.
+  EXPECT_TRUE(Instantiate(space_, pos_[0], {Heard("r3", "F_G(r3)")}, "r1").empty());
+}
+
+TEST_F(Figure35, SecondSolutionUsesTwoCommunicatedInstances) {
+  ASSERT_EQ(space_.LeafLabel(pos_[1].leaves[1]), "CS: F_R(local, X)");
+  const std::vector<Observation> obs{Heard("r2", "F_G(r2)"), Heard("r2", "F_R(local, r2)", 0.5)};
+  InstantiationOptions opt;
+  opt.communication_scale = 0.9;
+  const auto lcs = Instantiate(space_, pos_[1], obs, "r1", opt);
+  ASSERT_EQ(lcs.size(), 1u);
+  EXPECT_NEAR(lcs[0].quality, 0.9 * 0.5 * 0.9, 1e-12);
+}
+
+TEST(DistinctRequests, GeneralRequestCoversSpecificOnes) {
+  DistinctRequests dr;
+  EXPECT_TRUE(dr.MaySend(ParseInstance("F_G(r1)"), 0.0));
+  dr.Record(ParseInstance("F_G(X)"), 0.0, 5.0);
+  EXPECT_FALSE(dr.MaySend(ParseInstance("F_G(r1)"), 1.0));
+  EXPECT_FALSE(dr.MaySend(ParseInstance("F_G(Y)"), 1.0));
+  EXPECT_TRUE(dr.MaySend(ParseInstance("F_R(r1, local)"), 1.0));
+  EXPECT_FALSE(DistinctRequests::Covers(ParseInstance("F_R(X, X)"), ParseInstance("F_R(a, b)")));
+  EXPECT_TRUE(dr.MaySend(ParseInstance("F_G(r1)"), 6.0));  // expired
+  EXPECT_EQ(dr.Expire(6.0), 1u);
+  EXPECT_EQ(dr.live(), 0u);
+}
+
+TEST(LocalizeRequest, Footnote6) {
+  const auto v = LocalizeRequest(ParseInstance("F_R(X, Y)"), "r4");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].ToString(), "F_R(local, Y)");
+  EXPECT_EQ(v[1].ToString(), "F_R(X, local)");
+  EXPECT_EQ(LocalizeRequest(ParseInstance("F_G(r4)"), "r4")[0].ToString(), "F_G(local)");
+}
+
+TEST(CoalitionQuality, IsTheProduct) {
+  EXPECT_DOUBLE_EQ(CoalitionQuality({0.5, 0.8, 1.0}), 0.4);
+  EXPECT_DOUBLE_EQ(CoalitionQuality({}), 1.0);
+}
+
+}  // namespace
+}  // namespace iq
