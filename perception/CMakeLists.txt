@@ -1,1 +1,12 @@
-# (filled in by its issue)
+# Environmental perceptual schemas: AprilTag fiducials from images, laser clusters from point
+# clouds (PCL), k-means environment sampling. PCL is included by laser_eps_pcl.cpp only.
+add_library(iq_perception STATIC
+  src/tag_map.cpp
+  src/fiducial_eps.cpp
+  src/laser_eps.cpp
+  src/laser_eps_pcl.cpp
+  src/kmeans.cpp)
+target_include_directories(iq_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iq_perception
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp::yaml-cpp iq::apriltag iq::pcl iq_warnings)

@@ -1,0 +1,188 @@
+#pragma once
+
+/// @file
+/// The world description a simulation starts from, and its YAML loader.
+/// Units and axes follow REP 103: metres, radians, x forward, y left, z up. In the YAML file
+/// angles are written in degrees (keys end in `_deg`); the loader converts them to radians.
+
+#include <array>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "iq/perception/tag_map.h"
+
+namespace iq::sim {
+
+/// Error in a world file; what() reads "FILE:LINE: problem".
+class WorldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Planar pose in the map frame.
+struct Pose2 {
+  double x{0.0};
+  double y{0.0};
+  double yaw{0.0};  ///< radians, counter-clockwise from +x
+};
+
+/// RGB colour, components in [0, 1].
+using Color = std::array<double, 3>;
+
+/// Face of a box-shaped body, in the body frame: front = +x, back = -x, left = +y, right = -y.
+enum class Face { kFront, kBack, kLeft, kRight };
+
+/// Name of a face as written in world files ("front", ...).
+const char* FaceName(Face face);
+
+/// An AprilTag on one vertical face of a body, centred on it.
+struct TagPlacement {
+  int id{0};
+  Face face{Face::kFront};
+};
+
+/// A pose of a sensor on its robot, relative to base_link.
+struct Mount {
+  double x{0.0};
+  double y{0.0};
+  double z{0.0};
+  double yaw{0.0};
+};
+
+/// A pinhole camera rendered with OSMesa, with the fiducial EPS limits that go with it.
+struct CameraSpec {
+  int width{0};
+  int height{0};
+  double hfov{0.0};          ///< horizontal field of view, radians
+  double rate{0.0};          ///< frames per second (simulated time)
+  Mount mount;               ///< optical centre; looks along the mount's +x
+  double noise_stddev{0.0};  ///< Gaussian pixel noise, grey levels (0..255)
+  double fiducial_range{4.0};  ///< the fiducial sensor's configured range, metres
+  double fiducial_fov{0.0};    ///< the fiducial sensor's configured field of view, radians
+};
+
+/// A planar laser range finder simulated by ODE ray casts.
+struct LaserSpec {
+  double fov{0.0};    ///< radians, centred on the mount's +x
+  int beams{0};
+  double range_min{0.05};
+  double range_max{0.0};
+  double rate{0.0};
+  double noise_stddev{0.0};  ///< metres
+  Mount mount;
+};
+
+/// A global position sensor; only robots that have one get a gps topic.
+struct GpsSpec {
+  double noise_stddev{0.0};  ///< metres, per axis
+  double rate{1.0};
+};
+
+/// Contact sensing on the robot body.
+struct BumperSpec {
+  double rate{10.0};
+};
+
+/// Differential-drive limits.
+struct DriveSpec {
+  double max_linear{0.5};   ///< m/s
+  double max_angular{1.5};  ///< rad/s
+  double max_force{80.0};   ///< N, traction limit of the wheels
+};
+
+/// One robot.
+struct RobotSpec {
+  std::string id;
+  Pose2 pose;
+  std::array<double, 3> size{{0.44, 0.38, 0.25}};  ///< length, width, height
+  double mass{10.0};
+  Color color{{0.8, 0.2, 0.2}};
+  std::vector<TagPlacement> tags;
+  DriveSpec drive;
+  std::optional<CameraSpec> camera;
+  std::optional<LaserSpec> laser;
+  std::optional<GpsSpec> gps;
+  std::optional<BumperSpec> bumper;
+  double odom_rate{20.0};
+  int line{0};  ///< line in the world file, for messages
+};
+
+/// Shape of a static obstacle or marker.
+enum class Shape { kBox, kCylinder };
+
+/// A static body: wall segment, obstacle, goal marker or target.
+struct StaticSpec {
+  std::string name;
+  std::string kind;  ///< "wall", "obstacle", "goal" or "target"
+  Shape shape{Shape::kBox};
+  Pose2 pose;
+  std::array<double, 3> size{{1.0, 1.0, 1.0}};  ///< box: l, w, h; cylinder: 2r, 2r, h
+  Color color{{0.5, 0.5, 0.55}};
+  std::vector<TagPlacement> tags;
+  int line{0};
+};
+
+/// A movable box that robots can push.
+struct BoxSpec {
+  std::string name;
+  Pose2 pose;
+  std::array<double, 3> size{{0.5, 0.5, 0.4}};
+  double mass{5.0};
+  double friction{0.5};  ///< Coulomb coefficient against the floor
+  Color color{{0.6, 0.3, 0.7}};
+  std::vector<TagPlacement> tags;
+  int line{0};
+};
+
+/// A fault to inject: a sensor fails, an obstacle appears, or a robot dies.
+struct FaultSpec {
+  enum class Kind { kSensorStops, kSensorGarbage, kObstacleAppears, kRobotDies };
+  double time{0.0};  ///< simulated seconds
+  Kind kind{Kind::kSensorStops};
+  std::string robot;   ///< for sensor faults and deaths
+  std::string sensor;  ///< "camera", "laser", "gps", "bumper", "odom"
+  std::optional<StaticSpec> obstacle;
+  int line{0};
+};
+
+/// Physics parameters.
+struct PhysicsSpec {
+  double step{0.005};  ///< fixed step, simulated seconds
+  double gravity{9.81};
+};
+
+/// A whole world.
+struct World {
+  std::string name;
+  std::string path;  ///< file it was loaded from
+  std::string tag_map_path;
+  perception::TagMap tag_map;
+  unsigned seed{1};
+  PhysicsSpec physics;
+  std::array<double, 2> floor_size{{20.0, 20.0}};
+  Color floor_color{{0.55, 0.55, 0.55}};
+  std::vector<StaticSpec> statics;  ///< walls, obstacles, goal markers, targets
+  std::vector<BoxSpec> boxes;
+  std::vector<RobotSpec> robots;
+  std::vector<FaultSpec> faults;
+
+  /// The robot with this id, or nullptr.
+  const RobotSpec* FindRobot(const std::string& id) const;
+};
+
+/// Loads and validates a world file. The tag map path in it is relative to the world file.
+/// Rejects, with WorldError "FILE:LINE: problem": YAML syntax errors, unknown keys, missing or
+/// invalid values, sensors without the parameters they need, bodies overlapping at start,
+/// a tag id used twice, and tags that the tag map does not give to the entity carrying them.
+World LoadWorld(const std::string& path);
+
+/// Parses one fault from YAML text (the same syntax as an entry of the world's `faults` list),
+/// for run-time injection. `source` names the origin in error messages. Checks that the robot
+/// and sensor exist in `world`. Throws WorldError.
+FaultSpec ParseFault(const std::string& yaml_text, const World& world,
+                     const std::string& source = "<fault>");
+
+}  // namespace iq::sim

@@ -1,0 +1,7 @@
+name: bad_duplicate_tag
+tag_map: ../../../config/tags/default.yaml
+robots:
+  - id: r1
+    pose: {x: 0, y: 0}
+    size: [0.44, 0.38, 0.35]
+    tags: {front: 0, back: 0}

@@ -1,0 +1,150 @@
+// World loading: the shipped worlds load, and each class of bad world is rejected with the
+// file, the line and the problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "iq/perception/tag_map.h"
+#include "iq/sim/world.h"
+
+namespace iq::sim {
+namespace {
+
+const std::string kData = IQ_SIM_TEST_DATA;
+const std::string kWorlds = IQ_WORLDS_DIR;
+
+/// Loads a bad world and returns the error message (fails the test if it loads).
+std::string ErrorOf(const std::string& file) {
+  try {
+    LoadWorld(kData + "/" + file);
+  } catch (const WorldError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << file << " loaded but should not";
+  return "";
+}
+
+TEST(WorldTest, ShippedWorldsLoad) {
+  for (const char* name : {"rostest_small", "navigation_clusters", "box_pushing", "corridor",
+                           "formation_faults", "ten_robots"}) {
+    SCOPED_TRACE(name);
+    const World w = LoadWorld(kWorlds + "/" + name + ".yaml");
+    EXPECT_EQ(w.name, name);
+    EXPECT_FALSE(w.robots.empty());
+  }
+}
+
+TEST(WorldTest, ValuesAreParsedInSiUnits) {
+  const World w = LoadWorld(kWorlds + "/rostest_small.yaml");
+  ASSERT_EQ(w.robots.size(), 3u);
+  const RobotSpec& r1 = w.robots[0];
+  EXPECT_EQ(r1.id, "r1");
+  EXPECT_DOUBLE_EQ(r1.pose.x, -2.0);
+  ASSERT_TRUE(r1.camera);
+  EXPECT_EQ(r1.camera->width, 320);
+  EXPECT_NEAR(r1.camera->hfov, M_PI / 3, 1e-12);  // 60 degrees in the file
+  ASSERT_TRUE(r1.laser);
+  EXPECT_EQ(r1.laser->beams, 180);
+  EXPECT_NEAR(r1.laser->fov, M_PI, 1e-12);
+  EXPECT_TRUE(r1.gps);
+  EXPECT_FALSE(w.robots[1].gps);  // only robots that have one
+  EXPECT_NEAR(w.robots[2].pose.yaw, M_PI / 2, 1e-12);
+  ASSERT_EQ(w.faults.size(), 1u);
+  EXPECT_EQ(w.faults[0].kind, FaultSpec::Kind::kSensorStops);
+  EXPECT_EQ(w.faults[0].sensor, "laser");
+  // Walls become boxes along their segment.
+  ASSERT_GE(w.statics.size(), 4u);
+  EXPECT_EQ(w.statics[0].kind, "wall");
+  EXPECT_NEAR(w.statics[0].size[0], 8.1, 1e-12);
+}
+
+TEST(WorldTest, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = ErrorOf("bad_unknown_key.yaml");
+  EXPECT_NE(e.find("bad_unknown_key.yaml:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'wheels'"), std::string::npos) << e;
+}
+
+TEST(WorldTest, OverlapAtStartIsRejected) {
+  const std::string e = ErrorOf("bad_overlap.yaml");
+  EXPECT_NE(e.find("bad_overlap.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'r1' overlaps 'box1'"), std::string::npos) << e;
+}
+
+TEST(WorldTest, TagUsedTwiceIsRejected) {
+  const std::string e = ErrorOf("bad_duplicate_tag.yaml");
+  EXPECT_NE(e.find("bad_duplicate_tag.yaml:4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("tag id 0 used twice"), std::string::npos) << e;
+}
+
+TEST(WorldTest, TagOnTheWrongEntityIsRejected) {
+  const std::string e = ErrorOf("bad_tag_owner.yaml");
+  EXPECT_NE(e.find("bad_tag_owner.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("gives it to 'r1'"), std::string::npos) << e;
+}
+
+TEST(WorldTest, SensorWithoutItsParametersIsRejected) {
+  std::string e = ErrorOf("bad_camera_params.yaml");
+  EXPECT_NE(e.find("bad_camera_params.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing 'rate'"), std::string::npos) << e;
+  e = ErrorOf("bad_laser_params.yaml");
+  EXPECT_NE(e.find("bad_laser_params.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing 'beams'"), std::string::npos) << e;
+}
+
+TEST(WorldTest, SyntaxErrorNamesFileAndLine) {
+  const std::string e = ErrorOf("bad_syntax.yaml");
+  EXPECT_NE(e.find("bad_syntax.yaml:"), std::string::npos) << e;
+  EXPECT_EQ(e.find("bad_syntax.yaml:0:"), std::string::npos) << e;
+}
+
+TEST(WorldTest, FaultOnMissingSensorIsRejected) {
+  const std::string e = ErrorOf("bad_fault.yaml");
+  EXPECT_NE(e.find("bad_fault.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("has no sensor 'camera'"), std::string::npos) << e;
+}
+
+TEST(WorldTest, MissingFileIsReported) {
+  const std::string e = ErrorOf("no_such_world.yaml");
+  EXPECT_NE(e.find("no_such_world.yaml:0: cannot open"), std::string::npos) << e;
+}
+
+TEST(WorldTest, RuntimeFaultParsesAndChecks) {
+  const World w = LoadWorld(kWorlds + "/rostest_small.yaml");
+  const FaultSpec f = ParseFault("{robot: r1, sensor: camera, mode: garbage}", w);
+  EXPECT_EQ(f.kind, FaultSpec::Kind::kSensorGarbage);
+  EXPECT_EQ(f.robot, "r1");
+  const FaultSpec o = ParseFault(
+      "{time: 2, obstacle: {name: blocker, size: [0.3, 0.3, 0.5], pose: {x: 1, y: 1}}}", w);
+  EXPECT_EQ(o.kind, FaultSpec::Kind::kObstacleAppears);
+  ASSERT_TRUE(o.obstacle);
+  EXPECT_EQ(o.obstacle->name, "blocker");
+  EXPECT_THROW(ParseFault("{robot: r9, mode: die}", w), WorldError);
+  EXPECT_THROW(ParseFault("{robot: r2, sensor: camera, mode: stop}", w), WorldError);
+  EXPECT_THROW(ParseFault("{robot: r1, sensor: camera, mode: explode}", w), WorldError);
+}
+
+TEST(TagMapTest, DefaultMapNamesEntities) {
+  const perception::TagMap m = perception::LoadTagMap(kWorlds + "/../tags/default.yaml");
+  EXPECT_EQ(m.family(), "tag36h11");
+  EXPECT_DOUBLE_EQ(m.tag_size(), 0.2);
+  EXPECT_EQ(m.EntityOf(0).value(), "r1");
+  EXPECT_EQ(m.EntityOf(7).value(), "r2");
+  EXPECT_EQ(m.EntityOf(100).value(), "box1");
+  EXPECT_EQ(m.EntityOf(200).value(), "goal");
+  EXPECT_FALSE(m.EntityOf(586).has_value());
+}
+
+TEST(TagMapTest, DuplicateIdInMapIsRejected) {
+  try {
+    perception::LoadTagMap(kData + "/bad_tags_duplicate.yaml");
+    FAIL() << "loaded";
+  } catch (const perception::TagMapError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_tags_duplicate.yaml:5: tag id 3 used twice"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace iq::sim
