@@ -1,1 +1,20 @@
-# (filled in by its issue)
+# auctioneer: the task-allocation library (ST-MR-IA, ST-MR-IA-TD; Zhang 2012, Ch. 5) and its tools.
+# No ROS, no LCM in iq_alloc.
+
+add_library(iq_alloc STATIC
+  src/problem.cpp
+  src/assignment_space.cpp
+  src/greedy.cpp
+  src/allocation.cpp
+  src/optimum.cpp
+  src/instance_io.cpp
+  src/generators.cpp
+  src/stats.cpp
+)
+target_include_directories(iq_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iq_alloc PUBLIC nlohmann_json::nlohmann_json PRIVATE iq::cbc iq_warnings)
+
+add_executable(iq_alloc_cli tools/iq_alloc.cpp)
+set_target_properties(iq_alloc_cli PROPERTIES OUTPUT_NAME iq_alloc)
+target_link_libraries(iq_alloc_cli PRIVATE iq_alloc CLI11::CLI11 iq_warnings)
+

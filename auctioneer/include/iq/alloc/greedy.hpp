@@ -1,0 +1,104 @@
+#pragma once
+/// @file
+/// The four greedy heuristics of Zhang 2012, Ch. 5, for ST-MR-IA: AverageUtility (5.2.1),
+/// MaxUtility (5.2.2), ResourceCentric (Eq. 5.8, Alg. 8) and ResourceCentricApprox (Eq. 5.23,
+/// 5.24, Alg. 9), plus the plain Alg. 8 implementation of ResourceCentric kept as a test oracle.
+///
+/// All of them run the same loop: score every remaining assignment, take the best, remove every
+/// assignment that conflicts with it (Def. 5.3.1), until none remains. Ties: among scores within
+/// kTieTolerance of the best, the assignment with the smallest index in the AssignmentSpace wins,
+/// i.e. the lowest task index, then the lexicographically smallest sorted coalition.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "iq/alloc/assignment_space.hpp"
+
+namespace iq::alloc {
+
+/// The greedy criteria.
+enum class Method {
+  kAverageUtility,          ///< max U(m) / |c| (Sec. 5.2.1)
+  kMaxUtility,              ///< max U(m) (Sec. 5.2.2)
+  kResourceCentric,         ///< max rho (Eq. 5.8), fast exact implementation
+  kResourceCentricOracle,   ///< max rho (Eq. 5.8), the O(|M|^2)-per-step Alg. 8 (test oracle)
+  kResourceCentricApprox,   ///< max rho-hat (Eq. 5.23, 5.24, Alg. 9)
+};
+
+/// "au", "mu", "rc", "rc-oracle", "rca".
+std::string MethodName(Method method);
+/// Parses MethodName's output; nullopt for anything else.
+std::optional<Method> ParseMethod(const std::string& name);
+
+/// Relative tolerance under which two scores count as equal: |a - b| <= kTieTolerance * (1 + |a|).
+inline constexpr double kTieTolerance = 1e-9;
+
+/// What one greedy step saw, for tests of the theory (Theorem 5.3.3).
+struct GreedyStep {
+  const std::vector<int>* remaining{nullptr};  ///< assignment indices in (R_lambda, T_lambda)
+  const std::vector<double>* scores{nullptr};  ///< the score of each, same order
+  int chosen{-1};                              ///< the assignment index taken
+};
+
+/// The outcome of a greedy run: the chosen assignments in the order they were taken, with the
+/// score each had when it was taken.
+struct GreedyResult {
+  std::vector<int> chosen;
+  std::vector<double> scores;
+};
+
+/// Runs the heuristics on an AssignmentSpace. Holds the scratch arrays of the fast
+/// ResourceCentric so that repeated runs on sub-problems (Algorithm 10) allocate nothing.
+class GreedySolver {
+ public:
+  /// Keeps a reference to `space`, which must outlive the solver. O(1); the scratch arrays of
+  /// ResourceCentric (O(|C| (|T| + 1))) are allocated on its first run.
+  explicit GreedySolver(const AssignmentSpace& space);
+
+  /// Runs `method` on the sub-problem made of the assignments `candidates` (indices into the
+  /// space, ascending). `on_step`, if set, is called at every step before the choice is removed.
+  /// Complexity, with M the candidates and k the largest coalition:
+  ///   AverageUtility, MaxUtility: O(min(|R|, |T|) |M|)  (Table 5.1 has O(min(|R|,|T|)|T||C|));
+  ///   ResourceCentric (fast):     O(min(|R|, |T|) |M| 2^k), exact;
+  ///   ResourceCentric (oracle):   O(min(|R|, |T|) |M|^2)  (Sec. 5.3.4);
+  ///   ResourceCentricApprox:      O(min(|R|, |T|) (|M| k + |R||T|)).
+  GreedyResult Run(Method method, const std::vector<int>& candidates,
+                   const std::function<void(const GreedyStep&)>& on_step = {});
+
+  /// Runs `method` on the whole space.
+  GreedyResult Run(Method method, const std::function<void(const GreedyStep&)>& on_step = {});
+
+  /// Scores every assignment in `remaining` by `method` in the sub-problem they form, without
+  /// choosing: U/|c|, U, rho or rho-hat. Same cost as one greedy step.
+  std::vector<double> Score(Method method, const std::vector<int>& remaining);
+
+ private:
+  /// rho of Eq. 5.8 for every assignment in `remaining`, by inclusion-exclusion over the
+  /// non-empty subsets S of each coalition: sum over conflicting m of f(m) =
+  ///   F_task[t] + sum_{S subset c} (-1)^{|S|+1} (F[S] - F_t[S]),
+  /// where F[S] sums f over the remaining assignments whose coalition contains S and F_t[S] does
+  /// the same over those of task t. Used with f = 1 for |M_jl| and f = U/|M_jl| for the
+  /// subtraction term. Requires the conflict counts of PrepareCounts. O(|M| 2^k).
+  void RhoExact(const std::vector<int>& remaining, std::vector<double>& rho);
+  /// Adds (sign = +1) or removes (-1) assignment m from the incremental conflict counts.
+  void UpdateCounts(int m, int sign);
+  void RhoOracle(const std::vector<int>& remaining, std::vector<double>& rho) const;
+  void RhoApprox(const std::vector<int>& remaining, std::vector<double>& rho);
+  void EnsureScratch();
+
+  const AssignmentSpace* space_;
+  // Scratch of the fast ResourceCentric; all zero between runs. Per-task arrays are indexed
+  // slot * |C| + coalition, where slot is the task's rank among the tasks of the run.
+  bool scratch_ready_{false};
+  std::vector<int> count_all_;        ///< N[S]: remaining assignments whose coalition contains S
+  std::vector<int> count_task_;       ///< N_t[S]
+  std::vector<int> count_of_task_;    ///< N_t, remaining assignments of task t
+  std::vector<double> sum_all_;       ///< F[S]
+  std::vector<double> sum_task_;      ///< F_t[S]
+  std::vector<double> sum_of_task_;   ///< F_t
+  std::vector<int> slot_of_task_;     ///< -1 for tasks absent from the run
+};
+
+}  // namespace iq::alloc

@@ -1,0 +1,107 @@
+#include "iq/alloc/assignment_space.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace iq::alloc {
+namespace {
+
+double Binomial(int n, int k) {
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+}  // namespace
+
+CoalitionTable::CoalitionTable(int num_robots, int k) {
+  member_begin_.push_back(0);
+  if (num_robots <= 0 || k <= 0) return;
+  std::vector<int> stack;
+  // Depth-first enumeration in lexicographic order of sorted index lists.
+  auto emit = [&]() {
+    std::uint64_t m = 0;
+    for (const int i : stack) m |= std::uint64_t{1} << i;
+    id_of_.emplace(m, static_cast<int>(masks_.size()));
+    masks_.push_back(m);
+    members_.insert(members_.end(), stack.begin(), stack.end());
+    member_begin_.push_back(members_.size());
+  };
+  stack.push_back(0);
+  while (!stack.empty()) {
+    emit();
+    if (static_cast<int>(stack.size()) < k && stack.back() + 1 < num_robots) {
+      stack.push_back(stack.back() + 1);  // extend
+      continue;
+    }
+    // advance: increment the last element, popping exhausted positions
+    while (!stack.empty() && stack.back() + 1 >= num_robots) stack.pop_back();
+    if (!stack.empty()) ++stack.back();
+  }
+}
+
+int CoalitionTable::IdOf(std::uint64_t mask) const {
+  const auto it = id_of_.find(mask);
+  return it == id_of_.end() ? -1 : it->second;
+}
+
+void CoalitionTable::BuildSubsets() const {
+  if (!subset_begin_.empty()) return;
+  subset_begin_.reserve(masks_.size() + 1);
+  subset_begin_.push_back(0);
+  for (std::size_t c = 0; c < masks_.size(); ++c) {
+    const std::uint64_t full = masks_[c];
+    // every non-empty sub-mask of full
+    for (std::uint64_t s = full; s != 0; s = (s - 1) & full) {
+      subset_ids_.push_back(id_of_.at(s));
+      subset_signs_.push_back(__builtin_popcountll(s) % 2 == 1 ? 1 : -1);
+    }
+    subset_begin_.push_back(subset_ids_.size());
+  }
+}
+
+AssignmentSpace::AssignmentSpace(const Problem& problem, std::size_t max_coalitions)
+    : problem_(&problem), coalitions_(0, 0) {
+  const int n = problem.num_robots();
+  const int k = problem.effective_k();
+  double count = 0.0;
+  for (int s = 1; s <= k; ++s) count += Binomial(n, s);
+  if (count > static_cast<double>(max_coalitions)) {
+    throw std::length_error("the instance has " + std::to_string(static_cast<long long>(count)) +
+                            " coalitions of size <= " + std::to_string(k) + ", more than the limit " +
+                            std::to_string(max_coalitions));
+  }
+  coalitions_ = CoalitionTable(n, k);
+  const int h = problem.num_capabilities();
+  const int num_tasks = problem.num_tasks();
+  std::vector<double> base(num_tasks);  // V[l] - sum_h P_l[h] W[h]
+  for (int l = 0; l < num_tasks; ++l) base[l] = problem.tasks[l].reward - problem.CapabilityCost(l);
+
+  std::vector<std::vector<Assignment>> per_task(num_tasks);
+  std::vector<double> sum(h);
+  for (int c = 0; c < coalitions_.size(); ++c) {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    for (const int* r = coalitions_.members_begin(c); r != coalitions_.members_end(c); ++r) {
+      const std::vector<double>& b = problem.robots[*r].capabilities;
+      for (int j = 0; j < h; ++j) sum[j] += b[j];
+    }
+    const int size = coalitions_.coalition_size(c);
+    const std::uint64_t mask = coalitions_.mask(c);
+    for (int l = 0; l < num_tasks; ++l) {
+      const std::vector<double>& p = problem.tasks[l].requirements;
+      bool ok = true;
+      for (int j = 0; j < h && ok; ++j) ok = sum[j] + kCapabilityTolerance >= p[j];
+      if (!ok) continue;
+      const double u = base[l] - problem.CoordinationCost(mask, size, l);
+      if (u > 0.0) per_task[l].push_back(Assignment{l, c, mask, size, u});
+    }
+  }
+  task_begin_.assign(num_tasks + 1, 0);
+  for (int l = 0; l < num_tasks; ++l) {
+    task_begin_[l] = static_cast<int>(assignments_.size());
+    assignments_.insert(assignments_.end(), per_task[l].begin(), per_task[l].end());
+  }
+  task_begin_[num_tasks] = static_cast<int>(assignments_.size());
+}
+
+}  // namespace iq::alloc

@@ -1,0 +1,100 @@
+// The command-line tools end to end: iq_alloc on instance files, alloc_bench on a tiny run.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Output {
+  int code{-1};
+  std::string out;  // stdout and stderr together
+};
+
+Output RunCommand(const std::string& command) {
+  Output o;
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (p == nullptr) return o;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) o.out.append(buf, n);
+  const int status = pclose(p);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string Example(const char* name) { return std::string(IQ_ALLOC_CONFIG_DIR) + "/" + name; }
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("iq_alloc_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+TEST(Cli, IqAllocHelp) {
+  const Output o = RunCommand(std::string(IQ_ALLOC_CLI) + " --help");
+  EXPECT_EQ(o.code, 0);
+  EXPECT_THAT(o.out, HasSubstr("--method"));
+}
+
+TEST(Cli, IqAllocJsonOnTheMotivatingExample) {
+  for (const char* m : {"au", "mu", "rc", "rca", "opt"}) {
+    const Output o = RunCommand(std::string(IQ_ALLOC_CLI) + " --method " + m + " --instance " +
+                         Example("motivating_example.json") + " --json");
+    ASSERT_EQ(o.code, 0) << o.out;
+    const nlohmann::json j = nlohmann::json::parse(o.out);
+    EXPECT_EQ(j["method"], m);
+    const double expected = (std::string(m) == "au" || std::string(m) == "mu") ? 98.0 : 291.0;
+    EXPECT_DOUBLE_EQ(j["total_utility"].get<double>(), expected) << m;
+    double sum = 0.0;
+    for (const auto& a : j["assignments"]) {
+      EXPECT_TRUE(a["task"].is_string());
+      EXPECT_TRUE(a["robots"].is_array());
+      sum += a["utility"].get<double>();
+    }
+    EXPECT_DOUBLE_EQ(sum, expected);
+    EXPECT_TRUE(j["seconds"].is_number());
+    if (std::string(m) == "opt") {
+      EXPECT_TRUE(j["proven_optimal"].get<bool>());
+      EXPECT_DOUBLE_EQ(j["bound"].get<double>(), 291.0);
+    } else {
+      EXPECT_FALSE(j.contains("proven_optimal"));
+    }
+  }
+}
+
+TEST(Cli, IqAllocTdUsesTheDependencies) {
+  const std::string base = std::string(IQ_ALLOC_CLI) + " --method opt --json --instance " + Example("dependencies_example.json");
+  const nlohmann::json plain = nlohmann::json::parse(RunCommand(base).out);
+  const nlohmann::json td = nlohmann::json::parse(RunCommand(base + " --td").out);
+  EXPECT_GT(td["total_utility"].get<double>(), plain["total_utility"].get<double>());
+}
+
+TEST(Cli, IqAllocRejectsBadInputWithExitCode2) {
+  const auto dir = TempDir("bad");
+  const std::string file = (dir / "bad.json").string();
+  std::ofstream(file) << R"({"robots": [{"id": "r0", "capabilities": [1, -2]}], "tasks": [],
+                            "capability_costs": [0, 0], "max_coalition_size": 2})";
+  Output o = RunCommand(std::string(IQ_ALLOC_CLI) + " --method au --instance " + file);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.out, HasSubstr(file + ": /robots/0/capabilities/1: negative capability"));
+  o = RunCommand(std::string(IQ_ALLOC_CLI) + " --method xx --instance " + file);
+  EXPECT_EQ(o.code, 2);
+  o = RunCommand(std::string(IQ_ALLOC_CLI) + " --method au --instance " + (dir / "missing.json").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.out, HasSubstr("cannot open"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
