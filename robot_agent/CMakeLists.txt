@@ -7,6 +7,8 @@ add_library(iq_core STATIC
   src/core/min_iis.cpp
   src/core/config.cpp
   src/core/instantiation.cpp
+  src/core/iq_measure.cpp
+  src/core/motion.cpp
 )
 target_include_directories(iq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp PRIVATE iq_warnings)

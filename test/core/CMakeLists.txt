@@ -6,6 +6,7 @@ add_executable(core_tests
   min_iis_test.cpp
   config_test.cpp
   instantiation_test.cpp
+  iq_measure_test.cpp
 )
 target_link_libraries(core_tests PRIVATE iq_core GTest::gtest_main iq_warnings)
 target_compile_definitions(core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
