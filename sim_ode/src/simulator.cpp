@@ -19,6 +19,28 @@ std::vector<Eigen::Vector3d> ScanToPoints(const Scan& scan) {
   return pts;
 }
 
+double FootprintDistance(const BodyState& body, const Eigen::Vector2d& point) {
+  const Eigen::Vector3d local = body.pose.inverse() * Eigen::Vector3d(point.x(), point.y(), body.pose.translation().z());
+  if (body.shape == Shape::kCylinder) {
+    return std::max(0.0, local.head<2>().norm() - body.size[0] / 2);
+  }
+  const double dx = std::max(0.0, std::abs(local.x()) - body.size[0] / 2);
+  const double dy = std::max(0.0, std::abs(local.y()) - body.size[1] / 2);
+  return std::hypot(dx, dy);
+}
+
+std::string NearestBody(const std::vector<BodyState>& bodies, const Eigen::Vector2d& point,
+                        double tolerance, const std::string& ignore) {
+  std::string best;
+  double best_d = tolerance;
+  for (const auto& b : bodies) {
+    if (b.name == ignore) continue;
+    const double d = FootprintDistance(b, point);
+    if (d <= best_d) best_d = d, best = b.name;
+  }
+  return best;
+}
+
 namespace {
 const char* const kSensors[] = {"camera", "laser", "gps", "bumper", "odom"};
 int SensorIndex(const std::string& s) {

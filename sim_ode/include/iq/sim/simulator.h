@@ -75,6 +75,14 @@ class SensorSink {
   virtual void OnFault(const FaultSpec& fault) {}
 };
 
+/// Distance in the floor plane from `point` (map) to the footprint of `body` (0 inside).
+double FootprintDistance(const BodyState& body, const Eigen::Vector2d& point);
+
+/// Name of the body (other than `ignore`) whose footprint is nearest to `point` (map), if within
+/// `tolerance` metres; empty otherwise. Walls count. For matching detections to ground truth.
+std::string NearestBody(const std::vector<BodyState>& bodies, const Eigen::Vector2d& point,
+                        double tolerance, const std::string& ignore = "");
+
 /// Runs a world. Sensors fire on their configured rates in simulated time, each robot's
 /// sensors phase-shifted so that frames of different robots do not all fall on one step.
 /// Random draws (pixel noise, range noise, GPS noise, garbage) come from one engine seeded with
