@@ -10,3 +10,22 @@ foreach(t test_world test_physics test_render_laser test_perception)
                                           IQ_WORLDS_DIR="${IQ_WORLDS_DIR}")
   gtest_discover_tests(${t} DISCOVERY_MODE PRE_TEST)
 endforeach()
+
+# --- rostest ------------------------------------------------------------------------------
+# A package generated in the build tree holds links to this build's sim_ode and test node, so
+# roslaunch cannot pick up a binary of another build directory. rostest starts its own master
+# on a free port and stops it again.
+add_executable(sim_rostest_node rostest/sim_rostest_node.cpp)
+target_link_libraries(sim_rostest_node PRIVATE iq::ros GTest::gtest Threads::Threads)
+set(IQ_ROSTEST_PKG ${CMAKE_BINARY_DIR}/rostest_pkg/iq_sim_rostest)
+set(IQ_ROSTEST_WORLD ${PROJECT_SOURCE_DIR}/config/worlds/rostest_small.yaml)
+configure_file(rostest/package.xml.in ${IQ_ROSTEST_PKG}/package.xml COPYONLY)
+configure_file(rostest/sim_basic.test.in ${IQ_ROSTEST_PKG}/sim_basic.test @ONLY)
+file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_ode ${IQ_ROSTEST_PKG}/sim_ode SYMBOLIC)
+file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_rostest_node
+     ${IQ_ROSTEST_PKG}/sim_rostest_node SYMBOLIC)
+add_test(NAME rostest_sim_basic
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/usr/bin:/bin ROS_PACKAGE_PATH=${IQ_ROSTEST_PKG}
+                 ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ${ROSTEST_EXECUTABLE} --text
+                 ${IQ_ROSTEST_PKG}/sim_basic.test)
+set_tests_properties(rostest_sim_basic PROPERTIES TIMEOUT 180 LABELS rostest)
