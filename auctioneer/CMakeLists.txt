@@ -18,3 +18,11 @@ add_executable(iq_alloc_cli tools/iq_alloc.cpp)
 set_target_properties(iq_alloc_cli PROPERTIES OUTPUT_NAME iq_alloc)
 target_link_libraries(iq_alloc_cli PRIVATE iq_alloc CLI11::CLI11 iq_warnings)
 
+
+# The experiments of Sec. 7.3 and 7.4 (CSV, PNG plots through OpenCV, markdown) and the speed targets.
+add_executable(alloc_bench tools/alloc_bench.cpp tools/plot.cpp)
+target_link_libraries(alloc_bench PRIVATE iq_alloc CLI11::CLI11 iq::opencv iq_warnings)
+
+# Google Benchmark timings of the heuristics and the optimum.
+add_executable(alloc_gbench tools/alloc_gbench.cpp)
+target_link_libraries(alloc_gbench PRIVATE iq_alloc benchmark::benchmark iq_warnings)

@@ -51,10 +51,12 @@ void CoalitionTable::BuildSubsets() const {
   subset_begin_.push_back(0);
   for (std::size_t c = 0; c < masks_.size(); ++c) {
     const std::uint64_t full = masks_[c];
-    // every non-empty sub-mask of full
-    for (std::uint64_t s = full; s != 0; s = (s - 1) & full) {
-      subset_ids_.push_back(id_of_.at(s));
-      subset_signs_.push_back(__builtin_popcountll(s) % 2 == 1 ? 1 : -1);
+    // every non-empty sub-mask of full: odd sizes, then even sizes
+    for (const int parity : {1, 0}) {
+      for (std::uint64_t s = full; s != 0; s = (s - 1) & full) {
+        if (__builtin_popcountll(s) % 2 == parity) subset_ids_.push_back(id_of_.at(s));
+      }
+      if (parity == 1) subset_split_.push_back(subset_ids_.size());
     }
     subset_begin_.push_back(subset_ids_.size());
   }

@@ -36,67 +36,112 @@ void GreedySolver::EnsureScratch() {
   count_all_.assign(nc, 0);
   sum_all_.assign(nc, 0.0);
   count_task_.assign(nc * nt, 0);
-  sum_task_.assign(nc * nt, 0.0);
+  sum_task_.assign(nc, 0.0);
   count_of_task_.assign(nt, 0);
   sum_of_task_.assign(nt, 0.0);
   slot_of_task_.assign(nt, -1);
+  coalition_w_.assign(nc, 0.0);
+  coalition_q_.assign(nc, 0.0);
+  coalition_seen_.assign(nc, 0);
   scratch_ready_ = true;
 }
 
 void GreedySolver::UpdateCounts(int m, int sign) {
   const Assignment& a = (*space_)[m];
   const CoalitionTable& ct = space_->coalitions();
-  const std::size_t base = static_cast<std::size_t>(slot_of_task_[a.task]) * ct.size();
+  int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[a.task]) * ct.size();
   count_of_task_[a.task] += sign;
   for (const int* s = ct.subsets_begin(a.coalition); s != ct.subsets_end(a.coalition); ++s) {
     count_all_[*s] += sign;
-    count_task_[base + *s] += sign;
+    counts[*s] += sign;
   }
+}
+
+void GreedySolver::ClearCounts(int slots) {
+  const std::size_t nc = static_cast<std::size_t>(space_->coalitions().size());
+  std::fill(count_all_.begin(), count_all_.end(), 0);
+  std::fill(count_task_.begin(), count_task_.begin() + static_cast<std::ptrdiff_t>(nc * slots), 0);
+  std::fill(count_of_task_.begin(), count_of_task_.end(), 0);
 }
 
 void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<double>& rho) {
   const CoalitionTable& ct = space_->coalitions();
   const std::size_t nc = static_cast<std::size_t>(ct.size());
-  rho.resize(remaining.size());
-  // Pass 1: w = U / |M_jl(lambda)|, accumulated into the subset sums.
-  for (std::size_t i = 0; i < remaining.size(); ++i) {
-    const Assignment& a = (*space_)[remaining[i]];
-    const std::size_t base = static_cast<std::size_t>(slot_of_task_[a.task]) * nc;
-    const int* s = ct.subsets_begin(a.coalition);
-    const int* e = ct.subsets_end(a.coalition);
-    const std::int8_t* sg = ct.subset_signs_begin(a.coalition);
-    long conflicts = count_of_task_[a.task];
-    for (const int* p = s; p != e; ++p, ++sg) {
-      conflicts += *sg * (count_all_[*p] - count_task_[base + *p]);
-    }
-    const double w = a.utility / static_cast<double>(conflicts);
-    rho[i] = w;  // temporarily
-    sum_of_task_[a.task] += w;
-    for (const int* p = s; p != e; ++p) {
-      sum_all_[*p] += w;
-      sum_task_[base + *p] += w;
-    }
-  }
-  // Pass 2: rho = U - sum over conflicting assignments of w.
-  for (std::size_t i = 0; i < remaining.size(); ++i) {
-    const Assignment& a = (*space_)[remaining[i]];
-    const std::size_t base = static_cast<std::size_t>(slot_of_task_[a.task]) * nc;
-    const int* s = ct.subsets_begin(a.coalition);
-    const int* e = ct.subsets_end(a.coalition);
-    const std::int8_t* sg = ct.subset_signs_begin(a.coalition);
-    double loss = sum_of_task_[a.task];
-    for (const int* p = s; p != e; ++p, ++sg) loss += *sg * (sum_all_[*p] - sum_task_[base + *p]);
-    rho[i] = a.utility - loss;
-  }
-  // Reset the sums (only the touched entries) so the scratch stays zero.
+  const std::size_t n = remaining.size();
+  rho.resize(n);
+  w_.resize(n);
+  // The coalitions present, and their all-task conflict count sum_S sign N[S].
+  coalitions_.clear();
   for (const int m : remaining) {
-    const Assignment& a = (*space_)[m];
-    const std::size_t base = static_cast<std::size_t>(slot_of_task_[a.task]) * nc;
-    sum_of_task_[a.task] = 0.0;
-    for (const int* p = ct.subsets_begin(a.coalition); p != ct.subsets_end(a.coalition); ++p) {
-      sum_all_[*p] = 0.0;
-      sum_task_[base + *p] = 0.0;
+    const int c = (*space_)[m].coalition;
+    if (!coalition_seen_[c]) {
+      coalition_seen_[c] = 1;
+      coalitions_.push_back(c);
     }
+  }
+  for (const int c : coalitions_) {
+    long q = 0;
+    const int* p = ct.subsets_begin(c);
+    for (const int* e = ct.subsets_split(c); p != e; ++p) q += count_all_[*p];
+    for (const int* e = ct.subsets_end(c); p != e; ++p) q -= count_all_[*p];
+    coalition_q_[c] = static_cast<double>(q);
+  }
+  // Pass 1: w = U / |M_jl(lambda)|, summed per coalition and per task.
+  for (std::size_t i = 0; i < n; ++i) {
+    const Assignment& a = (*space_)[remaining[i]];
+    const int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[a.task]) * nc;
+    long own = 0;
+    const int* p = ct.subsets_begin(a.coalition);
+    for (const int* e = ct.subsets_split(a.coalition); p != e; ++p) own += counts[*p];
+    for (const int* e = ct.subsets_end(a.coalition); p != e; ++p) own -= counts[*p];
+    const double conflicts = count_of_task_[a.task] + coalition_q_[a.coalition] - static_cast<double>(own);
+    const double w = a.utility / conflicts;
+    w_[i] = w;
+    sum_of_task_[a.task] += w;
+    coalition_w_[a.coalition] += w;
+  }
+  // F[S] from the coalition totals, then the all-task term of each coalition.
+  for (const int c : coalitions_) {
+    const double w = coalition_w_[c];
+    for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] += w;
+  }
+  for (const int c : coalitions_) {
+    double q = 0.0;
+    const int* p = ct.subsets_begin(c);
+    for (const int* e = ct.subsets_split(c); p != e; ++p) q += sum_all_[*p];
+    for (const int* e = ct.subsets_end(c); p != e; ++p) q -= sum_all_[*p];
+    coalition_q_[c] = q;
+  }
+  // Pass 2, one task at a time (the assignments of a task are contiguous): F_t[S] in a single
+  // scratch array, then rho = U - (F_t + all-task term - per-task term), then reset.
+  std::size_t begin = 0;
+  while (begin < n) {
+    const int task = (*space_)[remaining[begin]].task;
+    std::size_t end = begin;
+    while (end < n && (*space_)[remaining[end]].task == task) ++end;
+    for (std::size_t i = begin; i < end; ++i) {
+      const int c = (*space_)[remaining[i]].coalition;
+      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_task_[*p] += w_[i];
+    }
+    for (std::size_t i = begin; i < end; ++i) {
+      const Assignment& a = (*space_)[remaining[i]];
+      double own = 0.0;
+      const int* p = ct.subsets_begin(a.coalition);
+      for (const int* e = ct.subsets_split(a.coalition); p != e; ++p) own += sum_task_[*p];
+      for (const int* e = ct.subsets_end(a.coalition); p != e; ++p) own -= sum_task_[*p];
+      rho[i] = a.utility - (sum_of_task_[task] + coalition_q_[a.coalition] - own);
+    }
+    for (std::size_t i = begin; i < end; ++i) {
+      const int c = (*space_)[remaining[i]].coalition;
+      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_task_[*p] = 0.0;
+    }
+    sum_of_task_[task] = 0.0;
+    begin = end;
+  }
+  for (const int c : coalitions_) {
+    coalition_seen_[c] = 0;
+    coalition_w_[c] = 0.0;
+    for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] = 0.0;
   }
 }
 
@@ -207,9 +252,11 @@ GreedyResult GreedySolver::Run(Method method, const std::vector<int>& candidates
   std::vector<int> remaining = candidates;
   std::vector<double> scores;
   const bool fast_rc = method == Method::kResourceCentric;
+  const CoalitionTable& ct = space_->coalitions();
+  std::vector<int> removed;
+  int slots = 0;
   if (fast_rc) {
     EnsureScratch();
-    int slots = 0;
     for (const int m : remaining) {
       int& s = slot_of_task_[(*space_)[m].task];
       if (s < 0) s = slots++;
@@ -240,16 +287,31 @@ GreedyResult GreedySolver::Run(Method method, const std::vector<int>& candidates
 
     const Assignment& c = (*space_)[chosen];
     std::size_t keep = 0;
+    long removed_work = 0, kept_work = 0;
     for (std::size_t i = 0; i < remaining.size(); ++i) {
       const int m = remaining[i];
       if (Conflicts(c, (*space_)[m])) {
-        if (fast_rc) UpdateCounts(m, -1);
+        removed.push_back(m);
+        if (fast_rc) removed_work += ct.num_subsets((*space_)[m].coalition);
       } else {
         remaining[keep] = m;
         if (static_scores) scores[keep] = scores[i];
+        if (fast_rc) kept_work += ct.num_subsets((*space_)[m].coalition);
         ++keep;
       }
     }
+    if (fast_rc) {
+      // Keep the counts exact: decrement the removed assignments, or, when the survivors are
+      // fewer, clear and re-add them (same result, less work).
+      const long clear_work = static_cast<long>(ct.size()) * (slots + 1) / 8;
+      if (kept_work + clear_work < removed_work) {
+        ClearCounts(slots);
+        for (std::size_t i = 0; i < keep; ++i) UpdateCounts(remaining[i], +1);
+      } else {
+        for (const int m : removed) UpdateCounts(m, -1);
+      }
+    }
+    removed.clear();
     remaining.resize(keep);
     if (static_scores) scores.resize(keep);
   }

@@ -12,6 +12,7 @@ add_executable(alloc_tests
 target_link_libraries(alloc_tests PRIVATE iq_alloc GTest::gtest_main GTest::gmock iq_warnings)
 target_compile_definitions(alloc_tests PRIVATE
   IQ_ALLOC_CLI="$<TARGET_FILE:iq_alloc_cli>"
+  IQ_ALLOC_BENCH="$<TARGET_FILE:alloc_bench>"
   IQ_ALLOC_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/alloc")
-add_dependencies(alloc_tests iq_alloc_cli)
+add_dependencies(alloc_tests iq_alloc_cli alloc_bench)
 gtest_discover_tests(alloc_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "alloc.")

@@ -97,4 +97,26 @@ TEST(Cli, IqAllocRejectsBadInputWithExitCode2) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, AllocBenchTinyRunWritesCsvPlotAndReport) {
+  const auto dir = TempDir("bench");
+  for (const char* e : {"7.19", "7.24"}) {
+    const Output o = RunCommand(std::string(IQ_ALLOC_BENCH) + " --experiment " + e + " --runs 2 --seed 3 --points 2 --out " + dir.string());
+    ASSERT_EQ(o.code, 0) << o.out;
+    const std::string stem = std::string("fig") + e;
+    EXPECT_TRUE(std::filesystem::exists(dir / (stem + ".csv"))) << e;
+    EXPECT_TRUE(std::filesystem::exists(dir / (stem + ".png"))) << e;
+    EXPECT_TRUE(std::filesystem::exists(dir / (stem + ".md"))) << e;
+    std::ifstream csv(dir / (stem + ".csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    EXPECT_THAT(header, HasSubstr("mean"));
+    int rows = 0;
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, 2 * 4) << "2 points x 4 methods";
+  }
+  EXPECT_EQ(RunCommand(std::string(IQ_ALLOC_BENCH) + " --experiment nope").code, 2);
+  EXPECT_EQ(RunCommand(std::string(IQ_ALLOC_BENCH) + " --help").code, 0);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

@@ -28,14 +28,17 @@ class CoalitionTable {
   /// The id of the coalition with this mask, or -1.
   int IdOf(std::uint64_t mask) const;
 
-  /// Builds, for every coalition, the ids of its non-empty subsets with the inclusion-exclusion
-  /// sign (+1 for odd size, -1 for even). Idempotent. O(sum_c 2^|c|) time and memory.
+  /// Builds, for every coalition, the ids of its non-empty subsets, those of odd size (sign +1 in
+  /// inclusion-exclusion) first, then those of even size (sign -1). Idempotent.
+  /// O(sum_c 2^|c|) time and memory.
   void BuildSubsets() const;
   bool has_subsets() const { return !subset_begin_.empty(); }
   const int* subsets_begin(int c) const { return subset_ids_.data() + subset_begin_[c]; }
+  /// End of the odd-size subsets, start of the even-size ones.
+  const int* subsets_split(int c) const { return subset_ids_.data() + subset_split_[c]; }
   const int* subsets_end(int c) const { return subset_ids_.data() + subset_begin_[c + 1]; }
-  /// +1 or -1 for the subset at position p of the flat subset array.
-  const std::int8_t* subset_signs_begin(int c) const { return subset_signs_.data() + subset_begin_[c]; }
+  /// Number of non-empty subsets of c, 2^|c| - 1.
+  int num_subsets(int c) const { return static_cast<int>(subset_begin_[c + 1] - subset_begin_[c]); }
 
  private:
   std::vector<std::uint64_t> masks_;
@@ -44,7 +47,7 @@ class CoalitionTable {
   std::unordered_map<std::uint64_t, int> id_of_;
   mutable std::vector<std::size_t> subset_begin_;
   mutable std::vector<int> subset_ids_;
-  mutable std::vector<std::int8_t> subset_signs_;
+  mutable std::vector<std::size_t> subset_split_;
 };
 
 /// One feasible assignment m_jl = (c_j -> t_l) with U(m_jl) > 0 under the base rewards.

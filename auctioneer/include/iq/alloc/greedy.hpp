@@ -76,14 +76,19 @@ class GreedySolver {
 
  private:
   /// rho of Eq. 5.8 for every assignment in `remaining`, by inclusion-exclusion over the
-  /// non-empty subsets S of each coalition: sum over conflicting m of f(m) =
-  ///   F_task[t] + sum_{S subset c} (-1)^{|S|+1} (F[S] - F_t[S]),
-  /// where F[S] sums f over the remaining assignments whose coalition contains S and F_t[S] does
-  /// the same over those of task t. Used with f = 1 for |M_jl| and f = U/|M_jl| for the
-  /// subtraction term. Requires the conflict counts of PrepareCounts. O(|M| 2^k).
+  /// non-empty subsets S of each coalition c: the sum over the assignments conflicting with
+  /// m = (c, t) of f is
+  ///   F_t + sum_{S subset c} (-1)^{|S|+1} (F[S] - F_t[S]),
+  /// where F[S] sums f over the remaining assignments whose coalition contains S, F_t[S] does the
+  /// same over those of task t and F_t over all of task t. Used with f = 1 for |M_jl(lambda)|
+  /// (counts kept incrementally by UpdateCounts) and f = U/|M_jl(lambda)| for the subtraction
+  /// term. The all-task terms are computed once per remaining coalition, the per-task ones once
+  /// per assignment: O(|M| 2^k) per step, exact.
   void RhoExact(const std::vector<int>& remaining, std::vector<double>& rho);
-  /// Adds (sign = +1) or removes (-1) assignment m from the incremental conflict counts.
+  /// Adds (sign = +1) or removes (-1) assignment m from the incremental conflict counts. O(2^k).
   void UpdateCounts(int m, int sign);
+  /// Zeroes every conflict count of the run's tasks (memset). O(|C| (slots + 1)).
+  void ClearCounts(int slots);
   void RhoOracle(const std::vector<int>& remaining, std::vector<double>& rho) const;
   void RhoApprox(const std::vector<int>& remaining, std::vector<double>& rho);
   void EnsureScratch();
@@ -93,12 +98,17 @@ class GreedySolver {
   // slot * |C| + coalition, where slot is the task's rank among the tasks of the run.
   bool scratch_ready_{false};
   std::vector<int> count_all_;        ///< N[S]: remaining assignments whose coalition contains S
-  std::vector<int> count_task_;       ///< N_t[S]
-  std::vector<int> count_of_task_;    ///< N_t, remaining assignments of task t
   std::vector<double> sum_all_;       ///< F[S]
-  std::vector<double> sum_task_;      ///< F_t[S]
+  std::vector<int> count_task_;       ///< N_t[S]
+  std::vector<double> sum_task_;      ///< F_t[S] of the task being processed (one task at a time)
+  std::vector<double> w_;             ///< f = U / |M_jl| of each remaining assignment
+  std::vector<int> count_of_task_;    ///< N_t, remaining assignments of task t
   std::vector<double> sum_of_task_;   ///< F_t
   std::vector<int> slot_of_task_;     ///< -1 for tasks absent from the run
+  std::vector<double> coalition_w_;   ///< sum of f over the remaining assignments of a coalition
+  std::vector<double> coalition_q_;   ///< the all-task inclusion-exclusion term of a coalition
+  std::vector<char> coalition_seen_;
+  std::vector<int> coalitions_;       ///< the coalitions of the remaining assignments
 };
 
 }  // namespace iq::alloc
