@@ -15,3 +15,7 @@ target_link_libraries(iq_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp PRIVATE iq
 
 add_executable(iq_reason tools/iq_reason.cpp)
 target_link_libraries(iq_reason PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)
+
+add_executable(core_bench tools/core_bench.cpp)
+target_link_libraries(core_bench PRIVATE iq_core benchmark::benchmark iq_warnings)
+target_compile_definitions(core_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,6 +13,7 @@ robot:
   rules_file: ../rules/table3_1_no_rps4.rules
   a_priori: ["F_G(goal)", "F_M"]
 require: ["F_G(local)"]
-# The Generality Imposition reading that the text supports (docs/solution_counts.md): positional
-# generality (Def. 3.2.3), compared between the instances the same RPS converts.
+# Table 7.2 comes out under the literal reading of the Generality Imposition constraint: the same
+# RPS may not convert instances of the same type that are less or equally general (Def. 3.2.3,
+# position by position) upstream. The default reading gives 7 (docs/solution_counts.md).
 reasoning: {generality: positional, gi_scope: same_rps, gi_target: inputs}

@@ -2,7 +2,8 @@ description: Table 7.5 row 3 - push-box-to-goal with the MS requiring {F_G(local
 types: ../types/navigation.yaml
 costs: {rps: 0.5, es_eps: 1.0, cs: 2.0, ms: 4.0}
 objects: [goal, box]
-reasoning: {generality: positional, gi_scope: same_rps, gi_target: inputs}
+# The default reading of the Generality Imposition constraint (docs/solution_counts.md).
+reasoning: {generality: positional, gi_scope: any_rps, gi_target: output}
 robot:
   id: nav
   sensors:

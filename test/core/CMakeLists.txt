@@ -19,3 +19,4 @@ add_test(NAME core.iq_reason_table7_2_json
          COMMAND iq_reason ${PROJECT_SOURCE_DIR}/config/experiments/table7_2.yaml --json)
 set_tests_properties(core.iq_reason_table7_2_json PROPERTIES
   PASS_REGULAR_EXPRESSION "\"num_potential_solutions\": 11")
+add_test(NAME core.core_bench_help COMMAND core_bench --help)

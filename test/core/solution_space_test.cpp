@@ -50,16 +50,16 @@ TEST(SolutionSpace, Table72CountsAndCosts) {
   EXPECT_EQ(Leaves(space, pos[2]), (std::vector<std::string>{"CS: F_G(X)", "CS: F_R(local, X)"}));
   // Solutions 3 and 5 of the table use the same leaves: one distinct potential solution.
   EXPECT_EQ(pos[2].leaf_key, pos[4].leaf_key);
-  EXPECT_EQ(CountDistinct(space), 7u);
+  // Distinct: the same set of information instances (Sec. 7.1.1), whatever the sources.
+  EXPECT_EQ(CountDistinct(space), 5u);
+  EXPECT_EQ(pos[1].leaf_key, pos[3].leaf_key);  // EPS or CS F_R(X, local)
 }
 
 // Fig. 3.3: a robot with only a camera obtains F_G(local) either from a teammate's F_G(X) and
 // its camera's F_R(X, local) converted by F_R(Y, X) => F_R(X, Y), or from two CSs.
 TEST(SolutionSpace, Figure33TwoCheapestSolutions) {
   const auto robot = CameraRobot("F_G(X) + F_R(Y, X) => F_G(Y)\nF_R(Y, X) => F_R(X, Y)\n");
-  ReasoningOptions opt;
-  opt.gi_target = GiTarget::kInputs;
-  const SolutionSpaceBuilder b(robot, SchemaCosts{}, EntityCatalog{}, opt);
+  const SolutionSpaceBuilder b(robot, SchemaCosts{}, EntityCatalog{});
   const SolutionSpace space = b.BuildForMs("goto", {ParseInstance("F_G(local)")});
   const auto pos = space.PotentialSolutions();
   ASSERT_GE(pos.size(), 2u);
@@ -124,17 +124,23 @@ TEST(SolutionSpace, PotentialSolutionsAreOrderedAndCountMatches) {
   EXPECT_EQ(space.PotentialSolutions(3).size(), 3u);
 }
 
-// The counts this implementation gives for the rows of Table 7.5 under the reading documented in
-// docs/solution_counts.md (the dissertation: 18/10/7, 31/15/15, 36/20/9, 961/185/30).
+// The rows of Table 7.5. Under the default reading of the GI constraint every number of the
+// table comes out: 18/10/7, 31/15/15, 36/20/9, 961/185/30. The literal reading, which gives Table
+// 7.2, gives larger spaces; both are pinned (docs/solution_counts.md).
 struct Row {
   const char* file;
   uint64_t potential, distinct, independent;
+  bool literal_reading;  // GI compares the converted instances of the same RPS only
 };
 class Table75 : public ::testing::TestWithParam<Row> {};
 
 TEST_P(Table75, PinnedCounts) {
   const Row row = GetParam();
-  const ReasoningExperiment e = LoadReasoningExperiment(Config(row.file));
+  ReasoningExperiment e = LoadReasoningExperiment(Config(row.file));
+  if (row.literal_reading) {
+    e.options.gi_scope = GiScope::kSameRps;
+    e.options.gi_target = GiTarget::kInputs;
+  }
   Iis required = e.require;
   if (e.use_min_iis) {
     Iis prefer;
@@ -152,10 +158,14 @@ TEST_P(Table75, PinnedCounts) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rows, Table75,
-    ::testing::Values(Row{"experiments/table7_5_goto_relative_ms.yaml", 38, 18, 11},
-                      Row{"experiments/table7_5_goto_relative_miniis.yaml", 73, 20, 20},
-                      Row{"experiments/table7_5_push_box_ms.yaml", 76, 36, 13},
-                      Row{"experiments/table7_5_push_box_miniis.yaml", 5329, 316, 40}));
+    ::testing::Values(Row{"experiments/table7_5_goto_relative_ms.yaml", 18, 10, 7, false},
+                      Row{"experiments/table7_5_goto_relative_miniis.yaml", 31, 15, 15, false},
+                      Row{"experiments/table7_5_push_box_ms.yaml", 36, 20, 9, false},
+                      Row{"experiments/table7_5_push_box_miniis.yaml", 961, 185, 30, false},
+                      Row{"experiments/table7_5_goto_relative_ms.yaml", 38, 14, 9, true},
+                      Row{"experiments/table7_5_goto_relative_miniis.yaml", 73, 14, 14, true},
+                      Row{"experiments/table7_5_push_box_ms.yaml", 76, 28, 11, true},
+                      Row{"experiments/table7_5_push_box_miniis.yaml", 5329, 156, 28, true}));
 
 TEST(CanonicalLeafKey, IgnoresVariableNames) {
   const std::vector<std::string> pre{"CS:", "CS:"};

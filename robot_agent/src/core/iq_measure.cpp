@@ -27,13 +27,33 @@ double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 
+namespace {
+
+/// The Gaussian of Eq. 4.2 with its inverse and normaliser computed once.
+struct Gaussian2 {
+  explicit Gaussian2(const SensorModel& m) {
+    const Eigen::Matrix2d cov = m.Covariance();
+    const double det = cov.determinant();
+    valid = det > 0;
+    if (valid) {
+      inv = cov.inverse();
+      norm = 1.0 / (2.0 * M_PI * std::sqrt(det));
+    }
+  }
+  double operator()(const Polar& reading, const Polar& truth) const {
+    if (!valid) return 0.0;
+    const Eigen::Vector2d d(reading.range - truth.range, WrapAngle(reading.bearing - truth.bearing));
+    return norm * std::exp(-0.5 * d.dot(inv * d));
+  }
+  bool valid{false};
+  Eigen::Matrix2d inv{Eigen::Matrix2d::Zero()};
+  double norm{0.0};
+};
+
+}  // namespace
+
 double UncertaintyDensity(const SensorModel& m, const Polar& reading, const Polar& truth) {
-  const Eigen::Matrix2d cov = m.Covariance();
-  const Eigen::Vector2d d(reading.range - truth.range, WrapAngle(reading.bearing - truth.bearing));
-  const double det = cov.determinant();
-  if (det <= 0) return 0.0;
-  const double q = d.dot(cov.inverse() * d);
-  return std::exp(-0.5 * q) / (2.0 * M_PI * std::sqrt(det));
+  return Gaussian2(m)(reading, truth);
 }
 
 EnvironmentSamples SampleEnvironment(const std::vector<Eigen::Vector2d>& points,
@@ -109,12 +129,13 @@ std::vector<Eigen::Vector2d> SampleUncertainty(const SensorModel& m, const Eigen
   const double step_b = std::sqrt(std::max(cov(1, 1), 1e-12));
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const Gaussian2 density(m);
   Polar x = truth;
-  double px = UncertaintyDensity(m, x, truth);
+  double px = density(x, truth);
   const int burn_in = 10, thin = 3;
   for (int i = 0; static_cast<int>(out.size()) < count; ++i) {
     const Polar y{x.range + step_r * n01(rng), x.bearing + step_b * n01(rng)};
-    const double py = UncertaintyDensity(m, y, truth);
+    const double py = density(y, truth);
     if (py >= px || u01(rng) * px < py) { x = y; px = py; }
     if (i >= burn_in && (i - burn_in) % thin == 0) out.push_back(FromPolar(Polar{std::abs(x.range), x.bearing}));
   }

@@ -1,5 +1,6 @@
 #include "iq/core/motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace iq {
@@ -44,17 +45,30 @@ CommandChoice ChooseCommand(const SensorModel& model, const Eigen::Vector2d& tar
   out.commands = commands;
   out.qualities.reserve(commands.size());
   out.best_quality = -1.0;
+  const double r2 = risk.radius * risk.radius;
   for (const auto& u : commands) {
     const Pose2 next = PredictDiffDrive(Pose2{}, u, dt);
-    const Eigen::Vector2d t = ToFrame(next, target);
+    const double c = std::cos(next.theta), s = std::sin(next.theta);
+    auto to_next = [&](const Eigen::Vector2d& w) {
+      const double dx = w.x() - next.x, dy = w.y() - next.y;
+      return Eigen::Vector2d(c * dx + s * dy, -s * dx + c * dy);
+    };
+    const Eigen::Vector2d t = to_next(target);
     const double i = SensorQuality(model, ToPolar(t));
     double w = 1.0;
     if (i > 0) {
-      for (const auto& s : samples) {
-        double risky = 0;
-        for (const auto& m : s.uncertainty) risky += risk.H(ToFrame(next, m), t);
-        const double tau = s.uncertainty.empty() ? 0.0 : risky / s.uncertainty.size();
-        w *= 1.0 - tau * (1.0 - s.eta);
+      const double len2 = t.squaredNorm();
+      for (const auto& smp : samples) {
+        if (smp.uncertainty.empty()) continue;
+        int risky = 0;
+        for (const auto& m : smp.uncertainty) {
+          // H: inside the risk radius of the line of sight [0, t] (LineOfSightRisk::H, inlined).
+          const Eigen::Vector2d q = to_next(m);
+          const double k = len2 > 0 ? std::clamp(q.dot(t) / len2, 0.0, 1.0) : 0.0;
+          risky += (q - k * t).squaredNorm() < r2 ? 1 : 0;
+        }
+        const double tau = static_cast<double>(risky) / static_cast<double>(smp.uncertainty.size());
+        w *= 1.0 - tau * (1.0 - smp.eta);
       }
     }
     const double q = i * w;

@@ -370,7 +370,7 @@ std::string CanonicalLeafKey(std::vector<InformationInstance> instances,
   return best;
 }
 
-std::vector<PotentialSolution> SolutionSpace::PotentialSolutions(size_t limit) const {
+std::vector<PotentialSolution> SolutionSpace::PotentialSolutions(size_t limit, bool leaf_keys) const {
   struct Partial {
     std::vector<int> nodes;
     double cost;
@@ -401,23 +401,143 @@ std::vector<PotentialSolution> SolutionSpace::PotentialSolutions(size_t limit) c
     }
     return acc;
   };
+  // Per leaf node, computed once: an id of its text with variables masked, and its variables.
+  struct LeafCode {
+    int masked{-1};
+    std::vector<std::string> vars;  // variable at each variable slot, in order
+  };
+  std::vector<LeafCode> code(nodes_.size());
+  std::map<std::string, int> masked_ids;
+  std::vector<std::string> masked_text;
+  for (size_t n = 0; n < nodes_.size(); ++n) {
+    const auto k = nodes_[n].kind;
+    if (k != SchemaKind::kEsEps && k != SchemaKind::kCs && k != SchemaKind::kAPriori) continue;
+    // Distinct potential solutions are those "requiring the same set of information instances"
+    // (Sec. 7.1.1): the key is the set of leaf instances, whatever their sources.
+    std::string m = nodes_[n].output.type + "(";
+    for (const auto& r : nodes_[n].output.referents) {
+      m += (r.instantiated ? r.name : "?") + ",";
+      if (!r.instantiated) code[n].vars.push_back(r.name);
+    }
+    m += ")";
+    auto it = masked_ids.emplace(m, static_cast<int>(masked_text.size())).first;
+    if (it->second == static_cast<int>(masked_text.size())) masked_text.push_back(m);
+    code[n].masked = it->second;
+  }
+  // Masked ids in text order, so keys sort like the text they stand for.
+  std::vector<int> rank(masked_text.size());
+  {
+    std::vector<int> order(masked_text.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return masked_text[a] < masked_text[b]; });
+    for (size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<int>(i);
+  }
+  // Canonical key of a leaf set under renaming of variables, as integers: each leaf is
+  // (rank of masked text, variable numbers...); the key is the smallest sorted, de-duplicated
+  // list over the renamings that can matter (see CanonicalLeafKey for the same on text).
+  auto fast_key = [&](const std::vector<int>& leaves) {
+    std::vector<std::string> vars;
+    std::vector<std::pair<int, size_t>> by_mask;  // (rank, index into leaves)
+    for (size_t i = 0; i < leaves.size(); ++i) by_mask.emplace_back(rank[code[leaves[i]].masked], i);
+    std::sort(by_mask.begin(), by_mask.end());
+    for (const auto& bm : by_mask)
+      for (const auto& v : code[leaves[bm.second]].vars)
+        if (std::find(vars.begin(), vars.end(), v) == vars.end()) vars.push_back(v);
+    // Refine variable classes by where they occur (colour refinement) until stable.
+    std::vector<int> cls(vars.size(), 0);
+    auto var_index = [&](const std::string& v) {
+      return static_cast<int>(std::find(vars.begin(), vars.end(), v) - vars.begin());
+    };
+    for (size_t round = 0; round <= vars.size(); ++round) {
+      std::vector<std::vector<int>> sig(vars.size());
+      for (size_t v = 0; v < vars.size(); ++v) sig[v].push_back(cls[v]);
+      for (int leaf : leaves) {
+        const auto& lv = code[leaf].vars;
+        for (size_t slot = 0; slot < lv.size(); ++slot) {
+          std::vector<int> occ{rank[code[leaf].masked], static_cast<int>(slot)};
+          for (const auto& other : lv) occ.push_back(cls[var_index(other)]);
+          auto& s = sig[var_index(lv[slot])];
+          s.push_back(-1);
+          s.insert(s.end(), occ.begin(), occ.end());
+        }
+      }
+      for (auto& s : sig) std::sort(s.begin() + 1, s.end());
+      std::vector<std::vector<int>> uniq = sig;
+      std::sort(uniq.begin(), uniq.end());
+      uniq.erase(std::unique(uniq.begin(), uniq.end()), uniq.end());
+      std::vector<int> next(vars.size());
+      for (size_t v = 0; v < vars.size(); ++v)
+        next[v] = static_cast<int>(std::lower_bound(uniq.begin(), uniq.end(), sig[v]) - uniq.begin());
+      const bool stable = std::set<int>(next.begin(), next.end()).size() ==
+                          std::set<int>(cls.begin(), cls.end()).size();
+      cls = std::move(next);
+      if (stable) break;
+    }
+    std::vector<int> order(vars.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cls[a] < cls[b]; });
+    std::vector<std::pair<size_t, size_t>> groups;
+    for (size_t i = 0; i < order.size();) {
+      size_t j = i + 1;
+      while (j < order.size() && cls[order[j]] == cls[order[i]]) ++j;
+      groups.emplace_back(i, j);
+      i = j;
+    }
+    std::vector<int> name_of(vars.size());  // canonical number of each variable
+    std::vector<int> best;
+    size_t budget = 5040;
+    auto render = [&]() {
+      std::vector<std::vector<int>> items;
+      for (int leaf : leaves) {
+        std::vector<int> item{rank[code[leaf].masked]};
+        for (const auto& v : code[leaf].vars) item.push_back(name_of[var_index(v)]);
+        items.push_back(std::move(item));
+      }
+      std::sort(items.begin(), items.end());
+      items.erase(std::unique(items.begin(), items.end()), items.end());
+      std::vector<int> flat;
+      for (const auto& it : items) {
+        flat.push_back(-1);
+        flat.insert(flat.end(), it.begin(), it.end());
+      }
+      return flat;
+    };
+    std::vector<int> perm(order.begin(), order.end());
+    std::function<void(size_t)> rec = [&](size_t g) {
+      if (budget == 0) return;
+      if (g == groups.size()) {
+        --budget;
+        for (size_t i = 0; i < perm.size(); ++i) name_of[perm[i]] = static_cast<int>(i);
+        std::vector<int> key = render();
+        if (best.empty() || key < best) best = std::move(key);
+        return;
+      }
+      auto b = perm.begin() + groups[g].first, e = perm.begin() + groups[g].second;
+      std::sort(b, e);
+      do rec(g + 1);
+      while (std::next_permutation(b, e) && budget > 0);
+    };
+    rec(0);
+    if (best.empty()) best = render();
+    std::string key;
+    for (int x : best) {
+      if (x == -1) {
+        key += ';';
+      } else {
+        key += std::to_string(x);
+        key += ',';
+      }
+    }
+    return key;
+  };
   std::vector<PotentialSolution> out;
   for (auto& p : of_node(root_)) {
     PotentialSolution s;
     s.nodes = std::move(p.nodes);
     s.cost = p.cost;
-    std::vector<InformationInstance> leaf_info;
-    std::vector<std::string> prefixes;
-    for (int n : s.nodes) {
-      const auto k = nodes_[n].kind;
-      if (k == SchemaKind::kEsEps || k == SchemaKind::kCs || k == SchemaKind::kAPriori) {
-        s.leaves.push_back(n);
-        leaf_info.push_back(nodes_[n].output);
-        prefixes.push_back(std::string(SchemaKindName(k)) +
-                           (k == SchemaKind::kEsEps ? "(" + nodes_[n].name + ")" : "") + ":");
-      }
-    }
-    s.leaf_key = CanonicalLeafKey(std::move(leaf_info), prefixes);
+    for (int n : s.nodes)
+      if (code[n].masked >= 0) s.leaves.push_back(n);
+    if (leaf_keys) s.leaf_key = fast_key(s.leaves);
     out.push_back(std::move(s));
   }
   std::stable_sort(out.begin(), out.end(), [](const PotentialSolution& a,

@@ -49,7 +49,10 @@ enum class LrReading {
 /// Options of Algorithm 1.
 struct ReasoningOptions {
   GiReading gi{GiReading::kPositional};
-  GiScope gi_scope{GiScope::kSameRps};
+  // The default reading compares the produced instance with every RPS node of the same type
+  // downstream (the loop of the proof of Lemma 3.2.2); it reproduces all of Table 7.5. The
+  // literal reading (kSameRps, kInputs) reproduces Table 7.2. See docs/solution_counts.md.
+  GiScope gi_scope{GiScope::kAnyRps};
   GiTarget gi_target{GiTarget::kOutput};
   LrReading lr{LrReading::kAllReferents};
   /// When a required instance equals a-priori information, use only the a-priori source.
@@ -79,7 +82,10 @@ struct PotentialSolution {
   std::vector<int> nodes;   ///< schema nodes chosen, root first
   std::vector<int> leaves;  ///< the information sources among them (EPS, CS, a priori)
   double cost{0.0};         ///< sum of the costs of all chosen schemas
-  std::string leaf_key;     ///< canonical leaf set, equal for identical leaf sets
+  /// Canonical set of the leaf information instances under renaming of variables: equal for
+  /// potential solutions "requiring the same set of information instances" (Sec. 7.1.1),
+  /// whichever schemas (EPS, CS, a priori) provide them.
+  std::string leaf_key;
 };
 
 /// The solution space of Algorithm 1 for one root, as an and-or tree.
@@ -94,8 +100,10 @@ class SolutionSpace {
   uint64_t CountPotentialSolutions() const;
 
   /// Enumerates the potential solutions in non-descending cost order (ties: by leaf key), at
-  /// most `limit`. O(P log P) for P potential solutions.
-  std::vector<PotentialSolution> PotentialSolutions(size_t limit = SIZE_MAX) const;
+  /// most `limit`. With `leaf_keys` false the canonical leaf keys (needed to recognise identical
+  /// leaf sets) are not computed and ties keep enumeration order. O(P log P) for P solutions.
+  std::vector<PotentialSolution> PotentialSolutions(size_t limit = SIZE_MAX,
+                                                    bool leaf_keys = true) const;
 
   /// Human-readable indented tree.
   std::string ToTree() const;
