@@ -15,13 +15,10 @@ add_executable(perception_probe src/perception_probe.cpp)
 target_link_libraries(perception_probe PRIVATE iq_sim iq_perception nlohmann_json::nlohmann_json
                                                CLI11::CLI11 iq_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/perception_bench.cpp)  # TEMP
 add_executable(perception_bench src/perception_bench.cpp)
 target_link_libraries(perception_bench PRIVATE iq_sim iq_perception nlohmann_json::nlohmann_json
                                                CLI11::CLI11 iq::opencv iq_warnings)
-endif()  # TEMP
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_bridge.cpp)  # TEMP
+target_compile_definitions(perception_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(sim_ode src/ros_bridge.cpp src/ground_truth_lcm.cpp)
 target_link_libraries(sim_ode PRIVATE iq_sim iq::ros iq::lcm iq_lcmtypes CLI11::CLI11 iq_warnings)
 
-endif()  # TEMP
