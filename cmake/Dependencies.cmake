@@ -52,7 +52,9 @@ add_library(iq::osmesa ALIAS PkgConfig::OSMESA)
 find_package(PCL 1.12 REQUIRED COMPONENTS common search kdtree segmentation filters)
 add_library(iq_pcl INTERFACE)
 target_include_directories(iq_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(iq_pcl INTERFACE ${PCL_LIBRARIES})
+# Only the components perception uses (not ${PCL_LIBRARIES}, which drags in VTK and Qt).
+target_link_libraries(iq_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+                      ${PCL_KDTREE_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
 target_compile_definitions(iq_pcl INTERFACE ${PCL_DEFINITIONS})
 add_library(iq::pcl ALIAS iq_pcl)
 

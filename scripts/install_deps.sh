@@ -9,7 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   # ROS 1 (Debian's own packages): roscpp, rostest, roslaunch, message packages, tf2
   ros-core-dev ros-core libroscpp-dev librostest-dev python3-rostest python3-rosmaster python3-roslaunch
-  rosout catkin libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libstd-msgs-dev
+  rosout catkin python3-sensor-msgs python3-nav-msgs python3-tf2-msgs python3-rostopic libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libstd-msgs-dev
   libros-rosgraph-msgs-dev libtf2-ros-dev libtf2-msgs-dev libtf2-dev
   # inter-robot bus
   liblcm-dev liblcm-bin libglib2.0-dev

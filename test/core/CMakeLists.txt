@@ -20,3 +20,7 @@ add_test(NAME core.iq_reason_table7_2_json
 set_tests_properties(core.iq_reason_table7_2_json PROPERTIES
   PASS_REGULAR_EXPRESSION "\"num_potential_solutions\": 11")
 add_test(NAME core.core_bench_help COMMAND core_bench --help)
+
+add_executable(lcm_types_tests lcm_roundtrip_test.cpp)
+target_link_libraries(lcm_types_tests PRIVATE iq_lcmtypes GTest::gtest_main)
+gtest_discover_tests(lcm_types_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "lcm.")
