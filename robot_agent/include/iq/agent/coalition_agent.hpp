@@ -1,0 +1,133 @@
+#pragma once
+/// @file
+/// One robot's distributed IQ-ASyMTRe / IQ-ASyMTRe+ reasoning (Zhang 2012, Alg. 2 and Alg. 6):
+/// searching potential solutions in cost order, temporary activation of EPSs and CSs, answering
+/// teammates' requests, Distinct Requests, feasibility against the information actually received,
+/// the request-and-wait set-up of the cheapest executable coalition, heartbeats, and constraint
+/// relaxation among the current coalition's robots. Event driven; the dissertation's polling gaps
+/// T_G and T_C are configuration. No ROS and no LCM: a Transport carries the messages.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "iq/agent/messages.hpp"
+#include "iq/core/instantiation.hpp"
+#include "iq/core/schema.hpp"
+#include "iq/core/solution_space.hpp"
+
+namespace iq::agent {
+
+/// Timing and behaviour of an agent.
+struct AgentConfig {
+  std::string robot_id;
+  double t_g{0.0};                  ///< T_G: gap between checking consecutive PoSs (Eq. 7.1)
+  double t_c{0.0};                  ///< T_C: messages are processed every T_C seconds (Eq. 7.1)
+  double search_time_s{0.5};        ///< after the first executable coalition, wait this long for cheaper ones
+  double request_expiry_s{5.0};     ///< temporary activation of a helper's schemas
+  double resend_initial_s{0.5};     ///< first re-send of an unanswered request, doubling after
+  double resend_max_s{4.0};
+  double info_ttl_s{1.0};           ///< information older than this is no longer available
+  double heartbeat_period_s{0.5};
+  double helper_timeout_s{2.0};     ///< a member silent this long is lost
+  double communication_scale{1.0};  ///< quality factor for communicated information (4.1.3)
+  double provide_period_s{0.1};     ///< how often a helper re-sends what it provides
+  size_t max_potential_solutions{5000};
+};
+
+/// A value this robot's own EPSs produce now, e.g. F_R(r2, local) from the fiducial.
+struct SensedValue {
+  InformationInstance info;  ///< fully instantiated, the robot itself named "local"
+  std::string sensor;        ///< the EPS's sensor name (as in the robot config)
+  std::vector<double> payload;
+  double quality{1.0};       ///< IQ measure of this reading
+};
+
+/// A sensor constraint of the chosen coalition (Sec. 4.1.1): an EPS leaf whose information
+/// depends on the robots' configuration, e.g. this robot's fiducial seeing r2.
+struct SensorConstraint {
+  std::string sensor;
+  InformationInstance info;  ///< instantiated, e.g. F_R(r2, local)
+};
+
+/// The coalition an agent has set up for its MS.
+struct Coalition {
+  std::string ms_name;
+  std::string task_id;
+  std::set<std::string> members;      ///< including this robot
+  double cost{0.0};                   ///< local coalition cost (PoS cost)
+  double quality{0.0};                ///< at set-up
+  std::vector<std::string> leaves;    ///< instantiated leaf labels, e.g. "CS: F_G(r2)"
+  std::vector<SensorConstraint> constraints;
+  double formed_at_s{0.0};
+};
+
+/// Counters for reports (Table 7.4, Fig. 7.3).
+struct AgentStats {
+  int64_t messages_sent{0};
+  int64_t messages_received{0};
+  int64_t messages_dropped{0};   ///< set by the transport
+  int64_t potential_solutions_checked{0};
+  int64_t feasible_coalitions{0};   ///< distinct member sets of feasible LCSs found
+  int64_t executable_coalitions{0}; ///< feasible ones that could be set up
+  double search_started_s{-1.0};
+  double coalition_formed_s{-1.0};
+};
+
+class CoalitionAgent : public MessageSink {
+ public:
+  enum class State { kIdle, kSearching, kSettingUp, kExecuting };
+
+  CoalitionAgent(RobotCapabilities robot, SchemaCosts costs, EntityCatalog entities,
+                 ReasoningOptions options, AgentConfig config, Transport& transport);
+  ~CoalitionAgent() override;
+
+  /// Replaces what this robot's EPSs currently yield (called at sensor rate).
+  void UpdateSensed(std::vector<SensedValue> values, double now_s);
+  /// Sets this robot's global pose for heartbeats, when it has one.
+  void SetPose(double x, double y, double yaw, bool localized);
+
+  /// Starts Alg. 2 (Alg. 6 when `restrict_to` is non-empty: only those robots may help) for an
+  /// MS requiring `required` (already a kernel of the MinIIS, split as the caller wants).
+  void StartMs(const std::string& ms_name, const Iis& required, double now_s,
+               const std::string& task_id = "", const std::set<std::string>& restrict_to = {});
+  /// Constraint relaxation (Sec. 4.1.6): searches again among the current coalition's robots.
+  void Relax(double now_s);
+  /// Releases the coalition and stops the MS.
+  void Stop(double now_s);
+  /// Timers: PoS checking, re-sends, set-up timeouts, providing information, heartbeats.
+  void Step(double now_s);
+
+  // MessageSink.
+  void OnInfo(const InfoMessage& m, double now_s) override;
+  void OnRequest(const RequestMessage& m, double now_s) override;
+  void OnSetup(const SetupMessage& m, double now_s) override;
+  void OnHeartbeat(const HeartbeatMessage& m, double now_s) override;
+
+  State state() const;
+  const std::optional<Coalition>& coalition() const;
+  /// The current value of a required instance through the chosen coalition (evaluating the RPSs
+  /// on the freshest inputs), or nullopt when some input is missing or stale.
+  std::optional<std::vector<double>> Value(const InformationInstance& required, double now_s) const;
+  /// Its quality now (Def. 4.1.1), 0 when unavailable.
+  double Quality(const InformationInstance& required, double now_s) const;
+  /// Robots this one currently provides information to (helping).
+  std::set<std::string> Helping(double now_s) const;
+  const AgentStats& stats() const;
+  AgentStats& mutable_stats();
+  const AgentConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Computes the value of an RPS output from its inputs' payloads, for the conversions of Table
+/// 3.1 (SE(2) composition and inversion). Returns nullopt for a rule it does not know.
+std::optional<std::vector<double>> ComputeRps(const Rps& rule,
+                                              const std::vector<std::vector<double>>& inputs);
+
+}  // namespace iq::agent

@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// The LCM adapter of the distributed layer: encodes the agent's messages as iq_lcm types on the
+/// channels of lcmtypes/README.md, and decodes, validates and dispatches what arrives. A message
+/// that fails validation (bad counts, unknown type, NaNs, wrong arity) is dropped and counted,
+/// never a crash. Messages a robot sent itself are ignored.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "iq/agent/messages.hpp"
+#include "iq/core/information.hpp"
+
+namespace iq::agent {
+
+/// Channel names, in one place.
+inline constexpr const char* kInfoChannel = "IQ_INFO";
+inline constexpr const char* kRequestChannel = "IQ_REQUEST";
+inline constexpr const char* kSetupChannel = "IQ_SETUP";
+inline constexpr const char* kHeartbeatChannel = "IQ_HEARTBEAT";
+
+/// Default LCM URL: UDP multicast kept on this host (ttl=0).
+inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
+
+class LcmTransport : public Transport {
+ public:
+  /// Connects to `url`. `types` validates the type labels and arities of what arrives.
+  LcmTransport(const std::string& url, std::string self_id, TypeRegistry types);
+  ~LcmTransport() override;
+  /// False if LCM could not be initialised (bad URL, no multicast route).
+  bool good() const;
+
+  void SetSink(MessageSink* sink);
+  /// Waits up to `timeout_ms` for messages and dispatches them to the sink with `now_s`.
+  /// Returns the number handled (>= 0), or -1 on an LCM error.
+  int Handle(int timeout_ms, double now_s);
+  /// The file descriptor to poll, for event loops.
+  int fileno() const;
+
+  void Send(const InfoMessage& m) override;
+  void Send(const RequestMessage& m) override;
+  void Send(const SetupMessage& m) override;
+  void Send(const HeartbeatMessage& m) override;
+
+  int64_t sent() const;
+  int64_t received() const;
+  int64_t dropped() const;
+  /// Dropped messages by reason ("decode", "arity", "unknown type", "nan", ...).
+  const std::map<std::string, int64_t>& dropped_by_reason() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace iq::agent
