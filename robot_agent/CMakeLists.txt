@@ -19,3 +19,18 @@ target_link_libraries(iq_reason PRIVATE iq_core CLI11::CLI11 nlohmann_json::nloh
 add_executable(core_bench tools/core_bench.cpp)
 target_link_libraries(core_bench PRIVATE iq_core benchmark::benchmark iq_warnings)
 target_compile_definitions(core_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The distributed layer (Alg. 2 over a Transport; LCM adapter).
+add_library(iq_agent STATIC
+  src/agent/coalition_agent.cpp
+  src/agent/rps_compute.cpp
+  src/agent/lcm_transport.cpp
+)
+target_include_directories(iq_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iq_agent PUBLIC iq_core PRIVATE iq_lcmtypes iq_warnings)
+
+# Execution layer and the ROS node need the simulator's perception library and ROS.
+if(IQ_BUILD_SIMULATION)
+  add_subdirectory(exec)
+  add_subdirectory(node)
+endif()

@@ -1,0 +1,1 @@
+# iq_exec: execution layer (filled in by issue 5)
