@@ -78,7 +78,7 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
     const InformationInstance& leaf = nodes[pos.leaves[i]].output;
     for (int j : candidates[i]) {
       Binding nb = b;
-      if (!Bind(leaf, observations[j].info, nb)) continue;
+      if (options.check_referents && !Bind(leaf, observations[j].info, nb)) continue;
       chosen[i] = j;
       rec(i + 1, nb);
     }
@@ -86,6 +86,7 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
   Binding b;
   rec(0, b);
   // Every instance of the instantiated solution must still be informative (Sec. 3.2.5 (b)).
+  if (!options.check_referents) return out;
   std::vector<LocalCoalitionSolution> valid;
   for (auto& s : out) {
     bool ok = true;

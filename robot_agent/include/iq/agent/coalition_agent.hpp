@@ -26,7 +26,7 @@ struct AgentConfig {
   std::string robot_id;
   double t_g{0.0};                  ///< T_G: gap between checking consecutive PoSs (Eq. 7.1)
   double t_c{0.0};                  ///< T_C: messages are processed every T_C seconds (Eq. 7.1)
-  double search_time_s{0.5};        ///< after the first executable coalition, wait this long for cheaper ones
+  double search_time_s{0.3};        ///< after the first executable coalition, wait this long for cheaper ones
   double request_expiry_s{5.0};     ///< temporary activation of a helper's schemas
   double resend_initial_s{0.5};     ///< first re-send of an unanswered request, doubling after
   double resend_max_s{4.0};

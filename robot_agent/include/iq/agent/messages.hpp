@@ -25,6 +25,8 @@ struct InfoMessage {
   double quality{1.0};
   std::vector<double> payload;
   int32_t request_id{-1};
+  double cost{0.0};                  ///< the sender's coalition cost for this information
+  std::vector<std::string> members;  ///< the sender's coalition for it, sender included
 };
 
 /// A request for information (a CS of Alg. 2; channel IQ_REQUEST).

@@ -39,6 +39,9 @@ struct InstantiationOptions {
   double communication_scale{1.0};
   /// At most this many solutions are returned.
   size_t max_solutions{1000};
+  /// With false, leaves match information of their type and source kind whatever its referents:
+  /// the coalitions "previous approaches" consider feasible by capabilities alone (Table 7.17).
+  bool check_referents{true};
 };
 
 /// All feasible instantiations of `pos` against `observations` (Alg. 2, "if the required

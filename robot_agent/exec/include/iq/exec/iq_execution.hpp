@@ -1,0 +1,183 @@
+#pragma once
+/// @file
+/// IQ-ASyMTRe+ execution (Zhang 2012, Sec. 4.1.3 and 4.2): the required information of an MS
+/// class from its MinIIS (Alg. 5), and Algorithm 7 as a class that monitors the IQ measure of
+/// every constrained information instance, executes the MS class's command when it is at least
+/// rho1, improves it with Algorithm 4 when below rho1, and relaxes the constraints (Alg. 6
+/// through CoalitionAgent::Relax) when below rho2 or when information has disappeared.
+
+#include <Eigen/Core>
+#include <map>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/core/iq_measure.hpp"
+#include "iq/core/motion.hpp"
+#include "iq/core/schema.hpp"
+#include "iq/exec/formation_control.hpp"
+#include "iq/exec/motor_schemas.hpp"
+
+namespace iq::exec {
+
+/// The behaviour an MS class implements (its command vector, Alg. 7 "Execute the command vector
+/// of the MS class").
+enum class Behaviour { kGotoGlobal, kGotoRelative, kMaintainFormation };
+
+/// "goto-global" | "goto-relative" | "maintain-formation"; throws std::invalid_argument otherwise.
+Behaviour BehaviourOf(const std::string& ms_class);
+
+/// An MS class assigned to this robot (for now by the scenario; later by the auctioneer).
+struct MsTask {
+  std::string task_id;
+  std::string ms_class;
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};  ///< goto-*: F_G(goal), map frame
+  std::string goal_entity{"goal"};                ///< the marker entity standing for `goal`
+  std::string reference;                          ///< maintain-formation: reference robot id
+  Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< maintain-formation: place in reference frame
+  double tolerance{0.35};                         ///< goal reached within this, metres
+};
+
+/// Alg. 5 then a kernel (Def. 4.1.7) for an MS class: the approximated MinIIS of its implemented
+/// MSs, reduced to a kernel that prefers what the robot's own sensors yield, with the placeholder
+/// entity `leader` replaced by `reference` (maintain-formation names its reference robot that way
+/// in robot configs). Throws std::invalid_argument if the robot has no such class or the MinIIS
+/// is empty.
+Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
+                        const std::string& reference = "");
+
+/// Parameters of Algorithm 7.
+struct ExecutionParams {
+  double rho1{0.3};                ///< below this, improve the IQ measure (Alg. 4)
+  double rho2{0.05};               ///< below this, relax the constraints (Alg. 6)
+  double relax_cooldown_s{3.0};    ///< at most one relaxation per this many seconds
+  double restart_after_s{4.0};     ///< an MS whose search ended without a coalition starts again
+  double relax_persist_s{0.6};     ///< a measure must stay below rho2 this long before relaxing
+  double grace_s{1.5};             ///< no relaxation this soon after a coalition was set up
+  MotorSchemaParams schemas;
+  SensorModel fiducial;            ///< the constrained sensor's model (Eq. 4.1/4.2)
+  LineOfSightRisk risk;
+  EnvironmentSampling sampling;
+  int uncertainty_samples{6};      ///< M of Alg. 4
+  int command_speeds{3};           ///< Alg. 4 command grid
+  int command_turns{9};
+  double predict_dt{1.0};          ///< Alg. 4 prediction horizon, s
+  uint64_t seed{1};
+};
+
+/// The IQ measure of one constrained information instance now.
+struct ConstraintQuality {
+  InformationInstance info;     ///< as the coalition holds it (`local` = this robot)
+  bool local_sensor{false};     ///< retrieved by this robot's own sensor (Alg. 4 applies)
+  double quality{0.0};
+  std::optional<Eigen::Vector2d> target_local;  ///< for F_R(x, local): x in base_link
+};
+
+/// The branch of Algorithm 7 taken.
+enum class Alg7Action {
+  kWaiting,         ///< no coalition yet (Alg. 6 running)
+  kExecuteMs,       ///< every measure >= rho1
+  kImproveIq,       ///< a local measure in [rho2, rho1): Algorithm 4
+  kRequestImprove,  ///< a remote measure in [rho2, rho1): the sensor robot must improve it
+  kRelax,           ///< a measure < rho2 or information gone: Alg. 6 among the coalition
+  kDone,
+};
+const char* Alg7ActionName(Alg7Action a);
+
+/// Alg. 7's decision for the measures of the current sensor constraints: the lowest measure
+/// decides (below rho2: relax; below rho1: improve, locally or by request). O(n).
+struct Alg7Decision {
+  Alg7Action action{Alg7Action::kExecuteMs};
+  int constraint{-1};  ///< the constraint with the lowest measure, -1 if none
+};
+Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double rho1, double rho2);
+
+/// The IQ measure of F_R(target, local) retrieved by the local sensor, from real laser
+/// environment samples (base_link): Qual = i(F) w(F | P_Env) (Sec. 4.1.2).
+double MeasureRelativeIq(const SensorModel& model, const Eigen::Vector2d& target,
+                         const std::vector<Eigen::Vector2d>& env_samples,
+                         const LineOfSightRisk& risk, int uncertainty_samples,
+                         std::mt19937_64& rng);
+
+/// What the robot perceives now, in base_link.
+struct Perception {
+  std::vector<agent::SensedValue> sensed;         ///< what the EPSs yield (with IQ measures)
+  std::vector<Eigen::Vector2d> laser_points;       ///< F_A: range points
+  std::vector<Eigen::Vector2d> env_samples;        ///< k-means environment samples of the laser
+  std::optional<Pose2> self_in_map;                ///< the robot's own localisation, if any
+};
+
+/// What one step of Algorithm 7 produced.
+struct ExecutionStep {
+  Command command;
+  Alg7Action action{Alg7Action::kWaiting};
+  std::vector<ConstraintQuality> qualities;
+  std::vector<Activation> activations;  ///< Alg. 3 for the current coalition
+  double goal_distance{-1.0};
+  bool relaxed{false};
+};
+
+/// Algorithm 7 for one MS class on one robot: invokes Alg. 6 (CoalitionAgent::StartMs on the
+/// MinIIS kernel) and Alg. 3, then monitors and acts at every Step. Not thread-safe.
+class IqExecutor {
+ public:
+  IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& robot,
+             EntityCatalog entities, MsTask task, ExecutionParams params);
+
+  /// Alg. 7, line 1: forms the initial coalition (Alg. 6).
+  void Start(double now_s);
+  /// One pass of the loop of Alg. 7.
+  ExecutionStep Step(double now_s, const Perception& perception);
+  /// Tells a maintain-formation task that its reference finished (the task ends with it).
+  void ReferenceFinished() { reference_finished_ = true; }
+
+  const Iis& required() const { return required_; }
+  const MsTask& task() const { return task_; }
+  bool done() const { return done_; }
+  int relaxations() const { return relaxations_; }
+
+ private:
+  std::optional<Eigen::Vector2d> GoalLocal(double now_s, const Perception& p) const;
+  std::optional<Pose2> ReferenceLocal(double now_s, const Perception& p) const;
+  Command MsCommand(double now_s, const Perception& p, double* goal_distance);
+
+  agent::CoalitionAgent& agent_;
+  RobotCapabilities robot_;
+  EntityCatalog entities_;
+  MsTask task_;
+  ExecutionParams params_;
+  Behaviour behaviour_;
+  Iis required_;
+  std::mt19937_64 rng_;
+  std::vector<Command> commands_;
+  double started_s_{-1.0};
+  double last_relax_s_{-1e9};
+  double low_since_s_{-1.0};
+  double idle_since_s_{-1.0};
+  bool done_{false};
+  bool reference_finished_{false};
+  int relaxations_{0};
+};
+
+/// MS^Delta on a helper (Alg. 3): a robot that provides information to `helped` and runs no MS
+/// of its own keeps its place in `helped`'s frame as it was when it started helping, from its own
+/// sighting F_R(helped, local) or from F_R(self, helped) that `helped` sends.
+class FormationHelper {
+ public:
+  explicit FormationHelper(MotorSchemaParams params) : params_(params) {}
+  /// `helped_in_local`: the helped robot's pose in base_link now, if known.
+  Command Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
+               const std::vector<Eigen::Vector2d>& laser_points);
+  void Reset() { helped_.clear(); }
+  const std::string& helped() const { return helped_; }
+
+ private:
+  MotorSchemaParams params_;
+  std::string helped_;
+  Eigen::Vector2d offset_{Eigen::Vector2d::Zero()};  ///< own place in the helped robot's frame
+};
+
+}  // namespace iq::exec

@@ -1,0 +1,297 @@
+#include "iq/exec/iq_execution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "iq/core/min_iis.hpp"
+
+namespace iq::exec {
+
+Behaviour BehaviourOf(const std::string& ms_class) {
+  if (ms_class == "goto-global") return Behaviour::kGotoGlobal;
+  if (ms_class == "goto-relative") return Behaviour::kGotoRelative;
+  if (ms_class == "maintain-formation") return Behaviour::kMaintainFormation;
+  throw std::invalid_argument("unknown MS class '" + ms_class +
+                              "' (goto-global, goto-relative, maintain-formation)");
+}
+
+const char* Alg7ActionName(Alg7Action a) {
+  switch (a) {
+    case Alg7Action::kWaiting: return "waiting";
+    case Alg7Action::kExecuteMs: return "execute-ms";
+    case Alg7Action::kImproveIq: return "improve-iq";
+    case Alg7Action::kRequestImprove: return "request-improve";
+    case Alg7Action::kRelax: return "relax";
+    case Alg7Action::kDone: return "done";
+  }
+  return "?";
+}
+
+Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
+                        const std::string& reference) {
+  const MsClass* cls = nullptr;
+  for (const auto& c : robot.ms_classes) {
+    if (c.name == ms_class) cls = &c;
+  }
+  if (!cls) throw std::invalid_argument("robot " + robot.id + " has no MS class " + ms_class);
+  const Iis min_iis = ApproximateMinIis(*cls, robot.rules);
+  if (min_iis.empty()) {
+    throw std::invalid_argument("MS class " + ms_class + " of robot " + robot.id +
+                                " has an empty approximated MinIIS");
+  }
+  Iis prefer;
+  for (const auto& s : robot.sensors) prefer.insert(prefer.end(), s.yields.begin(), s.yields.end());
+  Iis kernel = KernelIis(min_iis, robot.rules, prefer);
+  if (!reference.empty()) {
+    for (auto& inst : kernel) {
+      for (auto& r : inst.referents) {
+        if (r.instantiated && r.name == "leader") r.name = reference;
+      }
+    }
+  }
+  return kernel;
+}
+
+Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double rho1,
+                        double rho2) {
+  Alg7Decision d;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < qualities.size(); ++i) {
+    const auto& q = qualities[i];
+    // The lowest measure decides; on a tie a locally retrieved instance is preferred, because
+    // Algorithm 4 can act on it here.
+    if (q.quality < lowest - 1e-12 ||
+        (std::abs(q.quality - lowest) <= 1e-12 && q.local_sensor && d.constraint >= 0 &&
+         !qualities[d.constraint].local_sensor)) {
+      lowest = q.quality;
+      d.constraint = static_cast<int>(i);
+    }
+  }
+  if (d.constraint < 0) return d;
+  const auto& q = qualities[d.constraint];
+  if (q.quality < rho2) {
+    d.action = Alg7Action::kRelax;
+  } else if (q.quality < rho1) {
+    d.action = q.local_sensor && q.target_local ? Alg7Action::kImproveIq
+                                                : Alg7Action::kRequestImprove;
+  }
+  return d;
+}
+
+double MeasureRelativeIq(const SensorModel& model, const Eigen::Vector2d& target,
+                         const std::vector<Eigen::Vector2d>& env_samples,
+                         const LineOfSightRisk& risk, int uncertainty_samples,
+                         std::mt19937_64& rng) {
+  const auto samples = PrepareSamples(model, env_samples, {target}, uncertainty_samples, rng);
+  return InformationQuality(model, target, samples, risk);
+}
+
+IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& robot,
+                       EntityCatalog entities, MsTask task, ExecutionParams params)
+    : agent_(agent),
+      robot_(robot),
+      entities_(std::move(entities)),
+      task_(std::move(task)),
+      params_(params),
+      behaviour_(BehaviourOf(task_.ms_class)),
+      required_(RequiredInformation(robot_, task_.ms_class, task_.reference)),
+      rng_(params.seed),
+      commands_(SampleCommands(params.schemas.v_max, params.schemas.omega_max,
+                               params.command_speeds, params.command_turns)) {}
+
+void IqExecutor::Start(double now_s) {
+  started_s_ = now_s;
+  agent_.StartMs(task_.ms_class, required_, now_s, task_.task_id);
+}
+
+namespace {
+
+const agent::SensedValue* FindSensed(const std::vector<agent::SensedValue>& sensed,
+                                     const SensorConstraint& c) {
+  for (const auto& v : sensed) {
+    if (v.info == c.info && (c.sensor.empty() || v.sensor == c.sensor)) return &v;
+  }
+  return nullptr;
+}
+
+InformationInstance Instance(const std::string& type, std::vector<std::string> names) {
+  InformationInstance i;
+  i.type = type;
+  for (auto& n : names) i.referents.push_back(Referent::Entity(std::move(n)));
+  return i;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector2d> IqExecutor::GoalLocal(double now_s, const Perception& p) const {
+  const auto rel = agent_.Value(Instance("F_R", {"goal", kLocal}),
+                                now_s);
+  const auto global = agent_.Value(Instance("F_G", {kLocal}), now_s);
+  auto from_global = [&](const std::vector<double>& g) -> std::optional<Eigen::Vector2d> {
+    if (g.size() < 3) return std::nullopt;
+    return ToFrame(Pose2{g[0], g[1], g[2]}, task_.goal);
+  };
+  if (behaviour_ == Behaviour::kGotoRelative && rel && rel->size() >= 2) {
+    return Eigen::Vector2d((*rel)[0], (*rel)[1]);
+  }
+  if (global) {
+    if (auto g = from_global(*global)) return g;
+  }
+  if (rel && rel->size() >= 2) return Eigen::Vector2d((*rel)[0], (*rel)[1]);
+  if (p.self_in_map) return ToFrame(*p.self_in_map, task_.goal);
+  return std::nullopt;
+}
+
+std::optional<Pose2> IqExecutor::ReferenceLocal(double now_s, const Perception& p) const {
+  const auto rel = agent_.Value(Instance("F_R", {task_.reference, kLocal}), now_s);
+  if (rel && rel->size() >= 3) return Pose2{(*rel)[0], (*rel)[1], (*rel)[2]};
+  for (const auto& v : p.sensed) {
+    if (v.info == Instance("F_R", {task_.reference, kLocal}) && v.payload.size() >= 3) {
+      return Pose2{v.payload[0], v.payload[1], v.payload[2]};
+    }
+  }
+  return std::nullopt;
+}
+
+Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_distance) {
+  if (behaviour_ == Behaviour::kMaintainFormation) {
+    const auto ref = ReferenceLocal(now_s, p);
+    if (!ref) return Command{};
+    return MaintainFormation(*ref, task_.offset, p.laser_points, params_.schemas);
+  }
+  const auto goal = GoalLocal(now_s, p);
+  if (!goal) return Command{};
+  *goal_distance = goal->norm();
+  if (*goal_distance <= task_.tolerance) {
+    done_ = true;
+    return Command{};
+  }
+  return GotoRelative(*goal, p.laser_points, task_.tolerance, params_.schemas);
+}
+
+ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
+  ExecutionStep out;
+  if (done_) {
+    out.action = Alg7Action::kDone;
+    return out;
+  }
+  if (behaviour_ == Behaviour::kMaintainFormation && reference_finished_) {
+    done_ = true;
+    agent_.Stop(now_s);
+    out.action = Alg7Action::kDone;
+    return out;
+  }
+  const auto state = agent_.state();
+  if (state != agent::CoalitionAgent::State::kExecuting || !agent_.coalition()) {
+    out.action = Alg7Action::kWaiting;
+    low_since_s_ = -1.0;
+    if (state == agent::CoalitionAgent::State::kIdle && started_s_ >= 0) {
+      if (idle_since_s_ < 0) idle_since_s_ = now_s;
+      if (now_s - idle_since_s_ >= params_.restart_after_s) {
+        agent_.StartMs(task_.ms_class, required_, now_s, task_.task_id);
+        idle_since_s_ = -1.0;
+      }
+    } else {
+      idle_since_s_ = -1.0;
+    }
+    return out;
+  }
+  idle_since_s_ = -1.0;
+  const auto& coalition = *agent_.coalition();
+
+  // Alg. 7, line 2: Alg. 3 on the coalition's sensor constraints.
+  std::vector<ConstraintLink> links;
+  for (const auto& c : coalition.constraints) links.push_back(LinkOf(c.info, robot_.id, entities_));
+  out.activations = MaintainConstraints(robot_.id, links, {},
+                                        [](const std::string&, const InformationInstance&) {
+                                          return false;
+                                        });
+
+  // The IQ measure of every constrained instance: local sightings from this robot's EPSs,
+  // the rest through the coalition (Def. 4.1.1 over what the helpers send).
+  for (const auto& c : coalition.constraints) {
+    ConstraintQuality q;
+    q.info = c.info;
+    q.local_sensor = c.info.MentionsLocal();
+    if (q.local_sensor) {
+      const auto* v = FindSensed(p.sensed, c);
+      if (v) {
+        q.quality = v->quality;
+        if (v->info.type == "F_R" && v->payload.size() >= 2) {
+          q.target_local = Eigen::Vector2d(v->payload[0], v->payload[1]);
+        }
+      }
+    } else {
+      q.quality = 1.0;
+      for (const auto& r : required_) q.quality = std::min(q.quality, agent_.Quality(r, now_s));
+    }
+    out.qualities.push_back(q);
+  }
+  for (const auto& r : required_) {
+    ConstraintQuality q;
+    q.info = r;
+    q.quality = agent_.Quality(r, now_s);
+    out.qualities.push_back(q);
+  }
+
+  const Alg7Decision d = DecideAlg7(out.qualities, params_.rho1, params_.rho2);
+  out.action = d.action;
+  if (d.action != Alg7Action::kRelax) low_since_s_ = -1.0;
+  switch (d.action) {
+    case Alg7Action::kRelax: {
+      if (low_since_s_ < 0) low_since_s_ = now_s;
+      const bool persisted = now_s - low_since_s_ >= params_.relax_persist_s;
+      const bool settled = now_s - coalition.formed_at_s >= params_.grace_s;
+      if (persisted && settled && now_s - last_relax_s_ >= params_.relax_cooldown_s) {
+        last_relax_s_ = now_s;
+        low_since_s_ = -1.0;
+        ++relaxations_;
+        out.relaxed = true;
+        agent_.Relax(now_s);
+      }
+      out.command = Command{};
+      break;
+    }
+    case Alg7Action::kImproveIq: {
+      const auto& q = out.qualities[d.constraint];
+      const auto samples = PrepareSamples(params_.fiducial, p.env_samples, {*q.target_local},
+                                          params_.uncertainty_samples, rng_);
+      const CommandChoice choice = ChooseCommand(params_.fiducial, *q.target_local, samples,
+                                                 commands_, params_.predict_dt, params_.risk);
+      out.command = choice.best;
+      // Keep the goal distance up to date for reports.
+      double dist = -1.0;
+      if (behaviour_ != Behaviour::kMaintainFormation) {
+        if (const auto g = GoalLocal(now_s, p)) dist = g->norm();
+      }
+      out.goal_distance = dist;
+      break;
+    }
+    case Alg7Action::kExecuteMs:
+    case Alg7Action::kRequestImprove:
+    case Alg7Action::kWaiting:
+    case Alg7Action::kDone:
+      out.command = MsCommand(now_s, p, &out.goal_distance);
+      if (done_) {
+        agent_.Stop(now_s);
+        out.action = Alg7Action::kDone;
+      }
+      break;
+  }
+  return out;
+}
+
+Command FormationHelper::Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
+                              const std::vector<Eigen::Vector2d>& laser_points) {
+  if (helped.empty() || !helped_in_local) return Command{};
+  if (helped != helped_) {
+    helped_ = helped;
+    const Pose2 self_in_helped = InversePose(*helped_in_local);
+    offset_ = Eigen::Vector2d(self_in_helped.x, self_in_helped.y);
+  }
+  return MaintainFormation(*helped_in_local, offset_, laser_points, params_);
+}
+
+}  // namespace iq::exec

@@ -1,0 +1,735 @@
+#include "iq/agent/coalition_agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <limits>
+
+#include "iq/core/min_iis.hpp"
+
+namespace iq::agent {
+
+namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+/// Network naming (robot ids) to local naming ("local" for this robot), and back.
+InformationInstance ToLocal(InformationInstance x, const std::string& self) {
+  for (auto& r : x.referents)
+    if (r.instantiated && r.name == self) r.name = kLocal;
+  return x;
+}
+InformationInstance ToNetwork(InformationInstance x, const std::string& self) {
+  for (auto& r : x.referents)
+    if (r.instantiated && r.name == kLocal) r.name = self;
+  return x;
+}
+
+InformationInstance Bound(InformationInstance x, const std::map<std::string, std::string>& b) {
+  for (auto& r : x.referents)
+    if (!r.instantiated) {
+      auto it = b.find(r.name);
+      if (it != b.end()) r = Referent::Entity(it->second);
+    }
+  return x;
+}
+
+int64_t Micros(double s) { return static_cast<int64_t>(std::llround(s * 1e6)); }
+
+}  // namespace
+
+/// One reasoning problem: an independent set of required instances for the MS (Alg. 6), or one
+/// instance a teammate asked for (a CS root). Alg. 2 runs over its ordered potential solutions.
+struct Problem {
+  Iis required;
+  SolutionSpace space;
+  std::vector<PotentialSolution> pos;  ///< distinct PoSs in cost order
+  size_t next{0};                      ///< PoSs [0, next) are checked
+  double last_check_s{-kNever};
+  // Best current local coalition solution.
+  std::optional<LocalCoalitionSolution> best;
+  int best_pos{-1};
+  bool locked{false};  ///< set up: keep this solution (its values still come fresh)
+};
+
+/// What a helper keeps providing to a requester (Sec. 3.2.4: "keep sending the information until
+/// the temporary activations of the schemas expire"), or for good after a set-up.
+struct Provision {
+  std::string requester;
+  int32_t request_id{0};
+  InformationInstance asked;  ///< in local naming, localised (footnote 6)
+  Problem problem;
+  double expires_s{0.0};
+  bool committed{false};      ///< set up: keep providing until released
+  double last_sent_s{-kNever};
+};
+
+struct Received {
+  InfoMessage msg;
+  double at_s{0.0};
+};
+
+struct OutstandingRequest {
+  RequestMessage msg;
+  double next_send_s{0.0};
+  double backoff_s{0.0};
+  double expires_s{0.0};
+};
+
+struct CoalitionAgent::Impl {
+  Impl(RobotCapabilities r, SchemaCosts c, EntityCatalog e, ReasoningOptions o, AgentConfig cfg,
+       Transport& t)
+      : robot(std::move(r)), costs(c), entities(std::move(e)), options(o), config(std::move(cfg)),
+        transport(t), builder(robot, costs, entities, options) {}
+
+  RobotCapabilities robot;
+  SchemaCosts costs;
+  EntityCatalog entities;
+  ReasoningOptions options;
+  AgentConfig config;
+  Transport& transport;
+  SolutionSpaceBuilder builder;
+
+  State state{State::kIdle};
+  std::optional<Coalition> coalition;
+  AgentStats stats;
+
+  std::vector<SensedValue> sensed;
+  double sensed_at_s{-kNever};
+  double x{0}, y{0}, yaw{0};
+  bool localized{false};
+
+  std::map<std::string, Received> received;  // key: instance text (network naming) + source
+  std::map<std::string, double> last_heartbeat;
+
+  // The MS being served.
+  std::string ms_name, task_id;
+  Iis required;
+  std::set<std::string> restrict_to;
+  std::vector<Problem> problems;
+  double first_feasible_s{kNever};
+  double search_started_s{kNever};
+  // Set-up (request-and-wait).
+  int32_t next_setup_id{1};
+  int32_t pending_setup{0};
+  std::set<std::string> awaiting;
+  double setup_deadline_s{0};
+  std::set<std::string> refused;  // members that rejected the last set-up
+
+  std::map<std::string, Provision> provisions;  // key: requester + asked
+  std::map<std::string, OutstandingRequest> outstanding;  // key: instance text
+  DistinctRequests distinct;
+  int32_t next_request_id{1};
+
+  std::deque<std::function<void()>> inbox;  // queued message handling when T_C > 0
+  double last_inbox_s{-kNever};
+  double last_heartbeat_sent_s{-kNever};
+  std::set<std::string> feasible_sets, executable_sets;
+
+  // --- sending -----------------------------------------------------------------------------
+  void Send(const InfoMessage& m) { transport.Send(m); ++stats.messages_sent; }
+  void Send(const RequestMessage& m) { transport.Send(m); ++stats.messages_sent; }
+  void Send(const SetupMessage& m) { transport.Send(m); ++stats.messages_sent; }
+  void Send(const HeartbeatMessage& m) { transport.Send(m); ++stats.messages_sent; }
+
+  // --- observations ------------------------------------------------------------------------
+  /// Everything the robot has now, in local naming: sensed, received (fresh), a priori.
+  std::vector<Observation> Observations(double now_s) const {
+    std::vector<Observation> out;
+    if (now_s - sensed_at_s <= config.info_ttl_s)
+      for (const auto& s : sensed)
+        out.push_back(Observation{s.info, Observation::Source::kSensor, s.sensor, "", s.quality});
+    for (const auto& [key, r] : received) {
+      if (now_s - r.at_s > config.info_ttl_s) continue;
+      if (!restrict_to.empty() && !restrict_to.count(r.msg.source)) continue;
+      out.push_back(Observation{ToLocal(r.msg.info, config.robot_id),
+                                Observation::Source::kCommunicated, "", r.msg.source, r.msg.quality});
+    }
+    for (const auto& a : robot.a_priori)
+      out.push_back(Observation{a, Observation::Source::kAPriori, "", "", 1.0});
+    return out;
+  }
+
+  /// The payload behind observation `o` (same order as Observations()).
+  const std::vector<double>* PayloadOf(const Observation& o, double now_s) const {
+    if (o.source == Observation::Source::kSensor) {
+      for (const auto& s : sensed)
+        if (s.sensor == o.sensor && s.info == o.info) return &s.payload;
+      return nullptr;
+    }
+    if (o.source == Observation::Source::kCommunicated) {
+      auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
+      if (it == received.end() || now_s - it->second.at_s > config.info_ttl_s) return nullptr;
+      return &it->second.msg.payload;
+    }
+    static const std::vector<double> kEmpty;
+    return &kEmpty;
+  }
+
+  /// Cost and members the providers reported for the CS leaves of an LCS (Def. 3.2.8, 3.2.9).
+  /// Returns false when some provider's coalition already includes this robot: the information
+  /// would be derived from this robot's own (the loop Distinct Requests prevents, Lemma 3.2.3).
+  bool CoalitionOf(const LocalCoalitionSolution& lcs, const std::vector<Observation>& obs,
+                   double& cost, std::set<std::string>& members) const {
+    cost = lcs.cost;
+    members = lcs.members;
+    std::set<std::string> counted;
+    bool acyclic = true;
+    for (int j : lcs.leaf_observation) {
+      const Observation& o = obs[j];
+      if (o.source != Observation::Source::kCommunicated) continue;
+      auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
+      if (it == received.end()) continue;
+      if (counted.insert(it->first).second) cost += it->second.msg.cost;
+      for (const auto& m : it->second.msg.members) {
+        if (m == config.robot_id) acyclic = false;
+        members.insert(m);
+      }
+    }
+    return acyclic;
+  }
+
+  // --- Alg. 2 ------------------------------------------------------------------------------
+  Problem MakeProblem(const Iis& iis, bool cs_root) const {
+    Problem p;
+    p.required = iis;
+    p.space = cs_root ? builder.BuildForCs(iis.front()) : builder.BuildForMs(ms_name, iis);
+    std::set<std::string> seen;
+    for (auto& s : p.space.PotentialSolutions(config.max_potential_solutions))
+      if (seen.insert(s.leaf_key).second) p.pos.push_back(std::move(s));
+    return p;
+  }
+
+  /// Requests the CS leaves of PoS `i` (temporary activation; Distinct Requests).
+  void ActivateCs(const Problem& p, size_t i, double now_s, int hops) {
+    for (int leaf : p.pos[i].leaves) {
+      const SchemaNode& n = p.space.nodes()[leaf];
+      if (n.kind != SchemaKind::kCs) continue;
+      const InformationInstance net = ToNetwork(n.output, config.robot_id);
+      if (!distinct.MaySend(net, now_s)) continue;
+      distinct.Record(net, now_s, config.request_expiry_s);
+      RequestMessage m;
+      m.utime_us = Micros(now_s);
+      m.requester = config.robot_id;
+      m.request_id = next_request_id++;
+      m.info = net;
+      for (const auto& r : restrict_to)
+        if (r != config.robot_id) m.targets.push_back(r);
+      m.expiry_s = config.request_expiry_s;
+      m.hops = hops;
+      Send(m);
+      outstanding[net.ToString()] =
+          OutstandingRequest{m, now_s + config.resend_initial_s, config.resend_initial_s,
+                             now_s + config.request_expiry_s};
+    }
+  }
+
+  /// Checks the next PoS (respecting T_G), then re-evaluates every checked PoS against the
+  /// information available now. Returns true when the best solution changed.
+  bool Advance(Problem& p, double now_s, int hops, bool count_stats) {
+    if (p.locked) return false;
+    if (p.next < p.pos.size() && now_s - p.last_check_s >= config.t_g) {
+      ActivateCs(p, p.next, now_s, hops);
+      ++p.next;
+      p.last_check_s = now_s;
+      if (count_stats) ++stats.potential_solutions_checked;
+    }
+    const auto obs = Observations(now_s);
+    InstantiationOptions io;
+    io.communication_scale = config.communication_scale;
+    std::optional<LocalCoalitionSolution> best;
+    int best_pos = -1;
+    double best_cost = kNever;
+    for (size_t i = 0; i < p.next; ++i) {
+      auto lcs = Instantiate(p.space, p.pos[i], obs, config.robot_id, io);
+      for (auto& s : lcs) {
+        double cost;
+        std::set<std::string> members;
+        if (!CoalitionOf(s, obs, cost, members) || refused_any(members)) continue;
+        if (count_stats) {
+          std::string key;
+          for (const auto& m : members) key += m + ",";
+          executable_sets.insert(key);
+        }
+        if (cost < best_cost - 1e-9 || (std::abs(cost - best_cost) <= 1e-9 && best &&
+                                        s.quality > best->quality)) {
+          best_cost = cost;
+          best = s;
+          best->members = members;
+          best->cost = cost;
+          best_pos = static_cast<int>(i);
+        }
+      }
+      if (count_stats) {
+        InstantiationOptions loose = io;
+        loose.check_referents = false;
+        for (const auto& s : Instantiate(p.space, p.pos[i], obs, config.robot_id, loose)) {
+          double cost;
+          std::set<std::string> members;
+          if (!CoalitionOf(s, obs, cost, members)) continue;
+          std::string key;
+          for (const auto& m : members) key += m + ",";
+          feasible_sets.insert(key);
+        }
+      }
+    }
+    const bool changed = best_pos != p.best_pos || (best && p.best && best->binding != p.best->binding);
+    p.best = best;
+    p.best_pos = best_pos;
+    return changed;
+  }
+
+  bool refused_any(const std::set<std::string>& members) const {
+    for (const auto& m : members)
+      if (refused.count(m)) return true;
+    return false;
+  }
+
+  void StepMs(double now_s) {
+    if (state == State::kIdle) return;
+    const bool searching = state == State::kSearching;
+    bool all_feasible = true;
+    for (auto& p : problems) {
+      Advance(p, now_s, 0, searching);
+      if (!p.best) all_feasible = false;
+    }
+    stats.feasible_coalitions = static_cast<int64_t>(feasible_sets.size());
+    stats.executable_coalitions = static_cast<int64_t>(executable_sets.size());
+    if (state == State::kSearching) {
+      if (!all_feasible) return;
+      // "Among all executable coalitions found so far (after the given search time has
+      // elapsed), IQ-ASyMTRe chooses the one with the least coalition cost" (Sec. 3.2.6).
+      if (first_feasible_s == kNever) first_feasible_s = now_s;
+      if (now_s - first_feasible_s < config.search_time_s) return;
+      BeginSetup(now_s);
+    } else if (state == State::kSettingUp) {
+      if (awaiting.empty()) {
+        FinishSetup(now_s);
+      } else if (now_s > setup_deadline_s) {
+        refused.insert(awaiting.begin(), awaiting.end());
+        state = State::kSearching;
+        first_feasible_s = kNever;
+      }
+    } else if (state == State::kExecuting) {
+      // A member that stopped sending heartbeats is lost: relax among the others.
+      for (const auto& m : coalition->members) {
+        if (m == config.robot_id) continue;
+        auto it = last_heartbeat.find(m);
+        const double last = it == last_heartbeat.end() ? coalition->formed_at_s : it->second;
+        if (now_s - std::max(last, coalition->formed_at_s) > config.helper_timeout_s) {
+          std::set<std::string> keep = coalition->members;
+          keep.erase(m);
+          refused.insert(m);
+          Restart(now_s, keep);
+          return;
+        }
+      }
+    }
+  }
+
+  void BeginSetup(double now_s) {
+    pending_setup = next_setup_id++;
+    awaiting.clear();
+    std::map<std::string, std::vector<InformationInstance>> items;
+    for (const auto& p : problems) {
+      const auto obs = Observations(now_s);
+      for (size_t k = 0; k < p.pos[p.best_pos].leaves.size(); ++k) {
+        const Observation& o = obs[p.best->leaf_observation[k]];
+        if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id)
+          items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
+      }
+    }
+    for (const auto& [member, list] : items) {
+      SetupMessage m;
+      m.utime_us = Micros(now_s);
+      m.sender = config.robot_id;
+      m.receiver = member;
+      m.setup_id = pending_setup;
+      m.kind = SetupMessage::Kind::kRequest;
+      m.task_id = task_id;
+      m.ms_name = ms_name;
+      m.items = list;
+      Send(m);
+      awaiting.insert(member);
+    }
+    setup_deadline_s = now_s + 3.0 * std::max(config.resend_initial_s, config.t_c + 0.2);
+    state = State::kSettingUp;
+    if (awaiting.empty()) FinishSetup(now_s);
+  }
+
+  void FinishSetup(double now_s) {
+    Coalition c;
+    c.ms_name = ms_name;
+    c.task_id = task_id;
+    c.formed_at_s = now_s;
+    c.quality = 1.0;
+    const auto obs = Observations(now_s);
+    for (const auto& p : problems) {
+      c.cost += p.best->cost;
+      c.quality *= p.best->quality;
+      c.members.insert(p.best->members.begin(), p.best->members.end());
+      const auto& pos = p.pos[p.best_pos];
+      for (size_t k = 0; k < pos.leaves.size(); ++k) {
+        const SchemaNode& n = p.space.nodes()[pos.leaves[k]];
+        const InformationInstance inst = Bound(n.output, p.best->binding);
+        std::string label = SchemaKindName(n.kind);
+        if (n.kind == SchemaKind::kEsEps) label += "(" + n.name + ")";
+        c.leaves.push_back(label + ": " + inst.ToString());
+        if (n.kind == SchemaKind::kEsEps) c.constraints.push_back(SensorConstraint{n.name, inst});
+      }
+    }
+    c.members.insert(config.robot_id);
+    for (auto& p : problems) p.locked = true;
+    coalition = c;
+    state = State::kExecuting;
+    if (stats.coalition_formed_s < 0) stats.coalition_formed_s = now_s;
+  }
+
+  void Release(double now_s) {
+    if (!coalition) return;
+    for (const auto& m : coalition->members) {
+      if (m == config.robot_id) continue;
+      SetupMessage s;
+      s.utime_us = Micros(now_s);
+      s.sender = config.robot_id;
+      s.receiver = m;
+      s.kind = SetupMessage::Kind::kRelease;
+      s.task_id = task_id;
+      s.ms_name = ms_name;
+      Send(s);
+    }
+    coalition.reset();
+  }
+
+  void Restart(double now_s, const std::set<std::string>& allowed) {
+    Release(now_s);
+    restrict_to = allowed;
+    if (!restrict_to.empty()) restrict_to.insert(config.robot_id);
+    problems.clear();
+    for (const auto& part : SplitIndependent(required)) problems.push_back(MakeProblem(part, false));
+    first_feasible_s = kNever;
+    outstanding.clear();
+    distinct = DistinctRequests{};
+    state = State::kSearching;
+  }
+
+  // --- helping -----------------------------------------------------------------------------
+  void StepProvisions(double now_s) {
+    for (auto it = provisions.begin(); it != provisions.end();) {
+      Provision& v = it->second;
+      if (!v.committed && now_s > v.expires_s) { it = provisions.erase(it); continue; }
+      if (v.committed) {
+        auto hb = last_heartbeat.find(v.requester);
+        if (hb != last_heartbeat.end() && now_s - hb->second > config.helper_timeout_s) {
+          it = provisions.erase(it);
+          continue;
+        }
+      }
+      Advance(v.problem, now_s, 1, false);
+      if (v.problem.best && now_s - v.last_sent_s >= config.provide_period_s) {
+        auto value = Evaluate(v.problem, v.problem.best_pos, *v.problem.best, v.asked, now_s);
+        if (value) {
+          InfoMessage m;
+          m.utime_us = Micros(now_s);
+          m.source = config.robot_id;
+          m.info = ToNetwork(Bound(v.asked, v.problem.best->binding), config.robot_id);
+          m.quality = v.problem.best->quality;
+          m.payload = *value;
+          m.request_id = v.request_id;
+          double cost;
+          std::set<std::string> members;
+          CoalitionOf(*v.problem.best, Observations(now_s), cost, members);
+          m.cost = cost;
+          m.members.assign(members.begin(), members.end());
+          Send(m);
+          v.last_sent_s = now_s;
+        }
+      }
+      ++it;
+    }
+  }
+
+  /// Evaluates instance `target` (root input) of PoS `pos_index` of `p` bound by `lcs`.
+  std::optional<std::vector<double>> Evaluate(const Problem& p, int pos_index,
+                                              const LocalCoalitionSolution& lcs,
+                                              const InformationInstance& target, double now_s) const {
+    const auto& pos = p.pos[pos_index];
+    const auto& nodes = p.space.nodes();
+    const auto& needs = p.space.needs();
+    std::set<int> chosen(pos.nodes.begin(), pos.nodes.end());
+    const auto obs = Observations(now_s);
+    // Map each leaf node to its observation.
+    std::map<int, int> leaf_obs;
+    for (size_t k = 0; k < pos.leaves.size(); ++k) leaf_obs[pos.leaves[k]] = lcs.leaf_observation[k];
+    std::function<std::optional<std::vector<double>>(int)> eval_node =
+        [&](int n) -> std::optional<std::vector<double>> {
+      const SchemaNode& node = nodes[n];
+      if (node.kind == SchemaKind::kRps) {
+        std::vector<std::vector<double>> ins;
+        for (int need : node.needs) {
+          int option = -1;
+          for (int o : needs[need].options)
+            if (chosen.count(o)) option = o;
+          if (option < 0) return std::nullopt;
+          auto v = eval_node(option);
+          if (!v) return std::nullopt;
+          ins.push_back(std::move(*v));
+        }
+        return ComputeRps(robot.rules[node.rule_index], ins);
+      }
+      auto it = leaf_obs.find(n);
+      if (it == leaf_obs.end()) return std::nullopt;
+      const std::vector<double>* payload = PayloadOf(obs[it->second], now_s);
+      if (!payload) return std::nullopt;
+      return *payload;
+    };
+    const SchemaNode& root = nodes[p.space.root()];
+    for (int need : root.needs) {
+      if (needs[need].info != target) continue;
+      for (int o : needs[need].options)
+        if (chosen.count(o)) return eval_node(o);
+    }
+    return std::nullopt;
+  }
+
+  void HandleRequest(const RequestMessage& m, double now_s) {
+    if (m.requester == config.robot_id) return;
+    if (!m.targets.empty() &&
+        std::find(m.targets.begin(), m.targets.end(), config.robot_id) == m.targets.end())
+      return;
+    // The answer to our own outstanding request can not come from the requester's own need.
+    for (const auto& asked : LocalizeRequest(m.info, config.robot_id)) {
+      if (!asked.MentionsLocal()) continue;  // Localness: only what involves this robot
+      const std::string key = m.requester + "|" + asked.ToString();
+      auto it = provisions.find(key);
+      if (it != provisions.end()) {
+        it->second.expires_s = std::max(it->second.expires_s, now_s + m.expiry_s);
+        it->second.request_id = m.request_id;
+        continue;
+      }
+      Provision v;
+      v.requester = m.requester;
+      v.request_id = m.request_id;
+      v.asked = asked;
+      v.problem = MakeProblem({asked}, true);
+      v.expires_s = now_s + m.expiry_s;
+      provisions.emplace(key, std::move(v));
+    }
+  }
+
+  void HandleInfo(const InfoMessage& m, double now_s) {
+    if (m.source == config.robot_id) return;
+    received[m.info.ToString() + "@" + m.source] = Received{m, now_s};
+    // An answer stops the re-sending of the request it answers.
+    for (auto it = outstanding.begin(); it != outstanding.end();) {
+      if (DistinctRequests::Covers(it->second.msg.info, m.info)) it = outstanding.erase(it);
+      else ++it;
+    }
+  }
+
+  void HandleSetup(const SetupMessage& m, double now_s) {
+    if (m.receiver != config.robot_id) return;
+    if (m.kind == SetupMessage::Kind::kRequest) {
+      bool ok = true;
+      std::vector<std::string> keys;
+      for (const auto& item : m.items) {
+        const std::string key = m.sender + "|" + ToLocal(item, config.robot_id).ToString();
+        // The item was provided under its localised form; find the provision that produced it.
+        std::string found;
+        for (auto& [k, v] : provisions) {
+          if (v.requester != m.sender || !v.problem.best) continue;
+          if (Bound(v.asked, v.problem.best->binding) == ToLocal(item, config.robot_id)) found = k;
+        }
+        if (found.empty()) ok = false;
+        else keys.push_back(found);
+        (void)key;
+      }
+      if (ok)
+        for (const auto& k : keys) provisions[k].committed = true;
+      SetupMessage r;
+      r.utime_us = Micros(now_s);
+      r.sender = config.robot_id;
+      r.receiver = m.sender;
+      r.setup_id = m.setup_id;
+      r.kind = ok ? SetupMessage::Kind::kAccept : SetupMessage::Kind::kReject;
+      r.task_id = m.task_id;
+      r.ms_name = m.ms_name;
+      Send(r);
+    } else if (m.kind == SetupMessage::Kind::kRelease) {
+      for (auto it = provisions.begin(); it != provisions.end();) {
+        if (it->second.requester == m.sender) it = provisions.erase(it);
+        else ++it;
+      }
+    } else if (m.setup_id == pending_setup && state == State::kSettingUp) {
+      if (m.kind == SetupMessage::Kind::kAccept) {
+        awaiting.erase(m.sender);
+      } else {
+        refused.insert(m.sender);
+        awaiting.clear();
+        state = State::kSearching;
+        first_feasible_s = kNever;
+      }
+    }
+  }
+
+  void Resend(double now_s) {
+    for (auto it = outstanding.begin(); it != outstanding.end();) {
+      OutstandingRequest& o = it->second;
+      if (now_s > o.expires_s) {
+        it = outstanding.erase(it);
+        continue;
+      }
+      if (now_s >= o.next_send_s) {
+        o.msg.utime_us = Micros(now_s);
+        Send(o.msg);
+        o.backoff_s = std::min(o.backoff_s * 2.0, config.resend_max_s);
+        o.next_send_s = now_s + o.backoff_s;
+      }
+      ++it;
+    }
+  }
+
+  void Heartbeat(double now_s) {
+    if (now_s - last_heartbeat_sent_s < config.heartbeat_period_s) return;
+    last_heartbeat_sent_s = now_s;
+    HeartbeatMessage h;
+    h.utime_us = Micros(now_s);
+    h.robot = config.robot_id;
+    h.state = state == State::kIdle ? (provisions.empty() ? "idle" : "helping")
+              : state == State::kExecuting ? "executing" : "searching";
+    h.task_id = task_id;
+    if (coalition) h.members.assign(coalition->members.begin(), coalition->members.end());
+    h.x = x;
+    h.y = y;
+    h.yaw = yaw;
+    h.localized = localized;
+    h.messages_sent = static_cast<int32_t>(stats.messages_sent + 1);
+    h.messages_received = static_cast<int32_t>(stats.messages_received);
+    h.messages_dropped = static_cast<int32_t>(stats.messages_dropped);
+    Send(h);
+  }
+
+  void Dispatch(std::function<void()> f, double now_s) {
+    ++stats.messages_received;
+    if (config.t_c <= 0) {
+      f();
+      StepMs(now_s);
+      return;
+    }
+    inbox.push_back(std::move(f));
+  }
+};
+
+CoalitionAgent::CoalitionAgent(RobotCapabilities robot, SchemaCosts costs, EntityCatalog entities,
+                               ReasoningOptions options, AgentConfig config, Transport& transport)
+    : impl_(std::make_unique<Impl>(std::move(robot), costs, std::move(entities), options,
+                                   std::move(config), transport)) {}
+
+CoalitionAgent::~CoalitionAgent() = default;
+
+void CoalitionAgent::UpdateSensed(std::vector<SensedValue> values, double now_s) {
+  impl_->sensed = std::move(values);
+  impl_->sensed_at_s = now_s;
+}
+
+void CoalitionAgent::SetPose(double x, double y, double yaw, bool localized) {
+  impl_->x = x;
+  impl_->y = y;
+  impl_->yaw = yaw;
+  impl_->localized = localized;
+}
+
+void CoalitionAgent::StartMs(const std::string& ms_name, const Iis& required, double now_s,
+                             const std::string& task_id, const std::set<std::string>& restrict_to) {
+  Impl& d = *impl_;
+  d.ms_name = ms_name;
+  d.task_id = task_id;
+  d.required = required;
+  d.refused.clear();
+  d.stats.search_started_s = now_s;
+  d.stats.coalition_formed_s = -1.0;
+  d.Restart(now_s, restrict_to);
+  d.StepMs(now_s);
+}
+
+void CoalitionAgent::Relax(double now_s) {
+  Impl& d = *impl_;
+  if (d.state == State::kIdle) return;
+  std::set<std::string> members = d.coalition ? d.coalition->members : d.restrict_to;
+  d.Restart(now_s, members);
+}
+
+void CoalitionAgent::Stop(double now_s) {
+  impl_->Release(now_s);
+  impl_->problems.clear();
+  impl_->state = State::kIdle;
+}
+
+void CoalitionAgent::Step(double now_s) {
+  Impl& d = *impl_;
+  if (d.config.t_c > 0 && now_s - d.last_inbox_s >= d.config.t_c) {
+    d.last_inbox_s = now_s;
+    while (!d.inbox.empty()) {
+      auto f = std::move(d.inbox.front());
+      d.inbox.pop_front();
+      f();
+    }
+  }
+  d.distinct.Expire(now_s);
+  d.Resend(now_s);
+  d.StepProvisions(now_s);
+  d.StepMs(now_s);
+  d.Heartbeat(now_s);
+}
+
+void CoalitionAgent::OnInfo(const InfoMessage& m, double now_s) {
+  impl_->Dispatch([this, m, now_s] { impl_->HandleInfo(m, now_s); }, now_s);
+}
+void CoalitionAgent::OnRequest(const RequestMessage& m, double now_s) {
+  impl_->Dispatch([this, m, now_s] { impl_->HandleRequest(m, now_s); }, now_s);
+}
+void CoalitionAgent::OnSetup(const SetupMessage& m, double now_s) {
+  impl_->Dispatch([this, m, now_s] { impl_->HandleSetup(m, now_s); }, now_s);
+}
+void CoalitionAgent::OnHeartbeat(const HeartbeatMessage& m, double now_s) {
+  ++impl_->stats.messages_received;
+  impl_->last_heartbeat[m.robot] = now_s;
+}
+
+CoalitionAgent::State CoalitionAgent::state() const { return impl_->state; }
+const std::optional<Coalition>& CoalitionAgent::coalition() const { return impl_->coalition; }
+
+std::optional<std::vector<double>> CoalitionAgent::Value(const InformationInstance& required,
+                                                         double now_s) const {
+  const Impl& d = *impl_;
+  if (d.state != State::kExecuting) return std::nullopt;
+  for (const auto& p : d.problems) {
+    if (std::find(p.required.begin(), p.required.end(), required) == p.required.end()) continue;
+    if (!p.best) return std::nullopt;
+    return d.Evaluate(p, p.best_pos, *p.best, required, now_s);
+  }
+  return std::nullopt;
+}
+
+double CoalitionAgent::Quality(const InformationInstance& required, double now_s) const {
+  const Impl& d = *impl_;
+  if (!Value(required, now_s)) return 0.0;
+  for (const auto& p : d.problems)
+    if (std::find(p.required.begin(), p.required.end(), required) != p.required.end() && p.best)
+      return p.best->quality;
+  return 0.0;
+}
+
+std::set<std::string> CoalitionAgent::Helping(double now_s) const {
+  std::set<std::string> out;
+  for (const auto& [k, v] : impl_->provisions)
+    if ((v.committed || now_s <= v.expires_s) && v.problem.best) out.insert(v.requester);
+  return out;
+}
+
+const AgentStats& CoalitionAgent::stats() const { return impl_->stats; }
+AgentStats& CoalitionAgent::mutable_stats() { return impl_->stats; }
+const AgentConfig& CoalitionAgent::config() const { return impl_->config; }
+
+}  // namespace iq::agent

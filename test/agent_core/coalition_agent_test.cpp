@@ -1,0 +1,197 @@
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/agent/lcm_transport.hpp"
+#include "iq/core/config.hpp"
+#include "iq_lcm/info_instance_t.hpp"
+
+namespace iq::agent {
+namespace {
+
+std::string Url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+TypeRegistry NavTypes() {
+  TypeRegistry t;
+  t.Add({"F_G", 1});
+  t.Add({"F_R", 2});
+  return t;
+}
+
+RobotCapabilities Robot(const std::string& id, bool gps) {
+  RobotCapabilities r;
+  r.id = id;
+  r.sensors.push_back(SensorSpec{"fiducial", {ParseInstance("F_R(X, local)")}, std::nullopt});
+  if (gps) r.sensors.push_back(SensorSpec{"gps", {ParseInstance("F_G(local)")}, std::nullopt});
+  r.rules = LoadRulesFile(std::string(IQ_SOURCE_DIR) + "/config/rules/table3_1.rules", NavTypes());
+  return r;
+}
+
+/// One robot: a real LCM transport and an agent, stepped by the test's loop.
+struct Node {
+  Node(const std::string& id, bool gps, int port)
+      : transport(Url(port), id, NavTypes()),
+        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport) {
+    transport.SetSink(&agent);
+  }
+  static AgentConfig Config(const std::string& id) {
+    AgentConfig c;
+    c.robot_id = id;
+    c.search_time_s = 0.2;
+    c.helper_timeout_s = 1.0;
+    return c;
+  }
+  LcmTransport transport;
+  CoalitionAgent agent;
+  bool alive{true};
+};
+
+double Now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+/// Runs every live node until `done` or `seconds` pass. Returns whether `done` held.
+bool RunUntil(std::vector<Node*> nodes, double seconds, const std::function<bool()>& done) {
+  const double end = Now() + seconds;
+  while (Now() < end) {
+    for (auto* n : nodes) {
+      if (!n->alive) continue;
+      n->transport.Handle(1, Now());
+      n->agent.Step(Now());
+    }
+    if (done()) return true;
+  }
+  return false;
+}
+
+SensedValue Sees(const std::string& other, double x, double y, double th) {
+  return SensedValue{ParseInstance("F_R(" + other + ", local)"), "fiducial", {x, y, th}, 0.8};
+}
+SensedValue Gps(double x, double y, double th) {
+  return SensedValue{ParseInstance("F_G(local)"), "gps", {x, y, th}, 1.0};
+}
+
+// Fig. 3.5 over real LCM: r1 (no GPS) sees r2 (GPS); r3 (GPS) is out of view. r1's coalition is
+// {r1, r2} and its computed global position is r2's position composed with what r1 sees.
+TEST(CoalitionAgent, FollowerFormsExecutableCoalitionWithTheLeaderInView) {
+  Node r1("r1", false, 7711), r2("r2", true, 7711), r3("r3", true, 7711);
+  ASSERT_TRUE(r1.transport.good());
+  const double t0 = Now();
+  r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, t0);      // r1 at (3, 0, 0), r2 at (5, 0, pi)
+  r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, t0);
+  r3.agent.UpdateSensed({Gps(-4, 7, 0)}, t0);
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
+  auto keep_sensing = [&] {
+    r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, Now());
+    r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, Now());
+    r3.agent.UpdateSensed({Gps(-4, 7, 0)}, Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  };
+  ASSERT_TRUE(RunUntil({&r1, &r2, &r3}, 5.0, keep_sensing));
+  const auto& c = *r1.agent.coalition();
+  EXPECT_EQ(c.members, (std::set<std::string>{"r1", "r2"}));
+  // Table 7.2, solution 2 (8) plus r2's own solution for F_G(r2): CS 2 + EPS 1 (Def. 3.2.9).
+  EXPECT_DOUBLE_EQ(c.cost, 8.0 + 3.0);
+  ASSERT_EQ(c.constraints.size(), 1u);
+  EXPECT_EQ(c.constraints[0].info.ToString(), "F_R(r2, local)");
+  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 3.0, 1e-9);
+  EXPECT_NEAR((*g)[1], 0.0, 1e-9);
+  EXPECT_GT(r1.agent.stats().executable_coalitions, 0);
+  // r3 could give F_G by capability (feasible) but is not in view (not executable).
+  EXPECT_GT(r1.agent.stats().feasible_coalitions, r1.agent.stats().executable_coalitions);
+  RunUntil({&r1, &r2, &r3}, 0.3, [] { return false; });
+  EXPECT_TRUE(r2.agent.Helping(Now()).count("r1"));
+}
+
+// Fig. 3.6 / 7.3: a column; only the front robot localizes and each sees the one in front. The
+// last robot's coalition includes every robot (coalitions composed recursively, Def. 3.2.8).
+TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
+  Node a("c1", false, 7712), b("c2", false, 7712), f("c3", true, 7712);
+  const double t0 = Now();
+  auto sense = [&](double now) {
+    a.agent.UpdateSensed({Sees("c2", 1, 0, 0)}, now);  // c1 at x=0, c2 at 1, c3 at 2
+    b.agent.UpdateSensed({Sees("c3", 1, 0, 0)}, now);
+    f.agent.UpdateSensed({Gps(2, 0, 0)}, now);
+  };
+  sense(t0);
+  a.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
+  ASSERT_TRUE(RunUntil({&a, &b, &f}, 8.0, [&] {
+    sense(Now());
+    return a.agent.state() == CoalitionAgent::State::kExecuting;
+  }));
+  EXPECT_EQ(a.agent.coalition()->members, (std::set<std::string>{"c1", "c2", "c3"}));
+  const auto g = a.agent.Value(ParseInstance("F_G(local)"), Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 0.0, 1e-9);
+  // Coalition cost: c1's local coalition plus c2's for F_G(c2) (Def. 3.2.9).
+  EXPECT_GT(a.agent.coalition()->cost, 8.0);
+}
+
+// A helper that stops (no heartbeats, no information) is noticed and the coalition is dropped
+// for a relaxed search.
+TEST(CoalitionAgent, LostHelperIsNoticed) {
+  Node r1("h1", false, 7713), r2("h2", true, 7713);
+  const double t0 = Now();
+  auto sense = [&](double now) {
+    r1.agent.UpdateSensed({Sees("h2", 2, 0, M_PI)}, now);
+    if (r2.alive) r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
+  };
+  sense(t0);
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
+    sense(Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  }));
+  r2.alive = false;  // the helper dies
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
+    sense(Now());
+    return r1.agent.state() != CoalitionAgent::State::kExecuting;
+  }));
+  EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+}
+
+// Malformed or unknown messages on the wire are dropped and counted, never a crash.
+TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
+  Node r1("m1", false, 7714);
+  lcm::LCM raw(Url(7714));
+  ASSERT_TRUE(raw.good());
+  const uint8_t garbage[] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  raw.publish(kInfoChannel, garbage, sizeof(garbage));
+  iq_lcm::info_instance_t bad;
+  bad.source_robot = "evil";
+  bad.type_label = "F_NOPE";
+  bad.num_referents = 0;
+  bad.payload_size = 0;
+  bad.num_members = 0;
+  raw.publish(kInfoChannel, &bad);
+  iq_lcm::info_instance_t nan = bad;
+  nan.type_label = "F_G";
+  iq_lcm::referent_t ref;
+  ref.instantiated = true;
+  ref.name = "r9";
+  nan.referents = {ref};
+  nan.num_referents = 1;
+  nan.quality = std::nan("");
+  raw.publish(kInfoChannel, &nan);
+  iq_lcm::info_instance_t arity = nan;
+  arity.quality = 0.5;
+  arity.type_label = "F_R";
+  raw.publish(kInfoChannel, &arity);
+  RunUntil({&r1}, 0.5, [&] { return r1.transport.dropped() >= 4; });
+  EXPECT_EQ(r1.transport.dropped(), 4);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("decode"), 1);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("unknown type"), 1);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("nan"), 1);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("arity"), 1);
+}
+
+}  // namespace
+}  // namespace iq::agent
