@@ -40,11 +40,21 @@ fi
 echo "install_deps: installing ${#missing[@]} missing packages: ${missing[*]}"
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-# Update the package lists only if they are absent or older than a day.
+# Update the package lists only if they are absent or older than a day; if an install still
+# fails (lists too old for the mirror), update once and try again.
 lists=/var/lib/apt/lists
+updated=0
 if [ -z "$(find "$lists" -maxdepth 1 -name '*_Packages*' -mmin -1440 2>/dev/null | head -n 1)" ]; then
   $SUDO apt-get update -qq
+  updated=1
 fi
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if ! $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
+  if [ "$updated" -eq 1 ]; then
+    echo "install_deps: apt-get install failed" >&2
+    exit 1
+  fi
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
 echo "install_deps: done"
