@@ -1,1 +1,10 @@
-# iq_exec: execution layer (filled in by issue 5)
+# iq_exec: the execution layer of IQ-ASyMTRe+ (no ROS): motor schemas, Algorithm 3 (formation
+# control for sensor constraints), Algorithm 7 (the main loop with Alg. 4 and relaxation), and the
+# adapters from raw sensing to information payloads (marker geometry, GPS/odometry registration).
+add_library(iq_exec STATIC
+  src/motor_schemas.cpp
+  src/formation_control.cpp
+  src/iq_execution.cpp
+  src/localization.cpp)
+target_include_directories(iq_exec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iq_exec PUBLIC iq_agent iq_core Eigen3::Eigen PRIVATE yaml-cpp::yaml-cpp iq_warnings)

@@ -109,7 +109,7 @@ void IqExecutor::Start(double now_s) {
 namespace {
 
 const agent::SensedValue* FindSensed(const std::vector<agent::SensedValue>& sensed,
-                                     const SensorConstraint& c) {
+                                     const agent::SensorConstraint& c) {
   for (const auto& v : sensed) {
     if (v.info == c.info && (c.sensor.empty() || v.sensor == c.sensor)) return &v;
   }

@@ -1,0 +1,103 @@
+#include "iq/exec/localization.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+
+#include "iq/core/config.hpp"
+
+namespace iq::exec {
+
+const TagMount* MarkerCatalog::Find(int tag_id) const {
+  const auto it = mounts_.find(tag_id);
+  return it == mounts_.end() ? nullptr : &it->second;
+}
+
+MarkerCatalog LoadMarkers(const std::string& path) {
+  const YAML::Node root = ReadYamlFile(path);
+  CheckKeys(root, {"bodies"}, path, "marker file");
+  if (!root["bodies"] || !root["bodies"].IsSequence()) {
+    throw ConfigError(Where(root, path) + ": marker file needs a 'bodies' list");
+  }
+  MarkerCatalog catalog;
+  for (const auto& b : root["bodies"]) {
+    CheckKeys(b, {"entity", "size", "tags"}, path, "body");
+    if (!b["entity"] || !b["size"] || !b["tags"]) {
+      throw ConfigError(Where(b, path) + ": a body needs entity, size and tags");
+    }
+    const auto entity = b["entity"].as<std::string>();
+    if (!b["size"].IsSequence() || b["size"].size() != 2) {
+      throw ConfigError(Where(b["size"], path) + ": size must be [length, width]");
+    }
+    const double length = b["size"][0].as<double>(), width = b["size"][1].as<double>();
+    if (!(length > 0 && width > 0)) throw ConfigError(Where(b["size"], path) + ": size must be positive");
+    CheckKeys(b["tags"], {"front", "back", "left", "right"}, path, "tags");
+    for (const auto& kv : b["tags"]) {
+      const auto face = kv.first.as<std::string>();
+      const int id = kv.second.as<int>();
+      if (catalog.Find(id)) throw ConfigError(Where(kv.second, path) + ": tag " + std::to_string(id) + " used twice");
+      TagMount m{entity, 0.0, length / 2};
+      if (face == "back") m = {entity, M_PI, length / 2};
+      if (face == "left") m = {entity, M_PI / 2, width / 2};
+      if (face == "right") m = {entity, -M_PI / 2, width / 2};
+      catalog.Add(id, m);
+    }
+  }
+  return catalog;
+}
+
+Pose2 BodyPoseFromTag(const TagMount& mount, const Eigen::Vector2d& tag_xy, double tag_normal_yaw) {
+  const Eigen::Vector2d n(std::cos(tag_normal_yaw), std::sin(tag_normal_yaw));
+  const Eigen::Vector2d centre = tag_xy - n * mount.face_depth;
+  return Pose2{centre.x(), centre.y(), std::remainder(tag_normal_yaw - mount.face_angle, 2 * M_PI)};
+}
+
+GpsOdomLocalizer::GpsOdomLocalizer(double prior_yaw, double prior_weight, size_t window)
+    : prior_yaw_(prior_yaw), prior_weight_(prior_weight), window_(window), theta_(prior_yaw) {}
+
+void GpsOdomLocalizer::AddOdom(double, const Pose2& odom) { last_odom_ = odom; }
+
+void GpsOdomLocalizer::AddGps(double t, double x, double y) {
+  if (!last_odom_ || !std::isfinite(x) || !std::isfinite(y)) return;
+  pairs_.emplace_back(Eigen::Vector2d(last_odom_->x, last_odom_->y), Eigen::Vector2d(x, y));
+  while (pairs_.size() > window_) pairs_.pop_front();
+  last_fix_t_ = t;
+  Fit();
+}
+
+void GpsOdomLocalizer::Fit() {
+  Eigen::Vector2d mo = Eigen::Vector2d::Zero(), mg = Eigen::Vector2d::Zero();
+  for (const auto& [o, g] : pairs_) {
+    mo += o;
+    mg += g;
+  }
+  mo /= static_cast<double>(pairs_.size());
+  mg /= static_cast<double>(pairs_.size());
+  // Rotation maximising sum g_c . R o_c, plus the prior as a pseudo-pair of weight prior_weight_.
+  double sc = prior_weight_ * std::cos(prior_yaw_), ss = prior_weight_ * std::sin(prior_yaw_);
+  for (const auto& [o, g] : pairs_) {
+    const Eigen::Vector2d a = o - mo, b = g - mg;
+    sc += a.dot(b);
+    ss += a.x() * b.y() - a.y() * b.x();
+  }
+  theta_ = std::atan2(ss, sc);
+  const Eigen::Vector2d ro(std::cos(theta_) * mo.x() - std::sin(theta_) * mo.y(),
+                           std::sin(theta_) * mo.x() + std::cos(theta_) * mo.y());
+  t_ = mg - ro;
+  fitted_ = true;
+}
+
+std::optional<Pose2> GpsOdomLocalizer::Pose() const {
+  if (!fitted_ || !last_odom_) return std::nullopt;
+  const double c = std::cos(theta_), s = std::sin(theta_);
+  return Pose2{t_.x() + c * last_odom_->x - s * last_odom_->y,
+               t_.y() + s * last_odom_->x + c * last_odom_->y,
+               std::remainder(theta_ + last_odom_->theta, 2 * M_PI)};
+}
+
+double GpsOdomLocalizer::FixAge(double t) const {
+  return last_fix_t_ < 0 ? std::numeric_limits<double>::infinity() : t - last_fix_t_;
+}
+
+}  // namespace iq::exec

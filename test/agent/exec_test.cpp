@@ -1,0 +1,334 @@
+// Unit tests of the execution layer (iq_exec): motor schemas, Algorithm 3, Algorithm 7's
+// decisions on synthetic IQ values, the IQ measure from laser samples, MinIIS kernels of the
+// configured MS classes, marker geometry, GPS/odometry registration, and Algorithm 7 driving a
+// real CoalitionAgent of a single robot.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/core/config.hpp"
+#include "iq/exec/formation_control.hpp"
+#include "iq/exec/iq_execution.hpp"
+#include "iq/exec/localization.hpp"
+#include "iq/exec/motor_schemas.hpp"
+
+namespace iq::exec {
+namespace {
+
+const std::string kConfig = IQ_CONFIG_DIR;
+
+TEST(MotorSchemas, GotoRelativeTurnsTowardsGoalAndStopsThere) {
+  MotorSchemaParams p;
+  const Command ahead = GotoRelative({3.0, 0.0}, {}, 0.3, p);
+  EXPECT_NEAR(ahead.v, p.v_max, 1e-9);
+  EXPECT_NEAR(ahead.omega, 0.0, 1e-9);
+  const Command left = GotoRelative({0.5, 2.0}, {}, 0.3, p);
+  EXPECT_GT(left.omega, 0.5);
+  const Command behind = GotoRelative({-2.0, -0.1}, {}, 0.3, p);
+  EXPECT_EQ(behind.v, 0.0);  // turn on the spot first
+  EXPECT_LT(behind.omega, 0.0);
+  const Command there = GotoRelative({0.2, 0.1}, {}, 0.3, p);
+  EXPECT_EQ(there.v, 0.0);
+  EXPECT_EQ(there.omega, 0.0);
+}
+
+TEST(MotorSchemas, ObstacleOnTheWayIsAvoided) {
+  MotorSchemaParams p;
+  // A wall segment straight ahead, slightly to the right: the robot must veer left and slow down.
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -0.5; y <= 0.1; y += 0.05) wall.emplace_back(0.45, y);
+  const Command free = GotoRelative({4.0, 0.0}, {}, 0.3, p);
+  const Command blocked = GotoRelative({4.0, 0.0}, wall, 0.3, p);
+  EXPECT_GT(blocked.omega, 0.1);
+  EXPECT_LT(blocked.v, free.v);
+  // Points behind the robot do not matter.
+  std::vector<Eigen::Vector2d> behind{{-0.4, 0.0}, {-0.3, 0.1}};
+  const Command b = GotoRelative({4.0, 0.0}, behind, 0.3, p);
+  EXPECT_NEAR(b.v, free.v, 1e-9);
+}
+
+TEST(MotorSchemas, GotoGlobalUsesThePose) {
+  MotorSchemaParams p;
+  // Robot at (1, 1) facing +y; goal at (1, 4) is straight ahead.
+  const Command u = GotoGlobal(Pose2{1, 1, M_PI / 2}, {1.0, 4.0}, {}, 0.3, p);
+  EXPECT_NEAR(u.omega, 0.0, 1e-9);
+  EXPECT_GT(u.v, 0.0);
+  // Facing -y, the same goal is behind: turn.
+  const Command t = GotoGlobal(Pose2{1, 1, -M_PI / 2 + 0.1}, {1.0, 4.0}, {}, 0.3, p);
+  EXPECT_EQ(t.v, 0.0);
+  EXPECT_GT(std::abs(t.omega), 0.5);
+}
+
+TEST(MotorSchemas, MaintainFormationHoldsTheOffset) {
+  MotorSchemaParams p;
+  // Reference 1.5 m ahead, same heading; keep 1.2 m behind it: the desired spot is 0.3 m ahead.
+  const Command follow = MaintainFormation(Pose2{1.5, 0.0, 0.0}, {-1.2, 0.0}, {}, p);
+  EXPECT_GT(follow.v, 0.0);
+  EXPECT_NEAR(follow.omega, 0.0, 1e-9);
+  // Already in place: only the heading is aligned with the reference.
+  const Command hold = MaintainFormation(Pose2{1.2 * std::cos(0.3), 1.2 * std::sin(0.3), 0.3}, {-1.2, 0.0}, {}, p);
+  EXPECT_EQ(hold.v, 0.0);
+  EXPECT_GT(hold.omega, 0.0);
+  // Too close (desired spot behind): do not drive into the reference.
+  const Command close = MaintainFormation(Pose2{1.0, 0.0, 0.0}, {-1.2, 0.0}, {}, p);
+  EXPECT_EQ(close.v, 0.0);
+  // Reference at our position turned left by 90 deg: its right-hand side (0, -1) is our (1, 0).
+  const Command side = MaintainFormation(Pose2{0.0, 0.0, M_PI / 2}, {0.0, -1.0}, {}, p);
+  EXPECT_GT(side.v, 0.0);
+  EXPECT_NEAR(side.omega, 0.0, 1e-9);
+}
+
+TEST(MotorSchemas, PoseInverseAndComposition) {
+  const Pose2 a{1.0, -2.0, 0.7};
+  const Pose2 id = ComposePose(a, InversePose(a));
+  EXPECT_NEAR(id.x, 0.0, 1e-12);
+  EXPECT_NEAR(id.y, 0.0, 1e-12);
+  EXPECT_NEAR(id.theta, 0.0, 1e-12);
+  const Pose2 b{0.5, 0.5, -1.0};
+  const Pose2 ab = ComposePose(a, b);
+  const Pose2 back = ComposePose(InversePose(a), ab);
+  EXPECT_NEAR(back.x, b.x, 1e-12);
+  EXPECT_NEAR(back.y, b.y, 1e-12);
+  EXPECT_NEAR(back.theta, b.theta, 1e-12);
+}
+
+InformationInstance Fr(const std::string& a, const std::string& b) {
+  return ParseInstance("F_R(" + a + ", " + b + ")");
+}
+
+TEST(Algorithm3, BreadthFirstFromTheLeader) {
+  // L sees A (L's sensor), B sees A (B's sensor), C and D are linked only to each other, E tracks
+  // a moving target.
+  std::vector<ConstraintLink> c{
+      {Fr("A", "L"), "L", {"L", "A"}, false},
+      {Fr("A", "B"), "B", {"A", "B"}, false},
+      {Fr("D", "C"), "C", {"C", "D"}, false},
+      {ParseInstance("F_R(target1, E)"), "E", {"E"}, true},
+  };
+  const auto acts = MaintainConstraints("L", c, {}, [](const std::string& r, const InformationInstance&) {
+    return r == "B";
+  });
+  ASSERT_EQ(acts.size(), 4u);
+  EXPECT_EQ(acts[0].robot, "L");
+  EXPECT_FALSE(acts[0].ms_delta);
+  EXPECT_EQ(acts[1].robot, "A");
+  EXPECT_TRUE(acts[1].ms_delta);
+  EXPECT_EQ(acts[1].info_from, "L");  // A cannot retrieve F_R(A, L): L sends it
+  EXPECT_EQ(acts[1].linked_to, "L");
+  EXPECT_EQ(acts[2].robot, "B");
+  EXPECT_EQ(acts[2].linked_to, "A");
+  EXPECT_EQ(acts[2].info_from, "");  // B's own sensor
+  EXPECT_EQ(acts[3].robot, "E");     // R^N with a mobile non-robot referent
+  EXPECT_EQ(acts[3].linked_to, "");
+}
+
+TEST(Algorithm3, RobotsWithTheirOwnMsAreNotGivenMsDelta) {
+  std::vector<ConstraintLink> c{{Fr("A", "L"), "L", {"L", "A"}, false},
+                                {Fr("B", "A"), "A", {"A", "B"}, false}};
+  const auto acts = MaintainConstraints("L", c, {"A"}, nullptr);
+  // A runs its own MS, so it is not activated and the search does not continue through it.
+  ASSERT_EQ(acts.size(), 1u);
+  EXPECT_EQ(acts[0].robot, "L");
+}
+
+TEST(Algorithm3, LinkOfNamesTheSensorRobot) {
+  EntityCatalog e;
+  const auto own = LinkOf(Fr("r2", "local"), "r5", e);
+  EXPECT_EQ(own.sensor_robot, "r5");
+  EXPECT_EQ(own.robots, (std::set<std::string>{"r2", "r5"}));
+  EXPECT_EQ(own.info, Fr("r2", "r5"));
+  const auto goal = LinkOf(Fr("goal", "local"), "r5", e);
+  EXPECT_EQ(goal.robots, (std::set<std::string>{"r5"}));
+  EXPECT_FALSE(goal.mobile_non_robot);
+  const auto remote = LinkOf(Fr("r1", "r3"), "r5", e);
+  EXPECT_EQ(remote.sensor_robot, "r3");
+}
+
+ConstraintQuality Q(double q, bool local) {
+  ConstraintQuality c;
+  c.info = Fr("r2", "local");
+  c.local_sensor = local;
+  c.quality = q;
+  if (local) c.target_local = Eigen::Vector2d(1.0, 0.0);
+  return c;
+}
+
+TEST(Algorithm7, DecisionFollowsTheThresholds) {
+  EXPECT_EQ(DecideAlg7({}, 0.3, 0.05).action, Alg7Action::kExecuteMs);
+  EXPECT_EQ(DecideAlg7({Q(0.8, true), Q(0.31, false)}, 0.3, 0.05).action, Alg7Action::kExecuteMs);
+  auto d = DecideAlg7({Q(0.8, false), Q(0.2, true)}, 0.3, 0.05);
+  EXPECT_EQ(d.action, Alg7Action::kImproveIq);
+  EXPECT_EQ(d.constraint, 1);
+  EXPECT_EQ(DecideAlg7({Q(0.2, false)}, 0.3, 0.05).action, Alg7Action::kRequestImprove);
+  // Below rho2 anywhere relaxes, whatever else is good.
+  d = DecideAlg7({Q(0.9, true), Q(0.04, false), Q(0.2, true)}, 0.3, 0.05);
+  EXPECT_EQ(d.action, Alg7Action::kRelax);
+  EXPECT_EQ(d.constraint, 1);
+  // Information gone (quality 0) relaxes.
+  EXPECT_EQ(DecideAlg7({Q(0.0, true)}, 0.3, 0.05).action, Alg7Action::kRelax);
+  // Exactly rho1 is good enough; exactly rho2 is not a relaxation.
+  EXPECT_EQ(DecideAlg7({Q(0.3, true)}, 0.3, 0.05).action, Alg7Action::kExecuteMs);
+  EXPECT_EQ(DecideAlg7({Q(0.05, true)}, 0.3, 0.05).action, Alg7Action::kImproveIq);
+}
+
+TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {
+  SensorModel m;
+  m.max_range = 4.0;
+  m.max_angle = M_PI / 6;
+  LineOfSightRisk risk;
+  std::mt19937_64 rng(3);
+  const Eigen::Vector2d target(2.0, 0.0);
+  const double clear = MeasureRelativeIq(m, target, {{2.0, 0.05}, {1.0, 2.5}}, risk, 8, rng);
+  const double blocked = MeasureRelativeIq(m, target, {{2.0, 0.05}, {1.0, 0.05}, {1.1, -0.05}}, risk, 8, rng);
+  EXPECT_GT(clear, 0.3);
+  EXPECT_LT(blocked, 0.5 * clear);
+  // Outside the field of view the measure is 0.
+  EXPECT_EQ(MeasureRelativeIq(m, {1.0, 2.0}, {}, risk, 8, rng), 0.0);
+}
+
+RobotCapabilities LoadKind(const std::string& kind) {
+  const std::string path = kConfig + "/robots/" + kind + ".yaml";
+  const YAML::Node root = ReadYamlFile(path);
+  const TypeRegistry types = LoadTypes(ReadYamlFile(kConfig + "/types/navigation.yaml"), "types");
+  return LoadRobot(root["robot"], types, path, kConfig + "/robots");
+}
+
+TEST(MinIis, KernelsOfTheConfiguredMsClasses) {
+  const RobotCapabilities f = LoadKind("follower");
+  // goto-relative: the MinIIS of its two MSs reduces to the relative position of the goal.
+  const Iis rel = RequiredInformation(f, "goto-relative");
+  EXPECT_NE(std::find(rel.begin(), rel.end(), ParseInstance("F_A(local)")), rel.end()) << ToString(rel);
+  bool has_goal_relative = false;
+  for (const auto& i : rel) has_goal_relative |= (i == Fr("goal", "local") || i == Fr("local", "goal"));
+  EXPECT_TRUE(has_goal_relative) << ToString(rel);
+  // maintain-formation: the placeholder becomes the reference robot.
+  const Iis form = RequiredInformation(f, "maintain-formation", "r1");
+  bool names_r1 = false;
+  for (const auto& i : form) {
+    for (const auto& r : i.referents) names_r1 |= r.name == "r1";
+    for (const auto& r : i.referents) EXPECT_NE(r.name, "leader");
+  }
+  EXPECT_TRUE(names_r1) << ToString(form);
+  EXPECT_THROW(RequiredInformation(f, "push-box"), std::invalid_argument);
+  std::cout << "goto-global: " << ToString(RequiredInformation(f, "goto-global"))
+            << "\ngoto-relative: " << ToString(rel) << "\nmaintain-formation: " << ToString(form) << "\n";
+}
+
+TEST(Markers, BodyPoseFromAnyFace) {
+  const MarkerCatalog cat = LoadMarkers(kConfig + "/robots/markers.yaml");
+  ASSERT_NE(cat.Find(4), nullptr);
+  EXPECT_EQ(cat.Find(4)->entity, "r2");
+  // r2 at (2, 1) facing us (yaw pi): we see its front tag at (2 - 0.22, 1) with normal pi.
+  Pose2 p = BodyPoseFromTag(*cat.Find(4), {1.78, 1.0}, M_PI);
+  EXPECT_NEAR(p.x, 2.0, 1e-9);
+  EXPECT_NEAR(p.y, 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(p.theta), M_PI, 1e-9);
+  // r2 at (2, 1) facing +y: we see its right face (normal -y points to... ) from below? We
+  // see its right tag when standing to its right: tag at (2, 1 - 0.19), normal -pi/2.
+  p = BodyPoseFromTag(*cat.Find(7), {2.0, 0.81}, -M_PI / 2);
+  EXPECT_NEAR(p.x, 2.0, 1e-9);
+  EXPECT_NEAR(p.y, 1.0, 1e-9);
+  EXPECT_NEAR(p.theta, 0.0, 1e-9);
+  EXPECT_EQ(cat.Find(999), nullptr);
+}
+
+TEST(Markers, BadFileNamesLine) {
+  const std::string path = ::testing::TempDir() + "/bad_markers.yaml";
+  std::ofstream(path) << "bodies:\n  - {entity: r1, size: [0.4], tags: {front: 0}}\n";
+  try {
+    LoadMarkers(path);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_markers.yaml:2"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Localization, HeadingFromTheTrack) {
+  // Start at (1, 2) with heading 0.5 rad; the prior says 0 (a wrong start heading).
+  const double yaw0 = 0.5;
+  GpsOdomLocalizer loc(0.0, 0.05);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  loc.AddOdom(0.0, Pose2{0, 0, 0});
+  loc.AddGps(0.0, 1.0 + noise(rng), 2.0 + noise(rng));
+  ASSERT_TRUE(loc.Pose());
+  EXPECT_NEAR(loc.Pose()->theta, 0.0, 1e-9);  // not moved yet: the prior
+  for (int i = 1; i <= 60; ++i) {
+    const double s = 0.05 * i;  // 3 m straight
+    loc.AddOdom(i * 0.2, Pose2{s, 0, 0});
+    loc.AddGps(i * 0.2, 1.0 + s * std::cos(yaw0) + noise(rng), 2.0 + s * std::sin(yaw0) + noise(rng));
+  }
+  const Pose2 p = *loc.Pose();
+  EXPECT_NEAR(p.theta, yaw0, 0.1);
+  EXPECT_NEAR(p.x, 1.0 + 3.0 * std::cos(yaw0), 0.15);
+  EXPECT_NEAR(p.y, 2.0 + 3.0 * std::sin(yaw0), 0.15);
+}
+
+/// Drops what it is given: one robot alone needs no network.
+class NoNetwork : public agent::Transport {
+ public:
+  void Send(const agent::InfoMessage&) override { ++sent; }
+  void Send(const agent::RequestMessage&) override { ++sent; }
+  void Send(const agent::SetupMessage&) override { ++sent; }
+  void Send(const agent::HeartbeatMessage&) override { ++sent; }
+  int sent{0};
+};
+
+agent::SensedValue Sensed(const std::string& info, const std::string& sensor,
+                          std::vector<double> payload, double q = 1.0) {
+  return agent::SensedValue{ParseInstance(info), sensor, std::move(payload), q};
+}
+
+TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
+  RobotCapabilities r = LoadKind("leader");
+  r.id = "r1";
+  EntityCatalog e;
+  NoNetwork net;
+  agent::AgentConfig ac;
+  ac.robot_id = "r1";
+  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  MsTask task;
+  task.task_id = "t1";
+  task.ms_class = "goto-global";
+  task.goal = {5.0, 0.0};
+  ExecutionParams params;
+  IqExecutor ex(ag, r, e, task, params);
+  double t = 0.0;
+  auto sensing = [&](bool gps) {
+    Perception p;
+    p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
+    p.sensed.push_back(Sensed("F_G(goal)", "task_goal", {5.0, 0.0, 0.0}));
+    if (gps) p.sensed.push_back(Sensed("F_G(local)", "gps", {0.0, 0.0, 0.0}));
+    return p;
+  };
+  ag.UpdateSensed(sensing(true).sensed, t);
+  ex.Start(t);
+  ExecutionStep s;
+  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) {
+    t += 0.05;
+    const auto p = sensing(true);
+    ag.UpdateSensed(p.sensed, t);
+    ag.Step(t);
+    s = ex.Step(t, p);
+  }
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  EXPECT_GT(s.command.v, 0.0);
+  EXPECT_NEAR(s.goal_distance, 5.0, 1e-6);
+  EXPECT_EQ(ex.relaxations(), 0);
+  // The GPS stops: the information disappears, Algorithm 7 relaxes.
+  for (int i = 0; i < 80 && ex.relaxations() == 0; ++i) {
+    t += 0.05;
+    const auto p = sensing(false);
+    ag.UpdateSensed(p.sensed, t);
+    ag.Step(t);
+    s = ex.Step(t, p);
+  }
+  EXPECT_GE(ex.relaxations(), 1);
+}
+
+}  // namespace
+}  // namespace iq::exec
