@@ -34,3 +34,7 @@ if(IQ_BUILD_SIMULATION)
   add_subdirectory(exec)
   add_subdirectory(node)
 endif()
+
+add_executable(agent_bench tools/agent_bench.cpp)
+target_link_libraries(agent_bench PRIVATE iq_agent CLI11::CLI11 iq_warnings)
+target_compile_definitions(agent_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

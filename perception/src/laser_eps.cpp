@@ -1,6 +1,9 @@
 #include "iq/perception/laser_eps.h"
 
 #include <cmath>
+#include <random>
+
+#include "iq/core/iq_measure.hpp"
 
 namespace iq::perception {
 
@@ -22,8 +25,8 @@ LaserPerception LaserEps::Process(const std::vector<Eigen::Vector3d>& points) co
   const int k = std::max<int>(static_cast<int>(out.clusters.size()),
                               static_cast<int>(std::ceil(surface / config_.sample_granularity)));
   std::vector<int> label;
-  const auto centroids =
-      KMeans(planar, std::max(1, k), config_.kmeans_iterations, config_.seed, &label);
+  std::mt19937_64 rng(config_.seed);
+  const auto centroids = KMeans(planar, std::max(1, k), config_.kmeans_iterations, rng, &label);
   out.samples.resize(centroids.size());
   for (size_t c = 0; c < centroids.size(); ++c) out.samples[c].position = centroids[c];
   for (int l : label) ++out.samples[l].weight;

@@ -1,6 +1,8 @@
 // Both EPSs on rendered frames and cast scans of worlds whose ground truth is known.
 #include <gtest/gtest.h>
 
+#include "iq/core/iq_measure.hpp"
+
 #include <cmath>
 
 #include "iq/perception/fiducial_eps.h"
@@ -178,13 +180,14 @@ TEST(LaserEpsTest, KMeansSeparatesBlobsAndIsDeterministic) {
   for (int i = 0; i < 50; ++i) pts.emplace_back(-2 + n(rng), 0.5 + n(rng));
   for (int i = 0; i < 50; ++i) pts.emplace_back(0 + n(rng), -3 + n(rng));
   std::vector<int> label;
-  auto c = perception::KMeans(pts, 3, 50, 4, &label);
+  std::mt19937_64 seed_a(4), seed_b(4), seed_c(4);
+  auto c = iq::KMeans(pts, 3, 50, seed_a, &label);
   ASSERT_EQ(c.size(), 3u);
   std::sort(c.begin(), c.end(), [](auto& a, auto& b) { return a.x() < b.x(); });
   EXPECT_NEAR((c[0] - Eigen::Vector2d(-2, 0.5)).norm(), 0, 0.05);
   EXPECT_NEAR((c[1] - Eigen::Vector2d(0, -3)).norm(), 0, 0.05);
   EXPECT_NEAR((c[2] - Eigen::Vector2d(1, 1)).norm(), 0, 0.05);
-  EXPECT_EQ(perception::KMeans(pts, 3, 50, 4), perception::KMeans(pts, 3, 50, 4));
+  EXPECT_EQ(iq::KMeans(pts, 3, 50, seed_b), iq::KMeans(pts, 3, 50, seed_c));
 }
 
 }  // namespace

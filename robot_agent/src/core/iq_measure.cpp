@@ -56,19 +56,23 @@ double UncertaintyDensity(const SensorModel& m, const Polar& reading, const Pola
   return Gaussian2(m)(reading, truth);
 }
 
-EnvironmentSamples SampleEnvironment(const std::vector<Eigen::Vector2d>& points,
-                                     const EnvironmentSampling& params, std::mt19937_64& rng) {
-  EnvironmentSamples out;
-  if (points.empty()) return out;
-  const int k = std::max(1, std::min<int>(params.clusters, static_cast<int>(points.size())));
-  // k-means++ seeding.
+std::vector<Eigen::Vector2d> KMeans(const std::vector<Eigen::Vector2d>& points, int k_wanted,
+                                    int max_iterations, std::mt19937_64& rng,
+                                    std::vector<int>* labels) {
+  std::vector<Eigen::Vector2d> centroids;
+  if (points.empty()) {
+    if (labels) labels->clear();
+    return centroids;
+  }
+  const int k = std::max(1, std::min<int>(k_wanted, static_cast<int>(points.size())));
+  // k-means++ seeding: each next centre drawn with probability proportional to D(x)^2.
   std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
-  out.centroids.push_back(points[pick(rng)]);
+  centroids.push_back(points[pick(rng)]);
   std::vector<double> d2(points.size(), std::numeric_limits<double>::max());
-  while (static_cast<int>(out.centroids.size()) < k) {
+  while (static_cast<int>(centroids.size()) < k) {
     double total = 0;
     for (size_t i = 0; i < points.size(); ++i) {
-      d2[i] = std::min(d2[i], (points[i] - out.centroids.back()).squaredNorm());
+      d2[i] = std::min(d2[i], (points[i] - centroids.back()).squaredNorm());
       total += d2[i];
     }
     if (total <= 0) break;
@@ -79,28 +83,37 @@ EnvironmentSamples SampleEnvironment(const std::vector<Eigen::Vector2d>& points,
       acc += d2[i];
       if (acc >= r) { chosen = i; break; }
     }
-    out.centroids.push_back(points[chosen]);
+    centroids.push_back(points[chosen]);
   }
-  // Lloyd iterations.
-  std::vector<int> label(points.size(), 0);
-  for (int it = 0; it < params.max_iterations; ++it) {
+  std::vector<int> label(points.size(), -1);
+  for (int it = 0; it < max_iterations; ++it) {
     bool changed = false;
     for (size_t i = 0; i < points.size(); ++i) {
       int best = 0;
       double bd = std::numeric_limits<double>::max();
-      for (size_t c = 0; c < out.centroids.size(); ++c) {
-        const double d = (points[i] - out.centroids[c]).squaredNorm();
+      for (size_t c = 0; c < centroids.size(); ++c) {
+        const double d = (points[i] - centroids[c]).squaredNorm();
         if (d < bd) { bd = d; best = static_cast<int>(c); }
       }
       if (label[i] != best) { label[i] = best; changed = true; }
     }
-    std::vector<Eigen::Vector2d> sum(out.centroids.size(), Eigen::Vector2d::Zero());
-    std::vector<int> n(out.centroids.size(), 0);
+    std::vector<Eigen::Vector2d> sum(centroids.size(), Eigen::Vector2d::Zero());
+    std::vector<int> n(centroids.size(), 0);
     for (size_t i = 0; i < points.size(); ++i) { sum[label[i]] += points[i]; ++n[label[i]]; }
-    for (size_t c = 0; c < out.centroids.size(); ++c)
-      if (n[c] > 0) out.centroids[c] = sum[c] / n[c];
-    if (!changed && it > 0) break;
+    for (size_t c = 0; c < centroids.size(); ++c)
+      if (n[c] > 0) centroids[c] = sum[c] / n[c];
+    if (!changed) break;
   }
+  if (labels) *labels = std::move(label);
+  return centroids;
+}
+
+EnvironmentSamples SampleEnvironment(const std::vector<Eigen::Vector2d>& points,
+                                     const EnvironmentSampling& params, std::mt19937_64& rng) {
+  EnvironmentSamples out;
+  if (points.empty()) return out;
+  std::vector<int> label;
+  out.centroids = KMeans(points, params.clusters, params.max_iterations, rng, &label);
   // Samples at the chosen granularity, cluster by cluster.
   for (size_t c = 0; c < out.centroids.size(); ++c) {
     std::vector<Eigen::Vector2d> kept;

@@ -280,85 +280,91 @@ std::string SolutionSpace::LeafLabel(int node) const {
   }
 }
 
-std::string CanonicalLeafKey(std::vector<InformationInstance> instances,
-                             const std::vector<std::string>& prefixes) {
-  // Renders the set with variables renamed by `rename`, sorted and de-duplicated.
-  auto render = [&](const std::map<std::string, std::string>& rename) {
-    std::vector<std::string> items;
-    items.reserve(instances.size());
-    for (size_t i = 0; i < instances.size(); ++i) {
-      std::string s = prefixes[i] + instances[i].type + "(";
-      for (const auto& r : instances[i].referents)
-        s += (r.instantiated ? r.name : "?" + rename.at(r.name)) + ",";
-      items.push_back(s + ")");
-    }
-    std::sort(items.begin(), items.end());
-    items.erase(std::unique(items.begin(), items.end()), items.end());
-    std::string key;
-    for (const auto& s : items) key += s + ";";
-    return key;
-  };
-  // Fast path: order leaves by their text with every variable masked; when those masked texts
-  // are pairwise distinct, naming variables in order of first appearance is canonical.
-  std::vector<std::pair<std::string, size_t>> masked;
-  for (size_t i = 0; i < instances.size(); ++i) {
-    std::string s = prefixes[i] + instances[i].type + "(";
-    for (const auto& r : instances[i].referents) s += (r.instantiated ? r.name : "?") + ",";
-    masked.emplace_back(s, i);
-  }
-  std::sort(masked.begin(), masked.end());
-  masked.erase(std::unique(masked.begin(), masked.end(),
-                           [&](const auto& a, const auto& b) {
-                             return a.first == b.first &&
-                                    instances[a.second] == instances[b.second];
-                           }),
-               masked.end());
-  bool ties = false;
-  for (size_t i = 1; i < masked.size(); ++i)
-    if (masked[i].first == masked[i - 1].first) ties = true;
+namespace {
+
+/// A leaf reduced to what its canonical key depends on: the rank of its text with variables
+/// masked, and its variables slot by slot.
+struct CodedLeaf {
+  int masked_rank{0};
   std::vector<std::string> vars;
-  for (const auto& m : masked)
-    for (const auto& r : instances[m.second].referents)
-      if (!r.instantiated && std::find(vars.begin(), vars.end(), r.name) == vars.end())
-        vars.push_back(r.name);
-  std::map<std::string, std::string> rename;
-  if (!ties) {
-    for (size_t i = 0; i < vars.size(); ++i) rename[vars[i]] = std::to_string(i);
-    return render(rename);
-  }
-  // Ties: a variable's signature is where it occurs (masked leaf text and position). Renamings
-  // that preserve the key can only permute variables of equal signature, so order variables by
-  // signature and try the permutations inside each group of equal signatures only.
-  std::map<std::string, std::vector<std::string>> signature;
-  for (const auto& m : masked) {
-    const auto& refs = instances[m.second].referents;
-    for (size_t k = 0; k < refs.size(); ++k)
-      if (!refs[k].instantiated) signature[refs[k].name].push_back(m.first + "#" + std::to_string(k));
-  }
-  for (auto& kv : signature) std::sort(kv.second.begin(), kv.second.end());
-  std::stable_sort(vars.begin(), vars.end(), [&](const std::string& a, const std::string& b) {
-    return signature[a] < signature[b];
-  });
-  std::vector<std::pair<size_t, size_t>> groups;  // [begin, end) of equal signatures
-  for (size_t i = 0; i < vars.size();) {
-    size_t j = i + 1;
-    while (j < vars.size() && signature[vars[j]] == signature[vars[i]]) ++j;
-    groups.emplace_back(i, j);
-    i = j;
+};
+
+/// The canonical key of a set of leaves under renaming of variables: the smallest sorted,
+/// de-duplicated list of (masked rank, variable numbers) over the renamings that can matter.
+/// Variables are first split into classes by colour refinement (where they occur, and with which
+/// classes), so only permutations inside a class are tried (at most 5040 renamings).
+std::string CanonicalKeyOf(const std::vector<CodedLeaf>& leaves) {
+  std::vector<std::string> vars;
+  std::vector<std::pair<int, size_t>> by_mask;
+  for (size_t i = 0; i < leaves.size(); ++i) by_mask.emplace_back(leaves[i].masked_rank, i);
+  std::sort(by_mask.begin(), by_mask.end());
+  for (const auto& bm : by_mask)
+    for (const auto& v : leaves[bm.second].vars)
+      if (std::find(vars.begin(), vars.end(), v) == vars.end()) vars.push_back(v);
+  auto var_index = [&](const std::string& v) {
+    return static_cast<int>(std::find(vars.begin(), vars.end(), v) - vars.begin());
+  };
+  std::vector<int> cls(vars.size(), 0);
+  for (size_t round = 0; round <= vars.size(); ++round) {
+    std::vector<std::vector<int>> sig(vars.size());
+    for (size_t v = 0; v < vars.size(); ++v) sig[v].push_back(cls[v]);
+    for (const auto& leaf : leaves) {
+      for (size_t slot = 0; slot < leaf.vars.size(); ++slot) {
+        auto& s = sig[var_index(leaf.vars[slot])];
+        s.push_back(-1);
+        s.push_back(leaf.masked_rank);
+        s.push_back(static_cast<int>(slot));
+        for (const auto& other : leaf.vars) s.push_back(cls[var_index(other)]);
+      }
+    }
+    for (auto& s : sig) std::sort(s.begin() + 1, s.end());
+    std::vector<std::vector<int>> uniq = sig;
+    std::sort(uniq.begin(), uniq.end());
+    uniq.erase(std::unique(uniq.begin(), uniq.end()), uniq.end());
+    std::vector<int> next(vars.size());
+    for (size_t v = 0; v < vars.size(); ++v)
+      next[v] = static_cast<int>(std::lower_bound(uniq.begin(), uniq.end(), sig[v]) - uniq.begin());
+    const bool stable = std::set<int>(next.begin(), next.end()).size() ==
+                        std::set<int>(cls.begin(), cls.end()).size();
+    cls = std::move(next);
+    if (stable) break;
   }
   std::vector<int> perm(vars.size());
   std::iota(perm.begin(), perm.end(), 0);
-  std::string best;
-  bool first = true;
-  size_t budget = 5040;  // beyond this many renamings, keep the best found (still a fine key)
+  std::stable_sort(perm.begin(), perm.end(), [&](int a, int b) { return cls[a] < cls[b]; });
+  std::vector<std::pair<size_t, size_t>> groups;
+  for (size_t i = 0; i < perm.size();) {
+    size_t j = i + 1;
+    while (j < perm.size() && cls[perm[j]] == cls[perm[i]]) ++j;
+    groups.emplace_back(i, j);
+    i = j;
+  }
+  std::vector<int> name_of(vars.size());
+  auto render = [&]() {
+    std::vector<std::vector<int>> items;
+    for (const auto& leaf : leaves) {
+      std::vector<int> item{leaf.masked_rank};
+      for (const auto& v : leaf.vars) item.push_back(name_of[var_index(v)]);
+      items.push_back(std::move(item));
+    }
+    std::sort(items.begin(), items.end());
+    items.erase(std::unique(items.begin(), items.end()), items.end());
+    std::vector<int> flat;
+    for (const auto& it : items) {
+      flat.push_back(-1);
+      flat.insert(flat.end(), it.begin(), it.end());
+    }
+    return flat;
+  };
+  std::vector<int> best;
+  size_t budget = 5040;
   std::function<void(size_t)> rec = [&](size_t g) {
     if (budget == 0) return;
     if (g == groups.size()) {
       --budget;
-      for (size_t i = 0; i < vars.size(); ++i) rename[vars[i]] = std::to_string(perm[i]);
-      std::string key = render(rename);
-      if (first || key < best) best = std::move(key);
-      first = false;
+      for (size_t i = 0; i < perm.size(); ++i) name_of[perm[i]] = static_cast<int>(i);
+      std::vector<int> key = render();
+      if (best.empty() || key < best) best = std::move(key);
       return;
     }
     auto b = perm.begin() + groups[g].first, e = perm.begin() + groups[g].second;
@@ -367,7 +373,50 @@ std::string CanonicalLeafKey(std::vector<InformationInstance> instances,
     while (std::next_permutation(b, e) && budget > 0);
   };
   rec(0);
-  return best;
+  std::string key;
+  for (int x : best) {
+    if (x == -1) {
+      key += ';';
+    } else {
+      key += std::to_string(x);
+      key += ',';
+    }
+  }
+  return key;
+}
+
+/// Text of an instance with its variables masked, behind `prefix`.
+std::string MaskedText(const std::string& prefix, const InformationInstance& x) {
+  std::string m = prefix + x.type + "(";
+  for (const auto& r : x.referents) m += (r.instantiated ? r.name : "?") + ",";
+  return m + ")";
+}
+
+std::vector<std::string> VarsOf(const InformationInstance& x) {
+  std::vector<std::string> v;
+  for (const auto& r : x.referents)
+    if (!r.instantiated) v.push_back(r.name);
+  return v;
+}
+
+}  // namespace
+
+std::string CanonicalLeafKey(std::vector<InformationInstance> instances,
+                             const std::vector<std::string>& prefixes) {
+  std::vector<std::string> masked;
+  for (size_t i = 0; i < instances.size(); ++i) masked.push_back(MaskedText(prefixes[i], instances[i]));
+  std::vector<std::string> sorted = masked;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<CodedLeaf> leaves;
+  for (size_t i = 0; i < instances.size(); ++i)
+    leaves.push_back(CodedLeaf{static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), masked[i]) -
+                                                sorted.begin()),
+                               VarsOf(instances[i])});
+  // The ranks stand for the masked texts; spell them out so keys compare across calls.
+  std::string key = CanonicalKeyOf(leaves);
+  std::string out;
+  for (const auto& s : sorted) out += s + "|";
+  return out + key;
 }
 
 std::vector<PotentialSolution> SolutionSpace::PotentialSolutions(size_t limit, bool leaf_keys) const {
@@ -401,143 +450,40 @@ std::vector<PotentialSolution> SolutionSpace::PotentialSolutions(size_t limit, b
     }
     return acc;
   };
-  // Per leaf node, computed once: an id of its text with variables masked, and its variables.
-  struct LeafCode {
-    int masked{-1};
-    std::vector<std::string> vars;  // variable at each variable slot, in order
-  };
-  std::vector<LeafCode> code(nodes_.size());
-  std::map<std::string, int> masked_ids;
-  std::vector<std::string> masked_text;
-  for (size_t n = 0; n < nodes_.size(); ++n) {
-    const auto k = nodes_[n].kind;
-    if (k != SchemaKind::kEsEps && k != SchemaKind::kCs && k != SchemaKind::kAPriori) continue;
-    // Distinct potential solutions are those "requiring the same set of information instances"
-    // (Sec. 7.1.1): the key is the set of leaf instances, whatever their sources.
-    std::string m = nodes_[n].output.type + "(";
-    for (const auto& r : nodes_[n].output.referents) {
-      m += (r.instantiated ? r.name : "?") + ",";
-      if (!r.instantiated) code[n].vars.push_back(r.name);
-    }
-    m += ")";
-    auto it = masked_ids.emplace(m, static_cast<int>(masked_text.size())).first;
-    if (it->second == static_cast<int>(masked_text.size())) masked_text.push_back(m);
-    code[n].masked = it->second;
-  }
-  // Masked ids in text order, so keys sort like the text they stand for.
-  std::vector<int> rank(masked_text.size());
+  // Per leaf node, computed once: the rank of its text with variables masked, and its
+  // variables. Distinct potential solutions are those "requiring the same set of information
+  // instances" (Sec. 7.1.1): the key is the set of leaf instances, whatever their sources.
+  std::vector<int> masked_rank(nodes_.size(), -1);
+  std::vector<CodedLeaf> coded(nodes_.size());
   {
-    std::vector<int> order(masked_text.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return masked_text[a] < masked_text[b]; });
-    for (size_t i = 0; i < order.size(); ++i) rank[order[i]] = static_cast<int>(i);
+    std::vector<std::string> masked(nodes_.size());
+    std::vector<std::string> texts;
+    for (size_t n = 0; n < nodes_.size(); ++n) {
+      const auto k = nodes_[n].kind;
+      if (k != SchemaKind::kEsEps && k != SchemaKind::kCs && k != SchemaKind::kAPriori) continue;
+      masked[n] = MaskedText("", nodes_[n].output);
+      texts.push_back(masked[n]);
+    }
+    std::sort(texts.begin(), texts.end());
+    texts.erase(std::unique(texts.begin(), texts.end()), texts.end());
+    for (size_t n = 0; n < nodes_.size(); ++n) {
+      if (masked[n].empty()) continue;
+      masked_rank[n] = static_cast<int>(std::lower_bound(texts.begin(), texts.end(), masked[n]) - texts.begin());
+      coded[n] = CodedLeaf{masked_rank[n], VarsOf(nodes_[n].output)};
+    }
   }
-  // Canonical key of a leaf set under renaming of variables, as integers: each leaf is
-  // (rank of masked text, variable numbers...); the key is the smallest sorted, de-duplicated
-  // list over the renamings that can matter (see CanonicalLeafKey for the same on text).
-  auto fast_key = [&](const std::vector<int>& leaves) {
-    std::vector<std::string> vars;
-    std::vector<std::pair<int, size_t>> by_mask;  // (rank, index into leaves)
-    for (size_t i = 0; i < leaves.size(); ++i) by_mask.emplace_back(rank[code[leaves[i]].masked], i);
-    std::sort(by_mask.begin(), by_mask.end());
-    for (const auto& bm : by_mask)
-      for (const auto& v : code[leaves[bm.second]].vars)
-        if (std::find(vars.begin(), vars.end(), v) == vars.end()) vars.push_back(v);
-    // Refine variable classes by where they occur (colour refinement) until stable.
-    std::vector<int> cls(vars.size(), 0);
-    auto var_index = [&](const std::string& v) {
-      return static_cast<int>(std::find(vars.begin(), vars.end(), v) - vars.begin());
-    };
-    for (size_t round = 0; round <= vars.size(); ++round) {
-      std::vector<std::vector<int>> sig(vars.size());
-      for (size_t v = 0; v < vars.size(); ++v) sig[v].push_back(cls[v]);
-      for (int leaf : leaves) {
-        const auto& lv = code[leaf].vars;
-        for (size_t slot = 0; slot < lv.size(); ++slot) {
-          std::vector<int> occ{rank[code[leaf].masked], static_cast<int>(slot)};
-          for (const auto& other : lv) occ.push_back(cls[var_index(other)]);
-          auto& s = sig[var_index(lv[slot])];
-          s.push_back(-1);
-          s.insert(s.end(), occ.begin(), occ.end());
-        }
-      }
-      for (auto& s : sig) std::sort(s.begin() + 1, s.end());
-      std::vector<std::vector<int>> uniq = sig;
-      std::sort(uniq.begin(), uniq.end());
-      uniq.erase(std::unique(uniq.begin(), uniq.end()), uniq.end());
-      std::vector<int> next(vars.size());
-      for (size_t v = 0; v < vars.size(); ++v)
-        next[v] = static_cast<int>(std::lower_bound(uniq.begin(), uniq.end(), sig[v]) - uniq.begin());
-      const bool stable = std::set<int>(next.begin(), next.end()).size() ==
-                          std::set<int>(cls.begin(), cls.end()).size();
-      cls = std::move(next);
-      if (stable) break;
-    }
-    std::vector<int> order(vars.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cls[a] < cls[b]; });
-    std::vector<std::pair<size_t, size_t>> groups;
-    for (size_t i = 0; i < order.size();) {
-      size_t j = i + 1;
-      while (j < order.size() && cls[order[j]] == cls[order[i]]) ++j;
-      groups.emplace_back(i, j);
-      i = j;
-    }
-    std::vector<int> name_of(vars.size());  // canonical number of each variable
-    std::vector<int> best;
-    size_t budget = 5040;
-    auto render = [&]() {
-      std::vector<std::vector<int>> items;
-      for (int leaf : leaves) {
-        std::vector<int> item{rank[code[leaf].masked]};
-        for (const auto& v : code[leaf].vars) item.push_back(name_of[var_index(v)]);
-        items.push_back(std::move(item));
-      }
-      std::sort(items.begin(), items.end());
-      items.erase(std::unique(items.begin(), items.end()), items.end());
-      std::vector<int> flat;
-      for (const auto& it : items) {
-        flat.push_back(-1);
-        flat.insert(flat.end(), it.begin(), it.end());
-      }
-      return flat;
-    };
-    std::vector<int> perm(order.begin(), order.end());
-    std::function<void(size_t)> rec = [&](size_t g) {
-      if (budget == 0) return;
-      if (g == groups.size()) {
-        --budget;
-        for (size_t i = 0; i < perm.size(); ++i) name_of[perm[i]] = static_cast<int>(i);
-        std::vector<int> key = render();
-        if (best.empty() || key < best) best = std::move(key);
-        return;
-      }
-      auto b = perm.begin() + groups[g].first, e = perm.begin() + groups[g].second;
-      std::sort(b, e);
-      do rec(g + 1);
-      while (std::next_permutation(b, e) && budget > 0);
-    };
-    rec(0);
-    if (best.empty()) best = render();
-    std::string key;
-    for (int x : best) {
-      if (x == -1) {
-        key += ';';
-      } else {
-        key += std::to_string(x);
-        key += ',';
-      }
-    }
-    return key;
-  };
   std::vector<PotentialSolution> out;
   for (auto& p : of_node(root_)) {
     PotentialSolution s;
     s.nodes = std::move(p.nodes);
     s.cost = p.cost;
     for (int n : s.nodes)
-      if (code[n].masked >= 0) s.leaves.push_back(n);
-    if (leaf_keys) s.leaf_key = fast_key(s.leaves);
+      if (masked_rank[n] >= 0) s.leaves.push_back(n);
+    if (leaf_keys) {
+      std::vector<CodedLeaf> leaves;
+      for (int n : s.leaves) leaves.push_back(coded[n]);
+      s.leaf_key = CanonicalKeyOf(leaves);
+    }
     out.push_back(std::move(s));
   }
   std::stable_sort(out.begin(), out.end(), [](const PotentialSolution& a,

@@ -26,7 +26,7 @@ struct LaserEpsConfig {
   /// surface (4.1.2: "a granularity (i.e., density of particles) is then chosen").
   double sample_granularity{0.3};
   int kmeans_iterations{30};
-  unsigned seed{1};  ///< seeds k-means++ initialisation
+  unsigned seed{1};  ///< seeds k-means++ initialisation (iq::KMeans of the reasoning core)
 };
 
 /// One object segmented from the cloud (laser frame, planar).
@@ -57,13 +57,6 @@ struct LaserPerception {
 /// Cost: O(n log n).
 std::vector<LaserCluster> ExtractClusters(const std::vector<Eigen::Vector3d>& points,
                                           const LaserEpsConfig& config);
-
-/// k-means (Lloyd's algorithm with k-means++ seeding from a local engine seeded with `seed`)
-/// of planar points into k clusters. Returns centroids and, in `assignment` if not null, each
-/// point's cluster. Cost: O(iterations * n * k).
-std::vector<Eigen::Vector2d> KMeans(const std::vector<Eigen::Vector2d>& points, int k,
-                                    int iterations, unsigned seed,
-                                    std::vector<int>* assignment = nullptr);
 
 /// The laser EPS.
 class LaserEps {

@@ -44,6 +44,13 @@ double SensorQuality(const SensorModel& model, const Polar& p);
 /// relative position `truth`, a normal distribution in (range, bearing) with covariance M Sigma M^T.
 double UncertaintyDensity(const SensorModel& model, const Polar& reading, const Polar& truth);
 
+/// k-means (k-means++ seeding from `rng`, then Lloyd iterations until no point changes cluster or
+/// `max_iterations`) of planar points into at most k clusters. Returns the centroids and, when
+/// `labels` is given, each point's cluster. O(n k iterations).
+std::vector<Eigen::Vector2d> KMeans(const std::vector<Eigen::Vector2d>& points, int k,
+                                    int max_iterations, std::mt19937_64& rng,
+                                    std::vector<int>* labels = nullptr);
+
 /// Environment sampling (Sec. 4.1.2): k-means clustering of range points (k-means++ seeding,
 /// Lloyd iterations), then within each cluster points at least `granularity` apart.
 /// O(n k iters) for n points.

@@ -1,0 +1,437 @@
+// robot_agent: one robot's IQ-ASyMTRe / IQ-ASyMTRe+ agent as a roscpp node. Sensors in (camera,
+// scan, gps, odom) through the perception EPSs, LCM between robots, cmd_vel out. It knows only
+// what its sensors and teammates tell it: no ground truth.
+#include <CLI/CLI.hpp>
+#include <geometry_msgs/PointStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <lcm/lcm-cpp.hpp>
+#include <nav_msgs/Odometry.h>
+#include <nlohmann/json.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/agent/lcm_transport.hpp"
+#include "iq/exec/iq_execution.hpp"
+#include "iq/exec/localization.hpp"
+#include "iq/perception/fiducial_eps.h"
+#include "iq/perception/laser_eps.h"
+#include "iq_lcm/task_status_t.hpp"
+#include "robot_config.hpp"
+
+namespace {
+
+using iq::InformationInstance;
+using iq::ParseInstance;
+using iq::Pose2;
+namespace agent = iq::agent;
+namespace exec = iq::exec;
+
+/// Passes every decoded message to the agent and keeps what the execution layer needs besides:
+/// teammates' heartbeats (a reference robot that finished) and F_R(self, X) sent by X (Alg. 3).
+class Tee : public agent::MessageSink {
+ public:
+  Tee(agent::CoalitionAgent& a, std::string self) : agent_(a), self_(std::move(self)) {}
+  void OnInfo(const agent::InfoMessage& m, double now_s) override {
+    agent_.OnInfo(m, now_s);
+    if (m.info.type == "F_R" && m.info.referents.size() == 2 && m.info.referents[0].name == self_ &&
+        m.info.referents[1].name == m.source && m.payload.size() >= 3) {
+      seen_by_[m.source] = {now_s, Pose2{m.payload[0], m.payload[1], m.payload[2]}};
+    }
+  }
+  void OnRequest(const agent::RequestMessage& m, double now_s) override { agent_.OnRequest(m, now_s); }
+  void OnSetup(const agent::SetupMessage& m, double now_s) override { agent_.OnSetup(m, now_s); }
+  void OnHeartbeat(const agent::HeartbeatMessage& m, double now_s) override {
+    agent_.OnHeartbeat(m, now_s);
+    heartbeats_[m.robot] = {now_s, m};
+  }
+  /// This robot's pose in `other`'s frame as `other` saw it, if fresh.
+  std::optional<Pose2> SeenBy(const std::string& other, double now_s, double ttl) const {
+    const auto it = seen_by_.find(other);
+    if (it == seen_by_.end() || now_s - it->second.first > ttl) return std::nullopt;
+    return it->second.second;
+  }
+  const agent::HeartbeatMessage* Heartbeat(const std::string& robot) const {
+    const auto it = heartbeats_.find(robot);
+    return it == heartbeats_.end() ? nullptr : &it->second.second;
+  }
+
+ private:
+  agent::CoalitionAgent& agent_;
+  std::string self_;
+  std::map<std::string, std::pair<double, Pose2>> seen_by_;
+  std::map<std::string, std::pair<double, agent::HeartbeatMessage>> heartbeats_;
+};
+
+struct Options {
+  std::string config;
+  std::string id;
+  std::string lcm_url{agent::kDefaultLcmUrl};
+  std::string task_id;
+  std::string ms_class;
+  std::vector<double> goal;
+  std::string goal_entity{"goal"};
+  std::string reference;
+  std::vector<double> offset;
+  double start_yaw_deg{0.0};
+  double start_delay{2.0};
+  double rate{20.0};
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"robot_agent: one robot's IQ-ASyMTRe+ agent (roscpp node, LCM between robots). "
+               "Topics are relative to the robot's namespace /<id>/."};
+  app.add_option("--config", o.config, "robot config YAML (config/robots/*.yaml)")->required();
+  app.add_option("--id", o.id, "robot id (also the ROS namespace); default: robot.id of the config");
+  app.add_option("--lcm-url", o.lcm_url, "LCM URL")->capture_default_str();
+  app.add_option("--task-id", o.task_id, "task id of the assigned MS class");
+  app.add_option("--ms-class", o.ms_class, "assigned MS class: goto-global, goto-relative, maintain-formation");
+  app.add_option("--goal", o.goal, "goal x y in map (goto-*)")->expected(2);
+  app.add_option("--goal-entity", o.goal_entity, "the marker entity that stands for 'goal'")->capture_default_str();
+  app.add_option("--reference", o.reference, "reference robot (maintain-formation)");
+  app.add_option("--offset", o.offset, "place x y in the reference's frame (maintain-formation)")->expected(2);
+  app.add_option("--start-yaw-deg", o.start_yaw_deg,
+                 "start heading prior of a GPS robot (operator-supplied; refined from the GPS track)")
+      ->capture_default_str();
+  app.add_option("--start-delay", o.start_delay, "seconds of sensing before the MS class starts")->capture_default_str();
+  app.add_option("--rate", o.rate, "control rate, Hz")->capture_default_str();
+  app.allow_extras();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  iq::node::RobotConfig cfg;
+  try {
+    cfg = iq::node::LoadRobotConfig(o.config, o.id);
+  } catch (const std::exception& e) {
+    std::cerr << "robot_agent: " << e.what() << "\n";
+    return 2;
+  }
+  const std::string self = cfg.robot.id;
+  std::optional<exec::MsTask> task;
+  if (!o.ms_class.empty()) {
+    exec::MsTask t;
+    t.task_id = o.task_id.empty() ? self + "_task" : o.task_id;
+    t.ms_class = o.ms_class;
+    if (o.goal.size() == 2) t.goal = Eigen::Vector2d(o.goal[0], o.goal[1]);
+    t.goal_entity = o.goal_entity;
+    t.reference = o.reference;
+    if (o.offset.size() == 2) t.offset = Eigen::Vector2d(o.offset[0], o.offset[1]);
+    t.tolerance = cfg.goal_tolerance;
+    try {
+      exec::BehaviourOf(t.ms_class);
+    } catch (const std::exception& e) {
+      std::cerr << "robot_agent: " << e.what() << "\n";
+      return 2;
+    }
+    if (t.ms_class == "maintain-formation" && (t.reference.empty() || o.offset.size() != 2)) {
+      std::cerr << "robot_agent: maintain-formation needs --reference and --offset\n";
+      return 2;
+    }
+    if (t.ms_class != "maintain-formation" && o.goal.size() != 2) {
+      std::cerr << "robot_agent: " << t.ms_class << " needs --goal X Y\n";
+      return 2;
+    }
+    task = t;
+  }
+
+  ros::init(argc, argv, "robot_agent_" + self, ros::init_options::NoRosout);
+  ros::NodeHandle nh("/" + self);
+  ros::NodeHandle pnh("~");
+
+  agent::LcmTransport transport(o.lcm_url, self, cfg.types);
+  if (!transport.good()) {
+    std::cerr << "robot_agent: cannot open LCM at " << o.lcm_url << "\n";
+    return 3;
+  }
+  lcm::LCM status_lcm(o.lcm_url);
+  agent::CoalitionAgent ag(cfg.robot, cfg.costs, cfg.entities, cfg.options, cfg.agent, transport);
+  Tee tee(ag, self);
+  transport.SetSink(&tee);
+
+  std::unique_ptr<exec::IqExecutor> executor;
+  if (task) {
+    try {
+      executor = std::make_unique<exec::IqExecutor>(ag, cfg.robot, cfg.entities, *task, cfg.execution);
+    } catch (const std::exception& e) {
+      std::cerr << "robot_agent: " << e.what() << "\n";
+      return 2;
+    }
+    std::cerr << "[" << self << "] " << task->ms_class << " requires " << iq::ToString(executor->required())
+              << " (kernel of the approximated MinIIS, Alg. 5)\n";
+  }
+  exec::FormationHelper helper(cfg.execution.schemas);
+
+  // --- perception --------------------------------------------------------------------------
+  iq::perception::FiducialConfig fc;
+  fc.max_range = cfg.fiducial_range;
+  fc.fov = cfg.fiducial_fov;
+  fc.camera_in_base.translation() = cfg.camera_mount;
+  iq::perception::FiducialEps fiducial(cfg.tag_map, fc);
+  iq::perception::LaserEpsConfig lc;
+  lc.seed = static_cast<unsigned>(cfg.execution.seed);
+  iq::perception::LaserEps laser(lc);
+  std::mt19937_64 iq_rng(cfg.execution.seed + 17);
+
+  std::optional<iq::perception::CameraIntrinsics> intrinsics;
+  std::vector<agent::SensedValue> fiducial_values;
+  double fiducial_at = -1e9, laser_at = -1e9;
+  std::vector<Eigen::Vector2d> laser_points, env_samples;
+  bool has_gps = false;
+  for (const auto& s : cfg.robot.sensors) has_gps |= s.name == "gps";
+  exec::GpsOdomLocalizer localizer(o.start_yaw_deg * M_PI / 180.0, 0.5);
+  bool have_odom = false;
+
+  ros::Subscriber info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
+      "camera/camera_info", 2, [&](const sensor_msgs::CameraInfo::ConstPtr& m) {
+        iq::perception::CameraIntrinsics k;
+        k.width = static_cast<int>(m->width);
+        k.height = static_cast<int>(m->height);
+        k.fx = m->K[0];
+        k.fy = m->K[4];
+        k.cx = m->K[2];
+        k.cy = m->K[5];
+        if (k.width > 0 && k.fx > 0) intrinsics = k;
+      });
+  ros::Subscriber image_sub = nh.subscribe<sensor_msgs::Image>(
+      "camera/image_raw", 1, [&](const sensor_msgs::Image::ConstPtr& m) {
+        if (!intrinsics || m->encoding != "rgb8" || m->step < 3 * m->width ||
+            m->data.size() < static_cast<size_t>(m->step) * m->height) {
+          return;  // garbage frames are ignored
+        }
+        std::vector<uint8_t> grey(static_cast<size_t>(m->width) * m->height);
+        for (uint32_t r = 0; r < m->height; ++r) {
+          const uint8_t* row = &m->data[static_cast<size_t>(r) * m->step];
+          for (uint32_t c = 0; c < m->width; ++c) {
+            grey[r * m->width + c] = static_cast<uint8_t>(
+                (77 * row[3 * c] + 150 * row[3 * c + 1] + 29 * row[3 * c + 2]) >> 8);
+          }
+        }
+        iq::perception::GrayImageView view{static_cast<int>(m->width), static_cast<int>(m->height),
+                                           static_cast<int>(m->width), grey.data()};
+        const auto dets = fiducial.Detect(view, *intrinsics);
+        std::map<std::string, std::pair<double, Pose2>> best;  // entity -> (margin, pose)
+        for (const auto& d : dets) {
+          const auto* mount = cfg.markers.Find(d.tag_id);
+          if (!mount || mount->entity == self) continue;
+          const Eigen::Vector3d nx = d.tag_in_base.rotation().col(0);
+          const Pose2 body = exec::BodyPoseFromTag(*mount, d.tag_in_base.translation().head<2>(),
+                                                   std::atan2(nx.y(), nx.x()));
+          std::string entity = mount->entity;
+          if (task && entity == task->goal_entity) entity = "goal";
+          auto& b = best[entity];
+          if (d.decision_margin > b.first) b = {d.decision_margin, body};
+        }
+        fiducial_values.clear();
+        for (const auto& [entity, mp] : best) {
+          const Pose2& p = mp.second;
+          agent::SensedValue v;
+          v.info = ParseInstance("F_R(" + entity + ", local)");
+          v.sensor = "fiducial";
+          v.payload = {p.x, p.y, p.theta};
+          // Env samples of the target's own body carry little risk: PrepareSamples gives them a
+          // high likelihood of being the target (Sec. 4.1.2).
+          v.quality = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
+                                              cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng);
+          fiducial_values.push_back(v);
+        }
+        fiducial_at = m->header.stamp.toSec();
+      });
+  ros::Subscriber scan_sub = nh.subscribe<sensor_msgs::LaserScan>(
+      "scan", 2, [&](const sensor_msgs::LaserScan::ConstPtr& m) {
+        std::vector<Eigen::Vector3d> pts;
+        laser_points.clear();
+        for (size_t i = 0; i < m->ranges.size(); ++i) {
+          const double r = m->ranges[i];
+          if (!std::isfinite(r) || r < m->range_min || r > m->range_max) continue;
+          const double a = m->angle_min + static_cast<double>(i) * m->angle_increment;
+          pts.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
+          laser_points.emplace_back(cfg.laser_mount.x() + r * std::cos(a), cfg.laser_mount.y() + r * std::sin(a));
+        }
+        const auto perc = laser.Process(pts);
+        env_samples.clear();
+        for (const auto& s : perc.samples) env_samples.push_back(s.position + cfg.laser_mount.head<2>());
+        laser_at = m->header.stamp.toSec();
+      });
+  ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>("odom", 5, [&](const nav_msgs::Odometry::ConstPtr& m) {
+    const auto& q = m->pose.pose.orientation;
+    const double yaw = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+    localizer.AddOdom(m->header.stamp.toSec(), Pose2{m->pose.pose.position.x, m->pose.pose.position.y, yaw});
+    have_odom = true;
+  });
+  ros::Subscriber gps_sub;
+  if (has_gps) {
+    gps_sub = nh.subscribe<geometry_msgs::PointStamped>("gps", 5, [&](const geometry_msgs::PointStamped::ConstPtr& m) {
+      localizer.AddGps(m->header.stamp.toSec(), m->point.x, m->point.y);
+    });
+  }
+  ros::Publisher cmd_pub = nh.advertise<geometry_msgs::Twist>("cmd_vel", 2);
+
+  auto publish_status = [&](int8_t status, double progress, const nlohmann::json& detail, double now) {
+    iq_lcm::task_status_t s;
+    s.utime = static_cast<int64_t>(now * 1e6);
+    s.task_id = task ? task->task_id : "";
+    s.robot = self;
+    s.status = status;
+    s.progress = progress;
+    s.detail = detail.dump();
+    status_lcm.publish("IQ_TASK_STATUS", &s);
+  };
+
+  // Wait for the clock.
+  while (ros::ok() && ros::Time::now().toSec() <= 0.0) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  const double t0 = ros::Time::now().toSec();
+  bool started = false;
+  double last_formed = -1.0, last_status = -1e9, last_alg3_send = -1e9;
+  bool done_reported = false;
+  std::string last_action;
+  const double period = 1.0 / o.rate;
+  double next_tick = t0;
+
+  while (ros::ok()) {
+    ros::spinOnce();
+    const double now = ros::Time::now().toSec();
+    while (transport.Handle(0, now) > 0) {
+    }
+    if (now < next_tick) {
+      transport.Handle(3, now);
+      continue;
+    }
+    next_tick = now + period;
+
+    // What the EPSs yield now.
+    exec::Perception p;
+    if (now - fiducial_at <= 0.5) p.sensed = fiducial_values;
+    if (now - laser_at <= 0.5) {
+      p.sensed.push_back(agent::SensedValue{ParseInstance("F_A(local)"), "laser", {}, 1.0});
+      p.laser_points = laser_points;
+      p.env_samples = env_samples;
+    }
+    if (has_gps && have_odom && localizer.FixAge(now) <= 1.0) {
+      const Pose2 g = *localizer.Pose();
+      p.self_in_map = g;
+      p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(local)"), "gps", {g.x, g.y, g.theta}, 1.0});
+    }
+    if (task && task->ms_class != "maintain-formation") {
+      p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(goal)"), "task_goal",
+                                            {task->goal.x(), task->goal.y(), 0.0}, 1.0});
+    }
+    ag.UpdateSensed(p.sensed, now);
+    if (p.self_in_map) {
+      ag.SetPose(p.self_in_map->x, p.self_in_map->y, p.self_in_map->theta, true);
+    } else if (const auto v = ag.Value(ParseInstance("F_G(local)"), now); v && v->size() >= 3) {
+      ag.SetPose((*v)[0], (*v)[1], (*v)[2], true);
+    }
+    if (executor && !started && now - t0 >= o.start_delay) {
+      executor->Start(now);
+      started = true;
+      publish_status(iq_lcm::task_status_t::STARTED, -1.0, {{"event", "search"}, {"ms_class", task->ms_class}}, now);
+    }
+    ag.Step(now);
+
+    iq::Command u;
+    if (executor && started) {
+      if (const auto* hb = tee.Heartbeat(task->reference); hb && task->ms_class == "maintain-formation" &&
+                                                        hb->state == "done") {
+        executor->ReferenceFinished();
+      }
+      const exec::ExecutionStep s = executor->Step(now, p);
+      u = s.command;
+      const std::string action = exec::Alg7ActionName(s.action);
+      if (action != last_action) {
+        std::cerr << "[" << self << "] t=" << now << " Alg. 7: " << action << "\n";
+        last_action = action;
+      }
+      const auto& c = ag.coalition();
+      if (c && c->formed_at_s != last_formed) {
+        last_formed = c->formed_at_s;
+        const auto& st = ag.stats();
+        nlohmann::json d{{"event", "coalition"}, {"ms_class", task->ms_class},
+                         {"members", std::vector<std::string>(c->members.begin(), c->members.end())},
+                         {"cost", c->cost}, {"quality", c->quality}, {"leaves", c->leaves},
+                         {"formed_at", c->formed_at_s}, {"search_started", st.search_started_s},
+                         {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
+                         {"relaxations", executor->relaxations()}};
+        std::cerr << "[" << self << "] coalition " << d.dump() << "\n";
+        publish_status(iq_lcm::task_status_t::STARTED, s.goal_distance, d, now);
+      }
+      // Alg. 3: the sensor robot sends its constrained information to robots that cannot
+      // retrieve it (here: the robot it sees, so that it can hold its place).
+      if (c && now - last_alg3_send >= 0.1) {
+        last_alg3_send = now;
+        for (const auto& a : s.activations) {
+          if (a.info_from != self) continue;
+          for (const auto& v : p.sensed) {
+            if (v.info.type == "F_R" && v.info.referents[0].name == a.robot) {
+              agent::InfoMessage m;
+              m.utime_us = static_cast<int64_t>(now * 1e6);
+              m.source = self;
+              m.info = exec::Globalize(v.info, self);
+              m.quality = v.quality;
+              m.payload = v.payload;
+              transport.Send(m);
+            }
+          }
+        }
+      }
+      if (s.action == exec::Alg7Action::kDone && !done_reported) {
+        done_reported = true;
+        std::cerr << "[" << self << "] task " << task->task_id << " done at t=" << now << "\n";
+        publish_status(iq_lcm::task_status_t::DONE, s.goal_distance,
+                       {{"event", "done"}, {"relaxations", executor->relaxations()}}, now);
+      }
+      if (now - last_status >= 1.0) {
+        last_status = now;
+        const auto& st = ag.stats();
+        publish_status(done_reported ? iq_lcm::task_status_t::DONE : iq_lcm::task_status_t::STARTED,
+                       s.goal_distance,
+                       {{"event", "progress"}, {"action", action}, {"relaxations", executor->relaxations()},
+                        {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
+                        {"sent", st.messages_sent}, {"received", st.messages_received},
+                        {"dropped", transport.dropped()}},
+                       now);
+      }
+    } else {
+      // MS^Delta on a helper without an MS of its own (Alg. 3).
+      const auto helping = ag.Helping(now);
+      if (!helping.empty()) {
+        const std::string h = *helping.begin();
+        std::optional<Pose2> h_local;
+        for (const auto& v : p.sensed) {
+          if (v.info.type == "F_R" && v.info.referents[0].name == h && v.payload.size() >= 3) {
+            h_local = Pose2{v.payload[0], v.payload[1], v.payload[2]};
+          }
+        }
+        if (!h_local) {
+          if (const auto seen = tee.SeenBy(h, now, 1.0)) h_local = exec::InversePose(*seen);
+        }
+        u = helper.Step(h, h_local, p.laser_points);
+      } else {
+        helper.Reset();
+      }
+    }
+    geometry_msgs::Twist tw;
+    tw.linear.x = u.v;
+    tw.angular.z = u.omega;
+    cmd_pub.publish(tw);
+  }
+  geometry_msgs::Twist stop;
+  cmd_pub.publish(stop);
+  return 0;
+}

@@ -1,0 +1,119 @@
+#include "robot_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
+namespace iq::node {
+namespace {
+
+std::string Resolve(const std::string& base, const std::string& p) {
+  return std::filesystem::path(p).is_absolute() ? p : (std::filesystem::path(base) / p).string();
+}
+
+double Num(const YAML::Node& n, const std::string& file, const std::string& what) {
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(Where(n, file) + ": " + what + " must be a number");
+  }
+}
+
+Eigen::Vector3d Vec3(const YAML::Node& n, const std::string& file, const std::string& what) {
+  if (!n.IsSequence() || n.size() != 3) throw ConfigError(Where(n, file) + ": " + what + " must be [x, y, z]");
+  return {Num(n[0], file, what), Num(n[1], file, what), Num(n[2], file, what)};
+}
+
+}  // namespace
+
+RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
+  RobotConfig c;
+  c.file = path;
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  const YAML::Node root = ReadYamlFile(path);
+  CheckKeys(root, {"types", "costs", "objects", "tag_map", "markers", "robot", "hardware", "agent",
+                   "execution", "reasoning"},
+            path, "robot config");
+  for (const char* k : {"types", "tag_map", "markers", "robot"}) {
+    if (!root[k]) throw ConfigError(path + ": missing '" + k + "'");
+  }
+  const std::string types_path = Resolve(base, root["types"].as<std::string>());
+  c.types = LoadTypes(ReadYamlFile(types_path), types_path);
+  c.costs = LoadCosts(root["costs"], path);
+  if (root["objects"]) {
+    c.entities.objects.clear();
+    for (const auto& o : root["objects"]) c.entities.objects.insert(o.as<std::string>());
+  }
+  try {
+    c.tag_map = perception::LoadTagMap(Resolve(base, root["tag_map"].as<std::string>()));
+  } catch (const perception::TagMapError& e) {
+    throw ConfigError(e.what());
+  }
+  c.markers = exec::LoadMarkers(Resolve(base, root["markers"].as<std::string>()));
+  c.robot = LoadRobot(root["robot"], c.types, path, base);
+  if (!id.empty()) c.robot.id = id;
+  bool has_fiducial = false;
+  for (const auto& s : c.robot.sensors) has_fiducial |= s.name == "fiducial";
+  if (const auto& h = root["hardware"]) {
+    CheckKeys(h, {"camera", "laser"}, path, "hardware");
+    if (const auto& cam = h["camera"]) {
+      CheckKeys(cam, {"mount", "range", "fov_deg"}, path, "hardware.camera");
+      if (cam["mount"]) c.camera_mount = Vec3(cam["mount"], path, "camera mount");
+      if (cam["range"]) c.fiducial_range = Num(cam["range"], path, "camera range");
+      if (cam["fov_deg"]) c.fiducial_fov = Num(cam["fov_deg"], path, "fov_deg") * M_PI / 180.0;
+      if (!(c.fiducial_range > 0) || !(c.fiducial_fov > 0 && c.fiducial_fov <= 2 * M_PI)) {
+        throw ConfigError(Where(cam, path) + ": camera range must be > 0 and fov_deg in (0, 360]");
+      }
+    }
+    if (const auto& l = h["laser"]) {
+      CheckKeys(l, {"mount", "max_range"}, path, "hardware.laser");
+      if (l["mount"]) c.laser_mount = Vec3(l["mount"], path, "laser mount");
+      if (l["max_range"]) c.laser_max_range = Num(l["max_range"], path, "max_range");
+    }
+  }
+  (void)has_fiducial;
+  c.agent.robot_id = c.robot.id;
+  if (const auto& a = root["agent"]) {
+    CheckKeys(a, {"t_g", "t_c", "search_time_s", "request_expiry_s", "resend_initial_s",
+                  "resend_max_s", "info_ttl_s", "heartbeat_period_s", "helper_timeout_s",
+                  "communication_scale", "provide_period_s"},
+              path, "agent");
+    auto get = [&](const char* k, double& v) {
+      if (a[k]) v = Num(a[k], path, k);
+    };
+    get("t_g", c.agent.t_g);
+    get("t_c", c.agent.t_c);
+    get("search_time_s", c.agent.search_time_s);
+    get("request_expiry_s", c.agent.request_expiry_s);
+    get("resend_initial_s", c.agent.resend_initial_s);
+    get("resend_max_s", c.agent.resend_max_s);
+    get("info_ttl_s", c.agent.info_ttl_s);
+    get("heartbeat_period_s", c.agent.heartbeat_period_s);
+    get("helper_timeout_s", c.agent.helper_timeout_s);
+    get("communication_scale", c.agent.communication_scale);
+    get("provide_period_s", c.agent.provide_period_s);
+  }
+  auto& e = c.execution;
+  if (const auto& x = root["execution"]) {
+    CheckKeys(x, {"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples",
+                  "seed", "relax_cooldown_s", "avoid_radius"},
+              path, "execution");
+    if (x["rho1"]) e.rho1 = Num(x["rho1"], path, "rho1");
+    if (x["rho2"]) e.rho2 = Num(x["rho2"], path, "rho2");
+    if (!(e.rho2 >= 0 && e.rho2 < e.rho1 && e.rho1 <= 1)) {
+      throw ConfigError(Where(x, path) + ": need 0 <= rho2 < rho1 <= 1");
+    }
+    if (x["v_max"]) e.schemas.v_max = Num(x["v_max"], path, "v_max");
+    if (x["omega_max"]) e.schemas.omega_max = Num(x["omega_max"], path, "omega_max");
+    if (x["avoid_radius"]) e.schemas.avoid_radius = Num(x["avoid_radius"], path, "avoid_radius");
+    if (x["goal_tolerance"]) c.goal_tolerance = Num(x["goal_tolerance"], path, "goal_tolerance");
+    if (x["uncertainty_samples"]) e.uncertainty_samples = x["uncertainty_samples"].as<int>();
+    if (x["seed"]) e.seed = x["seed"].as<uint64_t>();
+    if (x["relax_cooldown_s"]) e.relax_cooldown_s = Num(x["relax_cooldown_s"], path, "relax_cooldown_s");
+  }
+  e.fiducial.max_range = c.fiducial_range;
+  e.fiducial.max_angle = c.fiducial_fov / 2;
+  return c;
+}
+
+}  // namespace iq::node
