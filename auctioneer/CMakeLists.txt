@@ -26,3 +26,19 @@ target_link_libraries(alloc_bench PRIVATE iq_alloc CLI11::CLI11 iq::opencv iq_wa
 # Google Benchmark timings of the heuristics and the optimum.
 add_executable(alloc_gbench tools/alloc_gbench.cpp)
 target_link_libraries(alloc_gbench PRIVATE iq_alloc benchmark::benchmark iq_warnings)
+
+# The auction layer (Zhang 2012, Ch. 6): robot-side AuctionClient (Alg. 12), the transport-neutral
+# Auctioneer (Alg. 11), the bids-to-ST-MR-IA adapter, the tasks file; LCM lives here, not in iq_alloc.
+add_library(iq_auction STATIC
+  src/auction/protocol.cpp
+  src/auction/auction_client.cpp
+  src/auction/bid_allocation.cpp
+  src/auction/task_file.cpp
+  src/auction/auctioneer.cpp
+)
+target_include_directories(iq_auction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(iq_auction PUBLIC iq_alloc iq_lcmtypes iq::lcm nlohmann_json::nlohmann_json
+                      PRIVATE yaml-cpp::yaml-cpp spdlog::spdlog iq_warnings)
+
+add_executable(auctioneer tools/auctioneer.cpp)
+target_link_libraries(auctioneer PRIVATE iq_auction CLI11::CLI11 spdlog::spdlog iq_warnings)

@@ -1,0 +1,571 @@
+#include "iq/auction/auctioneer.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+namespace iq::auction {
+
+namespace {
+
+enum class State { kBlocked, kReady, kAnnounced, kAssigned, kDone };
+
+const char* StateName(State s) {
+  switch (s) {
+    case State::kBlocked: return "blocked";
+    case State::kReady: return "unassigned";
+    case State::kAnnounced: return "announced";
+    case State::kAssigned: return "assigned";
+    case State::kDone: return "done";
+  }
+  return "?";
+}
+
+std::int64_t NowMicros() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// An information task request (Sec. 6.1.2).
+struct Request {
+  std::string robot;
+  std::vector<MissingInfo> missing;
+};
+
+struct Task {
+  TaskSpec spec;
+  std::string parent;                 ///< IMS task: the task it serves
+  std::vector<MissingInfo> provides;  ///< IMS task: what it makes available
+  int depth{0};                       ///< 0 for tasks of the file
+  State state{State::kReady};
+  bool next_ims{false};               ///< the next announcement is an IMS Auction
+  double ready_at{-kInf};
+  std::vector<int> preconditions;     ///< dependencies and IMS tasks (indices)
+
+  // The open round.
+  int auction_id{-1};
+  bool round_ims{false};
+  std::vector<CandidateBid> bids;
+  std::vector<Request> requests;      ///< kept across rounds until a plan or a coalition
+  double no_coalition_since{-1.0};
+
+  // Outcome.
+  std::string winner;
+  std::vector<std::string> members;
+  double utility{0.0};
+  double expected_cost{0.0};
+  double first_announced{-1.0}, assigned_at{-1.0}, started_at{-1.0}, done_at{-1.0};
+  int announcements{0}, ims_auctions{0}, failures{0}, plans{0};
+  std::vector<int> ims_tasks;
+  nlohmann::json history = nlohmann::json::array();
+};
+
+struct RoundLog {
+  int id{0};
+  double opened{0.0};
+  std::vector<std::string> tasks;
+  int bids{0};
+  int busy_bids{0};
+  nlohmann::json allocation;
+};
+
+}  // namespace
+
+struct Auctioneer::Impl {
+  Impl(AuctioneerOptions o, AuctionOutput& out, double start) : options(o), output(out), start_s(start) {}
+
+  AuctioneerOptions options;
+  AuctionOutput& output;
+  double start_s;
+  std::vector<Task> tasks;
+  std::map<std::string, int> index;
+  std::map<std::string, int> busy;  ///< robot -> task it works on
+  int next_auction_id{0};
+  bool round_open{false};
+  double round_deadline{0.0};
+  std::vector<int> round_tasks;
+  std::vector<RoundLog> rounds;
+  std::vector<nlohmann::json> plans;
+  DropCounter dropped;
+  std::int64_t received{0};
+  std::int64_t busy_bids{0};
+
+  double Rel(double t) const { return t < 0 ? -1.0 : t - start_s; }
+  nlohmann::json Time(double t) const { return t < 0 ? nlohmann::json(nullptr) : nlohmann::json(t - start_s); }
+
+  void Event(Task& t, double now, const std::string& what, nlohmann::json extra = {}) {
+    nlohmann::json e = {{"t", now - start_s}, {"event", what}};
+    if (!extra.is_null()) e.update(extra);
+    t.history.push_back(std::move(e));
+  }
+
+  void Announce(Task& t, double now) {
+    iq_lcm::task_announce_t m;
+    m.utime = NowMicros();
+    m.auction_id = t.auction_id;
+    m.task_id = t.spec.id;
+    m.task_type = t.spec.type;
+    m.ms_class = t.spec.ms_class;
+    m.reward = t.spec.reward;
+    m.goal_x = t.spec.goal_x;
+    m.goal_y = t.spec.goal_y;
+    m.target = t.spec.target;
+    m.bid_deadline_s = options.bid_time_s;
+    m.ims = t.round_ims;
+    m.parent_task_id = t.parent;
+    if (t.round_ims) {
+      for (const auto& r : t.requests) {
+        for (const auto& e : r.missing) m.missing.push_back(e.Encode());
+      }
+      if (m.missing.size() > static_cast<std::size_t>(kMaxMissing)) m.missing.resize(kMaxMissing);
+    } else {
+      for (const auto& e : t.provides) m.missing.push_back(e.Encode());
+    }
+    FixCounts(m);
+    output.Announce(m);
+    if (t.first_announced < 0) t.first_announced = now;
+    ++t.announcements;
+    if (t.round_ims) ++t.ims_auctions;
+    Event(t, now, t.round_ims ? "ims-auction" : "announce", {{"auction_id", t.auction_id}});
+    spdlog::info("auction {}: announce {} '{}' ({}, reward {})", t.auction_id,
+                 t.round_ims ? "for IMS requests" : "task", t.spec.id, t.spec.ms_class, t.spec.reward);
+  }
+
+  void OpenRound(double now) {
+    round_tasks.clear();
+    for (int i = 0; i < static_cast<int>(tasks.size()); ++i) {
+      if (tasks[i].state == State::kReady && tasks[i].ready_at <= now) round_tasks.push_back(i);
+    }
+    if (round_tasks.empty()) return;
+    round_open = true;
+    round_deadline = now + options.bid_time_s;
+    const int id = ++next_auction_id;
+    RoundLog log;
+    log.id = id;
+    log.opened = now - start_s;
+    for (const int i : round_tasks) {
+      Task& t = tasks[i];
+      t.state = State::kAnnounced;
+      t.auction_id = id;
+      t.round_ims = t.next_ims;
+      t.bids.clear();
+      Announce(t, now);
+      log.tasks.push_back(t.spec.id);
+    }
+    rounds.push_back(std::move(log));
+  }
+
+  void PublishAssign(const Task& t) {
+    iq_lcm::task_assign_t m;
+    m.utime = NowMicros();
+    m.auction_id = t.auction_id;
+    m.task_id = t.spec.id;
+    m.winner = t.state == State::kAssigned ? t.winner : "";
+    if (t.state == State::kAssigned) m.members = t.members;
+    m.utility = t.state == State::kAssigned ? t.utility : 0.0;
+    FixCounts(m);
+    output.Assign(m);
+  }
+
+  /// The plan of `parent` as an ims_plan_t: IMS steps (robots filled in once allocated), then
+  /// the task itself after all of them.
+  void PublishPlan(int parent, double now) {
+    const Task& p = tasks[parent];
+    iq_lcm::ims_plan_t m;
+    m.utime = NowMicros();
+    m.task_id = p.spec.id;
+    iq_lcm::ims_step_t last;
+    last.step_id = p.spec.id;
+    last.task_id = p.spec.id;
+    last.robot = p.state == State::kAssigned || p.state == State::kDone ? p.winner : "";
+    for (const int i : p.ims_tasks) {
+      const Task& s = tasks[i];
+      iq_lcm::ims_step_t step;
+      step.step_id = s.spec.id;
+      step.task_id = s.spec.id;
+      step.robot = s.state == State::kAssigned || s.state == State::kDone ? s.winner : "";
+      m.steps.push_back(step);
+      last.after.push_back(s.spec.id);
+    }
+    m.steps.push_back(last);
+    FixCounts(m);
+    output.Plan(m);
+    nlohmann::json j = {{"t", now - start_s}, {"task", p.spec.id}, {"steps", nlohmann::json::array()}};
+    for (const auto& s : m.steps) {
+      j["steps"].push_back({{"step", s.step_id}, {"task", s.task_id}, {"robot", s.robot}, {"after", s.after}});
+    }
+    plans.push_back(std::move(j));
+  }
+
+  void Assign(int ti, const CandidateBid& bid, double now) {
+    Task& t = tasks[ti];
+    t.state = State::kAssigned;
+    t.winner = bid.leader;
+    t.members = bid.members;
+    t.utility = bid.utility();
+    t.expected_cost = bid.expected_cost;
+    t.assigned_at = now;
+    t.started_at = -1.0;
+    t.no_coalition_since = -1.0;
+    t.requests.clear();
+    for (const auto& r : bid.members) busy[r] = ti;
+    PublishAssign(t);
+    Event(t, now, "assigned", {{"winner", t.winner}, {"members", t.members}, {"utility", t.utility}});
+    spdlog::info("auction {}: '{}' -> {} [{}], utility {:.3f} (reward {} - expected cost {:.3f})",
+                 t.auction_id, t.spec.id, t.winner, Join(t.members), t.utility, t.spec.reward,
+                 t.expected_cost);
+    if (!t.parent.empty()) PublishPlan(index.at(t.parent), now);
+  }
+
+  /// Sec. 6.1.2: the chosen information task request becomes IMS tasks and a partial-order plan.
+  void CreateImsTasks(int ti, double now) {
+    auto& reqs = tasks[ti].requests;
+    const auto best = std::min_element(reqs.begin(), reqs.end(), [](const Request& a, const Request& b) {
+      return a.missing.size() != b.missing.size() ? a.missing.size() < b.missing.size() : a.robot < b.robot;
+    });
+    const Request chosen = *best;
+    std::vector<std::string> ids;
+    for (const auto& e : chosen.missing) {
+      Task s;
+      const Task& p = tasks[ti];
+      s.spec.id = p.spec.id + "/ims" + std::to_string(p.ims_tasks.size() + 1);
+      s.spec.type = e.ims_class;
+      s.spec.ms_class = e.ims_class;
+      s.spec.reward = p.spec.ims_reward;
+      s.spec.ims_reward = p.spec.ims_reward / 2.0;
+      s.spec.goal_x = p.spec.goal_x;
+      s.spec.goal_y = p.spec.goal_y;
+      s.spec.target = p.spec.target;
+      s.parent = p.spec.id;
+      s.provides = {e};
+      s.depth = p.depth + 1;
+      s.state = State::kReady;
+      s.ready_at = now;
+      const int si = static_cast<int>(tasks.size());
+      index[s.spec.id] = si;
+      ids.push_back(s.spec.id);
+      tasks.push_back(std::move(s));  // invalidates references into tasks
+      tasks[ti].ims_tasks.push_back(si);
+      tasks[ti].preconditions.push_back(si);
+    }
+    Task& t = tasks[ti];
+    t.state = State::kBlocked;
+    t.next_ims = false;
+    t.requests.clear();
+    t.no_coalition_since = -1.0;
+    ++t.plans;
+    Event(t, now, "ims-plan", {{"requested_by", chosen.robot}, {"ims_tasks", ids}});
+    spdlog::info("IMS: '{}' has no executable coalition; plan from {}'s request: [{}] before it",
+                 t.spec.id, chosen.robot, Join(ids));
+    PublishPlan(ti, now);
+  }
+
+  void CloseRound(double now) {
+    round_open = false;
+    RoundLog& log = rounds.back();
+    std::vector<CandidateBid> free_bids;
+    std::vector<std::string> order;
+    std::set<int> had_coalition;  // a beneficial bid, even from busy robots
+    for (const int i : round_tasks) {
+      order.push_back(tasks[i].spec.id);
+      for (const auto& b : tasks[i].bids) {
+        ++log.bids;
+        const bool beneficial = b.utility() > 0.0;
+        if (beneficial) had_coalition.insert(i);
+        bool free = true;
+        for (const auto& r : b.members) free = free && !busy.count(r);
+        if (!free) {
+          ++log.busy_bids;
+          ++busy_bids;
+          continue;
+        }
+        free_bids.push_back(b);
+      }
+    }
+    const BidAllocationResult result = AllocateBids(free_bids, order, options.allocation);
+    log.allocation = {{"method", result.method},
+                      {"beneficial_bids", result.beneficial_bids},
+                      {"robots", result.robots},
+                      {"assignments", result.assignments},
+                      {"total_utility", result.total_utility}};
+    if (options.allocation.optimum) {
+      log.allocation["proven_optimal"] = result.proven_optimal;
+      log.allocation["bound"] = result.bound;
+    }
+    std::set<int> won;
+    for (const int w : result.winners) {
+      const int ti = index.at(free_bids[w].task_id);
+      won.insert(ti);
+      Assign(ti, free_bids[w], now);
+    }
+    for (const int i : round_tasks) {
+      if (won.count(i)) continue;
+      Task& t = tasks[i];
+      t.state = State::kReady;
+      t.winner.clear();
+      t.members.clear();
+      PublishAssign(t);
+      const bool coalition = had_coalition.count(i) > 0;
+      Event(t, now, "no-winner", {{"auction_id", t.auction_id}, {"bids", t.bids.size()},
+                                  {"executable", coalition}});
+      if (coalition) {
+        t.no_coalition_since = -1.0;
+      } else if (t.no_coalition_since < 0) {
+        t.no_coalition_since = now - options.bid_time_s;  // since this round opened
+      }
+      t.ready_at = now + options.retry_s;
+      t.next_ims = false;
+      const bool ims_due = options.ims_after_s > 0 && !coalition && t.depth < options.max_ims_depth &&
+                           now - t.no_coalition_since >= options.ims_after_s;
+      if (ims_due && !t.requests.empty()) {
+        CreateImsTasks(i, now);
+        continue;
+      }
+      if (ims_due && !t.round_ims) {
+        t.next_ims = true;  // the IMS Auction phase, right away
+        t.ready_at = now;
+      } else if (ims_due) {
+        t.no_coalition_since = now;  // no request came: Easy Auction again, clock restarts
+      }
+      spdlog::info("auction {}: no winner for '{}' ({} bids{}); {} at +{:.2f} s", t.auction_id,
+                   t.spec.id, t.bids.size(), coalition ? ", executable but not allocated" : "",
+                   t.next_ims ? "IMS Auction" : "announced again", t.ready_at - start_s);
+    }
+  }
+
+  void Free(int ti) {
+    for (auto it = busy.begin(); it != busy.end();) {
+      it = it->second == ti ? busy.erase(it) : std::next(it);
+    }
+  }
+
+  /// Freed robots and finished preconditions: blocked tasks whose preconditions are all DONE
+  /// become ready, and tasks waiting to be announced again are announced now.
+  void Wake(double now) {
+    for (auto& t : tasks) {
+      if (t.state == State::kBlocked) {
+        bool all = true;
+        for (const int p : t.preconditions) all = all && tasks[p].state == State::kDone;
+        if (all) {
+          t.state = State::kReady;
+          t.ready_at = now;
+          t.next_ims = false;
+          Event(t, now, "preconditions-done");
+        }
+      } else if (t.state == State::kReady && t.ready_at > now) {
+        t.ready_at = now;
+      }
+    }
+  }
+};
+
+Auctioneer::Auctioneer(std::vector<TaskSpec> tasks, AuctioneerOptions options, AuctionOutput& output,
+                       double start_s)
+    : impl_(std::make_unique<Impl>(options, output, start_s)) {
+  for (auto& s : tasks) {
+    Task t;
+    t.spec = std::move(s);
+    impl_->index[t.spec.id] = static_cast<int>(impl_->tasks.size());
+    impl_->tasks.push_back(std::move(t));
+  }
+  for (auto& t : impl_->tasks) {
+    for (const auto& d : t.spec.dependencies) t.preconditions.push_back(impl_->index.at(d));
+    t.state = t.preconditions.empty() ? State::kReady : State::kBlocked;
+  }
+}
+
+Auctioneer::~Auctioneer() = default;
+
+void Auctioneer::Step(double now_s) {
+  if (impl_->round_open && now_s >= impl_->round_deadline) impl_->CloseRound(now_s);
+  if (!impl_->round_open) impl_->OpenRound(now_s);
+}
+
+double Auctioneer::NextEventTime() const {
+  if (impl_->round_open) return impl_->round_deadline;
+  double next = kInf;
+  for (const auto& t : impl_->tasks) {
+    if (t.state == State::kReady) next = std::min(next, t.ready_at);
+  }
+  return next;
+}
+
+void Auctioneer::HandleBid(const void* data, std::size_t size, double now_s) {
+  iq_lcm::bid_t m;
+  if (!SafeDecode(data, size, m)) {
+    ++impl_->received;
+    impl_->dropped.Drop("decode");
+    return;
+  }
+  OnBid(m, now_s);
+}
+
+void Auctioneer::HandleStatus(const void* data, std::size_t size, double now_s) {
+  iq_lcm::task_status_t m;
+  if (!SafeDecode(data, size, m)) {
+    ++impl_->received;
+    impl_->dropped.Drop("decode");
+    return;
+  }
+  OnStatus(m, now_s);
+}
+
+void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
+  Impl& a = *impl_;
+  ++a.received;
+  const std::string why = ValidateBid(bid);
+  if (!why.empty()) {
+    a.dropped.Drop(why);
+    spdlog::debug("dropped bid from '{}' for '{}': {}", bid.robot, bid.task_id, why);
+    return;
+  }
+  const auto it = a.index.find(bid.task_id);
+  if (it == a.index.end()) { a.dropped.Drop("unknown task"); return; }
+  Task& t = a.tasks[it->second];
+  if (t.state != State::kAnnounced || bid.auction_id != t.auction_id || now_s > a.round_deadline) {
+    a.dropped.Drop("stale");
+    return;
+  }
+  if (std::fabs(bid.reward - t.spec.reward) > 1e-9 * (1.0 + t.spec.reward)) {
+    a.dropped.Drop("reward");
+    return;
+  }
+  if (static_cast<int>(t.bids.size() + t.requests.size()) >= a.options.max_bids_per_task) {
+    a.dropped.Drop("flood");
+    return;
+  }
+  if (bid.num_members == 0) {
+    Request r;
+    r.robot = bid.robot;
+    for (const auto& e : bid.missing) r.missing.push_back(*ParseMissingInfo(e));
+    auto old = std::find_if(t.requests.begin(), t.requests.end(),
+                            [&](const Request& x) { return x.robot == r.robot; });
+    if (old != t.requests.end()) *old = std::move(r);
+    else t.requests.push_back(std::move(r));
+    spdlog::info("auction {}: information task request from {} for '{}'", t.auction_id, bid.robot, t.spec.id);
+    return;
+  }
+  CandidateBid c;
+  c.task_id = bid.task_id;
+  c.leader = bid.robot;
+  c.members = bid.members;
+  c.reward = t.spec.reward;
+  c.expected_cost = bid.expected_cost;
+  t.bids.push_back(std::move(c));
+  spdlog::debug("auction {}: bid from {} for '{}' [{}], expected cost {:.3f}", t.auction_id,
+                bid.robot, t.spec.id, Join(bid.members), bid.expected_cost);
+}
+
+void Auctioneer::OnStatus(const iq_lcm::task_status_t& status, double now_s) {
+  Impl& a = *impl_;
+  ++a.received;
+  const std::string why = ValidateStatus(status);
+  if (!why.empty()) { a.dropped.Drop(why); return; }
+  const auto it = a.index.find(status.task_id);
+  if (it == a.index.end()) { a.dropped.Drop("unknown task"); return; }
+  const int ti = it->second;
+  Task& t = a.tasks[ti];
+  if (t.state != State::kAssigned) { a.dropped.Drop("not assigned"); return; }
+  if (status.robot != t.winner) { a.dropped.Drop("not winner"); return; }
+  switch (status.status) {
+    case iq_lcm::task_status_t::STARTED:
+      if (t.started_at < 0) t.started_at = now_s;
+      a.Event(t, now_s, "started");
+      spdlog::info("'{}' started by {}", t.spec.id, t.winner);
+      return;
+    case iq_lcm::task_status_t::DONE:
+      t.state = State::kDone;
+      t.done_at = now_s;
+      a.Free(ti);
+      a.Event(t, now_s, "done", {{"detail", status.detail}});
+      spdlog::info("'{}' done by {} [{}]; robots free", t.spec.id, t.winner, Join(t.members));
+      if (!t.parent.empty()) a.PublishPlan(a.index.at(t.parent), now_s);
+      break;
+    default:
+      ++t.failures;
+      a.Free(ti);
+      a.Event(t, now_s, status.status == iq_lcm::task_status_t::FAILED ? "failed" : "released",
+              {{"detail", status.detail}});
+      spdlog::warn("'{}' {} by {} ({}); announced again", t.spec.id,
+                   status.status == iq_lcm::task_status_t::FAILED ? "failed" : "released", t.winner,
+                   status.detail);
+      t.state = State::kReady;
+      t.ready_at = now_s;
+      t.next_ims = false;
+      break;
+  }
+  a.Wake(now_s);
+}
+
+bool Auctioneer::AllDone() const {
+  for (const auto& t : impl_->tasks) {
+    if (t.state != State::kDone) return false;
+  }
+  return true;
+}
+
+nlohmann::json Auctioneer::Summary(double now_s) const {
+  const Impl& a = *impl_;
+  nlohmann::json j;
+  j["method"] = a.options.allocation.optimum ? "opt" : alloc::MethodName(a.options.allocation.method);
+  j["elapsed_s"] = now_s - a.start_s;
+  j["all_done"] = AllDone();
+  j["tasks"] = nlohmann::json::array();
+  for (const auto& t : a.tasks) {
+    nlohmann::json x = {{"id", t.spec.id},
+                        {"type", t.spec.type},
+                        {"ms_class", t.spec.ms_class},
+                        {"reward", t.spec.reward},
+                        {"outcome", StateName(t.state)},
+                        {"winner", t.winner},
+                        {"members", t.members},
+                        {"utility", t.winner.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.utility)},
+                        {"expected_cost", t.winner.empty() ? nlohmann::json(nullptr) : nlohmann::json(t.expected_cost)},
+                        {"first_announced_s", a.Time(t.first_announced)},
+                        {"assigned_s", a.Time(t.assigned_at)},
+                        {"started_s", a.Time(t.started_at)},
+                        {"done_s", a.Time(t.done_at)},
+                        {"announcements", t.announcements},
+                        {"ims_auctions", t.ims_auctions},
+                        {"failures", t.failures},
+                        {"history", t.history}};
+    if (!t.parent.empty()) {
+      x["parent"] = t.parent;
+      std::vector<std::string> provides;
+      for (const auto& e : t.provides) provides.push_back(e.Encode());
+      x["provides"] = provides;
+    }
+    std::vector<std::string> pre;
+    for (const int p : t.preconditions) pre.push_back(a.tasks[p].spec.id);
+    x["preconditions"] = pre;
+    j["tasks"].push_back(std::move(x));
+  }
+  j["ims_plans"] = a.plans;
+  j["rounds"] = nlohmann::json::array();
+  for (const auto& r : a.rounds) {
+    j["rounds"].push_back({{"auction_id", r.id}, {"opened_s", r.opened}, {"tasks", r.tasks},
+                           {"bids", r.bids}, {"busy_bids", r.busy_bids}, {"allocation", r.allocation}});
+  }
+  j["messages"] = {{"received", a.received},
+                   {"dropped", a.dropped.total()},
+                   {"dropped_by_reason", a.dropped.by_reason()},
+                   {"bids_with_busy_robots", a.busy_bids}};
+  return j;
+}
+
+const DropCounter& Auctioneer::dropped() const { return impl_->dropped; }
+std::int64_t Auctioneer::received() const { return impl_->received; }
+
+}  // namespace iq::auction

@@ -1,0 +1,183 @@
+/// @file
+/// `auctioneer`: the auctioneer process of Zhang 2012, Algorithm 11, over LCM. Reads a tasks
+/// file, announces tasks, collects bids, allocates with iq_alloc, assigns winners, tracks status,
+/// runs the IMS phase (Sec. 6.1.2), and on exit prints (and optionally writes) a JSON summary.
+
+#include <lcm/lcm-cpp.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "iq/auction/auctioneer.hpp"
+#include "iq/auction/protocol.hpp"
+#include "iq/auction/task_file.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Publishes the auctioneer's messages on their LCM channels.
+class LcmOutput : public iq::auction::AuctionOutput {
+ public:
+  explicit LcmOutput(lcm::LCM& lcm) : lcm_(lcm) {}
+  void Announce(const iq_lcm::task_announce_t& m) override { Publish(iq::auction::kAnnounceChannel, m); }
+  void Assign(const iq_lcm::task_assign_t& m) override { Publish(iq::auction::kAssignChannel, m); }
+  void Plan(const iq_lcm::ims_plan_t& m) override { Publish(iq::auction::kImsPlanChannel, m); }
+  std::int64_t sent() const { return sent_; }
+
+ private:
+  template <typename T>
+  void Publish(const char* channel, const T& m) {
+    if (lcm_.publish(channel, &m) != 0) spdlog::error("LCM publish on {} failed", channel);
+    ++sent_;
+  }
+  lcm::LCM& lcm_;
+  std::int64_t sent_{0};
+};
+
+/// Feeds raw IQ_BID and IQ_TASK_STATUS payloads to the auctioneer.
+struct Inbox {
+  iq::auction::Auctioneer* auctioneer{nullptr};
+  void OnBid(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    auctioneer->HandleBid(rbuf->data, rbuf->data_size, Now());
+  }
+  void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    auctioneer->HandleStatus(rbuf->data, rbuf->data_size, Now());
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Auctioneer (Zhang 2012, Alg. 11): announces the tasks of TASKS.yaml over LCM (Easy Auction), "
+      "collects bids, allocates them with iq_alloc, assigns winners (a robot wins at most one task "
+      "at a time), re-announces tasks nobody won, and turns tasks with no executable coalition into "
+      "IMS tasks with a partial-order plan (Sec. 6.1.2). Prints a JSON summary on exit "
+      "(SIGINT/SIGTERM, --exit-when-done, --timeout). Exit codes: 0 ok, 2 bad input, 3 LCM failure."};
+  std::string tasks_path, lcm_url = iq::auction::kDefaultLcmUrl, method = "rca", log_json;
+  double bid_time = 1.0, retry = 2.0, ims_after = 3.0, opt_limit = 10.0, timeout = 0.0;
+  int max_ims_depth = 2;
+  std::uint64_t seed = 0;
+  bool exit_when_done = false, verbose = false;
+  app.add_option("--tasks", tasks_path, "tasks file (YAML, see auctioneer/README.md)")->required();
+  app.add_option("--lcm", lcm_url, "LCM URL")->capture_default_str();
+  app.add_option("--method", method, "allocation method: rca, rc, au, mu or opt (CBC optimum)")
+      ->check(CLI::IsMember({"rca", "rc", "au", "mu", "opt"}))
+      ->capture_default_str();
+  app.add_option("--bid-time", bid_time, "seconds a round collects bids")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--retry", retry, "seconds before a task nobody won is announced again")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--ims-after", ims_after,
+                 "seconds without an executable coalition before the IMS Auction (0: never)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--max-ims-depth", max_ims_depth, "levels of IMS tasks")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--opt-time-limit", opt_limit, "CBC time limit per round for --method opt (0: none)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--seed", seed, "tie-breaking order of robots: 0 by id, else a seeded shuffle")
+      ->capture_default_str();
+  app.add_option("--log-json", log_json, "also write the JSON summary to this file");
+  app.add_flag("--exit-when-done", exit_when_done, "exit when every task (IMS tasks included) is DONE");
+  app.add_option("--timeout", timeout, "exit after this many seconds (0: run until a signal)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("-v,--verbose", verbose, "debug logging (every bid)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+
+  auto logger = spdlog::stderr_color_mt("auctioneer");
+  spdlog::set_default_logger(logger);
+  spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+
+  std::vector<iq::auction::TaskSpec> tasks;
+  try {
+    tasks = iq::auction::LoadTasks(tasks_path);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+
+  iq::auction::AuctioneerOptions options;
+  options.bid_time_s = bid_time;
+  options.retry_s = retry;
+  options.ims_after_s = ims_after;
+  options.max_ims_depth = max_ims_depth;
+  options.allocation.optimum = method == "opt";
+  if (!options.allocation.optimum) options.allocation.method = *iq::alloc::ParseMethod(method);
+  options.allocation.optimum_time_limit_s = opt_limit;
+  options.allocation.seed = seed;
+
+  lcm::LCM lcm(lcm_url);
+  if (!lcm.good()) {
+    std::cerr << "error: cannot open LCM at '" << lcm_url << "'\n";
+    return 3;
+  }
+  struct sigaction sa {};
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  LcmOutput output(lcm);
+  const double start = Now();
+  iq::auction::Auctioneer auctioneer(tasks, options, output, start);
+  Inbox inbox{&auctioneer};
+  lcm.subscribe(iq::auction::kBidChannel, &Inbox::OnBid, &inbox);
+  lcm.subscribe(iq::auction::kStatusChannel, &Inbox::OnStatus, &inbox);
+  spdlog::info("{} tasks from {}; method {}, bid time {} s, retry {} s, IMS after {} s; LCM {}",
+               tasks.size(), tasks_path, method, bid_time, retry, ims_after, lcm_url);
+
+  int rc = 0;
+  while (!g_stop) {
+    const double now = Now();
+    auctioneer.Step(now);
+    if (exit_when_done && auctioneer.AllDone()) {
+      spdlog::info("all tasks done");
+      break;
+    }
+    if (timeout > 0 && now - start >= timeout) {
+      spdlog::info("timeout after {} s", timeout);
+      break;
+    }
+    const double wait = std::clamp(auctioneer.NextEventTime() - Now(), 0.0, 0.1);
+    if (lcm.handleTimeout(static_cast<int>(std::ceil(wait * 1000.0))) < 0 && errno != EINTR && !g_stop) {
+      spdlog::error("LCM receive failed");
+      rc = 3;
+      break;
+    }
+  }
+  nlohmann::json summary = auctioneer.Summary(Now());
+  summary["lcm_url"] = lcm_url;
+  summary["tasks_file"] = tasks_path;
+  summary["messages"]["sent"] = output.sent();
+  summary["stopped_by"] = g_stop ? "signal" : (rc ? "error" : (auctioneer.AllDone() ? "done" : "timeout"));
+  std::cout << summary.dump(2) << std::endl;
+  if (!log_json.empty()) {
+    std::ofstream out(log_json);
+    out << summary.dump(2) << "\n";
+    if (!out) {
+      std::cerr << "error: cannot write " << log_json << "\n";
+      return 2;
+    }
+  }
+  return rc;
+}
