@@ -203,7 +203,13 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
 
   // Alg. 7, line 2: Alg. 3 on the coalition's sensor constraints.
   std::vector<ConstraintLink> links;
-  for (const auto& c : coalition.constraints) links.push_back(LinkOf(c.info, robot_.id, entities_));
+  // Only instances relating two entities constrain the configuration (Sec. 7.1.1: sensors
+  // "with only 1 associated referent" introduce no constraint).
+  std::vector<agent::SensorConstraint> constraints;
+  for (const auto& c : coalition.constraints) {
+    if (c.info.referents.size() >= 2) constraints.push_back(c);
+  }
+  for (const auto& c : constraints) links.push_back(LinkOf(c.info, robot_.id, entities_));
   out.activations = MaintainConstraints(robot_.id, links, {},
                                         [](const std::string&, const InformationInstance&) {
                                           return false;
@@ -211,7 +217,7 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
 
   // The IQ measure of every constrained instance: local sightings from this robot's EPSs,
   // the rest through the coalition (Def. 4.1.1 over what the helpers send).
-  for (const auto& c : coalition.constraints) {
+  for (const auto& c : constraints) {
     ConstraintQuality q;
     q.info = c.info;
     q.local_sensor = c.info.MentionsLocal();
@@ -250,8 +256,11 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
         ++relaxations_;
         out.relaxed = true;
         agent_.Relax(now_s);
+        out.command = Command{};
+        break;
       }
-      out.command = Command{};
+      // Not yet persistent: keep executing (a single missed frame must not stop the robot).
+      out.command = MsCommand(now_s, p, &out.goal_distance);
       break;
     }
     case Alg7Action::kImproveIq: {

@@ -187,7 +187,9 @@ int main(int argc, char** argv) {
   std::mt19937_64 iq_rng(cfg.execution.seed + 17);
 
   std::optional<iq::perception::CameraIntrinsics> intrinsics;
-  std::vector<agent::SensedValue> fiducial_values;
+  // Last sighting per entity; a sighting is held for kFiducialHold seconds across missed frames.
+  constexpr double kFiducialHold = 0.4;
+  std::map<std::string, std::pair<double, agent::SensedValue>> fiducial_values;
   double fiducial_at = -1e9, laser_at = -1e9;
   std::vector<Eigen::Vector2d> laser_points, env_samples;
   bool has_gps = false;
@@ -235,7 +237,10 @@ int main(int argc, char** argv) {
           auto& b = best[entity];
           if (d.decision_margin > b.first) b = {d.decision_margin, body};
         }
-        fiducial_values.clear();
+        const double stamp = m->header.stamp.toSec();
+        for (auto it = fiducial_values.begin(); it != fiducial_values.end();) {
+          it = stamp - it->second.first > kFiducialHold ? fiducial_values.erase(it) : std::next(it);
+        }
         for (const auto& [entity, mp] : best) {
           const Pose2& p = mp.second;
           agent::SensedValue v;
@@ -246,7 +251,7 @@ int main(int argc, char** argv) {
           // high likelihood of being the target (Sec. 4.1.2).
           v.quality = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
                                               cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng);
-          fiducial_values.push_back(v);
+          fiducial_values[entity] = {stamp, v};
         }
         fiducial_at = m->header.stamp.toSec();
       });
@@ -317,7 +322,11 @@ int main(int argc, char** argv) {
 
     // What the EPSs yield now.
     exec::Perception p;
-    if (now - fiducial_at <= 0.5) p.sensed = fiducial_values;
+    if (now - fiducial_at <= 0.5) {
+      for (const auto& [entity, tv] : fiducial_values) {
+        if (now - tv.first <= kFiducialHold) p.sensed.push_back(tv.second);
+      }
+    }
     if (now - laser_at <= 0.5) {
       p.sensed.push_back(agent::SensedValue{ParseInstance("F_A(local)"), "laser", {}, 1.0});
       p.laser_points = laser_points;
@@ -355,7 +364,9 @@ int main(int argc, char** argv) {
       u = s.command;
       const std::string action = exec::Alg7ActionName(s.action);
       if (action != last_action) {
-        std::cerr << "[" << self << "] t=" << now << " Alg. 7: " << action << "\n";
+        std::cerr << "[" << self << "] t=" << now << " Alg. 7: " << action << " goal " << s.goal_distance;
+        for (const auto& q : s.qualities) std::cerr << " " << q.info.ToString() << "=" << q.quality;
+        std::cerr << "\n";
         last_action = action;
       }
       const auto& c = ag.coalition();
