@@ -2,6 +2,7 @@
 add_subdirectory(core)
 if(IQ_BUILD_ALLOCATION)
   add_subdirectory(alloc)
+  add_subdirectory(auction)
 endif()
 if(IQ_BUILD_SIMULATION)
   add_subdirectory(sim)

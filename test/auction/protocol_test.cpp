@@ -1,0 +1,260 @@
+/// Unit tests of the auction protocol pieces: F and the expected cost (Sec. 6.1.1), information
+/// task request entries, plan validation, the bids-to-ST-MR-IA adapter, the tasks file, and the
+/// client's validation of received messages over real LCM.
+
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "auction_test_helpers.hpp"
+#include "iq/auction/auction_client.hpp"
+#include "iq/auction/bid_allocation.hpp"
+#include "iq/auction/protocol.hpp"
+#include "iq/auction/task_file.hpp"
+
+namespace iq::auction::test {
+namespace {
+
+TEST(SuccessModel, FAndExpectedCostPerTaskType) {
+  SuccessModel m;
+  EXPECT_DOUBLE_EQ(m.F(0.5, "anything"), 0.5);
+  EXPECT_DOUBLE_EQ(m.ExpectedCost(10.0, 0.5, "anything"), 20.0);
+  m.Set("track", {0.0, 2.0});
+  m.Set("goto", {0.8, 1.0});
+  EXPECT_DOUBLE_EQ(m.F(0.5, "track"), 0.25);
+  EXPECT_DOUBLE_EQ(m.ExpectedCost(10.0, 0.5, "track"), 40.0);
+  EXPECT_DOUBLE_EQ(m.F(0.5, "goto"), 0.9);
+  EXPECT_DOUBLE_EQ(m.F(1.0, "goto"), 1.0);
+  EXPECT_DOUBLE_EQ(m.F(0.0, "goto"), 0.8);
+  // Navigation barely cares about quality, tracking a lot (Sec. 6.1.1).
+  EXPECT_LT(m.ExpectedCost(10.0, 0.3, "goto"), m.ExpectedCost(10.0, 0.3, "track"));
+  EXPECT_EQ(m.ExpectedCost(10.0, 0.0, "track"), std::numeric_limits<double>::infinity());
+  EXPECT_THROW(m.F(1.2, "goto"), std::invalid_argument);
+  EXPECT_THROW(m.F(std::nan(""), "goto"), std::invalid_argument);
+  EXPECT_THROW(m.ExpectedCost(-1.0, 0.5, "goto"), std::invalid_argument);
+  EXPECT_THROW(m.Set("x", {1.5, 1.0}), std::invalid_argument);
+  EXPECT_THROW(m.Set("x", {0.5, 0.0}), std::invalid_argument);
+  const SuccessModel s = SuccessModel::Standard();
+  EXPECT_DOUBLE_EQ(s.F(0.75, "goto-relative"), 0.95);
+  EXPECT_DOUBLE_EQ(s.F(0.75, "unknown-type"), 0.75);
+}
+
+TEST(Protocol, MissingInfoEntries) {
+  const auto e = ParseMissingInfo("find-entity:F_R(r1,r2)");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->ims_class, "find-entity");
+  EXPECT_EQ(e->information, "F_R(r1,r2)");
+  EXPECT_EQ(e->Encode(), "find-entity:F_R(r1,r2)");
+  EXPECT_TRUE(ParseMissingInfo("a:b:c"));  // split at the first ':'
+  for (const char* bad : {"", ":x", "x:", "nocolon", "a b:c", "a:\tb"}) {
+    EXPECT_FALSE(ParseMissingInfo(bad)) << bad;
+  }
+}
+
+iq_lcm::ims_plan_t Plan(const std::vector<std::pair<std::string, std::vector<std::string>>>& steps) {
+  iq_lcm::ims_plan_t p;
+  p.utime = 0;
+  p.task_id = "t";
+  for (const auto& [id, after] : steps) {
+    iq_lcm::ims_step_t s;
+    s.step_id = id;
+    s.task_id = id;
+    s.robot = "";
+    s.after = after;
+    p.steps.push_back(s);
+  }
+  FixCounts(p);
+  return p;
+}
+
+TEST(Protocol, PlanValidation) {
+  EXPECT_EQ(ValidatePlan(Plan({{"i1", {}}, {"i2", {}}, {"t", {"i1", "i2"}}})), "");
+  EXPECT_EQ(ValidatePlan(Plan({{"i1", {"t"}}, {"t", {"i1"}}})), "steps");  // cycle
+  EXPECT_EQ(ValidatePlan(Plan({{"t", {"t"}}})), "steps");                  // self
+  EXPECT_EQ(ValidatePlan(Plan({{"t", {"zz"}}})), "steps");                 // unknown step
+  EXPECT_EQ(ValidatePlan(Plan({{"t", {}}, {"t", {}}})), "steps");          // duplicate
+  EXPECT_EQ(ValidatePlan(Plan({})), "count");
+  auto p = Plan({{"t", {}}});
+  p.num_steps = 3;
+  EXPECT_EQ(ValidatePlan(p), "count");
+}
+
+CandidateBid B(const std::string& task, std::vector<std::string> members, double expected) {
+  return CandidateBid{task, members.front(), members, 100.0, expected};
+}
+
+/// The example of the process tests: MU takes {a, b} -> t0, the others split the robots.
+TEST(BidAllocation, MethodsOnTheTwoTaskExample) {
+  const std::vector<CandidateBid> bids = {B("t0", {"a", "b"}, 70), B("t0", {"a"}, 76), B("t1", {"b"}, 76)};
+  BidAllocationOptions o;
+  o.method = alloc::Method::kMaxUtility;
+  BidAllocationResult r = AllocateBids(bids, {"t0", "t1"}, o);
+  EXPECT_EQ(r.winners, (std::vector<int>{0}));
+  EXPECT_DOUBLE_EQ(r.total_utility, 30.0);
+  EXPECT_EQ(r.assignments, 3);  // exactly the bids: no other (coalition, task) pair is beneficial
+  for (const auto m : {alloc::Method::kResourceCentric, alloc::Method::kResourceCentricApprox,
+                       alloc::Method::kAverageUtility}) {
+    o.method = m;
+    r = AllocateBids(bids, {"t0", "t1"}, o);
+    std::vector<int> w = r.winners;
+    std::sort(w.begin(), w.end());
+    EXPECT_EQ(w, (std::vector<int>{1, 2})) << alloc::MethodName(m);
+    EXPECT_DOUBLE_EQ(r.total_utility, 48.0);
+  }
+  o.optimum = true;
+  r = AllocateBids(bids, {"t0", "t1"}, o);
+  EXPECT_DOUBLE_EQ(r.total_utility, 48.0);
+  EXPECT_TRUE(r.proven_optimal);
+  EXPECT_EQ(r.method, "opt");
+}
+
+TEST(BidAllocation, FiltersAndDeduplicates) {
+  // Not beneficial (expected cost >= reward), another task, and a duplicate coalition: the
+  // cheaper of the two {b, c} bids for t0 is kept whoever leads it.
+  std::vector<CandidateBid> bids = {B("t0", {"a"}, 100.0), B("t9", {"a"}, 1.0), B("t0", {"b", "c"}, 50.0),
+                                    B("t0", {"c", "b"}, 40.0)};
+  BidAllocationOptions o;
+  BidAllocationResult r = AllocateBids(bids, {"t0"}, o);
+  EXPECT_EQ(r.beneficial_bids, 1);
+  EXPECT_EQ(r.winners, (std::vector<int>{3}));
+  EXPECT_EQ(bids[r.winners[0]].leader, "c");
+  EXPECT_TRUE(AllocateBids({B("t0", {"a"}, 120.0)}, {"t0"}, o).winners.empty());
+  bids[0].members = {"a", "a"};
+  bids[0].expected_cost = 1.0;
+  EXPECT_THROW(AllocateBids(bids, {"t0"}, o), std::invalid_argument);
+}
+
+TEST(BidAllocation, SeedOnlyBreaksTies) {
+  // Two equal bids for one task: the tie goes by robot order, which the seed permutes; a strictly
+  // better bid wins whatever the seed.
+  const std::vector<CandidateBid> tie = {B("t0", {"a"}, 50.0), B("t0", {"b"}, 50.0)};
+  BidAllocationOptions o;
+  o.method = alloc::Method::kMaxUtility;
+  EXPECT_EQ(AllocateBids(tie, {"t0"}, o).winners, (std::vector<int>{0}));
+  std::set<int> winners;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    o.seed = seed;
+    const auto r = AllocateBids(tie, {"t0"}, o);
+    ASSERT_EQ(r.winners.size(), 1u);
+    EXPECT_EQ(AllocateBids(tie, {"t0"}, o).winners, r.winners);  // deterministic per seed
+    winners.insert(r.winners[0]);
+    EXPECT_EQ(AllocateBids({B("t0", {"a"}, 50.0), B("t0", {"b"}, 49.0)}, {"t0"}, o).winners,
+              (std::vector<int>{1}));
+  }
+  EXPECT_EQ(winners.size(), 2u);
+}
+
+TEST(TaskFile, ExampleFilesLoad) {
+  const auto fig = LoadTasks(IQ_TASKS_DIR "/fig7_34_three_followers.yaml");
+  ASSERT_EQ(fig.size(), 3u);
+  EXPECT_EQ(fig[2].id, "nav_f3");
+  EXPECT_DOUBLE_EQ(fig[2].ims_reward, 40.0);
+  EXPECT_DOUBLE_EQ(fig[0].ims_reward, 50.0);  // default: reward / 2
+  EXPECT_DOUBLE_EQ(fig[2].goal_y, -4.0);
+  const auto nav = LoadTasks(IQ_TASKS_DIR "/navigation.yaml");
+  ASSERT_EQ(nav.size(), 4u);
+  EXPECT_EQ(nav[3].dependencies, (std::vector<std::string>{"follower_a", "follower_b"}));
+  EXPECT_EQ(nav[3].line, 25);  // "  - id: track_box"
+}
+
+template <typename T>
+void PublishRaw(lcm::LCM& lcm, const char* channel, const T& m) {
+  lcm.publish(channel, &m);
+}
+
+TEST(AuctionClient, DropsAndCountsMalformedMessages) {
+  const std::string url = UniqueUrl();
+  AuctionClient::Options o;
+  o.robot_id = "r1";
+  AuctionClient client(url, o);
+  ASSERT_TRUE(client.good());
+  lcm::LCM raw(url);
+  ASSERT_TRUE(raw.good());
+
+  iq_lcm::task_announce_t a;
+  a.utime = 0; a.auction_id = 3; a.task_id = "t0"; a.task_type = "goto"; a.ms_class = "goto-global";
+  a.reward = 10; a.goal_x = 1; a.goal_y = 2; a.target = "goal"; a.bid_deadline_s = 1; a.ims = false;
+  a.parent_task_id = ""; a.num_missing = 0;
+  auto x = a; x.reward = std::nan("");        PublishRaw(raw, kAnnounceChannel, x);  // nan
+  x = a; x.task_id = "";                      PublishRaw(raw, kAnnounceChannel, x);  // empty id
+  x = a; x.reward = -1;                       PublishRaw(raw, kAnnounceChannel, x);  // range
+  x = a; x.missing = {"bad"}; x.num_missing = 1; PublishRaw(raw, kAnnounceChannel, x);  // missing
+  const char garbage[] = "garbage";
+  raw.publish(kAnnounceChannel, garbage, sizeof garbage);  // decode
+  raw.publish(kAssignChannel, garbage, sizeof garbage);    // decode
+  raw.publish(kImsPlanChannel, garbage, sizeof garbage);   // decode
+  iq_lcm::task_assign_t w;
+  w.utime = 0; w.auction_id = 3; w.task_id = "t0"; w.winner = "r2"; w.members = {"r3"}; w.num_members = 1;
+  w.utility = 1;
+  PublishRaw(raw, kAssignChannel, w);  // members: winner not a member
+  w.members = {"r2", "r2"}; w.num_members = 2;
+  PublishRaw(raw, kAssignChannel, w);  // members: duplicate
+  PublishRaw(raw, kImsPlanChannel, Plan({{"i1", {"t"}}, {"t", {"i1"}}}));  // steps: cycle
+  iq_lcm::task_status_t st;
+  st.utime = 0; st.task_id = "t0"; st.robot = "r2"; st.status = 7; st.progress = 0; st.detail = "";
+  PublishRaw(raw, kStatusChannel, st);  // range
+  // And good ones, which arrive.
+  PublishRaw(raw, kAnnounceChannel, a);
+  w.members = {"r1", "r2"}; w.num_members = 2;
+  PublishRaw(raw, kAssignChannel, w);
+  PublishRaw(raw, kImsPlanChannel, Plan({{"i1", {}}, {"t", {"i1"}}}));
+
+  std::vector<Announcement> ann;
+  std::vector<Assignment> asg;
+  std::vector<ImsPlan> plans;
+  ASSERT_TRUE(PumpUntil({&client}, [&] {
+    for (auto& e : client.TakeAnnouncements()) ann.push_back(e);
+    for (auto& e : client.TakeAssignments()) asg.push_back(e);
+    for (auto& e : client.TakePlans()) plans.push_back(e);
+    return ann.size() + asg.size() + plans.size() == 3 && client.dropped().total() == 11;
+  }));
+  EXPECT_EQ(client.dropped().count("decode"), 3);
+  EXPECT_EQ(client.dropped().count("nan"), 1);
+  EXPECT_EQ(client.dropped().count("empty id"), 1);
+  EXPECT_EQ(client.dropped().count("range"), 2);
+  EXPECT_EQ(client.dropped().count("missing"), 1);
+  EXPECT_EQ(client.dropped().count("members"), 2);
+  EXPECT_EQ(client.dropped().count("steps"), 1);
+  EXPECT_EQ(client.received(), 14);
+  ASSERT_EQ(ann.size(), 1u);
+  EXPECT_EQ(ann[0].task_id, "t0");
+  EXPECT_EQ(ann[0].phase, Phase::kEasy);
+  ASSERT_EQ(asg.size(), 1u);
+  EXPECT_TRUE(asg[0].i_am_member);
+  EXPECT_FALSE(asg[0].i_lead);
+  EXPECT_TRUE(client.busy());  // helping r2
+  st.status = iq_lcm::task_status_t::DONE;
+  PublishRaw(raw, kStatusChannel, st);  // r2's DONE frees r1
+  ASSERT_TRUE(PumpUntil({&client}, [&] { return !client.busy(); }));
+  ASSERT_EQ(plans.size(), 1u);
+  EXPECT_EQ(plans[0].steps[1].after, (std::vector<std::string>{"i1"}));
+}
+
+TEST(AuctionClient, RefusesBidsItCannotSendHonestly) {
+  AuctionClient::Options o;
+  o.robot_id = "r1";
+  o.success.Set("track", {0.0, 1.0});
+  AuctionClient client(UniqueUrl(), o);
+  Announcement a;
+  a.task_id = "t0";
+  a.task_type = "track";
+  a.ms_class = "track";
+  a.reward = 10;
+  EXPECT_FALSE(client.Bid(a, {"r2"}, 5.0, 0.0));    // F = 0: infinite expected cost
+  EXPECT_FALSE(client.Bid(a, {"r2"}, -1.0, 0.5));   // negative cost
+  EXPECT_FALSE(client.Bid(a, {"r2"}, 1.0, 1.5));    // quality outside [0, 1]
+  EXPECT_FALSE(client.Bid(a, {"r2", "r2"}, 1.0, 0.5));
+  EXPECT_FALSE(client.RequestInformation(a, {}));
+  EXPECT_FALSE(client.RequestInformation(a, {{"", "F_G(r1)"}}));
+  EXPECT_EQ(client.sent(), 0);
+  EXPECT_TRUE(client.Bid(a, {"r2"}, 5.0, 0.5));     // r1 is added to the members
+  EXPECT_TRUE(client.RequestInformation(a, {{"find-entity", "F_G(r1)"}}));
+  EXPECT_EQ(client.sent(), 2);
+  EXPECT_DOUBLE_EQ(client.ExpectedCost(5.0, 0.5, "track"), 10.0);
+}
+
+}  // namespace
+}  // namespace iq::auction::test
