@@ -6,3 +6,14 @@ target_link_libraries(iq_node_config PUBLIC iq_exec iq_agent iq_perception PRIVA
 add_executable(robot_agent src/robot_agent_node.cpp)
 target_link_libraries(robot_agent PRIVATE iq_node_config iq_exec iq_agent iq_perception iq::ros iq::lcm
                                           iq_lcmtypes CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)
+
+add_library(iq_run_report STATIC src/run_report.cpp)
+target_include_directories(iq_run_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json PRIVATE iq::lcm iq_lcmtypes iq::opencv iq_warnings)
+
+add_executable(iq_run src/iq_run.cpp)
+target_link_libraries(iq_run PRIVATE iq_run_report iq_core iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11 iq_warnings)
+add_dependencies(iq_run robot_agent sim_ode)
+
+add_executable(iq_replay src/iq_replay.cpp)
+target_link_libraries(iq_replay PRIVATE iq_run_report CLI11::CLI11 iq_warnings)

@@ -1,0 +1,306 @@
+// iq_run: runs a scenario end to end as real processes: roscore (on a free port unless told),
+// sim_ode, one robot_agent per robot and lcm-logger, all on the scenario's LCM URL; waits until
+// every task is done or the timeout; stops everything it started (process groups, SIGINT then
+// SIGKILL); writes DIR/run.lcm, DIR/report.json, DIR/trajectories.png and DIR/timeline.png.
+#include <CLI/CLI.hpp>
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <lcm/lcm-cpp.hpp>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "iq/core/config.hpp"
+#include "iq_lcm/ground_truth_t.hpp"
+#include "iq_lcm/task_status_t.hpp"
+#include "run_report.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
+
+struct Child {
+  std::string name;
+  pid_t pid{-1};
+};
+
+std::vector<Child> g_children;
+
+pid_t Spawn(const std::string& name, const std::vector<std::string>& args, const std::string& log,
+            const std::map<std::string, std::string>& env) {
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    setpgid(0, 0);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  g_children.push_back({name, pid});
+  return pid;
+}
+
+bool Alive(pid_t pid) { return waitpid(pid, nullptr, WNOHANG) == 0; }
+
+void StopGroup(const Child& c, double grace_s) {
+  if (c.pid <= 0) return;
+  kill(-c.pid, SIGINT);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
+  while (std::chrono::steady_clock::now() < until) {
+    if (waitpid(c.pid, nullptr, WNOHANG) != 0) {
+      kill(-c.pid, SIGKILL);  // stragglers of the group (roscore's rosmaster, rosout)
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(-c.pid, SIGKILL);
+  waitpid(c.pid, nullptr, 0);
+}
+
+void StopAll() {
+  // Agents and the simulator first, the logger after them, roscore last.
+  for (auto it = g_children.rbegin(); it != g_children.rend(); ++it) {
+    if (it->name == "roscore" || it->name == "lcm-logger") continue;
+    StopGroup(*it, 3.0);
+  }
+  for (const auto& c : g_children)
+    if (c.name == "lcm-logger") StopGroup(c, 3.0);
+  for (const auto& c : g_children)
+    if (c.name == "roscore") StopGroup(c, 5.0);
+  g_children.clear();
+}
+
+int FreePort() {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = 0;
+  bind(s, reinterpret_cast<sockaddr*>(&a), sizeof(a));
+  socklen_t len = sizeof(a);
+  getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+  const int port = ntohs(a.sin_port);
+  close(s);
+  return port;
+}
+
+bool PortOpen(int port) {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(static_cast<uint16_t>(port));
+  const bool ok = connect(s, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0;
+  close(s);
+  return ok;
+}
+
+std::string Num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scenario_path, out_dir;
+  int ros_port = -1;
+  double timeout_override = -1;
+  CLI::App app{"iq_run: run a scenario (sim_ode + one robot_agent per robot + lcm-logger) and report"};
+  app.add_option("scenario", scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required();
+  app.add_option("--out", out_dir, "output directory (default: out/<scenario name>)");
+  app.add_option("--ros-port", ros_port, "use this roscore port (default: the scenario's, else a free one)");
+  app.add_option("--timeout", timeout_override, "simulated seconds before giving up (overrides the scenario)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  // --- scenario --------------------------------------------------------------------------
+  std::string name, world, lcm_url;
+  double timeout = 120, rate_factor = 1.0;
+  struct RobotEntry {
+    std::string id, config;
+    std::vector<std::string> extra;
+  };
+  std::vector<RobotEntry> robots;
+  nlohmann::json expected = nlohmann::json::array();
+  std::set<std::string> task_ids;
+  try {
+    const YAML::Node s = iq::ReadYamlFile(scenario_path);
+    const fs::path base = fs::absolute(scenario_path).parent_path();
+    iq::CheckKeys(s, {"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s",
+                      "rate_factor", "robots"},
+                  scenario_path, "scenario");
+    for (const char* k : {"name", "world", "robots"})
+      if (!s[k]) throw iq::ConfigError(scenario_path + ": missing '" + k + "'");
+    name = s["name"].as<std::string>();
+    world = (base / s["world"].as<std::string>()).lexically_normal().string();
+    if (!fs::exists(world)) throw iq::ConfigError(iq::Where(s["world"], scenario_path) + ": no such world " + world);
+    if (s["lcm_url"]) lcm_url = s["lcm_url"].as<std::string>();
+    else if (s["lcm_port"]) lcm_url = "udpm://239.255.76.67:" + std::to_string(s["lcm_port"].as<int>()) + "?ttl=0";
+    else throw iq::ConfigError(scenario_path + ": give lcm_port or lcm_url (one per scenario)");
+    if (s["timeout_s"]) timeout = s["timeout_s"].as<double>();
+    if (s["rate_factor"]) rate_factor = s["rate_factor"].as<double>();
+    if (ros_port < 0 && s["ros_port"]) ros_port = s["ros_port"].as<int>();
+    for (const auto& r : s["robots"]) {
+      iq::CheckKeys(r, {"id", "config", "start_yaw_deg", "task"}, scenario_path, "robot");
+      if (!r["id"] || !r["config"]) throw iq::ConfigError(iq::Where(r, scenario_path) + ": a robot needs id and config");
+      RobotEntry e{r["id"].as<std::string>(), (base / r["config"].as<std::string>()).lexically_normal().string(), {}};
+      if (!fs::exists(e.config)) throw iq::ConfigError(iq::Where(r["config"], scenario_path) + ": no such config " + e.config);
+      if (r["start_yaw_deg"]) e.extra = {"--start-yaw-deg", Num(r["start_yaw_deg"].as<double>())};
+      if (const auto& t = r["task"]) {
+        iq::CheckKeys(t, {"id", "ms_class", "goal", "goal_entity", "reference", "offset"}, scenario_path, "task");
+        if (!t["id"] || !t["ms_class"]) throw iq::ConfigError(iq::Where(t, scenario_path) + ": a task needs id and ms_class");
+        const auto tid = t["id"].as<std::string>();
+        if (!task_ids.insert(tid).second) throw iq::ConfigError(iq::Where(t["id"], scenario_path) + ": task id used twice");
+        e.extra.insert(e.extra.end(), {"--task-id", tid, "--ms-class", t["ms_class"].as<std::string>()});
+        if (t["goal"]) {
+          if (!t["goal"].IsSequence() || t["goal"].size() != 2) throw iq::ConfigError(iq::Where(t["goal"], scenario_path) + ": goal must be [x, y]");
+          e.extra.insert(e.extra.end(), {"--goal", Num(t["goal"][0].as<double>()), Num(t["goal"][1].as<double>())});
+        }
+        if (t["goal_entity"]) e.extra.insert(e.extra.end(), {"--goal-entity", t["goal_entity"].as<std::string>()});
+        if (t["reference"]) e.extra.insert(e.extra.end(), {"--reference", t["reference"].as<std::string>()});
+        if (t["offset"]) {
+          if (!t["offset"].IsSequence() || t["offset"].size() != 2) throw iq::ConfigError(iq::Where(t["offset"], scenario_path) + ": offset must be [x, y]");
+          e.extra.insert(e.extra.end(), {"--offset", Num(t["offset"][0].as<double>()), Num(t["offset"][1].as<double>())});
+        }
+        expected.push_back({{"task_id", tid}, {"robot", e.id}, {"ms_class", t["ms_class"].as<std::string>()}});
+      }
+      robots.push_back(e);
+    }
+  } catch (const iq::ConfigError& e) {
+    std::cerr << "iq_run: " << e.what() << "\n";
+    return 2;
+  } catch (const YAML::Exception& e) {
+    std::cerr << "iq_run: " << scenario_path << ":" << e.mark.line + 1 << ": " << e.msg << "\n";
+    return 2;
+  }
+  if (timeout_override > 0) timeout = timeout_override;
+  if (out_dir.empty()) out_dir = "out/" + name;
+  fs::create_directories(out_dir + "/logs");
+  out_dir = fs::absolute(out_dir).string();
+  const fs::path bin = fs::canonical("/proc/self/exe").parent_path();
+  if (ros_port <= 0) ros_port = FreePort();
+
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
+  const std::map<std::string, std::string> env{
+      {"PATH", "/usr/bin:/bin"},
+      {"ROS_MASTER_URI", "http://127.0.0.1:" + std::to_string(ros_port)},
+      {"ROS_HOME", out_dir + "/ros_home"},
+      {"ROS_LOG_DIR", out_dir + "/ros_home/log"},
+      {"PYTHONPATH", ""}};
+  int rc = 0;
+  try {
+    std::cerr << "iq_run: scenario " << name << ", roscore on port " << ros_port << ", LCM " << lcm_url << "\n";
+    Spawn("roscore", {"/usr/bin/roscore", "-p", std::to_string(ros_port)}, out_dir + "/logs/roscore.log", env);
+    for (int i = 0; i < 200 && !PortOpen(ros_port) && !g_stop; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (!PortOpen(ros_port)) throw std::runtime_error("roscore did not come up (see logs/roscore.log)");
+    const pid_t ps = Spawn("rosparam", {"/usr/bin/rosparam", "set", "/use_sim_time", "true"}, out_dir + "/logs/rosparam.log", env);
+    waitpid(ps, nullptr, 0);
+    g_children.pop_back();
+    fs::remove(out_dir + "/run.lcm");
+    Spawn("lcm-logger", {"/usr/bin/lcm-logger", "--lcm-url=" + lcm_url, "-f", out_dir + "/run.lcm"},
+          out_dir + "/logs/lcm-logger.log", env);
+    for (const auto& r : robots) {
+      std::vector<std::string> args{(bin / "robot_agent").string(), "--config", r.config, "--id", r.id,
+                                    "--lcm-url", lcm_url};
+      args.insert(args.end(), r.extra.begin(), r.extra.end());
+      Spawn("robot_agent " + r.id, args, out_dir + "/logs/" + r.id + ".log", env);
+    }
+    Spawn("sim_ode", {(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
+                      "--duration", Num(timeout + 10), "--lcm-url", lcm_url},
+          out_dir + "/logs/sim_ode.log", env);
+
+    lcm::LCM lcm(lcm_url);
+    if (!lcm.good()) throw std::runtime_error("cannot open LCM " + lcm_url);
+    double sim_t = 0;
+    std::set<std::string> done;
+    lcm.subscribeFunction<iq_lcm::ground_truth_t, double*>(
+        "SIM_GROUND_TRUTH", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::ground_truth_t* g, double* t) {
+          *t = static_cast<double>(g->utime) * 1e-6;
+        }, &sim_t);
+    lcm.subscribeFunction<iq_lcm::task_status_t, std::set<std::string>*>(
+        "IQ_TASK_STATUS", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
+                             std::set<std::string>* d) {
+          if (s->status == iq_lcm::task_status_t::DONE && d->insert(s->task_id).second)
+            std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") done at t=" << s->utime * 1e-6 << " s\n";
+        }, &done);
+    const auto wall0 = std::chrono::steady_clock::now();
+    double last_progress = -10;
+    while (!g_stop) {
+      lcm.handleTimeout(100);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (sim_t - last_progress >= 10) {
+        last_progress = sim_t;
+        std::cerr << "iq_run: t=" << static_cast<int>(sim_t) << " s simulated (" << static_cast<int>(wall)
+                  << " s wall), tasks done " << done.size() << "/" << task_ids.size() << "\n";
+      }
+      if (!task_ids.empty() && done.size() == task_ids.size()) {
+        // Let the logger catch the last heartbeats.
+        for (int i = 0; i < 10; ++i) lcm.handleTimeout(100);
+        break;
+      }
+      if (sim_t >= timeout) {
+        std::cerr << "iq_run: timeout at t=" << sim_t << " s\n";
+        rc = 1;
+        break;
+      }
+      if (wall > 4 * timeout + 60) {
+        std::cerr << "iq_run: wall-clock limit reached (simulation too slow)\n";
+        rc = 1;
+        break;
+      }
+      for (const auto& c : g_children) {
+        if (c.name == "sim_ode" && !Alive(c.pid)) {
+          std::cerr << "iq_run: sim_ode exited (see logs/sim_ode.log)\n";
+          g_stop = 1;
+          rc = 1;
+        }
+      }
+    }
+    if (g_stop && rc == 0) rc = 130;
+  } catch (const std::exception& e) {
+    std::cerr << "iq_run: " << e.what() << "\n";
+    rc = 3;
+  }
+  StopAll();
+  try {
+    const auto report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+    int ok = 0;
+    for (const auto& t : report["tasks"]) ok += t["outcome"] == "done";
+    std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done; wrote " << out_dir
+              << "/{run.lcm, report.json, trajectories.png, timeline.png}\n";
+    if (rc == 0 && ok != static_cast<int>(report["tasks"].size())) rc = 1;
+  } catch (const std::exception& e) {
+    std::cerr << "iq_run: report: " << e.what() << "\n";
+    if (rc == 0) rc = 3;
+  }
+  return rc;
+}
