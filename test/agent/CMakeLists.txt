@@ -6,3 +6,13 @@ if(IQ_BUILD_SIMULATION)
   target_compile_definitions(exec_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(exec_tests DISCOVERY_MODE PRE_TEST)
 endif()
+
+if(IQ_BUILD_SIMULATION)
+  add_executable(e2e_tests e2e_test.cpp)
+  target_link_libraries(e2e_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
+  target_compile_definitions(e2e_tests PRIVATE IQ_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                                               IQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(e2e_tests iq_run robot_agent sim_ode)
+  add_test(NAME e2e_pair_coalition COMMAND e2e_tests)
+  set_tests_properties(e2e_pair_coalition PROPERTIES TIMEOUT 150 LABELS e2e)
+endif()

@@ -187,14 +187,17 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
   if (state != agent::CoalitionAgent::State::kExecuting || !agent_.coalition()) {
     out.action = Alg7Action::kWaiting;
     low_since_s_ = -1.0;
-    if (state == agent::CoalitionAgent::State::kIdle && started_s_ >= 0) {
+    // A search that ended without a coalition (idle), or a relaxation that found nothing among
+    // the coalition's robots for twice as long, starts again among all robots (Alg. 6 anew).
+    if (started_s_ >= 0) {
       if (idle_since_s_ < 0) idle_since_s_ = now_s;
-      if (now_s - idle_since_s_ >= params_.restart_after_s) {
+      const bool idle = state == agent::CoalitionAgent::State::kIdle;
+      const double limit = idle ? params_.restart_after_s : 2 * params_.restart_after_s;
+      if (now_s - idle_since_s_ >= limit) {
+        if (!idle) agent_.Stop(now_s);
         agent_.StartMs(task_.ms_class, required_, now_s, task_.task_id);
         idle_since_s_ = -1.0;
       }
-    } else {
-      idle_since_s_ = -1.0;
     }
     return out;
   }
