@@ -57,7 +57,7 @@ struct Result {
 
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
 void RunRobot(int index, int n, const std::string& url, double tg, double tc, double steady_s,
-              double timeout_s, int out_fd) {
+              double settle_s, double timeout_s, int out_fd) {
   const std::string id = "c" + std::to_string(index);
   iq::RobotCapabilities r;
   r.id = id;
@@ -100,11 +100,8 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
       res.time_to_coalition_s = now - start;
       res.members = static_cast<int>(agent.coalition()->members.size());
     }
-    if (steady_from < 0 && index == 0 && res.time_to_coalition_s >= 0) {
-      steady_from = now;
-      cpu_from = CpuSeconds();
-    }
-    if (index != 0 && steady_from < 0 && now - start > 1.0) {
+    // Steady state: after the coalition formed and the temporary activations expired.
+    if (steady_from < 0 && (index != 0 || res.time_to_coalition_s >= 0) && now - start > settle_s) {
       steady_from = now;
       cpu_from = CpuSeconds();
     }
@@ -126,7 +123,7 @@ int main(int argc, char** argv) {
   CLI::App app{"agent_bench: time to coalition for a column of N robots (Zhang 2012, Fig. 7.3), one\n"
                "process per robot on real LCM multicast, and agent CPU / memory at steady state."};
   int n_min = 2, n_max = 10, runs = 3, port = 7790;
-  double tg = 0.0, tc = 0.0, steady = 3.0, timeout = 60.0;
+  double tg = 0.0, tc = 0.0, steady = 3.0, settle = 6.0, timeout = 60.0;
   std::string csv;
   app.add_option("--min", n_min, "smallest column")->check(CLI::Range(2, 30));
   app.add_option("--max", n_max, "largest column")->check(CLI::Range(2, 30));
@@ -134,6 +131,8 @@ int main(int argc, char** argv) {
   app.add_option("--tg", tg, "T_G, seconds between checking consecutive potential solutions");
   app.add_option("--tc", tc, "T_C, seconds between processing queued messages");
   app.add_option("--steady", steady, "seconds of steady state measured after the coalition forms");
+  app.add_option("--settle", settle, "seconds after the start before steady state is measured "
+                                     "(requests expire after 5 s)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
   app.add_option("--port", port, "LCM multicast port (each run uses port + run index)");
   app.add_option("--csv", csv, "also write the rows as CSV to this file");
@@ -157,7 +156,7 @@ int main(int argc, char** argv) {
         const pid_t pid = fork();
         if (pid == 0) {
           close(p[0]);
-          RunRobot(i, n, url, tg, tc, steady, timeout, p[1]);
+          RunRobot(i, n, url, tg, tc, steady, settle, timeout, p[1]);
         }
         close(p[1]);
         pids.push_back(pid);

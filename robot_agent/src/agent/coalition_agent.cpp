@@ -1,6 +1,8 @@
 #include "iq/agent/coalition_agent.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -63,6 +65,7 @@ struct Provision {
   double expires_s{0.0};
   bool committed{false};      ///< set up: keep providing until released
   double last_sent_s{-kNever};
+  bool dirty{true};           ///< new information arrived since the last evaluation
 };
 
 struct Received {
@@ -101,6 +104,10 @@ struct CoalitionAgent::Impl {
   bool localized{false};
 
   std::map<std::string, Received> received;  // key: instance text (network naming) + source
+  std::map<std::string, std::vector<double>> a_priori_values;  // key: instance text
+  std::map<std::string, HeartbeatMessage> heartbeats;          // last heartbeat of each robot
+  std::string status_override;  // heartbeat state set by the caller ("done")
+  double restart_s{0.0};
   std::map<std::string, double> last_heartbeat;
 
   // The MS being served.
@@ -115,7 +122,12 @@ struct CoalitionAgent::Impl {
   int32_t pending_setup{0};
   std::set<std::string> awaiting;
   double setup_deadline_s{0};
-  std::set<std::string> refused;  // members that rejected the last set-up
+  /// Robots not to build on until the given time: they rejected or did not answer a set-up, or
+  /// stopped sending heartbeats. The ban expires so that a robot that recovers can help again.
+  std::map<std::string, double> refused;
+  double now_cache_s{0.0};
+  std::vector<SetupMessage> setup_out;  // the pending set-up's requests, re-sent until answered
+  double setup_resend_s{0.0};
 
   std::map<std::string, Provision> provisions;  // key: requester + asked
   std::map<std::string, OutstandingRequest> outstanding;  // key: instance text
@@ -163,6 +175,8 @@ struct CoalitionAgent::Impl {
       if (it == received.end() || now_s - it->second.at_s > config.info_ttl_s) return nullptr;
       return &it->second.msg.payload;
     }
+    auto it = a_priori_values.find(o.info.ToString());
+    if (it != a_priori_values.end()) return &it->second;
     static const std::vector<double> kEmpty;
     return &kEmpty;
   }
@@ -229,10 +243,12 @@ struct CoalitionAgent::Impl {
   /// information available now. Returns true when the best solution changed.
   bool Advance(Problem& p, double now_s, int hops, bool count_stats) {
     if (p.locked) return false;
-    if (p.next < p.pos.size() && now_s - p.last_check_s >= config.t_g) {
+    now_cache_s = now_s;
+    // The next PoS, T_G after the previous one (all of them at once when T_G is 0).
+    while (p.next < p.pos.size() && now_s - p.last_check_s >= config.t_g) {
       ActivateCs(p, p.next, now_s, hops);
       ++p.next;
-      p.last_check_s = now_s;
+      if (config.t_g > 0) p.last_check_s = now_s;
       if (count_stats) ++stats.potential_solutions_checked;
     }
     const auto obs = Observations(now_s);
@@ -280,9 +296,13 @@ struct CoalitionAgent::Impl {
     return changed;
   }
 
+  void Refuse(const std::string& who, double now_s) { refused[who] = now_s + config.refusal_s; }
+
   bool refused_any(const std::set<std::string>& members) const {
-    for (const auto& m : members)
-      if (refused.count(m)) return true;
+    for (const auto& m : members) {
+      auto it = refused.find(m);
+      if (it != refused.end() && it->second > now_cache_s) return true;
+    }
     return false;
   }
 
@@ -297,6 +317,13 @@ struct CoalitionAgent::Impl {
     stats.feasible_coalitions = static_cast<int64_t>(feasible_sets.size());
     stats.executable_coalitions = static_cast<int64_t>(executable_sets.size());
     if (state == State::kSearching) {
+      // A relaxed search (among the coalition's robots only) that finds nothing in time widens
+      // to every robot, as a re-allocation would.
+      if (!all_feasible && !restrict_to.empty() && now_s - restart_s > config.relax_timeout_s) {
+        Debug("relaxation found nothing; searching among all robots");
+        Restart(now_s, {});
+        return;
+      }
       if (!all_feasible) return;
       // "Among all executable coalitions found so far (after the given search time has
       // elapsed), IQ-ASyMTRe chooses the one with the least coalition cost" (Sec. 3.2.6).
@@ -304,10 +331,20 @@ struct CoalitionAgent::Impl {
       if (now_s - first_feasible_s < config.search_time_s) return;
       BeginSetup(now_s);
     } else if (state == State::kSettingUp) {
+      // Request-and-wait over a lossy network: re-send to whoever has not answered.
+      if (!awaiting.empty() && now_s >= setup_resend_s) {
+        for (auto& m : setup_out)
+          if (awaiting.count(m.receiver)) {
+            m.utime_us = Micros(now_s);
+            Send(m);
+          }
+        setup_resend_s = now_s + config.resend_initial_s / 2;
+      }
       if (awaiting.empty()) {
         FinishSetup(now_s);
       } else if (now_s > setup_deadline_s) {
-        refused.insert(awaiting.begin(), awaiting.end());
+        Debug("set-up timed out");
+        for (const auto& r : awaiting) Refuse(r, now_s);
         state = State::kSearching;
         first_feasible_s = kNever;
       }
@@ -320,7 +357,7 @@ struct CoalitionAgent::Impl {
         if (now_s - std::max(last, coalition->formed_at_s) > config.helper_timeout_s) {
           std::set<std::string> keep = coalition->members;
           keep.erase(m);
-          refused.insert(m);
+          Refuse(m, now_s);
           Restart(now_s, keep);
           return;
         }
@@ -328,9 +365,15 @@ struct CoalitionAgent::Impl {
     }
   }
 
+  void Debug(const std::string& s) const {
+    static const bool on = std::getenv("IQ_AGENT_DEBUG") != nullptr;
+    if (on) std::fprintf(stderr, "[%s] %s\n", config.robot_id.c_str(), s.c_str());
+  }
+
   void BeginSetup(double now_s) {
     pending_setup = next_setup_id++;
     awaiting.clear();
+    setup_out.clear();
     std::map<std::string, std::vector<InformationInstance>> items;
     for (const auto& p : problems) {
       const auto obs = Observations(now_s);
@@ -351,9 +394,12 @@ struct CoalitionAgent::Impl {
       m.ms_name = ms_name;
       m.items = list;
       Send(m);
+      setup_out.push_back(m);
       awaiting.insert(member);
     }
+    setup_resend_s = now_s + config.resend_initial_s / 2;
     setup_deadline_s = now_s + 3.0 * std::max(config.resend_initial_s, config.t_c + 0.2);
+    Debug("set-up " + std::to_string(pending_setup) + " with " + std::to_string(awaiting.size()) + " members");
     state = State::kSettingUp;
     if (awaiting.empty()) FinishSetup(now_s);
   }
@@ -412,10 +458,13 @@ struct CoalitionAgent::Impl {
     outstanding.clear();
     distinct = DistinctRequests{};
     state = State::kSearching;
+    restart_s = now_s;
   }
 
   // --- helping -----------------------------------------------------------------------------
   void StepProvisions(double now_s) {
+    std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
+    std::map<std::string, const Provision*> evaluated;
     for (auto it = provisions.begin(); it != provisions.end();) {
       Provision& v = it->second;
       if (!v.committed && now_s > v.expires_s) { it = provisions.erase(it); continue; }
@@ -426,8 +475,23 @@ struct CoalitionAgent::Impl {
           continue;
         }
       }
-      Advance(v.problem, now_s, 1, false);
-      if (v.problem.best && now_s - v.last_sent_s >= config.provide_period_s) {
+      // Helpers re-send at the providing rate, and at once when new information arrives
+      // (event driven): a solution that becomes feasible is shared without waiting.
+      const bool due = now_s - v.last_sent_s >= config.provide_period_s;
+      if (!due && !(v.dirty && !v.problem.best)) { ++it; continue; }
+      v.dirty = false;
+      v.last_sent_s = now_s;
+      // Several requesters of the same instance share one evaluation per step.
+      auto shared = evaluated.find(v.asked.ToString());
+      if (shared != evaluated.end()) {
+        v.problem.best = shared->second->problem.best;
+        v.problem.best_pos = shared->second->problem.best_pos;
+        v.problem.next = std::max(v.problem.next, shared->second->problem.next);
+      } else {
+        Advance(v.problem, now_s, 1, false);
+        evaluated[v.asked.ToString()] = &v;
+      }
+      if (v.problem.best) {
         auto value = Evaluate(v.problem, v.problem.best_pos, *v.problem.best, v.asked, now_s);
         if (value) {
           InfoMessage m;
@@ -442,8 +506,7 @@ struct CoalitionAgent::Impl {
           CoalitionOf(*v.problem.best, Observations(now_s), cost, members);
           m.cost = cost;
           m.members.assign(members.begin(), members.end());
-          Send(m);
-          v.last_sent_s = now_s;
+          if (sent_now.insert(m.info.ToString()).second) Send(m);
         }
       }
       ++it;
@@ -520,7 +583,10 @@ struct CoalitionAgent::Impl {
 
   void HandleInfo(const InfoMessage& m, double now_s) {
     if (m.source == config.robot_id) return;
-    received[m.info.ToString() + "@" + m.source] = Received{m, now_s};
+    const std::string key = m.info.ToString() + "@" + m.source;
+    if (!received.count(key))
+      for (auto& [k, v] : provisions) v.dirty = true;
+    received[key] = Received{m, now_s};
     // An answer stops the re-sending of the request it answers.
     for (auto it = outstanding.begin(); it != outstanding.end();) {
       if (DistinctRequests::Covers(it->second.msg.info, m.info)) it = outstanding.erase(it);
@@ -535,18 +601,29 @@ struct CoalitionAgent::Impl {
       std::vector<std::string> keys;
       for (const auto& item : m.items) {
         const std::string key = m.sender + "|" + ToLocal(item, config.robot_id).ToString();
+        // (provisions are keyed by requester and the instance asked, in local naming)
         // The item was provided under its localised form; find the provision that produced it.
-        std::string found;
+        // Any provision that yields the item now will do (the requester may have used an answer
+        // this robot sent to someone else); it is kept for the requester from now on.
+        const Provision* source = nullptr;
         for (auto& [k, v] : provisions) {
-          if (v.requester != m.sender || !v.problem.best) continue;
-          if (Bound(v.asked, v.problem.best->binding) == ToLocal(item, config.robot_id)) found = k;
+          if (!v.problem.best) continue;
+          if (Bound(v.asked, v.problem.best->binding) == ToLocal(item, config.robot_id)) source = &v;
         }
-        if (found.empty()) ok = false;
-        else keys.push_back(found);
-        (void)key;
+        if (!source) {
+          ok = false;
+          continue;
+        }
+        if (!provisions.count(key) || !provisions[key].problem.best) {
+          Provision copy = *source;
+          copy.requester = m.sender;
+          provisions[key] = std::move(copy);
+        }
+        keys.push_back(key);
       }
       if (ok)
         for (const auto& k : keys) provisions[k].committed = true;
+      Debug(std::string(ok ? "accept " : "reject ") + m.sender);
       SetupMessage r;
       r.utime_us = Micros(now_s);
       r.sender = config.robot_id;
@@ -565,7 +642,8 @@ struct CoalitionAgent::Impl {
       if (m.kind == SetupMessage::Kind::kAccept) {
         awaiting.erase(m.sender);
       } else {
-        refused.insert(m.sender);
+        Debug("rejected by " + m.sender);
+        Refuse(m.sender, now_s);
         awaiting.clear();
         state = State::kSearching;
         first_feasible_s = kNever;
@@ -596,7 +674,8 @@ struct CoalitionAgent::Impl {
     HeartbeatMessage h;
     h.utime_us = Micros(now_s);
     h.robot = config.robot_id;
-    h.state = state == State::kIdle ? (provisions.empty() ? "idle" : "helping")
+    h.state = !status_override.empty() ? status_override
+              : state == State::kIdle ? (provisions.empty() ? "idle" : "helping")
               : state == State::kExecuting ? "executing" : "searching";
     h.task_id = task_id;
     if (coalition) h.members.assign(coalition->members.begin(), coalition->members.end());
@@ -613,8 +692,7 @@ struct CoalitionAgent::Impl {
   void Dispatch(std::function<void()> f, double now_s) {
     ++stats.messages_received;
     if (config.t_c <= 0) {
-      f();
-      StepMs(now_s);
+      f();  // the MS search advances in the next Step, at the caller's loop rate
       return;
     }
     inbox.push_back(std::move(f));
@@ -695,6 +773,19 @@ void CoalitionAgent::OnSetup(const SetupMessage& m, double now_s) {
 void CoalitionAgent::OnHeartbeat(const HeartbeatMessage& m, double now_s) {
   ++impl_->stats.messages_received;
   impl_->last_heartbeat[m.robot] = now_s;
+  impl_->heartbeats[m.robot] = m;
+}
+
+void CoalitionAgent::SetAPrioriValue(const InformationInstance& info, std::vector<double> payload) {
+  impl_->a_priori_values[info.ToString()] = std::move(payload);
+}
+
+void CoalitionAgent::SetStatus(const std::string& state_text) { impl_->status_override = state_text; }
+
+std::optional<HeartbeatMessage> CoalitionAgent::LastHeartbeat(const std::string& robot) const {
+  auto it = impl_->heartbeats.find(robot);
+  if (it == impl_->heartbeats.end()) return std::nullopt;
+  return it->second;
 }
 
 CoalitionAgent::State CoalitionAgent::state() const { return impl_->state; }

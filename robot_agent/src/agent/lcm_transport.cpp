@@ -183,10 +183,8 @@ int LcmTransport::Handle(int timeout_ms, double now_s) {
   impl_->now_s = now_s;
   int handled = 0;
   int r = impl_->lcm.handleTimeout(timeout_ms);
-  while (r > 0) {
-    ++handled;
-    r = impl_->lcm.handleTimeout(0);
-  }
+  // At most a bounded batch per call, so a flood cannot starve the caller's loop.
+  while (r > 0 && ++handled < 256) r = impl_->lcm.handleTimeout(0);
   return r < 0 ? -1 : handled;
 }
 

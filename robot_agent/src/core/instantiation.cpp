@@ -53,10 +53,16 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
         candidates[i].push_back(static_cast<int>(j));
     if (candidates[i].empty()) return out;  // some required information is not available
   }
+  // Most constrained leaves first: binding their variables early prunes the rest.
+  std::vector<size_t> order(pos.leaves.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return candidates[a].size() < candidates[b].size(); });
   std::vector<int> chosen(pos.leaves.size(), -1);
-  std::function<void(size_t, Binding&)> rec = [&](size_t i, Binding& b) {
+  std::function<void(size_t, Binding&)> rec = [&](size_t depth, Binding& b) {
+    const size_t i = depth < order.size() ? order[depth] : depth;
     if (out.size() >= options.max_solutions) return;
-    if (i == pos.leaves.size()) {
+    if (depth == pos.leaves.size()) {
       LocalCoalitionSolution s;
       s.binding = b;
       s.leaf_observation = chosen;
@@ -80,7 +86,7 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
       Binding nb = b;
       if (options.check_referents && !Bind(leaf, observations[j].info, nb)) continue;
       chosen[i] = j;
-      rec(i + 1, nb);
+      rec(depth + 1, nb);
     }
   };
   Binding b;

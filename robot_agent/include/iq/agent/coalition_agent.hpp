@@ -33,6 +33,8 @@ struct AgentConfig {
   double info_ttl_s{1.0};           ///< information older than this is no longer available
   double heartbeat_period_s{0.5};
   double helper_timeout_s{2.0};     ///< a member silent this long is lost
+  double refusal_s{3.0};            ///< how long a robot that failed a set-up is not built on
+  double relax_timeout_s{5.0};      ///< a relaxed search finding nothing this long widens to all
   double communication_scale{1.0};  ///< quality factor for communicated information (4.1.3)
   double provide_period_s{0.1};     ///< how often a helper re-sends what it provides
   size_t max_potential_solutions{5000};
@@ -46,8 +48,9 @@ struct SensedValue {
   double quality{1.0};       ///< IQ measure of this reading
 };
 
-/// A sensor constraint of the chosen coalition (Sec. 4.1.1): an EPS leaf whose information
-/// depends on the robots' configuration, e.g. this robot's fiducial seeing r2.
+/// A sensor constraint of the chosen coalition (Sec. 4.1.1): an EPS leaf of this robot's own
+/// local coalition solution whose information depends on the robots' configuration, e.g. this
+/// robot's fiducial seeing r2. Helpers' sensor constraints are theirs to monitor.
 struct SensorConstraint {
   std::string sensor;
   InformationInstance info;  ///< instantiated, e.g. F_R(r2, local)
@@ -89,12 +92,20 @@ class CoalitionAgent : public MessageSink {
   void UpdateSensed(std::vector<SensedValue> values, double now_s);
   /// Sets this robot's global pose for heartbeats, when it has one.
   void SetPose(double x, double y, double yaw, bool localized);
+  /// Gives the value of information the robot has a priori (e.g. F_G(goal) of its task).
+  void SetAPrioriValue(const InformationInstance& info, std::vector<double> payload);
+  /// Overrides the state the heartbeats announce (e.g. "done" when the task is finished);
+  /// an empty text goes back to the agent's own state.
+  void SetStatus(const std::string& state_text);
+  /// The last heartbeat heard from `robot`, if any.
+  std::optional<HeartbeatMessage> LastHeartbeat(const std::string& robot) const;
 
   /// Starts Alg. 2 (Alg. 6 when `restrict_to` is non-empty: only those robots may help) for an
   /// MS requiring `required` (already a kernel of the MinIIS, split as the caller wants).
   void StartMs(const std::string& ms_name, const Iis& required, double now_s,
                const std::string& task_id = "", const std::set<std::string>& restrict_to = {});
-  /// Constraint relaxation (Sec. 4.1.6): searches again among the current coalition's robots.
+  /// Constraint relaxation (Sec. 4.1.6): searches again among the current coalition's robots;
+  /// if that finds nothing within AgentConfig::relax_timeout_s, among all robots.
   void Relax(double now_s);
   /// Releases the coalition and stops the MS.
   void Stop(double now_s);
