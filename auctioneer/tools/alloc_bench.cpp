@@ -187,7 +187,7 @@ const std::pair<int, int> kPairs[] = {{2, 0}, {2, 1}, {3, 0}, {3, 1}, {2, 3}, {0
 void RunRatio(const Experiment& e, const Options& o, std::vector<double> xs) {
   const std::filesystem::path dir(o.out);
   std::ofstream csv(dir / (e.name + ".csv"));
-  csv << "x,method,mean_ratio,std_ratio,worst_ratio,runs,unproven_optima,mean_seconds\n";
+  csv << "x,method,mean_ratio,std_ratio,worst_ratio,runs,unproven_optima,mean_seconds,max_cbc_gap\n";
   std::ofstream tcsv(dir / (e.name + "_ttests.csv"));
   tcsv << "x,pair,t,df,p,significant\n";
   std::vector<std::vector<Summary>> summary(4);
@@ -196,12 +196,14 @@ void RunRatio(const Experiment& e, const Options& o, std::vector<double> xs) {
   int unproven_total = 0;
   std::ostringstream table;
   table << "| " << e.x_label << " | AU mean ± sd (worst) | MU mean ± sd (worst) | RC mean ± sd (worst) | "
-           "RCA mean ± sd (worst) | mean \\|M\\| | mean optimum |\n|---|---|---|---|---|---|---|\n";
+           "RCA mean ± sd (worst) | mean \\|M\\| | mean optimum | unproven | max CBC gap |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
   const auto start_all = Clock::now();
   for (std::size_t p = 0; p < xs.size(); ++p) {
     std::vector<std::vector<double>> ratio(4);
     std::vector<double> secs(4, 0.0);
     int unproven = 0;
+    double max_gap = 0.0;  // (bound - incumbent) / bound over the unproven instances
     double mean_m = 0.0, mean_opt = 0.0, opt_time = 0.0;
     for (int r = 0; r < o.runs; ++r) {
       std::fprintf(stderr, "\r[%s] point %zu/%zu (%s = %s): run %d/%d   ", e.name.c_str(), p + 1, xs.size(),
@@ -216,8 +218,11 @@ void RunRatio(const Experiment& e, const Options& o, std::vector<double> xs) {
       const auto t0 = Clock::now();
       const OptimumResult opt = SolveOptimum(space, e.td, oo);
       opt_time += Seconds(t0);
-      if (!opt.proven_optimal) ++unproven;
       const double best = opt.allocation.total_utility;
+      if (!opt.proven_optimal) {
+        ++unproven;
+        if (opt.bound > 0.0) max_gap = std::max(max_gap, (opt.bound - best) / opt.bound);
+      }
       mean_opt += best;
       for (int m = 0; m < 4; ++m) {
         const auto t1 = Clock::now();
@@ -236,10 +241,12 @@ void RunRatio(const Experiment& e, const Options& o, std::vector<double> xs) {
       const Summary s = Summarize(ratio[m]);
       summary[m].push_back(s);
       csv << XLabel(xs[p]) << "," << kLabels[m] << "," << Fmt(s.mean, 6) << "," << Fmt(s.stddev, 6) << ","
-          << Fmt(s.min, 6) << "," << s.n << "," << unproven << "," << Fmt(secs[m] / o.runs, 6) << "\n";
+          << Fmt(s.min, 6) << "," << s.n << "," << unproven << "," << Fmt(secs[m] / o.runs, 6) << ","
+          << Fmt(max_gap, 6) << "\n";
       table << " | " << Fmt(s.mean, 3) << " ± " << Fmt(s.stddev, 3) << " (" << Fmt(s.min, 3) << ")";
     }
-    table << " | " << Fmt(mean_m, 0) << " | " << Fmt(mean_opt, 1) << " |\n";
+    table << " | " << Fmt(mean_m, 0) << " | " << Fmt(mean_opt, 1) << " | " << unproven << " | "
+          << Fmt(max_gap, 4) << " |\n";
     for (int q = 0; q < 6; ++q) {
       const TTest t = PairedTTest(ratio[kPairs[q].first], ratio[kPairs[q].second]);
       sig[q] += t.significant ? 'y' : 'n';
@@ -285,7 +292,9 @@ void RunRatio(const Experiment& e, const Options& o, std::vector<double> xs) {
   md << "## Figure " << e.figure << ": " << e.title << "\n\n"
      << "Settings: " << e.settings << ". " << o.runs << " runs per point; optimum by CBC (time limit "
      << o.time_limit << " s; " << unproven_total << " of " << o.runs * xs.size()
-     << " optima not proven, ratio then against the best solution found).\n\n"
+     << " optima not proven, ratio then against the best solution found; the true ratio of such an "
+        "instance lies between that value times (1 - gap) and that value, gap = (CBC bound - best found) "
+        "/ bound, worst gap per point in the table).\n\n"
      << "Command: `" << o.command << "`\n\n![Figure " << e.figure << "](" << e.name << ".png)\n\n"
      << table.str() << "\nPaired t-tests (alpha = 0.05), one letter per point, left to right (as Tables 7.8-7.16):\n\n"
      << "| paired-sample | RC, AU | RC, MU | RCA, AU | RCA, MU | RC, RCA | AU, MU |\n|---|---|---|---|---|---|---|\n"
@@ -509,7 +518,7 @@ int main(int argc, char** argv) {
     std::ostringstream cmd;
     cmd << "build/bin/alloc_bench --experiment " << name << " --runs " << o.runs << " --seed " << o.seed;
     if (o.points > 0) cmd << " --points " << o.points;
-    cmd << " --out " << o.out;
+    cmd << " --time-limit " << o.time_limit << " --out " << o.out;
     o.command = cmd.str();
   }
   const std::vector<Experiment> all = Experiments();
