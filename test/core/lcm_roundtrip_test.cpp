@@ -35,6 +35,9 @@ TEST(LcmTypes, InfoInstanceRoundTrip) {
   m.payload = {1.5, -0.25, 0.1};
   m.payload_size = 3;
   m.request_id = 7;
+  m.cost = 3.0;
+  m.members = {"r2", "r3"};
+  m.num_members = 2;
   const auto out = RoundTrip(m);
   EXPECT_EQ(out.utime, m.utime);
   EXPECT_EQ(out.source_robot, "r2");
@@ -45,6 +48,8 @@ TEST(LcmTypes, InfoInstanceRoundTrip) {
   EXPECT_DOUBLE_EQ(out.quality, 0.75);
   EXPECT_EQ(out.payload, m.payload);
   EXPECT_EQ(out.request_id, 7);
+  EXPECT_DOUBLE_EQ(out.cost, 3.0);
+  EXPECT_EQ(out.members, m.members);
 }
 
 TEST(LcmTypes, InfoRequestRoundTrip) {
@@ -90,6 +95,7 @@ TEST(LcmTypes, TruncatedBufferIsRejected) {
   m.referents = {Ref(true, "r2")};
   m.num_referents = 1;
   m.payload_size = 0;
+  m.num_members = 0;
   std::vector<uint8_t> buf(m.getEncodedSize());
   m.encode(buf.data(), 0, static_cast<int>(buf.size()));
   iq_lcm::info_instance_t out;
