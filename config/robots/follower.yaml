@@ -10,11 +10,10 @@ robot:
   sensors:
     - {name: fiducial, yields: ["F_R(X, local)"]}
     - {name: laser, yields: ["F_A(local)"]}
-    # The task's goal position. F_G(goal) is a-priori information in Sec. 7.1.1; it is given
-    # through a zero-cost source because the agent API has no a-priori payloads yet.
-    - {name: task_goal, yields: ["F_G(goal)"], cost: 0.0}
   rules_file: ../rules/table3_1.rules
-  a_priori: ["F_M"]
+  # F_G(goal) is the task's goal, given a priori (Sec. 7.1.1, Table 7.2); its value comes from
+  # the task (CoalitionAgent::SetAPrioriValue).
+  a_priori: ["F_G(goal)", "F_M"]
   ms_classes:
     - name: goto-global
       implementations:
@@ -36,8 +35,10 @@ agent: {t_g: 0.0, t_c: 0.0, search_time_s: 0.3, info_ttl_s: 1.0, heartbeat_perio
 execution:
   rho1: 0.3
   rho2: 0.05
-  v_max: 0.35
+  v_max: 0.3
+  helper_v_max: 0.55
+  quality_filter_s: 0.4
   omega_max: 1.0
   goal_tolerance: 0.4
-  uncertainty_samples: 6
+  uncertainty_samples: 20
   seed: 11

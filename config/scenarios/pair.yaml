@@ -1,7 +1,7 @@
 # Smallest coalition (end-to-end test): r2 cannot localise, sees r1 (GPS) ahead and goes to a goal.
 name: pair
 world: worlds/pair.yaml
-lcm_port: 7721
+lcm_port: 7761
 timeout_s: 90
 robots:
   - {id: r1, config: ../robots/leader.yaml, start_yaw_deg: 0}

@@ -301,10 +301,10 @@ TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
   auto sensing = [&](bool gps) {
     Perception p;
     p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
-    p.sensed.push_back(Sensed("F_G(goal)", "task_goal", {5.0, 0.0, 0.0}));
     if (gps) p.sensed.push_back(Sensed("F_G(local)", "gps", {0.0, 0.0, 0.0}));
     return p;
   };
+  ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {5.0, 0.0, 0.0});
   ag.UpdateSensed(sensing(true).sensed, t);
   ex.Start(t);
   ExecutionStep s;

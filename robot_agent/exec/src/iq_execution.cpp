@@ -41,7 +41,7 @@ Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_cl
     throw std::invalid_argument("MS class " + ms_class + " of robot " + robot.id +
                                 " has an empty approximated MinIIS");
   }
-  Iis prefer;
+  Iis prefer = robot.a_priori;
   for (const auto& s : robot.sensors) prefer.insert(prefer.end(), s.yields.begin(), s.yields.end());
   Iis kernel = KernelIis(min_iis, robot.rules, prefer);
   if (!reference.empty()) {
@@ -80,12 +80,45 @@ Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double 
   return d;
 }
 
+std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
+                                                 const Eigen::Vector2d& target,
+                                                 double target_radius,
+                                                 const std::vector<Eigen::Vector2d>& env_samples,
+                                                 int uncertainty_samples, std::mt19937_64& rng) {
+  std::vector<WeightedSample> out;
+  out.reserve(env_samples.size());
+  for (const auto& s : env_samples) {
+    WeightedSample w;
+    w.position = s;
+    const Eigen::Vector2d d = s - target;
+    const double n = d.norm();
+    const Eigen::Vector2d nearest = n <= target_radius ? s : Eigen::Vector2d(target + d / n * target_radius);
+    w.eta = CombinedLikelihood(model, s, {target, nearest});
+    w.uncertainty = SampleUncertainty(model, s, uncertainty_samples, rng);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 double MeasureRelativeIq(const SensorModel& model, const Eigen::Vector2d& target,
                          const std::vector<Eigen::Vector2d>& env_samples,
                          const LineOfSightRisk& risk, int uncertainty_samples,
-                         std::mt19937_64& rng) {
-  const auto samples = PrepareSamples(model, env_samples, {target}, uncertainty_samples, rng);
+                         std::mt19937_64& rng, double target_radius) {
+  const auto samples =
+      PrepareTargetSamples(model, target, target_radius, env_samples, uncertainty_samples, rng);
   return InformationQuality(model, target, samples, risk);
+}
+
+double QualityFilter::Update(const std::string& entity, double quality, double now_s) {
+  auto it = state_.find(entity);
+  if (it == state_.end() || now_s - it->second.first > reset_after_s_ || now_s < it->second.first) {
+    state_[entity] = {now_s, quality};
+    return quality;
+  }
+  const double alpha = 1.0 - std::exp(-(now_s - it->second.first) / std::max(1e-6, tau_s_));
+  it->second.second += alpha * (quality - it->second.second);
+  it->second.first = now_s;
+  return it->second.second;
 }
 
 IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& robot,
@@ -124,6 +157,14 @@ InformationInstance Instance(const std::string& type, std::vector<std::string> n
 }
 
 }  // namespace
+
+bool IqExecutor::OwnLeavesPresent(const Perception& p) const {
+  if (agent_.state() != agent::CoalitionAgent::State::kExecuting || !agent_.coalition()) return false;
+  for (const auto& c : agent_.coalition()->constraints) {
+    if (!FindSensed(p.sensed, c)) return false;
+  }
+  return true;
+}
 
 std::optional<Eigen::Vector2d> IqExecutor::GoalLocal(double now_s, const Perception& p) const {
   const auto rel = agent_.Value(Instance("F_R", {"goal", kLocal}),
@@ -168,7 +209,17 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_di
     done_ = true;
     return Command{};
   }
-  return GotoRelative(*goal, p.laser_points, task_.tolerance, params_.schemas);
+  Command u = GotoRelative(*goal, p.laser_points, task_.tolerance, params_.schemas);
+  // Do not outrun a helper seen ahead that holds its place in this robot's frame (MS^Delta).
+  for (const auto& v : p.sensed) {
+    if (v.info.type != "F_R" || v.payload.size() < 2) continue;
+    const auto it = formed_range_.find(v.info.referents[0].name);
+    if (it == formed_range_.end()) continue;
+    const double range = std::hypot(v.payload[0], v.payload[1]);
+    const double full = std::max(params_.follow_min_range + 0.05, params_.follow_range_fraction * it->second);
+    u.v *= std::clamp((range - params_.follow_min_range) / (full - params_.follow_min_range), 0.0, 1.0);
+  }
+  return u;
 }
 
 ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
@@ -203,6 +254,19 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
   }
   idle_since_s_ = -1.0;
   const auto& coalition = *agent_.coalition();
+  if (coalition.formed_at_s != formed_at_s_) {
+    // A new coalition: remember the range of every helper this robot sees (its place ahead).
+    formed_at_s_ = coalition.formed_at_s;
+    formed_range_.clear();
+    for (const auto& c : coalition.constraints) {
+      if (c.info.type != "F_R" || c.info.referents.size() < 2 || !c.info.referents[1].IsLocal()) continue;
+      const std::string& who = c.info.referents[0].name;
+      if (!coalition.members.count(who)) continue;
+      if (const auto* v = FindSensed(p.sensed, c); v && v->payload.size() >= 2) {
+        formed_range_[who] = std::hypot(v->payload[0], v->payload[1]);
+      }
+    }
+  }
 
   // Alg. 7, line 2: Alg. 3 on the coalition's sensor constraints.
   std::vector<ConstraintLink> links;
@@ -238,10 +302,13 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
     }
     out.qualities.push_back(q);
   }
+  // A sensor of this robot's own leaves that stopped yielding is a sensor failure (Alg. 7):
+  // nothing is evaluated through the coalition until it is back or the constraints are relaxed.
+  const bool leaves_present = OwnLeavesPresent(p);
   for (const auto& r : required_) {
     ConstraintQuality q;
     q.info = r;
-    q.quality = agent_.Quality(r, now_s);
+    q.quality = leaves_present ? agent_.Quality(r, now_s) : 0.0;
     out.qualities.push_back(q);
   }
 
@@ -262,20 +329,22 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
         out.command = Command{};
         break;
       }
-      // Not yet persistent: keep executing (a single missed frame must not stop the robot).
-      out.command = MsCommand(now_s, p, &out.goal_distance);
+      // Not yet persistent: keep executing (a single missed frame must not stop the robot),
+      // unless a sensor of the coalition has failed.
+      if (leaves_present) out.command = MsCommand(now_s, p, &out.goal_distance);
       break;
     }
     case Alg7Action::kImproveIq: {
       const auto& q = out.qualities[d.constraint];
-      const auto samples = PrepareSamples(params_.fiducial, p.env_samples, {*q.target_local},
-                                          params_.uncertainty_samples, rng_);
+      const auto samples = PrepareTargetSamples(params_.fiducial, *q.target_local,
+                                                params_.target_radius, p.env_samples,
+                                                params_.uncertainty_samples, rng_);
       const CommandChoice choice = ChooseCommand(params_.fiducial, *q.target_local, samples,
                                                  commands_, params_.predict_dt, params_.risk);
       out.command = choice.best;
       // Keep the goal distance up to date for reports.
       double dist = -1.0;
-      if (behaviour_ != Behaviour::kMaintainFormation) {
+      if (behaviour_ != Behaviour::kMaintainFormation && leaves_present) {
         if (const auto g = GoalLocal(now_s, p)) dist = g->norm();
       }
       out.goal_distance = dist;
@@ -285,6 +354,7 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
     case Alg7Action::kRequestImprove:
     case Alg7Action::kWaiting:
     case Alg7Action::kDone:
+      if (!leaves_present) break;
       out.command = MsCommand(now_s, p, &out.goal_distance);
       if (done_) {
         agent_.Stop(now_s);

@@ -13,6 +13,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -173,7 +174,14 @@ int main(int argc, char** argv) {
     std::cerr << "[" << self << "] " << task->ms_class << " requires " << iq::ToString(executor->required())
               << " (kernel of the approximated MinIIS, Alg. 5)\n";
   }
-  exec::FormationHelper helper(cfg.execution.schemas);
+  exec::MotorSchemaParams helper_params = cfg.execution.schemas;
+  helper_params.v_max = cfg.helper_v_max;
+  exec::FormationHelper helper(helper_params);
+  exec::QualityFilter quality_filter(cfg.quality_filter_s, 0.5);
+  if (task && task->ms_class != "maintain-formation") {
+    // F_G(goal) is a-priori information of the task (Sec. 7.1.1, Table 7.2).
+    ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {task->goal.x(), task->goal.y(), 0.0});
+  }
 
   // --- perception --------------------------------------------------------------------------
   iq::perception::FiducialConfig fc;
@@ -247,10 +255,12 @@ int main(int argc, char** argv) {
           v.info = ParseInstance("F_R(" + entity + ", local)");
           v.sensor = "fiducial";
           v.payload = {p.x, p.y, p.theta};
-          // Env samples of the target's own body carry little risk: PrepareSamples gives them a
-          // high likelihood of being the target (Sec. 4.1.2).
-          v.quality = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
-                                              cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng);
+          // Env samples of the target's own body carry little risk: PrepareTargetSamples gives
+          // them a likelihood ~1 of being the target (Sec. 4.1.2).
+          const double q = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
+                                                   cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng,
+                                                   cfg.execution.target_radius);
+          v.quality = quality_filter.Update(entity, q, stamp);
           fiducial_values[entity] = {stamp, v};
         }
         fiducial_at = m->header.stamp.toSec();
@@ -321,12 +331,9 @@ int main(int argc, char** argv) {
     next_tick = now + period;
 
     // What the EPSs yield now.
+    // Sensors that always yield come first and the varying fiducial sightings last, so that a
+    // sighting that comes or goes moves as few entries of the list as possible.
     exec::Perception p;
-    if (now - fiducial_at <= 0.5) {
-      for (const auto& [entity, tv] : fiducial_values) {
-        if (now - tv.first <= kFiducialHold) p.sensed.push_back(tv.second);
-      }
-    }
     if (now - laser_at <= 0.5) {
       p.sensed.push_back(agent::SensedValue{ParseInstance("F_A(local)"), "laser", {}, 1.0});
       p.laser_points = laser_points;
@@ -337,15 +344,18 @@ int main(int argc, char** argv) {
       p.self_in_map = g;
       p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(local)"), "gps", {g.x, g.y, g.theta}, 1.0});
     }
-    if (task && task->ms_class != "maintain-formation") {
-      p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(goal)"), "task_goal",
-                                            {task->goal.x(), task->goal.y(), 0.0}, 1.0});
+    if (now - fiducial_at <= 0.5) {
+      for (const auto& [entity, tv] : fiducial_values) {
+        if (now - tv.first <= kFiducialHold) p.sensed.push_back(tv.second);
+      }
     }
     ag.UpdateSensed(p.sensed, now);
     if (p.self_in_map) {
       ag.SetPose(p.self_in_map->x, p.self_in_map->y, p.self_in_map->theta, true);
-    } else if (const auto v = ag.Value(ParseInstance("F_G(local)"), now); v && v->size() >= 3) {
-      ag.SetPose((*v)[0], (*v)[1], (*v)[2], true);
+    } else if (executor && executor->OwnLeavesPresent(p)) {
+      if (const auto v = ag.Value(ParseInstance("F_G(local)"), now); v && v->size() >= 3) {
+        ag.SetPose((*v)[0], (*v)[1], (*v)[2], true);
+      }
     }
     if (executor && !started && now - t0 >= o.start_delay) {
       executor->Start(now);
@@ -409,6 +419,12 @@ int main(int argc, char** argv) {
       }
       if (now - last_status >= 1.0) {
         last_status = now;
+        if (std::getenv("IQ_AGENT_DEBUG")) {
+          std::cerr << "[" << self << "] t=" << now << " " << action << " goal " << s.goal_distance
+                    << " cmd " << u.v << "," << u.omega;
+          for (const auto& q : s.qualities) std::cerr << " " << q.info.ToString() << "=" << q.quality;
+          std::cerr << "\n";
+        }
         const auto& st = ag.stats();
         publish_status(done_reported ? iq_lcm::task_status_t::DONE : iq_lcm::task_status_t::STARTED,
                        s.goal_distance,

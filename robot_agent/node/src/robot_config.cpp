@@ -96,7 +96,8 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   auto& e = c.execution;
   if (const auto& x = root["execution"]) {
     CheckKeys(x, {"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples",
-                  "seed", "relax_cooldown_s", "avoid_radius"},
+                  "seed", "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s",
+                  "relax_persist_s", "restart_after_s"},
               path, "execution");
     if (x["rho1"]) e.rho1 = Num(x["rho1"], path, "rho1");
     if (x["rho2"]) e.rho2 = Num(x["rho2"], path, "rho2");
@@ -109,6 +110,12 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     if (x["goal_tolerance"]) c.goal_tolerance = Num(x["goal_tolerance"], path, "goal_tolerance");
     if (x["uncertainty_samples"]) e.uncertainty_samples = x["uncertainty_samples"].as<int>();
     if (x["seed"]) e.seed = x["seed"].as<uint64_t>();
+    if (x["helper_v_max"]) c.helper_v_max = Num(x["helper_v_max"], path, "helper_v_max");
+    if (x["quality_filter_s"]) c.quality_filter_s = Num(x["quality_filter_s"], path, "quality_filter_s");
+    if (x["relax_persist_s"]) e.relax_persist_s = Num(x["relax_persist_s"], path, "relax_persist_s");
+    if (x["restart_after_s"]) e.restart_after_s = Num(x["restart_after_s"], path, "restart_after_s");
+    if (e.uncertainty_samples < 1 || e.uncertainty_samples > 1000)
+      throw ConfigError(Where(x, path) + ": uncertainty_samples must be in [1, 1000]");
     if (x["relax_cooldown_s"]) e.relax_cooldown_s = Num(x["relax_cooldown_s"], path, "relax_cooldown_s");
   }
   e.fiducial.max_range = c.fiducial_range;

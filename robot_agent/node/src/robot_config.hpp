@@ -30,6 +30,8 @@ struct RobotConfig {
   agent::AgentConfig agent;
   exec::ExecutionParams execution;
   double goal_tolerance{0.4};
+  double helper_v_max{0.55};      ///< MS^Delta on a helper may drive faster than the helped robot
+  double quality_filter_s{0.4};   ///< time constant of the IQ measure's low-pass filter
 };
 
 /// Loads a robot config; `id` (if non-empty) replaces robot.id. Throws ConfigError.

@@ -65,6 +65,13 @@ struct ExecutionParams {
   int command_speeds{3};           ///< Alg. 4 command grid
   int command_turns{9};
   double predict_dt{1.0};          ///< Alg. 4 prediction horizon, s
+  double target_radius{0.3};       ///< radius of a sighted robot's body (eta of its own samples)
+  /// goto-* with a sensor constraint on a helper seen by this robot (F_R(helper, local)): the
+  /// speed is scaled down as the helper comes closer than `follow_range_fraction` of its range
+  /// when the coalition formed (zero at `follow_min_range`), so the robot does not outrun the
+  /// helper that holds its place ahead (MS^Delta, Alg. 3) and the helper stays in view.
+  double follow_range_fraction{0.9};
+  double follow_min_range{0.8};
   uint64_t seed{1};
 };
 
@@ -95,12 +102,38 @@ struct Alg7Decision {
 };
 Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double rho1, double rho2);
 
+/// Environment samples prepared for the IQ measure of F_R(target, local) (Sec. 4.1.2): the
+/// uncertainty samples of each, and its likelihood eta_z of being the target. The target is a
+/// body of radius `target_radius` around `target` (both base_link), not a point: eta_z is the
+/// likelihood that s_z is the point of the body nearest to it (or the body's centre), so the laser
+/// returns from the target's own faces count as the target, not as an occluder (eta ~ 1).
+std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
+                                                 const Eigen::Vector2d& target,
+                                                 double target_radius,
+                                                 const std::vector<Eigen::Vector2d>& env_samples,
+                                                 int uncertainty_samples, std::mt19937_64& rng);
+
 /// The IQ measure of F_R(target, local) retrieved by the local sensor, from real laser
-/// environment samples (base_link): Qual = i(F) w(F | P_Env) (Sec. 4.1.2).
+/// environment samples (base_link): Qual = i(F) w(F | P_Env) (Sec. 4.1.2), with the samples of
+/// PrepareTargetSamples.
 double MeasureRelativeIq(const SensorModel& model, const Eigen::Vector2d& target,
                          const std::vector<Eigen::Vector2d>& env_samples,
                          const LineOfSightRisk& risk, int uncertainty_samples,
-                         std::mt19937_64& rng);
+                         std::mt19937_64& rng, double target_radius = 0.3);
+
+/// A first-order low-pass filter of an IQ measure per sighted entity (time constant `tau_s`),
+/// because a single measure is a Monte-Carlo estimate; reset when the entity was not seen for
+/// `reset_after_s`.
+class QualityFilter {
+ public:
+  explicit QualityFilter(double tau_s = 0.4, double reset_after_s = 0.5)
+      : tau_s_(tau_s), reset_after_s_(reset_after_s) {}
+  double Update(const std::string& entity, double quality, double now_s);
+
+ private:
+  double tau_s_, reset_after_s_;
+  std::map<std::string, std::pair<double, double>> state_;  ///< entity -> (time, filtered)
+};
 
 /// What the robot perceives now, in base_link.
 struct Perception {
@@ -134,6 +167,11 @@ class IqExecutor {
   /// Tells a maintain-formation task that its reference finished (the task ends with it).
   void ReferenceFinished() { reference_finished_ = true; }
 
+  /// Whether every EPS leaf of this robot's own part of the current coalition (its sensor
+  /// constraints) yields now; false without a coalition. A leaf that stopped yielding is a
+  /// failed sensor (Alg. 7 relaxes), and no value is taken through the coalition meanwhile.
+  bool OwnLeavesPresent(const Perception& perception) const;
+
   const Iis& required() const { return required_; }
   const MsTask& task() const { return task_; }
   bool done() const { return done_; }
@@ -154,6 +192,8 @@ class IqExecutor {
   std::mt19937_64 rng_;
   std::vector<Command> commands_;
   double started_s_{-1.0};
+  double formed_at_s_{-1.0};
+  std::map<std::string, double> formed_range_;  ///< helper -> its range when the coalition formed
   double last_relax_s_{-1e9};
   double low_since_s_{-1.0};
   double idle_since_s_{-1.0};
