@@ -38,3 +38,9 @@ endif()
 add_executable(agent_bench tools/agent_bench.cpp)
 target_link_libraries(agent_bench PRIVATE iq_agent CLI11::CLI11 iq_warnings)
 target_compile_definitions(agent_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Alg. 12: the robot side of the auction, on top of the agent and the auction client.
+if(IQ_BUILD_ALLOCATION)
+  add_library(iq_bidder STATIC src/agent/task_bidder.cpp)
+  target_link_libraries(iq_bidder PUBLIC iq_agent iq_auction PRIVATE iq_lcmtypes iq_warnings)
+endif()

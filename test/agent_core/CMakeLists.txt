@@ -5,3 +5,12 @@ target_link_libraries(agent_core_tests PRIVATE iq_agent iq_lcmtypes GTest::gtest
 target_compile_definitions(agent_core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(agent_core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core.")
 add_test(NAME agent_core.agent_bench_help COMMAND agent_bench --help)
+
+if(IQ_BUILD_ALLOCATION)
+  add_executable(task_bidder_tests task_bidder_test.cpp)
+  target_link_libraries(task_bidder_tests PRIVATE iq_bidder nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
+  target_compile_definitions(task_bidder_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             IQ_AUCTIONEER="$<TARGET_FILE:auctioneer>")
+  add_dependencies(task_bidder_tests auctioneer)
+  gtest_discover_tests(task_bidder_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core.")
+endif()

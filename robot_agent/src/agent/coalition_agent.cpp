@@ -107,6 +107,7 @@ struct CoalitionAgent::Impl {
   std::map<std::string, std::vector<double>> a_priori_values;  // key: instance text
   std::map<std::string, HeartbeatMessage> heartbeats;          // last heartbeat of each robot
   std::string status_override;  // heartbeat state set by the caller ("done")
+  bool evaluate_only{false};    // Alg. 12: search, but set up only on Commit()
   double restart_s{0.0};
   std::map<std::string, double> last_heartbeat;
 
@@ -328,7 +329,7 @@ struct CoalitionAgent::Impl {
       // "Among all executable coalitions found so far (after the given search time has
       // elapsed), IQ-ASyMTRe chooses the one with the least coalition cost" (Sec. 3.2.6).
       if (first_feasible_s == kNever) first_feasible_s = now_s;
-      if (now_s - first_feasible_s < config.search_time_s) return;
+      if (now_s - first_feasible_s < config.search_time_s || evaluate_only) return;
       BeginSetup(now_s);
     } else if (state == State::kSettingUp) {
       // Request-and-wait over a lossy network: re-send to whoever has not answered.
@@ -725,9 +726,39 @@ void CoalitionAgent::StartMs(const std::string& ms_name, const Iis& required, do
   d.task_id = task_id;
   d.required = required;
   d.refused.clear();
+  d.evaluate_only = false;
   d.stats.search_started_s = now_s;
   d.stats.coalition_formed_s = -1.0;
   d.Restart(now_s, restrict_to);
+  d.StepMs(now_s);
+}
+
+void CoalitionAgent::Evaluate(const std::string& ms_name, const Iis& required, double now_s,
+                              const std::string& task_id) {
+  StartMs(ms_name, required, now_s, task_id);
+  impl_->evaluate_only = true;
+}
+
+std::optional<Coalition> CoalitionAgent::Candidate() const {
+  const Impl& d = *impl_;
+  if (d.state != State::kSearching || d.problems.empty()) return std::nullopt;
+  Coalition c;
+  c.ms_name = d.ms_name;
+  c.task_id = d.task_id;
+  c.quality = 1.0;
+  for (const auto& p : d.problems) {
+    if (!p.best) return std::nullopt;
+    c.cost += p.best->cost;
+    c.quality *= p.best->quality;
+    c.members.insert(p.best->members.begin(), p.best->members.end());
+  }
+  c.members.insert(d.config.robot_id);
+  return c;
+}
+
+void CoalitionAgent::Commit(double now_s) {
+  Impl& d = *impl_;
+  d.evaluate_only = false;
   d.StepMs(now_s);
 }
 

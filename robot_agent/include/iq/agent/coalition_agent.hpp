@@ -104,6 +104,14 @@ class CoalitionAgent : public MessageSink {
   /// MS requiring `required` (already a kernel of the MinIIS, split as the caller wants).
   void StartMs(const std::string& ms_name, const Iis& required, double now_s,
                const std::string& task_id = "", const std::set<std::string>& restrict_to = {});
+  /// Like StartMs, but only searches (Alg. 12: find the executable coalition to bid with): the
+  /// cheapest executable coalition found is offered by Candidate() and set up by Commit().
+  void Evaluate(const std::string& ms_name, const Iis& required, double now_s,
+                const std::string& task_id = "");
+  /// The coalition an Evaluate() search would set up now (members, cost, quality), if any.
+  std::optional<Coalition> Candidate() const;
+  /// Sets up the candidate of an Evaluate() search (request-and-wait, then executing).
+  void Commit(double now_s);
   /// Constraint relaxation (Sec. 4.1.6): searches again among the current coalition's robots;
   /// if that finds nothing within AgentConfig::relax_timeout_s, among all robots.
   void Relax(double now_s);

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// The robot side of task allocation with executable coalitions (Zhang 2012, Alg. 12, Sec. 6.1):
+/// for each announced task this robot could lead, search (Alg. 2) for the cheapest executable
+/// coalition without setting it up, bid it with its coalition quality (the auctioneer's expected
+/// cost is cost / F(quality, task type)), set it up if the robot wins, or answer the IMS auction
+/// with the information it is missing when no coalition is executable (Sec. 6.1.2).
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/auction/auction_client.hpp"
+
+namespace iq::agent {
+
+class TaskBidder {
+ public:
+  struct Config {
+    /// What the MS of each class requires (a kernel of its MinIIS, Alg. 5 / Alg. 6).
+    std::map<std::string, Iis> requirements;
+    /// Search this long for an executable coalition before bidding or reporting what is missing
+    /// (capped by the announcement's bid deadline).
+    double decide_after_s{0.6};
+    /// The IMS class a missing instance asks for (Sec. 6.1.2), e.g. "find-entity".
+    std::string ims_class{"find-entity"};
+  };
+
+  /// Uses `agent` for the search and `client` for the auction; both must outlive the bidder.
+  TaskBidder(CoalitionAgent& agent, auction::AuctionClient& client, Config config);
+
+  /// Takes announcements and assignments from the client (its poll API) and advances the bid in
+  /// progress. Call it in the robot's loop after client.Handle() and agent.Step().
+  void Step(double now_s);
+
+  /// Reports the task this robot leads as finished (DONE) and stops its MS.
+  void ReportDone(double now_s, const std::string& detail = "");
+
+  /// The task this robot leads and executes, if any.
+  const std::optional<auction::Assignment>& leading() const { return leading_; }
+  int bids_sent() const { return bids_sent_; }
+  int information_requests_sent() const { return info_requests_sent_; }
+
+ private:
+  struct Pending {
+    auction::Announcement announcement;
+    double started_s{0.0};
+    bool answered{false};
+  };
+  CoalitionAgent& agent_;
+  auction::AuctionClient& client_;
+  Config config_;
+  std::optional<Pending> pending_;
+  std::optional<auction::Assignment> leading_;
+  int bids_sent_{0};
+  int info_requests_sent_{0};
+};
+
+}  // namespace iq::agent

@@ -1,0 +1,67 @@
+#include "iq/agent/task_bidder.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace iq::agent {
+
+TaskBidder::TaskBidder(CoalitionAgent& agent, auction::AuctionClient& client, Config config)
+    : agent_(agent), client_(client), config_(std::move(config)) {}
+
+void TaskBidder::Step(double now_s) {
+  const std::string& self = agent_.config().robot_id;
+  for (const auto& a : client_.TakeAnnouncements()) {
+    // Alg. 12: a robot that executes a task (or searches for one) ignores auctions.
+    if (leading_ || pending_ || client_.busy()) continue;
+    if (!a.target.empty() && a.target != self) continue;  // the task is someone else's to lead
+    auto req = config_.requirements.find(a.ms_class);
+    if (req == config_.requirements.end()) continue;  // no MS of that class here
+    agent_.SetAPrioriValue(ParseInstance("F_G(goal)"), {a.goal_x, a.goal_y, 0.0});
+    agent_.Evaluate(a.ms_class, req->second, now_s, a.task_id);
+    pending_ = Pending{a, now_s, false};
+  }
+  if (pending_ && !pending_->answered) {
+    const auto& a = pending_->announcement;
+    const double limit = a.bid_deadline_s > 0 ? std::min(config_.decide_after_s, 0.8 * a.bid_deadline_s)
+                                              : config_.decide_after_s;
+    if (now_s - pending_->started_s >= limit) {
+      pending_->answered = true;
+      if (auto c = agent_.Candidate()) {
+        std::vector<std::string> members(c->members.begin(), c->members.end());
+        if (a.phase == auction::Phase::kEasy && client_.Bid(a, members, c->cost, c->quality)) ++bids_sent_;
+      } else {
+        // No executable coalition: say what information is missing (Sec. 6.1.2).
+        std::vector<auction::MissingInfo> missing;
+        for (const auto& x : config_.requirements[a.ms_class])
+          if (!agent_.Value(x, now_s)) missing.push_back({config_.ims_class, x.ToString()});
+        if (missing.empty()) {
+          for (const auto& x : config_.requirements[a.ms_class])
+            missing.push_back({config_.ims_class, x.ToString()});
+        }
+        if (client_.RequestInformation(a, missing)) ++info_requests_sent_;
+        agent_.Stop(now_s);
+        pending_.reset();
+      }
+    }
+  }
+  for (const auto& w : client_.TakeAssignments()) {
+    if (!pending_ || w.task_id != pending_->announcement.task_id) continue;
+    if (w.i_lead) {
+      agent_.Commit(now_s);
+      leading_ = w;
+    } else {
+      agent_.Stop(now_s);  // lost the auction: drop the search
+    }
+    pending_.reset();
+  }
+}
+
+void TaskBidder::ReportDone(double now_s, const std::string& detail) {
+  if (!leading_) return;
+  client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::DONE, 0.0, detail);
+  agent_.Stop(now_s);
+  agent_.SetStatus("done");
+  leading_.reset();
+}
+
+}  // namespace iq::agent
