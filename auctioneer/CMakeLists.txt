@@ -19,9 +19,14 @@ set_target_properties(iq_alloc_cli PROPERTIES OUTPUT_NAME iq_alloc)
 target_link_libraries(iq_alloc_cli PRIVATE iq_alloc CLI11::CLI11 iq_warnings)
 
 
+# Line plots as PNG (OpenCV), shared by the bench tools of the stack.
+add_library(iq_plot STATIC tools/plot.cpp)
+target_include_directories(iq_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_link_libraries(iq_plot PUBLIC iq::opencv PRIVATE iq_warnings)
+
 # The experiments of Sec. 7.3 and 7.4 (CSV, PNG plots through OpenCV, markdown) and the speed targets.
-add_executable(alloc_bench tools/alloc_bench.cpp tools/plot.cpp)
-target_link_libraries(alloc_bench PRIVATE iq_alloc CLI11::CLI11 iq::opencv iq_warnings)
+add_executable(alloc_bench tools/alloc_bench.cpp)
+target_link_libraries(alloc_bench PRIVATE iq_alloc iq_plot CLI11::CLI11 iq_warnings)
 
 # Google Benchmark timings of the heuristics and the optimum.
 add_executable(alloc_gbench tools/alloc_gbench.cpp)

@@ -38,6 +38,10 @@ endif()
 add_executable(agent_bench tools/agent_bench.cpp)
 target_link_libraries(agent_bench PRIVATE iq_agent CLI11::CLI11 iq_warnings)
 target_compile_definitions(agent_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(IQ_BUILD_ALLOCATION)  # the PNG plot uses the shared plotting code in auctioneer/tools
+  target_link_libraries(agent_bench PRIVATE iq_plot)
+  target_compile_definitions(agent_bench PRIVATE IQ_HAVE_PLOT=1)
+endif()
 
 # Alg. 12: the robot side of the auction, on top of the agent and the auction client.
 if(IQ_BUILD_ALLOCATION)

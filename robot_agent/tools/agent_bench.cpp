@@ -22,6 +22,9 @@
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/lcm_transport.hpp"
 #include "iq/core/config.hpp"
+#ifdef IQ_HAVE_PLOT
+#include "plot.hpp"
+#endif
 
 #ifndef IQ_SOURCE_DIR
 #define IQ_SOURCE_DIR "."
@@ -124,7 +127,7 @@ int main(int argc, char** argv) {
                "process per robot on real LCM multicast, and agent CPU / memory at steady state."};
   int n_min = 2, n_max = 10, runs = 3, port = 7790;
   double tg = 0.0, tc = 0.0, steady = 3.0, settle = 6.0, timeout = 60.0;
-  std::string csv;
+  std::string csv, png;
   app.add_option("--min", n_min, "smallest column")->check(CLI::Range(2, 30));
   app.add_option("--max", n_max, "largest column")->check(CLI::Range(2, 30));
   app.add_option("--runs", runs, "runs per column size")->check(CLI::PositiveNumber);
@@ -136,6 +139,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
   app.add_option("--port", port, "LCM multicast port (each run uses port + run index)");
   app.add_option("--csv", csv, "also write the rows as CSV to this file");
+  app.add_option("--png", png, "also plot mean time to coalition against N (Fig. 7.3, top) as PNG");
   CLI11_PARSE(app, argc, argv);
 
   std::ofstream csv_out;
@@ -145,7 +149,9 @@ int main(int argc, char** argv) {
   }
   std::printf("%3s %4s %10s %8s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "cpu_back", "cpu_max", "rss_kB");
   int run_index = 0;
+  std::vector<double> ns, means, sds;
   for (int n = n_min; n <= n_max; ++n) {
+    std::vector<double> times;
     for (int run = 0; run < runs; ++run, ++run_index) {
       const std::string url = "udpm://239.255.76.67:" + std::to_string(port + run_index % 50) + "?ttl=0";
       std::vector<pid_t> pids;
@@ -180,10 +186,36 @@ int main(int argc, char** argv) {
                   results[0].members, 100 * results[0].cpu_fraction, 100 * cpu_max, rss);
       std::fflush(stdout);
       std::fprintf(stderr, "agent_bench: N=%d run %d/%d done\n", n, run + 1, runs);
+      if (results[0].time_to_coalition_s >= 0) times.push_back(results[0].time_to_coalition_s);
       if (csv_out) csv_out << n << "," << run << "," << results[0].time_to_coalition_s << "," << results[0].members
                            << "," << results[0].cpu_fraction << "," << cpu_max << "," << rss << ","
                            << results[0].messages_sent << "\n";
     }
+    if (!times.empty()) {
+      const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();
+      double var = 0;
+      for (double t : times) var += (t - mean) * (t - mean);
+      ns.push_back(n);
+      means.push_back(mean);
+      sds.push_back(times.size() > 1 ? std::sqrt(var / (times.size() - 1)) : 0.0);
+    }
+  }
+  if (!png.empty()) {
+#ifdef IQ_HAVE_PLOT
+    namespace plot = iq::alloc::plot;
+    cv::Mat fig = plot::NewFigure(900, 560, "Time to the last robot's coalition, column of N robots");
+    plot::Panel panel;
+    panel.title = "T_G = " + std::to_string(tg).substr(0, 4) + " s, T_C = " + std::to_string(tc).substr(0, 4) + " s";
+    panel.x_label = "robots in the column (N)";
+    panel.y_label = "seconds (mean +/- sd)";
+    panel.y_min = 0.0;
+    panel.series.push_back(plot::Series{"back robot", plot::MethodColor(0), ns, means, sds, true, 0});
+    plot::DrawPanel(fig, cv::Rect(0, 50, 900, 500), panel);
+    plot::Save(fig, png);
+#else
+    std::fprintf(stderr, "agent_bench: built without the plotting code (IQ_BUILD_ALLOCATION=OFF)\n");
+    return 2;
+#endif
   }
   return 0;
 }

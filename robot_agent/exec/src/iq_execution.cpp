@@ -166,33 +166,81 @@ bool IqExecutor::OwnLeavesPresent(const Perception& p) const {
   return true;
 }
 
-std::optional<Eigen::Vector2d> IqExecutor::GoalLocal(double now_s, const Perception& p) const {
-  const auto rel = agent_.Value(Instance("F_R", {"goal", kLocal}),
-                                now_s);
-  const auto global = agent_.Value(Instance("F_G", {kLocal}), now_s);
-  auto from_global = [&](const std::vector<double>& g) -> std::optional<Eigen::Vector2d> {
-    if (g.size() < 3) return std::nullopt;
-    return ToFrame(Pose2{g[0], g[1], g[2]}, task_.goal);
-  };
-  if (behaviour_ == Behaviour::kGotoRelative && rel && rel->size() >= 2) {
-    return Eigen::Vector2d((*rel)[0], (*rel)[1]);
+std::optional<std::pair<Eigen::Vector2d, double>> IqExecutor::GoalThroughLeaves(
+    const Perception& p) const {
+  const auto& c = agent_.coalition();
+  if (!c) return std::nullopt;
+  // This robot's own localisation, when the coalition uses it.
+  for (const auto& v : p.sensed) {
+    if (v.info == Instance("F_G", {kLocal}) && v.payload.size() >= 3) {
+      return std::make_pair(ToFrame(Pose2{v.payload[0], v.payload[1], v.payload[2]}, task_.goal),
+                            v.quality);
+    }
   }
-  if (global) {
-    if (auto g = from_global(*global)) return g;
+  // A member X's global position F_G(X) and this robot's sighting F_R(X, local): F_G(local).
+  for (const auto& leaf : c->leaves) {
+    const std::string prefix = "CS: F_G(";
+    if (leaf.rfind(prefix, 0) != 0 || leaf.back() != ')') continue;
+    const std::string x = leaf.substr(prefix.size(), leaf.size() - prefix.size() - 1);
+    const ReceivedValue* g = nullptr;
+    for (const auto& r : p.received) {
+      if (r.source == x && r.info == Instance("F_G", {x}) && r.payload.size() >= 3) g = &r;
+    }
+    const agent::SensedValue* seen = nullptr;
+    for (const auto& v : p.sensed) {
+      if (v.info == Instance("F_R", {x, kLocal}) && v.payload.size() >= 3) seen = &v;
+    }
+    if (!g || !seen) continue;
+    const Pose2 x_map{g->payload[0], g->payload[1], g->payload[2]};
+    const Pose2 self = ComposePose(x_map, InversePose(Pose2{seen->payload[0], seen->payload[1],
+                                                            seen->payload[2]}));
+    return std::make_pair(ToFrame(self, task_.goal), g->quality * seen->quality);
   }
-  if (rel && rel->size() >= 2) return Eigen::Vector2d((*rel)[0], (*rel)[1]);
-  if (p.self_in_map) return ToFrame(*p.self_in_map, task_.goal);
+  // A sighting of the goal itself.
+  for (const auto& v : p.sensed) {
+    if (v.info == Instance("F_R", {"goal", kLocal}) && v.payload.size() >= 2) {
+      return std::make_pair(Eigen::Vector2d(v.payload[0], v.payload[1]), v.quality);
+    }
+  }
   return std::nullopt;
 }
 
+std::optional<Eigen::Vector2d> IqExecutor::GoalLocal(double, const Perception& p) const {
+  if (const auto g = GoalThroughLeaves(p)) return g->first;
+  return std::nullopt;
+}
+
+double IqExecutor::RequiredQuality(const InformationInstance& r, double now_s,
+                                   const Perception& p) const {
+  for (const auto& a : robot_.a_priori) {
+    if (a == r) return 1.0;
+  }
+  if (r == Instance("F_A", {kLocal})) {
+    for (const auto& v : p.sensed) {
+      if (v.info == r) return v.quality;
+    }
+    return 0.0;
+  }
+  if (behaviour_ != Behaviour::kMaintainFormation &&
+      (r == Instance("F_R", {"goal", kLocal}) || r == Instance("F_G", {kLocal}))) {
+    const auto g = GoalThroughLeaves(p);
+    return g ? g->second : 0.0;
+  }
+  for (const auto& v : p.sensed) {
+    if (v.info == r) return v.quality;
+  }
+  return OwnLeavesPresent(p) ? agent_.Quality(r, now_s) : 0.0;
+}
+
 std::optional<Pose2> IqExecutor::ReferenceLocal(double now_s, const Perception& p) const {
-  const auto rel = agent_.Value(Instance("F_R", {task_.reference, kLocal}), now_s);
-  if (rel && rel->size() >= 3) return Pose2{(*rel)[0], (*rel)[1], (*rel)[2]};
   for (const auto& v : p.sensed) {
     if (v.info == Instance("F_R", {task_.reference, kLocal}) && v.payload.size() >= 3) {
       return Pose2{v.payload[0], v.payload[1], v.payload[2]};
     }
   }
+  if (!OwnLeavesPresent(p)) return std::nullopt;
+  const auto rel = agent_.Value(Instance("F_R", {task_.reference, kLocal}), now_s);
+  if (rel && rel->size() >= 3) return Pose2{(*rel)[0], (*rel)[1], (*rel)[2]};
   return std::nullopt;
 }
 
@@ -298,7 +346,7 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
       }
     } else {
       q.quality = 1.0;
-      for (const auto& r : required_) q.quality = std::min(q.quality, agent_.Quality(r, now_s));
+      for (const auto& r : required_) q.quality = std::min(q.quality, RequiredQuality(r, now_s, p));
     }
     out.qualities.push_back(q);
   }
@@ -308,7 +356,7 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
   for (const auto& r : required_) {
     ConstraintQuality q;
     q.info = r;
-    q.quality = leaves_present ? agent_.Quality(r, now_s) : 0.0;
+    q.quality = leaves_present ? RequiredQuality(r, now_s, p) : 0.0;
     out.qualities.push_back(q);
   }
 

@@ -43,6 +43,9 @@ class Tee : public agent::MessageSink {
   Tee(agent::CoalitionAgent& a, std::string self) : agent_(a), self_(std::move(self)) {}
   void OnInfo(const agent::InfoMessage& m, double now_s) override {
     agent_.OnInfo(m, now_s);
+    if (m.source != self_) {
+      received_[m.info.ToString() + "@" + m.source] = exec::ReceivedValue{m.source, m.info, m.payload, m.quality, now_s};
+    }
     if (m.info.type == "F_R" && m.info.referents.size() == 2 && m.info.referents[0].name == self_ &&
         m.info.referents[1].name == m.source && m.payload.size() >= 3) {
       seen_by_[m.source] = {now_s, Pose2{m.payload[0], m.payload[1], m.payload[2]}};
@@ -60,6 +63,14 @@ class Tee : public agent::MessageSink {
     if (it == seen_by_.end() || now_s - it->second.first > ttl) return std::nullopt;
     return it->second.second;
   }
+  /// Information teammates sent within `ttl` seconds.
+  std::vector<exec::ReceivedValue> Received(double now_s, double ttl) const {
+    std::vector<exec::ReceivedValue> out;
+    for (const auto& [k, r] : received_) {
+      if (now_s - r.at_s <= ttl) out.push_back(r);
+    }
+    return out;
+  }
   const agent::HeartbeatMessage* Heartbeat(const std::string& robot) const {
     const auto it = heartbeats_.find(robot);
     return it == heartbeats_.end() ? nullptr : &it->second.second;
@@ -69,6 +80,7 @@ class Tee : public agent::MessageSink {
   agent::CoalitionAgent& agent_;
   std::string self_;
   std::map<std::string, std::pair<double, Pose2>> seen_by_;
+  std::map<std::string, exec::ReceivedValue> received_;
   std::map<std::string, std::pair<double, agent::HeartbeatMessage>> heartbeats_;
 };
 
@@ -349,6 +361,7 @@ int main(int argc, char** argv) {
         if (now - tv.first <= kFiducialHold) p.sensed.push_back(tv.second);
       }
     }
+    p.received = tee.Received(now, cfg.agent.info_ttl_s);
     ag.UpdateSensed(p.sensed, now);
     if (p.self_in_map) {
       ag.SetPose(p.self_in_map->x, p.self_in_map->y, p.self_in_map->theta, true);

@@ -135,12 +135,22 @@ class QualityFilter {
   std::map<std::string, std::pair<double, double>> state_;  ///< entity -> (time, filtered)
 };
 
+/// Information a teammate sent over LCM (as the network names it, e.g. F_G(r1)).
+struct ReceivedValue {
+  std::string source;
+  InformationInstance info;
+  std::vector<double> payload;
+  double quality{0.0};
+  double at_s{0.0};
+};
+
 /// What the robot perceives now, in base_link.
 struct Perception {
   std::vector<agent::SensedValue> sensed;         ///< what the EPSs yield (with IQ measures)
   std::vector<Eigen::Vector2d> laser_points;       ///< F_A: range points
   std::vector<Eigen::Vector2d> env_samples;        ///< k-means environment samples of the laser
   std::optional<Pose2> self_in_map;                ///< the robot's own localisation, if any
+  std::vector<ReceivedValue> received;             ///< fresh information from teammates
 };
 
 /// What one step of Algorithm 7 produced.
@@ -178,7 +188,14 @@ class IqExecutor {
   int relaxations() const { return relaxations_; }
 
  private:
+  /// The goal in base_link through the coalition's leaves (own GPS; a member's F_G(X) composed
+  /// with this robot's sighting F_R(X, local), RPS of Table 3.1; a sighting of the goal), and its
+  /// quality (Def. 4.1.1: the product of the distinct inputs'). Evaluated here from the robot's
+  /// own sensing and the teammates' messages rather than through CoalitionAgent::Value.
+  std::optional<std::pair<Eigen::Vector2d, double>> GoalThroughLeaves(const Perception& p) const;
   std::optional<Eigen::Vector2d> GoalLocal(double now_s, const Perception& p) const;
+  /// The measure of a required instance now (0 when unavailable).
+  double RequiredQuality(const InformationInstance& r, double now_s, const Perception& p) const;
   std::optional<Pose2> ReferenceLocal(double now_s, const Perception& p) const;
   Command MsCommand(double now_s, const Perception& p, double* goal_distance);
 
