@@ -13,6 +13,6 @@ if(IQ_BUILD_SIMULATION)
   target_compile_definitions(e2e_tests PRIVATE IQ_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                                                IQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(e2e_tests iq_run robot_agent sim_ode)
-  add_test(NAME e2e_pair_coalition COMMAND e2e_tests)
-  set_tests_properties(e2e_pair_coalition PROPERTIES TIMEOUT 150 LABELS e2e)
+  add_test(NAME e2e_pair_goal COMMAND e2e_tests)
+  set_tests_properties(e2e_pair_goal PROPERTIES TIMEOUT 150 LABELS e2e)
 endif()
