@@ -11,10 +11,12 @@
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -149,13 +151,24 @@ int main(int argc, char** argv) {
     std::vector<std::string> extra;
   };
   std::vector<RobotEntry> robots;
+  /// A scripted event: at simulated time `at_s`, kill a robot's agent process (a crashed robot;
+  /// its body also stops in the simulator) or inject a sensor fault into sim_ode. The robot is
+  /// named, or resolved at run time as the helper of a task: the first member other than the
+  /// task's robot of the coalition the task's robot reported last.
+  struct Event {
+    double at_s{0};
+    std::string action;  // kill | fault
+    std::string robot, helper_of, sensor, mode;
+    bool fired{false};
+  };
+  std::vector<Event> events;
   nlohmann::json expected = nlohmann::json::array();
   std::set<std::string> task_ids;
   try {
     const YAML::Node s = iq::ReadYamlFile(scenario_path);
     const fs::path base = fs::absolute(scenario_path).parent_path();
     iq::CheckKeys(s, {"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s",
-                      "rate_factor", "robots"},
+                      "rate_factor", "robots", "events"},
                   scenario_path, "scenario");
     for (const char* k : {"name", "world", "robots"})
       if (!s[k]) throw iq::ConfigError(scenario_path + ": missing '" + k + "'");
@@ -194,6 +207,29 @@ int main(int argc, char** argv) {
       }
       robots.push_back(e);
     }
+    if (const auto& evs = s["events"]) {
+      if (!evs.IsSequence()) throw iq::ConfigError(iq::Where(evs, scenario_path) + ": events must be a list");
+      for (const auto& ev : evs) {
+        iq::CheckKeys(ev, {"at_s", "action", "robot", "helper_of", "sensor", "mode"}, scenario_path, "event");
+        Event e;
+        if (!ev["at_s"] || !ev["action"]) throw iq::ConfigError(iq::Where(ev, scenario_path) + ": an event needs at_s and action");
+        e.at_s = ev["at_s"].as<double>();
+        e.action = ev["action"].as<std::string>();
+        if (ev["robot"]) e.robot = ev["robot"].as<std::string>();
+        if (ev["helper_of"]) e.helper_of = ev["helper_of"].as<std::string>();
+        if (ev["sensor"]) e.sensor = ev["sensor"].as<std::string>();
+        e.mode = ev["mode"] ? ev["mode"].as<std::string>() : "stop";
+        if (e.action != "kill" && e.action != "fault")
+          throw iq::ConfigError(iq::Where(ev["action"], scenario_path) + ": action must be kill or fault");
+        if (e.robot.empty() == e.helper_of.empty())
+          throw iq::ConfigError(iq::Where(ev, scenario_path) + ": give exactly one of robot and helper_of");
+        if (!e.helper_of.empty() && !task_ids.count(e.helper_of))
+          throw iq::ConfigError(iq::Where(ev["helper_of"], scenario_path) + ": no task " + e.helper_of);
+        if (e.action == "fault" && e.sensor.empty())
+          throw iq::ConfigError(iq::Where(ev, scenario_path) + ": a fault needs a sensor");
+        events.push_back(e);
+      }
+    }
   } catch (const iq::ConfigError& e) {
     std::cerr << "iq_run: " << e.what() << "\n";
     return 2;
@@ -217,6 +253,7 @@ int main(int argc, char** argv) {
       {"ROS_LOG_DIR", out_dir + "/ros_home/log"},
       {"PYTHONPATH", ""}};
   int rc = 0;
+  nlohmann::json fired_events = nlohmann::json::array();
   try {
     std::cerr << "iq_run: scenario " << name << ", roscore on port " << ros_port << ", LCM " << lcm_url << "\n";
     Spawn("roscore", {"/usr/bin/roscore", "-p", std::to_string(ros_port)}, out_dir + "/logs/roscore.log", env);
@@ -252,6 +289,17 @@ int main(int argc, char** argv) {
           if (s->status == iq_lcm::task_status_t::DONE && d->insert(s->task_id).second)
             std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") done at t=" << s->utime * 1e-6 << " s\n";
         }, &done);
+    // The last coalition each task's robot reported (for events aimed at a task's helper).
+    struct LastCoalition {
+      std::map<std::string, std::pair<std::string, std::vector<std::string>>> by_task;  // task -> (robot, members)
+    } last;
+    lcm.subscribeFunction<iq_lcm::task_status_t, LastCoalition*>(
+        "IQ_TASK_STATUS", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
+                             LastCoalition* l) {
+          const auto d = nlohmann::json::parse(s->detail, nullptr, false);
+          if (d.is_object() && d.value("event", "") == "coalition" && d.contains("members") && d["members"].is_array())
+            l->by_task[s->task_id] = {s->robot, d["members"].get<std::vector<std::string>>()};
+        }, &last);
     const auto wall0 = std::chrono::steady_clock::now();
     double last_progress = -10;
     while (!g_stop) {
@@ -261,6 +309,35 @@ int main(int argc, char** argv) {
         last_progress = sim_t;
         std::cerr << "iq_run: t=" << static_cast<int>(sim_t) << " s simulated (" << static_cast<int>(wall)
                   << " s wall), tasks done " << done.size() << "/" << task_ids.size() << "\n";
+      }
+      for (auto& ev : events) {
+        if (ev.fired || sim_t < ev.at_s) continue;
+        std::string robot = ev.robot;
+        if (!ev.helper_of.empty()) {
+          const auto it = last.by_task.find(ev.helper_of);
+          if (it == last.by_task.end()) continue;  // no coalition yet: wait for one
+          for (const auto& m : it->second.second)
+            if (m != it->second.first) { robot = m; break; }
+          if (robot.empty()) continue;
+        }
+        ev.fired = true;
+        std::cerr << "iq_run: t=" << sim_t << " s: " << ev.action << " " << robot
+                  << (ev.sensor.empty() ? "" : " " + ev.sensor) << "\n";
+        fired_events.push_back({{"at_s", sim_t}, {"action", ev.action}, {"robot", robot}, {"sensor", ev.sensor}});
+        const std::string fault = ev.action == "kill" ? "{robot: " + robot + ", mode: die}"
+                                                      : "{robot: " + robot + ", sensor: " + ev.sensor + ", mode: " + ev.mode + "}";
+        if (ev.action == "kill") {
+          for (auto& c : g_children) {
+            if (c.name != "robot_agent " + robot || c.pid <= 0) continue;
+            kill(-c.pid, SIGKILL);  // a crash: no goodbye, no more heartbeats
+            waitpid(c.pid, nullptr, 0);
+            c.pid = -1;
+          }
+        }
+        const pid_t pub = Spawn("rostopic", {"/usr/bin/rostopic", "pub", "-1", "/sim/inject_fault", "std_msgs/String",
+                                             "data: '" + fault + "'"},
+                                out_dir + "/logs/inject_" + robot + ".log", env);
+        (void)pub;
       }
       if (!task_ids.empty() && done.size() == task_ids.size()) {
         // Let the logger catch the last heartbeats.
@@ -292,7 +369,11 @@ int main(int argc, char** argv) {
   }
   StopAll();
   try {
-    const auto report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+    auto report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+    if (!fired_events.empty()) {
+      report["events"] = fired_events;
+      std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
+    }
     int ok = 0;
     for (const auto& t : report["tasks"]) ok += t["outcome"] == "done";
     std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done; wrote " << out_dir

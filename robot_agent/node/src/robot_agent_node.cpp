@@ -12,6 +12,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -426,6 +427,7 @@ int main(int argc, char** argv) {
       }
       if (s.action == exec::Alg7Action::kDone && !done_reported) {
         done_reported = true;
+        ag.SetStatus("done");
         std::cerr << "[" << self << "] task " << task->task_id << " done at t=" << now << "\n";
         publish_status(iq_lcm::task_status_t::DONE, s.goal_distance,
                        {{"event", "done"}, {"relaxations", executor->relaxations()}}, now);
@@ -449,9 +451,19 @@ int main(int argc, char** argv) {
       }
     } else {
       // MS^Delta on a helper without an MS of its own (Alg. 3).
-      const auto helping = ag.Helping(now);
-      if (!helping.empty()) {
-        const std::string h = *helping.begin();
+      // Only a committed helper moves: the helped robot's heartbeat names this robot among the
+      // members of the coalition it executes (a provision that is only temporarily activated
+      // during someone's search does not move the robot).
+      std::string h;
+      for (const auto& r : ag.Helping(now)) {
+        const auto hb = ag.LastHeartbeat(r);
+        if (hb && hb->state == "executing" &&
+            std::find(hb->members.begin(), hb->members.end(), self) != hb->members.end()) {
+          h = r;
+          break;
+        }
+      }
+      if (!h.empty()) {
         std::optional<Pose2> h_local;
         for (const auto& v : p.sensed) {
           if (v.info.type == "F_R" && v.info.referents[0].name == h && v.payload.size() >= 3) {

@@ -242,7 +242,10 @@ struct CoalitionAgent::Impl {
 
   /// Checks the next PoS (respecting T_G), then re-evaluates every checked PoS against the
   /// information available now. Returns true when the best solution changed.
-  bool Advance(Problem& p, double now_s, int hops, bool count_stats) {
+  /// `exclude`: a robot the solution must not build on (a helper never answers a requester with
+  /// information derived from the requester's own, which the requester would reject as a loop).
+  bool Advance(Problem& p, double now_s, int hops, bool count_stats,
+               const std::string* exclude = nullptr) {
     if (p.locked) return false;
     now_cache_s = now_s;
     // The next PoS, T_G after the previous one (all of them at once when T_G is 0).
@@ -264,6 +267,7 @@ struct CoalitionAgent::Impl {
         double cost;
         std::set<std::string> members;
         if (!CoalitionOf(s, obs, cost, members) || refused_any(members)) continue;
+        if (exclude && members.count(*exclude)) continue;
         if (count_stats) {
           std::string key;
           for (const auto& m : members) key += m + ",";
@@ -483,14 +487,18 @@ struct CoalitionAgent::Impl {
       v.dirty = false;
       v.last_sent_s = now_s;
       // Several requesters of the same instance share one evaluation per step.
-      auto shared = evaluated.find(v.asked.ToString());
+      const std::string share_key = v.asked.ToString() + "|" + v.requester;
+      auto shared = evaluated.find(share_key);
       if (shared != evaluated.end()) {
         v.problem.best = shared->second->problem.best;
         v.problem.best_pos = shared->second->problem.best_pos;
         v.problem.next = std::max(v.problem.next, shared->second->problem.next);
       } else {
-        Advance(v.problem, now_s, 1, false);
-        evaluated[v.asked.ToString()] = &v;
+        const bool had = v.problem.best.has_value();
+        Advance(v.problem, now_s, 1, false, &v.requester);
+        evaluated[share_key] = &v;
+        if (!had && v.problem.best)
+          Debug("can provide " + v.asked.ToString() + " to " + v.requester + " at " + std::to_string(now_s));
       }
       if (v.problem.best) {
         auto value = Evaluate(v.problem, v.problem.best_pos, *v.problem.best, v.asked, now_s);
@@ -507,7 +515,9 @@ struct CoalitionAgent::Impl {
           CoalitionOf(*v.problem.best, Observations(now_s), cost, members);
           m.cost = cost;
           m.members.assign(members.begin(), members.end());
-          if (sent_now.insert(m.info.ToString()).second) Send(m);
+          std::string sent_key = m.info.ToString();
+          for (const auto& member : m.members) sent_key += "," + member;
+          if (sent_now.insert(sent_key).second) Send(m);
         }
       }
       ++it;

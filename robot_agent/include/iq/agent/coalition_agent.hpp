@@ -30,7 +30,7 @@ struct AgentConfig {
   double request_expiry_s{5.0};     ///< temporary activation of a helper's schemas
   double resend_initial_s{0.5};     ///< first re-send of an unanswered request, doubling after
   double resend_max_s{4.0};
-  double info_ttl_s{1.0};           ///< information older than this is no longer available
+  double info_ttl_s{2.0};           ///< information older than this is no longer available
   double heartbeat_period_s{0.5};
   double helper_timeout_s{2.0};     ///< a member silent this long is lost
   double refusal_s{3.0};            ///< how long a robot that failed a set-up is not built on
