@@ -10,6 +10,7 @@
 #include <vector>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -27,6 +28,30 @@ int ProcessesMentioning(const std::string& needle) {
     if (cmd.find(needle) != std::string::npos && std::to_string(getpid()) != pid) ++n;
   }
   return n;
+}
+
+/// Runs `scenario` (in test/agent/data) through iq_run into a fresh directory; returns iq_run's
+/// exit status and the report.
+struct ScenarioRun {
+  int rc{-1};
+  std::string out;
+  nlohmann::json report;
+};
+ScenarioRun RunScenario(const std::string& scenario) {
+  ScenarioRun r;
+  r.out = ::testing::TempDir() + "/iq_e2e_" + scenario;
+  std::filesystem::remove_all(r.out);
+  const std::string cmd = std::string(IQ_BIN_DIR) + "/iq_run " + IQ_TEST_DATA + "/" + scenario + ".yaml --out " +
+                          r.out + " > " + r.out + ".log 2>&1";
+  r.rc = std::system(cmd.c_str());
+  std::ifstream f(r.out + "/report.json");
+  if (f) r.report = nlohmann::json::parse(f, nullptr, false);
+  return r;
+}
+
+double Distance(const nlohmann::json& xy, double x, double y) {
+  const auto v = xy.get<std::vector<double>>();
+  return v.size() == 2 ? std::hypot(v[0] - x, v[1] - y) : 1e9;
 }
 
 TEST(EndToEnd, FollowerReachesItsGoalWithTheLeaderItSees) {
@@ -60,6 +85,86 @@ TEST(EndToEnd, FollowerReachesItsGoalWithTheLeaderItSees) {
   EXPECT_GT(report["robots"]["r1"]["messages_sent"].get<int>(), 0);
   EXPECT_EQ(ProcessesMentioning(out), 0) << "iq_run left a process behind";
   EXPECT_EQ(ProcessesMentioning("239.255.76.67:7741"), 0) << "a process on the test's LCM port is left";
+}
+
+}  // namespace
+
+namespace {
+
+// r2 forms a coalition with one of the two leaders it sees; iq_run kills that helper's agent
+// (SIGKILL) at t = 8 s. r2 must relax and form a coalition with the other leader.
+TEST(EndToEnd, HelperKilledMidTaskIsReplaced) {
+  const ScenarioRun run = RunScenario("kill_helper_e2e");
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  ASSERT_EQ(run.report["events"].size(), 1u) << "the kill did not happen (no coalition by t = 8 s?)";
+  const std::string killed = run.report["events"][0]["robot"];
+  const double killed_at = run.report["events"][0]["at_s"];
+  EXPECT_TRUE(killed == "r1" || killed == "r3") << killed;
+  const std::string other = killed == "r1" ? "r3" : "r1";
+  const auto& task = run.report["tasks"][0];
+  ASSERT_GE(task["coalitions"].size(), 2u) << "no coalition after the helper was killed";
+  const auto first = task["coalitions"][0]["members"].get<std::set<std::string>>();
+  EXPECT_EQ(first, (std::set<std::string>{"r2", killed}));
+  // The first coalition formed after the kill: with the other leader, within 15 s.
+  bool replaced = false;
+  for (const auto& c : task["coalitions"]) {
+    if (c["formed_at_s"].get<double>() < killed_at) continue;
+    EXPECT_EQ(c["members"].get<std::set<std::string>>(), (std::set<std::string>{"r2", other}));
+    EXPECT_LT(c["formed_at_s"].get<double>() - killed_at, 15.0);
+    replaced = true;
+    break;
+  }
+  EXPECT_TRUE(replaced);
+  EXPECT_GE(task["relaxations"].get<int>(), 1);
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7743"), 0) << "a process on the test's LCM port is left";
+}
+
+// r2's camera stops at t = 8 s (sim_ode fault). Without F_R(helper, local) there is no way to its
+// goal: Alg. 7 must relax, r2 must stop instead of driving on, and the task is not reported done.
+TEST(EndToEnd, CameraFaultRelaxesAndStops) {
+  const ScenarioRun run = RunScenario("camera_fault_e2e");
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_NE(run.rc, 0);  // the task is not finished
+  ASSERT_EQ(run.report["events"].size(), 1u);
+  const auto& task = run.report["tasks"][0];
+  EXPECT_NE(task["outcome"], "done");
+  ASSERT_GE(task["coalitions"].size(), 1u);
+  EXPECT_GE(task["relaxations"].get<int>(), 1);
+  // Before the fault r2 drives at most ~0.3 m/s for ~6 s; had it driven on for the remaining
+  // 17 s it would be near the goal (1.0, 0.6), 4.6 m from its start (-3.5, 0).
+  const auto& r2 = run.report["robots"]["r2"];
+  EXPECT_LT(Distance(r2["end"], -3.5, 0.0), 2.2);
+  EXPECT_GT(Distance(r2["end"], 1.0, 0.6), 2.5);
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7745"), 0) << "a process on the test's LCM port is left";
+}
+
+// The default scenario (like Fig. 7.1): every follower forms a coalition with a leader it sees and
+// reaches its goal; leaders that help nobody do not move.
+TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
+  const ScenarioRun run = RunScenario("fig7_1_e2e");
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_EQ(run.rc, 0);
+  const std::map<std::string, std::pair<double, double>> goals{
+      {"r1", {-2.0, -3.0}}, {"r2", {0.5, 0.0}}, {"r3", {3.5, -3.0}}};
+  ASSERT_EQ(run.report["tasks"].size(), 3u);
+  for (const auto& t : run.report["tasks"]) {
+    const std::string robot = t["robot"];
+    EXPECT_EQ(t["outcome"], "done") << robot;
+    ASSERT_GE(t["coalitions"].size(), 1u) << robot;
+    const auto members = t["coalitions"][0]["members"].get<std::set<std::string>>();
+    EXPECT_EQ(members.size(), 2u) << robot;
+    EXPECT_TRUE(members.count(robot)) << robot;
+    EXPECT_GE(t["feasible_coalitions"].get<int>(), t["executable_coalitions"].get<int>()) << robot;
+    const auto& g = goals.at(robot);
+    EXPECT_LT(Distance(run.report["robots"][robot]["end"], g.first, g.second), 0.65) << robot;
+  }
+  for (const char* idle : {"r5", "r7", "r9"}) {
+    EXPECT_LT(run.report["robots"][idle]["path_length_m"].get<double>(), 0.2) << idle;
+  }
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7747"), 0) << "a process on the test's LCM port is left";
 }
 
 }  // namespace
