@@ -17,3 +17,8 @@ add_dependencies(iq_run robot_agent sim_ode)
 
 add_executable(iq_replay src/iq_replay.cpp)
 target_link_libraries(iq_replay PRIVATE iq_run_report CLI11::CLI11 iq_warnings)
+
+if(IQ_BUILD_ALLOCATION)  # the PNG uses the shared plotting code in auctioneer/tools
+  add_executable(iq_column_summary src/iq_column_summary.cpp)
+  target_link_libraries(iq_column_summary PRIVATE iq_plot nlohmann_json::nlohmann_json CLI11::CLI11 iq_warnings)
+endif()
