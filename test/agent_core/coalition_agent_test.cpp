@@ -195,3 +195,39 @@ TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
 
 }  // namespace
 }  // namespace iq::agent
+
+namespace iq::agent {
+namespace {
+
+// Values follow the observation a solution was built on, not its position in a list that changes
+// as sightings and messages come and go; a sensor that stops makes the value unavailable.
+TEST(CoalitionAgent, ValueFollowsItsOwnObservationsAsOthersComeAndGo) {
+  Node r1("v1", false, 7715), r2("v2", true, 7715);
+  const double t0 = Now();
+  std::vector<SensedValue> r1_sees{Sees("v2", 2, 0, M_PI)};
+  auto sense = [&](double now) {
+    r1.agent.UpdateSensed(r1_sees, now);
+    r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
+  };
+  sense(t0);
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
+    sense(Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  }));
+  // More sightings arrive in front of the one the solution uses.
+  r1_sees = {Sees("x9", 1, 1, 0), Sees("x8", 3, -1, 0), Sees("v2", 2, 0, M_PI)};
+  RunUntil({&r1, &r2}, 0.3, [&] { sense(Now()); return false; });
+  auto g = r1.agent.Value(ParseInstance("F_G(local)"), Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 3.0, 1e-9);
+  EXPECT_NEAR((*g)[1], 0.0, 1e-9);
+  // The sighting the solution needs disappears: no value (and no wrong one).
+  r1_sees = {Sees("x9", 1, 1, 0)};
+  RunUntil({&r1, &r2}, 0.2, [&] { sense(Now()); return false; });
+  EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+  EXPECT_DOUBLE_EQ(r1.agent.Quality(ParseInstance("F_G(local)"), Now()), 0.0);
+}
+
+}  // namespace
+}  // namespace iq::agent

@@ -167,6 +167,7 @@ struct CoalitionAgent::Impl {
   /// The payload behind observation `o` (same order as Observations()).
   const std::vector<double>* PayloadOf(const Observation& o, double now_s) const {
     if (o.source == Observation::Source::kSensor) {
+      if (now_s - sensed_at_s > config.info_ttl_s) return nullptr;
       for (const auto& s : sensed)
         if (s.sensor == o.sensor && s.info == o.info) return &s.payload;
       return nullptr;
@@ -191,8 +192,8 @@ struct CoalitionAgent::Impl {
     members = lcs.members;
     std::set<std::string> counted;
     bool acyclic = true;
-    for (int j : lcs.leaf_observation) {
-      const Observation& o = obs[j];
+    (void)obs;
+    for (const Observation& o : lcs.used) {
       if (o.source != Observation::Source::kCommunicated) continue;
       auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
       if (it == received.end()) continue;
@@ -381,9 +382,8 @@ struct CoalitionAgent::Impl {
     setup_out.clear();
     std::map<std::string, std::vector<InformationInstance>> items;
     for (const auto& p : problems) {
-      const auto obs = Observations(now_s);
       for (size_t k = 0; k < p.pos[p.best_pos].leaves.size(); ++k) {
-        const Observation& o = obs[p.best->leaf_observation[k]];
+        const Observation& o = p.best->used[k];
         if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id)
           items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
       }
@@ -415,7 +415,6 @@ struct CoalitionAgent::Impl {
     c.task_id = task_id;
     c.formed_at_s = now_s;
     c.quality = 1.0;
-    const auto obs = Observations(now_s);
     for (const auto& p : problems) {
       c.cost += p.best->cost;
       c.quality *= p.best->quality;
@@ -532,10 +531,9 @@ struct CoalitionAgent::Impl {
     const auto& nodes = p.space.nodes();
     const auto& needs = p.space.needs();
     std::set<int> chosen(pos.nodes.begin(), pos.nodes.end());
-    const auto obs = Observations(now_s);
-    // Map each leaf node to its observation.
+    // Map each leaf node to its place in the solution's leaves.
     std::map<int, int> leaf_obs;
-    for (size_t k = 0; k < pos.leaves.size(); ++k) leaf_obs[pos.leaves[k]] = lcs.leaf_observation[k];
+    for (size_t k = 0; k < pos.leaves.size(); ++k) leaf_obs[pos.leaves[k]] = static_cast<int>(k);
     std::function<std::optional<std::vector<double>>(int)> eval_node =
         [&](int n) -> std::optional<std::vector<double>> {
       const SchemaNode& node = nodes[n];
@@ -554,7 +552,9 @@ struct CoalitionAgent::Impl {
       }
       auto it = leaf_obs.find(n);
       if (it == leaf_obs.end()) return std::nullopt;
-      const std::vector<double>* payload = PayloadOf(obs[it->second], now_s);
+      // The observation the solution was built on, looked up afresh (its value now, or nothing
+      // if it is no longer available).
+      const std::vector<double>* payload = PayloadOf(lcs.used[it->second], now_s);
       if (!payload) return std::nullopt;
       return *payload;
     };

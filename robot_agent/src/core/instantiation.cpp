@@ -66,6 +66,7 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
       LocalCoalitionSolution s;
       s.binding = b;
       s.leaf_observation = chosen;
+      for (int j : chosen) s.used.push_back(observations[j]);
       s.cost = pos.cost;
       s.members.insert(local_id);
       std::set<int> distinct(chosen.begin(), chosen.end());

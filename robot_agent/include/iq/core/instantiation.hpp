@@ -27,6 +27,9 @@ struct Observation {
 struct LocalCoalitionSolution {
   std::map<std::string, std::string> binding;  ///< variable label -> entity
   std::vector<int> leaf_observation;           ///< per leaf of the PoS, index into observations
+  /// Per leaf of the PoS, the observation it was instantiated with (a copy: the index above is
+  /// only meaningful for the vector passed to Instantiate).
+  std::vector<Observation> used;
   std::set<std::string> members;               ///< the local robot and every CS source
   double cost{0.0};                            ///< the PoS cost (local coalition cost)
   double quality{1.0};                         ///< Def. 4.1.1 over distinct inputs
