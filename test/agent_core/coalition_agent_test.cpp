@@ -107,6 +107,10 @@ TEST(CoalitionAgent, FollowerFormsExecutableCoalitionWithTheLeaderInView) {
   EXPECT_GT(r1.agent.stats().executable_coalitions, 0);
   // r3 could give F_G by capability (feasible) but is not in view (not executable).
   EXPECT_GT(r1.agent.stats().feasible_coalitions, r1.agent.stats().executable_coalitions);
+  // Table 7.4's count: two-robot coalitions possible by capability ({r1, r2}, {r1, r3}) against
+  // executable ones ({r1, r2}).
+  EXPECT_EQ(r1.agent.stats().feasible_two_robot, 2);
+  EXPECT_EQ(r1.agent.stats().executable_two_robot, 1);
   RunUntil({&r1, &r2, &r3}, 0.3, [] { return false; });
   EXPECT_TRUE(r2.agent.Helping(Now()).count("r1"));
 }

@@ -139,6 +139,7 @@ struct CoalitionAgent::Impl {
   double last_inbox_s{-kNever};
   double last_heartbeat_sent_s{-kNever};
   std::set<std::string> feasible_sets, executable_sets;
+  std::set<std::string> feasible_two, executable_two;  // coalitions of two robots (Table 7.4)
 
   // --- sending -----------------------------------------------------------------------------
   void Send(const InfoMessage& m) { transport.Send(m); ++stats.messages_sent; }
@@ -273,6 +274,7 @@ struct CoalitionAgent::Impl {
           std::string key;
           for (const auto& m : members) key += m + ",";
           executable_sets.insert(key);
+          if (members.size() == 2) executable_two.insert(key);
         }
         if (cost < best_cost - 1e-9 || (std::abs(cost - best_cost) <= 1e-9 && best &&
                                         s.quality > best->quality)) {
@@ -293,6 +295,7 @@ struct CoalitionAgent::Impl {
           std::string key;
           for (const auto& m : members) key += m + ",";
           feasible_sets.insert(key);
+          if (members.size() == 2) feasible_two.insert(key);
         }
       }
     }
@@ -322,6 +325,8 @@ struct CoalitionAgent::Impl {
     }
     stats.feasible_coalitions = static_cast<int64_t>(feasible_sets.size());
     stats.executable_coalitions = static_cast<int64_t>(executable_sets.size());
+    stats.feasible_two_robot = static_cast<int64_t>(feasible_two.size());
+    stats.executable_two_robot = static_cast<int64_t>(executable_two.size());
     if (state == State::kSearching) {
       // A relaxed search (among the coalition's robots only) that finds nothing in time widens
       // to every robot, as a re-allocation would.

@@ -76,6 +76,8 @@ struct AgentStats {
   int64_t potential_solutions_checked{0};
   int64_t feasible_coalitions{0};   ///< distinct member sets of feasible LCSs found
   int64_t executable_coalitions{0}; ///< feasible ones that could be set up
+  int64_t feasible_two_robot{0};     ///< the above restricted to coalitions of two robots (Table 7.4)
+  int64_t executable_two_robot{0};
   double search_started_s{-1.0};
   double coalition_formed_s{-1.0};
 };
