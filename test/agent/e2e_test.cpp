@@ -3,6 +3,7 @@
 // what r1 sends and reach its goal within tolerance; the report is rebuilt from the log; nothing
 // is left running.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -37,12 +38,17 @@ struct ScenarioRun {
   std::string out;
   nlohmann::json report;
 };
-ScenarioRun RunScenario(const std::string& scenario) {
+/// A multicast port of its own for this test process, so that the same test run from another
+/// build tree at the same time does not hear this one (the scenario files' ports are defaults).
+int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 9000) * 4 + k; }
+std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
+
+ScenarioRun RunScenario(const std::string& scenario, int port) {
   ScenarioRun r;
-  r.out = ::testing::TempDir() + "/iq_e2e_" + scenario;
+  r.out = ::testing::TempDir() + "/iq_e2e_" + scenario + "_" + std::to_string(getpid());
   std::filesystem::remove_all(r.out);
   const std::string cmd = std::string(IQ_BIN_DIR) + "/iq_run " + IQ_TEST_DATA + "/" + scenario + ".yaml --out " +
-                          r.out + " > " + r.out + ".log 2>&1";
+                          r.out + " --lcm-port " + std::to_string(port) + " > " + r.out + ".log 2>&1";
   r.rc = std::system(cmd.c_str());
   std::ifstream f(r.out + "/report.json");
   if (f) r.report = nlohmann::json::parse(f, nullptr, false);
@@ -55,12 +61,12 @@ double Distance(const nlohmann::json& xy, double x, double y) {
 }
 
 TEST(EndToEnd, FollowerReachesItsGoalWithTheLeaderItSees) {
-  const std::string out = ::testing::TempDir() + "/iq_e2e_pair";
+  const std::string out = ::testing::TempDir() + "/iq_e2e_pair_" + std::to_string(getpid());
   std::filesystem::remove_all(out);
   const std::string cmd = std::string(IQ_BIN_DIR) + "/iq_run " + IQ_TEST_DATA + "/pair_e2e.yaml --out " + out +
-                          " > " + ::testing::TempDir() + "/iq_e2e_pair.log 2>&1";
+                          " --lcm-port " + std::to_string(TestLcmPort(0)) + " > " + out + ".log 2>&1";
   const int rc = std::system(cmd.c_str());
-  EXPECT_EQ(rc, 0) << "iq_run failed: see " << ::testing::TempDir() << "/iq_e2e_pair.log";
+  EXPECT_EQ(rc, 0) << "iq_run failed: see " << out << ".log";
   ASSERT_TRUE(std::filesystem::exists(out + "/run.lcm"));
   ASSERT_TRUE(std::filesystem::exists(out + "/trajectories.png"));
   ASSERT_TRUE(std::filesystem::exists(out + "/timeline.png"));
@@ -84,7 +90,7 @@ TEST(EndToEnd, FollowerReachesItsGoalWithTheLeaderItSees) {
   EXPECT_GT(report["robots"]["r2"]["path_length_m"].get<double>(), 3.0);  // it drove there
   EXPECT_GT(report["robots"]["r1"]["messages_sent"].get<int>(), 0);
   EXPECT_EQ(ProcessesMentioning(out), 0) << "iq_run left a process behind";
-  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7741"), 0) << "a process on the test's LCM port is left";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(0))), 0) << "a process on the test's LCM port is left";
 }
 
 }  // namespace
@@ -94,7 +100,7 @@ namespace {
 // r2 forms a coalition with one of the two leaders it sees; iq_run kills that helper's agent
 // (SIGKILL) at t = 8 s. r2 must relax and form a coalition with the other leader.
 TEST(EndToEnd, HelperKilledMidTaskIsReplaced) {
-  const ScenarioRun run = RunScenario("kill_helper_e2e");
+  const ScenarioRun run = RunScenario("kill_helper_e2e", TestLcmPort(1));
   ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
   ASSERT_EQ(run.report["events"].size(), 1u) << "the kill did not happen (no coalition by t = 8 s?)";
   const std::string killed = run.report["events"][0]["robot"];
@@ -117,13 +123,13 @@ TEST(EndToEnd, HelperKilledMidTaskIsReplaced) {
   EXPECT_TRUE(replaced);
   EXPECT_GE(task["relaxations"].get<int>(), 1);
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
-  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7743"), 0) << "a process on the test's LCM port is left";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(1))), 0) << "a process on the test's LCM port is left";
 }
 
 // r2's camera stops at t = 8 s (sim_ode fault). Without F_R(helper, local) there is no way to its
 // goal: Alg. 7 must relax, r2 must stop instead of driving on, and the task is not reported done.
 TEST(EndToEnd, CameraFaultRelaxesAndStops) {
-  const ScenarioRun run = RunScenario("camera_fault_e2e");
+  const ScenarioRun run = RunScenario("camera_fault_e2e", TestLcmPort(2));
   ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
   EXPECT_NE(run.rc, 0);  // the task is not finished
   ASSERT_EQ(run.report["events"].size(), 1u);
@@ -137,13 +143,13 @@ TEST(EndToEnd, CameraFaultRelaxesAndStops) {
   EXPECT_LT(Distance(r2["end"], -3.5, 0.0), 2.2);
   EXPECT_GT(Distance(r2["end"], 1.0, 0.6), 2.5);
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
-  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7745"), 0) << "a process on the test's LCM port is left";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(2))), 0) << "a process on the test's LCM port is left";
 }
 
 // The default scenario (like Fig. 7.1): every follower forms a coalition with a leader it sees and
 // reaches its goal; leaders that help nobody do not move.
 TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
-  const ScenarioRun run = RunScenario("fig7_1_e2e");
+  const ScenarioRun run = RunScenario("fig7_1_e2e", TestLcmPort(3));
   ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
   EXPECT_EQ(run.rc, 0);
   const std::map<std::string, std::pair<double, double>> goals{
@@ -164,7 +170,7 @@ TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
     EXPECT_LT(run.report["robots"][idle]["path_length_m"].get<double>(), 0.2) << idle;
   }
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
-  EXPECT_EQ(ProcessesMentioning("239.255.76.67:7747"), 0) << "a process on the test's LCM port is left";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(3))), 0) << "a process on the test's LCM port is left";
 }
 
 }  // namespace

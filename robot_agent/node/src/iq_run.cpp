@@ -131,11 +131,14 @@ std::string Num(double v) {
 int main(int argc, char** argv) {
   std::string scenario_path, out_dir;
   int ros_port = -1;
+  int lcm_port_override = -1;
   double timeout_override = -1;
   CLI::App app{"iq_run: run a scenario (sim_ode + one robot_agent per robot + lcm-logger) and report"};
   app.add_option("scenario", scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required();
   app.add_option("--out", out_dir, "output directory (default: out/<scenario name>)");
   app.add_option("--ros-port", ros_port, "use this roscore port (default: the scenario's, else a free one)");
+  app.add_option("--lcm-port", lcm_port_override,
+                 "use this LCM multicast port instead of the scenario's (e.g. a test run beside another)");
   app.add_option("--timeout", timeout_override, "simulated seconds before giving up (overrides the scenario)");
   try {
     app.parse(argc, argv);
@@ -238,6 +241,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (timeout_override > 0) timeout = timeout_override;
+  if (lcm_port_override > 0) {
+    if (lcm_port_override > 65535) {
+      std::cerr << "iq_run: --lcm-port must be in 1..65535\n";
+      return 2;
+    }
+    lcm_url = "udpm://239.255.76.67:" + std::to_string(lcm_port_override) + "?ttl=0";
+  }
   if (out_dir.empty()) out_dir = "out/" + name;
   fs::create_directories(out_dir + "/logs");
   out_dir = fs::absolute(out_dir).string();
