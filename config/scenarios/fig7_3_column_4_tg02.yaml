@@ -1,0 +1,17 @@
+# Fig. 7.3 with T_G = T_C = 0.2 s: column of 4; each follower r2..r4 gets goto-global 2 m ahead; what is measured is
+# the time until the last robot has its coalition (report.json: time_to_coalition_s).
+name: fig7_3_column_4_tg02
+world: ../worlds/column_4.yaml
+lcm_port: 7824
+timeout_s: 45
+robots:
+  - {id: r1, config: ../robots/leader_tg02.yaml, start_yaw_deg: 0}
+  - id: r2
+    config: ../robots/follower_tg02.yaml
+    task: {id: t_r2, ms_class: goto-global, goal: [3.70, 0.0]}
+  - id: r3
+    config: ../robots/follower_tg02.yaml
+    task: {id: t_r3, ms_class: goto-global, goal: [2.40, 0.0]}
+  - id: r4
+    config: ../robots/follower_tg02.yaml
+    task: {id: t_r4, ms_class: goto-global, goal: [1.10, 0.0]}
