@@ -85,19 +85,7 @@ std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
                                                  double target_radius,
                                                  const std::vector<Eigen::Vector2d>& env_samples,
                                                  int uncertainty_samples, std::mt19937_64& rng) {
-  std::vector<WeightedSample> out;
-  out.reserve(env_samples.size());
-  for (const auto& s : env_samples) {
-    WeightedSample w;
-    w.position = s;
-    const Eigen::Vector2d d = s - target;
-    const double n = d.norm();
-    const Eigen::Vector2d nearest = n <= target_radius ? s : Eigen::Vector2d(target + d / n * target_radius);
-    w.eta = CombinedLikelihood(model, s, {target, nearest});
-    w.uncertainty = SampleUncertainty(model, s, uncertainty_samples, rng);
-    out.push_back(std::move(w));
-  }
-  return out;
+  return PrepareSamples(model, env_samples, {target}, uncertainty_samples, rng, target_radius);
 }
 
 double MeasureRelativeIq(const SensorModel& model, const Eigen::Vector2d& target,

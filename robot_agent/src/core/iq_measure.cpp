@@ -208,13 +208,23 @@ double ConvertedQuality(const std::vector<double>& q) {
 std::vector<WeightedSample> PrepareSamples(const SensorModel& m,
                                            const std::vector<Eigen::Vector2d>& env_samples,
                                            const std::vector<Eigen::Vector2d>& robots,
-                                           int uncertainty_samples, std::mt19937_64& rng) {
+                                           int uncertainty_samples, std::mt19937_64& rng,
+                                           double body_radius) {
   std::vector<WeightedSample> out;
   out.reserve(env_samples.size());
+  std::vector<Eigen::Vector2d> points;
   for (const auto& s : env_samples) {
     WeightedSample w;
     w.position = s;
-    w.eta = CombinedLikelihood(m, s, robots);
+    points = robots;
+    if (body_radius > 0) {
+      for (const auto& r : robots) {
+        const Eigen::Vector2d d = s - r;
+        const double n = d.norm();
+        points.push_back(n <= body_radius ? s : Eigen::Vector2d(r + d / n * body_radius));
+      }
+    }
+    w.eta = CombinedLikelihood(m, s, points);
     w.uncertainty = SampleUncertainty(m, s, uncertainty_samples, rng);
     out.push_back(std::move(w));
   }

@@ -109,10 +109,14 @@ double InformationQuality(const SensorModel& model, const Eigen::Vector2d& targe
 double ConvertedQuality(const std::vector<double>& distinct_input_qualities);
 
 /// Prepares environment samples for the IQ measure: uncertainty samples and likelihoods with
-/// respect to the robots the information refers to (here the target).
+/// respect to the robots the information refers to (here the target). With `body_radius` > 0
+/// each robot is a disc: a sample's likelihood of being that robot is taken against the robot's
+/// centre and the point of its footprint nearest the sample, so range readings of a robot's own
+/// faces count as the robot.
 std::vector<WeightedSample> PrepareSamples(const SensorModel& model,
                                            const std::vector<Eigen::Vector2d>& env_samples,
                                            const std::vector<Eigen::Vector2d>& robots,
-                                           int uncertainty_samples, std::mt19937_64& rng);
+                                           int uncertainty_samples, std::mt19937_64& rng,
+                                           double body_radius = 0.0);
 
 }  // namespace iq
