@@ -1,5 +1,6 @@
 #include "iq/alloc/assignment_space.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -17,6 +18,20 @@ double Binomial(int n, int k) {
 CoalitionTable::CoalitionTable(int num_robots, int k) {
   member_begin_.push_back(0);
   if (num_robots <= 0 || k <= 0) return;
+  n_ = num_robots;
+  k_ = std::min(k, num_robots);
+  // G(m, j) = sum_{i <= j} C(m, i): lists of at most j elements (the empty one included) drawn
+  // from m elements; the block of element y at depth `level` holds G(n - 1 - y, k - 1 - level).
+  auto lists = [](int m, int j) {
+    double g = 0.0;
+    for (int i = 0; i <= j; ++i) g += Binomial(m, i);
+    return static_cast<int>(g + 0.5);
+  };
+  prefix_.assign(static_cast<std::size_t>(k_) * (n_ + 1), 0);
+  for (int level = 0; level < k_; ++level) {
+    int* row = prefix_.data() + static_cast<std::size_t>(level) * (n_ + 1);
+    for (int y = 0; y < n_; ++y) row[y + 1] = row[y] + lists(n_ - 1 - y, k_ - 1 - level);
+  }
   std::vector<int> stack;
   // Depth-first enumeration in lexicographic order of sorted index lists.
   auto emit = [&]() {
@@ -40,6 +55,18 @@ CoalitionTable::CoalitionTable(int num_robots, int k) {
   }
 }
 
+int CoalitionTable::RankOf(std::uint64_t mask) const {
+  int id = -1;
+  int start = 0;
+  const int* row = prefix_.data();
+  for (std::uint64_t m = mask; m != 0; m &= m - 1, row += n_ + 1) {
+    const int a = __builtin_ctzll(m);
+    id += row[a] - row[start] + 1;
+    start = a + 1;
+  }
+  return id;
+}
+
 int CoalitionTable::IdOf(std::uint64_t mask) const {
   const auto it = id_of_.find(mask);
   return it == id_of_.end() ? -1 : it->second;
@@ -54,7 +81,7 @@ void CoalitionTable::BuildSubsets() const {
     // every non-empty sub-mask of full: odd sizes, then even sizes
     for (const int parity : {1, 0}) {
       for (std::uint64_t s = full; s != 0; s = (s - 1) & full) {
-        if (__builtin_popcountll(s) % 2 == parity) subset_ids_.push_back(id_of_.at(s));
+        if (__builtin_popcountll(s) % 2 == parity) subset_ids_.push_back(RankOf(s));
       }
       if (parity == 1) subset_split_.push_back(subset_ids_.size());
     }

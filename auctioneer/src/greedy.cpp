@@ -7,6 +7,28 @@
 
 namespace iq::alloc {
 
+namespace {
+
+/// sum over the odd-size subsets minus sum over the even-size ones (the inclusion-exclusion of
+/// one coalition), with independent accumulators so that the additions can overlap.
+template <typename T, typename Acc>
+inline Acc AlternatingSum(const T* values, const int* p, const int* split, const int* end) {
+  Acc odd0 = 0, odd1 = 0, even0 = 0, even1 = 0;
+  for (; p + 1 < split; p += 2) {
+    odd0 += values[p[0]];
+    odd1 += values[p[1]];
+  }
+  if (p < split) odd0 += values[*p++];
+  for (; p + 1 < end; p += 2) {
+    even0 += values[p[0]];
+    even1 += values[p[1]];
+  }
+  if (p < end) even0 += values[*p];
+  return (odd0 + odd1) - (even0 + even1);
+}
+
+}  // namespace
+
 std::string MethodName(Method method) {
   switch (method) {
     case Method::kAverageUtility: return "au";
@@ -51,15 +73,11 @@ void GreedySolver::UpdateCounts(int m, int sign) {
   const CoalitionTable& ct = space_->coalitions();
   int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[a.task]) * ct.size();
   count_of_task_[a.task] += sign;
-  for (const int* s = ct.subsets_begin(a.coalition); s != ct.subsets_end(a.coalition); ++s) {
-    count_all_[*s] += sign;
-    counts[*s] += sign;
-  }
+  for (const int* s = ct.subsets_begin(a.coalition); s != ct.subsets_end(a.coalition); ++s) counts[*s] += sign;
 }
 
 void GreedySolver::ClearCounts(int slots) {
   const std::size_t nc = static_cast<std::size_t>(space_->coalitions().size());
-  std::fill(count_all_.begin(), count_all_.end(), 0);
   std::fill(count_task_.begin(), count_task_.begin() + static_cast<std::ptrdiff_t>(nc * slots), 0);
   std::fill(count_of_task_.begin(), count_of_task_.end(), 0);
 }
@@ -71,6 +89,8 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
   rho.resize(n);
   w_.resize(n);
   // The coalitions present, and their all-task conflict count sum_S sign N[S].
+  // N[S] is rebuilt each step from the number of remaining assignments of each coalition
+  // (O(|C_lambda| 2^k), fewer coalitions than assignments), then reset.
   coalitions_.clear();
   for (const int m : remaining) {
     const int c = (*space_)[m].coalition;
@@ -78,22 +98,25 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
       coalition_seen_[c] = 1;
       coalitions_.push_back(c);
     }
+    coalition_w_[c] += 1.0;  // the assignment count of c, for now
   }
   for (const int c : coalitions_) {
-    long q = 0;
-    const int* p = ct.subsets_begin(c);
-    for (const int* e = ct.subsets_split(c); p != e; ++p) q += count_all_[*p];
-    for (const int* e = ct.subsets_end(c); p != e; ++p) q -= count_all_[*p];
+    const int count = static_cast<int>(coalition_w_[c]);
+    coalition_w_[c] = 0.0;
+    for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) count_all_[*p] += count;
+  }
+  for (const int c : coalitions_) {
+    const long q = AlternatingSum<int, long>(count_all_.data(), ct.subsets_begin(c), ct.subsets_split(c),
+                                             ct.subsets_end(c));
     coalition_q_[c] = static_cast<double>(q);
   }
+  std::fill(count_all_.begin(), count_all_.end(), 0);
   // Pass 1: w = U / |M_jl(lambda)|, summed per coalition and per task.
   for (std::size_t i = 0; i < n; ++i) {
     const Assignment& a = (*space_)[remaining[i]];
     const int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[a.task]) * nc;
-    long own = 0;
-    const int* p = ct.subsets_begin(a.coalition);
-    for (const int* e = ct.subsets_split(a.coalition); p != e; ++p) own += counts[*p];
-    for (const int* e = ct.subsets_end(a.coalition); p != e; ++p) own -= counts[*p];
+    const long own = AlternatingSum<int, long>(counts, ct.subsets_begin(a.coalition),
+                                               ct.subsets_split(a.coalition), ct.subsets_end(a.coalition));
     const double conflicts = count_of_task_[a.task] + coalition_q_[a.coalition] - static_cast<double>(own);
     const double w = a.utility / conflicts;
     w_[i] = w;
@@ -106,42 +129,57 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
     for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] += w;
   }
   for (const int c : coalitions_) {
-    double q = 0.0;
-    const int* p = ct.subsets_begin(c);
-    for (const int* e = ct.subsets_split(c); p != e; ++p) q += sum_all_[*p];
-    for (const int* e = ct.subsets_end(c); p != e; ++p) q -= sum_all_[*p];
-    coalition_q_[c] = q;
+    coalition_q_[c] = AlternatingSum<double, double>(sum_all_.data(), ct.subsets_begin(c), ct.subsets_split(c),
+                                                     ct.subsets_end(c));
   }
   // Pass 2, one task at a time (the assignments of a task are contiguous): F_t[S] in a single
-  // scratch array, then rho = U - (F_t + all-task term - per-task term), then reset.
+  // scratch array, then rho = U - (F_t + all-task term - per-task term), then reset: entry by
+  // entry when the task has few assignments, by one memset of the array when that is cheaper.
   std::size_t begin = 0;
+  double* const ft = sum_task_.data();
   while (begin < n) {
     const int task = (*space_)[remaining[begin]].task;
     std::size_t end = begin;
-    while (end < n && (*space_)[remaining[end]].task == task) ++end;
-    for (std::size_t i = begin; i < end; ++i) {
-      const int c = (*space_)[remaining[i]].coalition;
-      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_task_[*p] += w_[i];
+    long touched = 0;
+    while (end < n && (*space_)[remaining[end]].task == task) {
+      const int c = (*space_)[remaining[end]].coalition;
+      const double w = w_[end];
+      const int* p = ct.subsets_begin(c);
+      const int* const e = ct.subsets_end(c);
+      touched += e - p;
+      for (; p != e; ++p) ft[*p] += w;
+      ++end;
     }
+    const double term = sum_of_task_[task];
     for (std::size_t i = begin; i < end; ++i) {
       const Assignment& a = (*space_)[remaining[i]];
-      double own = 0.0;
-      const int* p = ct.subsets_begin(a.coalition);
-      for (const int* e = ct.subsets_split(a.coalition); p != e; ++p) own += sum_task_[*p];
-      for (const int* e = ct.subsets_end(a.coalition); p != e; ++p) own -= sum_task_[*p];
-      rho[i] = a.utility - (sum_of_task_[task] + coalition_q_[a.coalition] - own);
+      const double own = AlternatingSum<double, double>(ft, ct.subsets_begin(a.coalition),
+                                                        ct.subsets_split(a.coalition), ct.subsets_end(a.coalition));
+      rho[i] = a.utility - (term + coalition_q_[a.coalition] - own);
     }
-    for (std::size_t i = begin; i < end; ++i) {
-      const int c = (*space_)[remaining[i]].coalition;
-      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_task_[*p] = 0.0;
+    if (static_cast<std::size_t>(touched) * 4 > nc) {
+      std::fill(sum_task_.begin(), sum_task_.end(), 0.0);
+    } else {
+      for (std::size_t i = begin; i < end; ++i) {
+        const int c = (*space_)[remaining[i]].coalition;
+        for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) ft[*p] = 0.0;
+      }
     }
     sum_of_task_[task] = 0.0;
     begin = end;
   }
+  long touched = 0;
   for (const int c : coalitions_) {
     coalition_seen_[c] = 0;
     coalition_w_[c] = 0.0;
-    for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] = 0.0;
+    touched += ct.num_subsets(c);
+  }
+  if (static_cast<std::size_t>(touched) * 4 > nc) {
+    std::fill(sum_all_.begin(), sum_all_.end(), 0.0);
+  } else {
+    for (const int c : coalitions_) {
+      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] = 0.0;
+    }
   }
 }
 

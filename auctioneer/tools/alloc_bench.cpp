@@ -381,23 +381,26 @@ struct Measured {
   double seconds{0.0};
   long max_rss_kb{0};
   double value{0.0};
+  double solve_seconds{0.0};  ///< the method alone, without enumerating the assignment space
 };
 
-/// Runs `fn` in a forked child so that its peak resident memory is its own.
-Measured Isolated(const std::function<double()>& fn) {
+/// Runs `fn` in a forked child so that its peak resident memory is its own. `fn` returns its
+/// value and may set the time of its solve phase.
+Measured Isolated(const std::function<double(double&)>& fn) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
     const auto t0 = Clock::now();
-    const double v = fn();
-    const double s[2] = {Seconds(t0), v};
+    double solve = 0.0;
+    const double v = fn(solve);
+    const double s[3] = {Seconds(t0), v, solve};
     if (write(fds[1], s, sizeof s) != static_cast<ssize_t>(sizeof s)) _exit(1);
     _exit(0);
   }
   close(fds[1]);
-  double s[2] = {0.0, 0.0};
+  double s[3] = {0.0, 0.0, 0.0};
   const ssize_t n = read(fds[0], s, sizeof s);
   close(fds[0]);
   int status = 0;
@@ -406,7 +409,7 @@ Measured Isolated(const std::function<double()>& fn) {
   if (n != static_cast<ssize_t>(sizeof s) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error("measurement child failed");
   }
-  return Measured{s[0], ru.ru_maxrss, s[1]};
+  return Measured{s[0], ru.ru_maxrss, s[1], s[2]};
 }
 
 void RunSpeed(const Options& o) {
@@ -431,10 +434,10 @@ void RunSpeed(const Options& o) {
                                 {"12 robots, 12 tasks, k = 4 (7.20 settings)", 12, 12, 4,
                                  {Method::kResourceCentric, Method::kResourceCentricOracle}}};
   std::ofstream csv(dir / "speed.csv");
-  csv << "case,run,method,seconds,max_rss_kb,assignments,total_utility\n";
+  csv << "case,run,method,seconds,solve_seconds,max_rss_kb,assignments,total_utility\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const Case& cs = cases[c];
-    std::map<Method, std::vector<double>> secs;
+    std::map<Method, std::vector<double>> secs, solve_secs;
     std::map<Method, long> rss;
     std::vector<double> sizes;
     bool same_rc = true;
@@ -450,14 +453,18 @@ void RunSpeed(const Options& o) {
       for (const Method m : cs.methods) {
         std::fprintf(stderr, "\r[speed] case %zu run %d/%d %s        ", c + 1, r + 1, o.runs, MethodName(m).c_str());
         std::fflush(stderr);
-        const Measured x = Isolated([&] {
+        const Measured x = Isolated([&](double& solve) {
           const AssignmentSpace space(pb);
-          return SolveGreedy(space, m).total_utility;
+          const auto t0 = Clock::now();
+          const double value = SolveGreedy(space, m).total_utility;
+          solve = Seconds(t0);
+          return value;
         });
         secs[m].push_back(x.seconds);
+        solve_secs[m].push_back(x.solve_seconds);
         rss[m] = std::max(rss[m], x.max_rss_kb);
         values[m] = x.value;
-        csv << c << "," << r << "," << MethodName(m) << "," << Fmt(x.seconds, 6) << "," << x.max_rss_kb << ","
+        csv << c << "," << r << "," << MethodName(m) << "," << Fmt(x.seconds, 6) << "," << Fmt(x.solve_seconds, 6) << "," << x.max_rss_kb << ","
             << sizes.back() << "," << Fmt(x.value, 6) << "\n";
       }
       if (values.count(Method::kResourceCentricOracle) &&
@@ -466,23 +473,27 @@ void RunSpeed(const Options& o) {
       }
     }
     md << "### " << cs.label << "\n\nmedian |M| = " << Fmt(median(sizes), 0) << " assignments\n\n"
-       << "| method | median s | max s | peak RSS (MiB) |\n|---|---|---|---|\n";
+       << "| method | median s (enumeration + method) | max s | median s of the method alone | peak RSS (MiB) |\n"
+          "|---|---|---|---|---|\n";
     for (const Method m : cs.methods) {
       double mx = 0.0;
       for (const double v : secs[m]) mx = std::max(mx, v);
       md << "| " << MethodName(m) << " | " << Fmt(median(secs[m]), 4) << " | " << Fmt(mx, 4) << " | "
-         << Fmt(rss[m] / 1024.0, 1) << " |\n";
+         << Fmt(median(solve_secs[m]), 5) << " | " << Fmt(rss[m] / 1024.0, 1) << " |\n";
     }
     if (c == 0) {
       md << "\nRCA / AU median time ratio: "
          << Fmt(median(secs[Method::kResourceCentricApprox]) / median(secs[Method::kAverageUtility]), 2) << "\n\n";
     } else {
-      std::vector<double> ratio;
+      std::vector<double> ratio, solve_ratio;
       for (std::size_t i = 0; i < secs[Method::kResourceCentric].size(); ++i) {
         ratio.push_back(secs[Method::kResourceCentricOracle][i] / secs[Method::kResourceCentric][i]);
+        solve_ratio.push_back(solve_secs[Method::kResourceCentricOracle][i] / solve_secs[Method::kResourceCentric][i]);
       }
-      md << "\nOracle / fast RC time ratio, median over runs (same instance, same run): " << Fmt(median(ratio), 1)
-         << "; minimum " << Fmt(*std::min_element(ratio.begin(), ratio.end()), 1)
+      md << "\nOracle / fast RC time ratio (same instance, same run), the method alone: median "
+         << Fmt(median(solve_ratio), 1) << ", minimum " << Fmt(*std::min_element(solve_ratio.begin(), solve_ratio.end()), 1)
+         << "; with the enumeration of the assignment space that both share: median " << Fmt(median(ratio), 1)
+         << ", minimum " << Fmt(*std::min_element(ratio.begin(), ratio.end()), 1)
          << ". Same total utility in every run: " << (same_rc ? "yes" : "NO") << "\n\n";
     }
   }

@@ -181,5 +181,20 @@ TEST(Greedy, ApproxScoresFollowEquation523) {
   for (int m = 1; m < space.size(); ++m) EXPECT_NEAR(s[m], 97.0 - e_r - 2 * e_d, 1e-9);
 }
 
+TEST(CoalitionTable, RankOfEqualsTheLookupForEveryCoalitionAndItsSubsets) {
+  for (const auto& [n, k] : std::vector<std::pair<int, int>>{{1, 1}, {5, 2}, {7, 7}, {9, 4}, {12, 5}, {20, 3}}) {
+    const CoalitionTable table(n, k);
+    table.BuildSubsets();
+    for (int c = 0; c < table.size(); ++c) {
+      ASSERT_EQ(table.RankOf(table.mask(c)), c) << "n " << n << " k " << k;
+      ASSERT_EQ(table.IdOf(table.mask(c)), c);
+      for (const int* s = table.subsets_begin(c); s != table.subsets_end(c); ++s) {
+        ASSERT_EQ(table.mask(*s) & ~table.mask(c), 0u) << "subset ids point at subsets";
+      }
+      ASSERT_EQ(table.num_subsets(c), (1 << table.coalition_size(c)) - 1);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace iq::alloc

@@ -27,6 +27,9 @@ class CoalitionTable {
   const int* members_end(int c) const { return members_.data() + member_begin_[c + 1]; }
   /// The id of the coalition with this mask, or -1.
   int IdOf(std::uint64_t mask) const;
+  /// The id of a valid coalition mask (1..k robots, all below n) from its lexicographic rank,
+  /// without a lookup: O(|mask|) with a table of prefix counts. Equals IdOf for valid masks.
+  int RankOf(std::uint64_t mask) const;
 
   /// Builds, for every coalition, the ids of its non-empty subsets, those of odd size (sign +1 in
   /// inclusion-exclusion) first, then those of even size (sign -1). Idempotent.
@@ -45,6 +48,11 @@ class CoalitionTable {
   std::vector<std::size_t> member_begin_;
   std::vector<int> members_;
   std::unordered_map<std::uint64_t, int> id_of_;
+  int n_{0};
+  int k_{0};
+  /// prefix_[level * (n + 1) + x]: the number of coalitions in the blocks of the elements below x
+  /// at depth `level` (each block: the list ending there and all its extensions).
+  std::vector<int> prefix_;
   mutable std::vector<std::size_t> subset_begin_;
   mutable std::vector<int> subset_ids_;
   mutable std::vector<std::size_t> subset_split_;

@@ -85,7 +85,8 @@ class GreedySolver {
   /// term. The all-task terms are computed once per remaining coalition, the per-task ones once
   /// per assignment: O(|M| 2^k) per step, exact.
   void RhoExact(const std::vector<int>& remaining, std::vector<double>& rho);
-  /// Adds (sign = +1) or removes (-1) assignment m from the incremental conflict counts. O(2^k).
+  /// Adds (sign = +1) or removes (-1) assignment m from the incremental per-task conflict counts
+  /// N_t[S]. O(2^k).
   void UpdateCounts(int m, int sign);
   /// Zeroes every conflict count of the run's tasks (memset). O(|C| (slots + 1)).
   void ClearCounts(int slots);
@@ -97,7 +98,8 @@ class GreedySolver {
   // Scratch of the fast ResourceCentric; all zero between runs. Per-task arrays are indexed
   // slot * |C| + coalition, where slot is the task's rank among the tasks of the run.
   bool scratch_ready_{false};
-  std::vector<int> count_all_;        ///< N[S]: remaining assignments whose coalition contains S
+  std::vector<int> count_all_;        ///< N[S]: remaining assignments whose coalition contains S,
+                                      ///< rebuilt each step from the per-coalition counts
   std::vector<double> sum_all_;       ///< F[S]
   std::vector<int> count_task_;       ///< N_t[S]
   std::vector<double> sum_task_;      ///< F_t[S] of the task being processed (one task at a time)
