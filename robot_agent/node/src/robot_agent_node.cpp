@@ -402,6 +402,8 @@ int main(int argc, char** argv) {
                          {"cost", c->cost}, {"quality", c->quality}, {"leaves", c->leaves},
                          {"formed_at", c->formed_at_s}, {"search_started", st.search_started_s},
                          {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
+                         {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
+                         {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
                          {"relaxations", executor->relaxations()}};
         std::cerr << "[" << self << "] coalition " << d.dump() << "\n";
         publish_status(iq_lcm::task_status_t::STARTED, s.goal_distance, d, now);
@@ -445,6 +447,8 @@ int main(int argc, char** argv) {
                        s.goal_distance,
                        {{"event", "progress"}, {"action", action}, {"relaxations", executor->relaxations()},
                         {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
+                        {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
+                        {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
                         {"sent", st.messages_sent}, {"received", st.messages_received},
                         {"dropped", transport.dropped()}},
                        now);

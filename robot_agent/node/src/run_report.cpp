@@ -86,12 +86,15 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         const double started = d.value("search_started", -1.0);
         c["time_to_coalition_s"] = started >= 0 ? d.value("formed_at", 0.0) - started : -1.0;
         task["coalitions"].push_back(c);
-        task["feasible_coalitions"] = d["feasible"];
-        task["executable_coalitions"] = d["executable"];
       } else if (event == "progress") {
         task["relaxations"] = d["relaxations"];
+      }
+      if (event == "coalition" || event == "progress") {
         task["feasible_coalitions"] = d["feasible"];
         task["executable_coalitions"] = d["executable"];
+        for (const char* k : {"feasible_two", "executable_two", "feasible_upto3", "executable_upto3"}) {
+          if (d.contains(k)) task[std::string(k) + "_coalitions"] = d[k];
+        }
       }
       if (s.progress >= 0) task["goal_distance_m"] = s.progress;
       if (s.status == iq_lcm::task_status_t::DONE && !task.contains("done_s")) {
@@ -132,9 +135,13 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     }
     if (!t.contains("coalitions")) t["coalitions"] = nlohmann::json::array();
     report["tasks"].push_back(t);
-    report["followers"][t.value("robot", id)] = {
-        {"feasible_coalitions", t.value("feasible_coalitions", nlohmann::json(0))},
-        {"executable_coalitions", t.value("executable_coalitions", nlohmann::json(0))}};
+    nlohmann::json f{{"feasible_coalitions", t.value("feasible_coalitions", nlohmann::json(0))},
+                     {"executable_coalitions", t.value("executable_coalitions", nlohmann::json(0))}};
+    for (const char* k : {"feasible_two_coalitions", "executable_two_coalitions", "feasible_upto3_coalitions",
+                          "executable_upto3_coalitions"}) {
+      if (t.contains(k)) f[k] = t[k];
+    }
+    report["followers"][t.value("robot", id)] = f;
   }
   for (const auto& [robot, v] : traj) {
     double len = 0;

@@ -140,6 +140,7 @@ struct CoalitionAgent::Impl {
   double last_heartbeat_sent_s{-kNever};
   std::set<std::string> feasible_sets, executable_sets;
   std::set<std::string> feasible_two, executable_two;  // coalitions of two robots (Table 7.4)
+  std::set<std::string> feasible_upto3, executable_upto3;  // at most three robots (Table 7.17)
 
   // --- sending -----------------------------------------------------------------------------
   void Send(const InfoMessage& m) { transport.Send(m); ++stats.messages_sent; }
@@ -275,6 +276,7 @@ struct CoalitionAgent::Impl {
           for (const auto& m : members) key += m + ",";
           executable_sets.insert(key);
           if (members.size() == 2) executable_two.insert(key);
+          if (members.size() <= 3) executable_upto3.insert(key);
         }
         if (cost < best_cost - 1e-9 || (std::abs(cost - best_cost) <= 1e-9 && best &&
                                         s.quality > best->quality)) {
@@ -296,6 +298,7 @@ struct CoalitionAgent::Impl {
           for (const auto& m : members) key += m + ",";
           feasible_sets.insert(key);
           if (members.size() == 2) feasible_two.insert(key);
+          if (members.size() <= 3) feasible_upto3.insert(key);
         }
       }
     }
@@ -327,6 +330,8 @@ struct CoalitionAgent::Impl {
     stats.executable_coalitions = static_cast<int64_t>(executable_sets.size());
     stats.feasible_two_robot = static_cast<int64_t>(feasible_two.size());
     stats.executable_two_robot = static_cast<int64_t>(executable_two.size());
+    stats.feasible_upto3 = static_cast<int64_t>(feasible_upto3.size());
+    stats.executable_upto3 = static_cast<int64_t>(executable_upto3.size());
     if (state == State::kSearching) {
       // A relaxed search (among the coalition's robots only) that finds nothing in time widens
       // to every robot, as a re-allocation would.

@@ -78,6 +78,8 @@ struct AgentStats {
   int64_t executable_coalitions{0}; ///< feasible ones that could be set up
   int64_t feasible_two_robot{0};     ///< the above restricted to coalitions of two robots (Table 7.4)
   int64_t executable_two_robot{0};
+  int64_t feasible_upto3{0};         ///< restricted to coalitions of at most three robots (Table 7.17)
+  int64_t executable_upto3{0};
   double search_started_s{-1.0};
   double coalition_formed_s{-1.0};
 };
