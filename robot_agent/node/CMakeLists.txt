@@ -22,3 +22,12 @@ if(IQ_BUILD_ALLOCATION)  # the PNG uses the shared plotting code in auctioneer/t
   add_executable(iq_column_summary src/iq_column_summary.cpp)
   target_link_libraries(iq_column_summary PRIVATE iq_plot nlohmann_json::nlohmann_json CLI11::CLI11 iq_warnings)
 endif()
+
+# Alg. 12 (robot_agent --auction) needs the allocation library's auction client.
+if(IQ_BUILD_ALLOCATION)
+  target_link_libraries(robot_agent PRIVATE iq_bidder)
+  target_compile_definitions(robot_agent PRIVATE IQ_HAVE_BIDDER=1)
+endif()
+if(IQ_BUILD_ALLOCATION)
+  add_dependencies(iq_run auctioneer)  # scenarios with an auction block start it
+endif()

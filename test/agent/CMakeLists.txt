@@ -13,11 +13,15 @@ if(IQ_BUILD_SIMULATION)
   target_compile_definitions(e2e_tests PRIVATE IQ_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                                                IQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(e2e_tests iq_run robot_agent sim_ode)
+  if(IQ_BUILD_ALLOCATION)
+    add_dependencies(e2e_tests auctioneer)
+  endif()
   # One CTest test per scenario, each on its own LCM port (data/*.yaml) and its own roscore port.
   foreach(pair IN ITEMS "e2e_pair_goal:FollowerReachesItsGoalWithTheLeaderItSees"
                         "e2e_kill_helper:HelperKilledMidTaskIsReplaced"
                         "e2e_camera_fault:CameraFaultRelaxesAndStops"
-                        "e2e_fig7_1:Fig71EveryFollowerReachesItsGoal")
+                        "e2e_fig7_1:Fig71EveryFollowerReachesItsGoal"
+                        "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)

@@ -40,7 +40,7 @@ struct ScenarioRun {
 };
 /// A multicast port of its own for this test process, so that the same test run from another
 /// build tree at the same time does not hear this one (the scenario files' ports are defaults).
-int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 9000) * 4 + k; }
+int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 9000) * 5 + k; }
 std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
 
 ScenarioRun RunScenario(const std::string& scenario, int port) {
@@ -171,6 +171,45 @@ TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
   }
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
   EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(3))), 0) << "a process on the test's LCM port is left";
+}
+
+TEST(EndToEnd, AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid) {
+  // Fig. 7.1 through the auctioneer (Alg. 11) and the robots' bidders (Alg. 12): no robot is
+  // given a task; each follower must win its task with a coalition of itself and a leader, the
+  // coalition it executes must be the one it bid, a robot serves one task at a time, every task
+  // is reported DONE to the auctioneer, and every follower reaches its goal.
+  const ScenarioRun run = RunScenario("fig7_1_auction_e2e", TestLcmPort(4));
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_EQ(run.rc, 0) << "see " << run.out << ".log";
+  ASSERT_TRUE(run.report.contains("auction")) << "no auctioneer summary";
+  const auto& auction = run.report["auction"];
+  ASSERT_TRUE(auction.contains("tasks")) << auction.dump();
+  EXPECT_TRUE(auction.value("all_done", false));
+  const std::map<std::string, std::pair<double, double>> goals{
+      {"r1", {-2.0, -3.0}}, {"r2", {0.5, 0.0}}, {"r3", {3.5, -3.0}}};
+  std::map<std::string, std::set<std::string>> won;  // task -> members the auctioneer assigned
+  std::set<std::string> all_members;
+  for (const auto& t : auction["tasks"]) {
+    ASSERT_TRUE(t.contains("winner")) << t.dump();
+    const std::string task = t["id"];
+    EXPECT_EQ(t["winner"], "r" + task.substr(3)) << "the task's target leads it";
+    const auto members = t["members"].get<std::set<std::string>>();
+    EXPECT_EQ(members.size(), 2u) << task;
+    for (const auto& m : members) EXPECT_TRUE(all_members.insert(m).second) << m << " serves two tasks";
+    won[task] = members;
+  }
+  EXPECT_EQ(won.size(), 3u);
+  ASSERT_EQ(run.report["tasks"].size(), 3u);
+  for (const auto& t : run.report["tasks"]) {
+    const std::string robot = t["robot"];
+    EXPECT_EQ(t["outcome"], "done") << robot;
+    ASSERT_GE(t["coalitions"].size(), 1u) << robot;
+    EXPECT_EQ(t["coalitions"][0]["members"].get<std::set<std::string>>(), won[t["task_id"]])
+        << robot << " executes the coalition it bid";
+    const auto& g = goals.at(robot);
+    EXPECT_LT(Distance(run.report["robots"][robot]["end"], g.first, g.second), 0.65) << robot;
+  }
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // iq_run: runs a scenario end to end as real processes: roscore (on a free port unless told),
-// sim_ode, one robot_agent per robot and lcm-logger, all on the scenario's LCM URL; waits until
-// every task is done or the timeout; stops everything it started (process groups, SIGINT then
-// SIGKILL); writes DIR/run.lcm, DIR/report.json, DIR/trajectories.png and DIR/timeline.png.
+// sim_ode, one robot_agent per robot, the auctioneer (when the scenario has an `auction:` block)
+// and lcm-logger, all on the scenario's LCM URL; waits until every task is done or the timeout;
+// stops everything it started (process groups, SIGINT then SIGKILL); writes DIR/run.lcm,
+// DIR/report.json, DIR/trajectories.png and DIR/timeline.png (and DIR/auction.json).
 #include <CLI/CLI.hpp>
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -133,7 +135,8 @@ int main(int argc, char** argv) {
   int ros_port = -1;
   int lcm_port_override = -1;
   double timeout_override = -1;
-  CLI::App app{"iq_run: run a scenario (sim_ode + one robot_agent per robot + lcm-logger) and report"};
+  CLI::App app{"iq_run: run a scenario (sim_ode + one robot_agent per robot + the auctioneer if the scenario has "
+               "an auction block + lcm-logger) and report"};
   app.add_option("scenario", scenario_path, "scenario YAML (config/scenarios/*.yaml)")->required();
   app.add_option("--out", out_dir, "output directory (default: out/<scenario name>)");
   app.add_option("--ros-port", ros_port, "use this roscore port (default: the scenario's, else a free one)");
@@ -167,12 +170,44 @@ int main(int argc, char** argv) {
   std::vector<Event> events;
   nlohmann::json expected = nlohmann::json::array();
   std::set<std::string> task_ids;
+  // `auction:` block: tasks come from the auctioneer (Alg. 11) and robots bid (Alg. 12).
+  std::string auction_tasks;
+  std::vector<std::string> auction_args;
   try {
     const YAML::Node s = iq::ReadYamlFile(scenario_path);
     const fs::path base = fs::absolute(scenario_path).parent_path();
     iq::CheckKeys(s, {"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s",
-                      "rate_factor", "robots", "events"},
+                      "rate_factor", "robots", "events", "auction"},
                   scenario_path, "scenario");
+    if (const auto& a = s["auction"]) {
+      iq::CheckKeys(a, {"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s"},
+                    scenario_path, "auction");
+      if (!a["tasks"]) throw iq::ConfigError(iq::Where(a, scenario_path) + ": an auction needs a tasks file");
+      auction_tasks = (base / a["tasks"].as<std::string>()).lexically_normal().string();
+      if (!fs::exists(auction_tasks))
+        throw iq::ConfigError(iq::Where(a["tasks"], scenario_path) + ": no such tasks file " + auction_tasks);
+      if (a["method"]) auction_args.insert(auction_args.end(), {"--method", a["method"].as<std::string>()});
+      if (a["bid_time_s"]) auction_args.insert(auction_args.end(), {"--bid-time", Num(a["bid_time_s"].as<double>())});
+      if (a["retry_s"]) auction_args.insert(auction_args.end(), {"--retry", Num(a["retry_s"].as<double>())});
+      if (a["ims_after_s"]) auction_args.insert(auction_args.end(), {"--ims-after", Num(a["ims_after_s"].as<double>())});
+      if (a["seed"]) auction_args.insert(auction_args.end(), {"--seed", std::to_string(a["seed"].as<unsigned>())});
+      // The tasks the run waits for: every task of the file (IMS tasks the auctioneer may add
+      // are not waited for).
+      const YAML::Node tf = iq::ReadYamlFile(auction_tasks);
+      if (!tf["tasks"] || !tf["tasks"].IsSequence())
+        throw iq::ConfigError(auction_tasks + ": missing 'tasks' list");
+      for (const auto& t : tf["tasks"]) {
+        if (!t["id"]) throw iq::ConfigError(iq::Where(t, auction_tasks) + ": a task needs an id");
+        const auto tid = t["id"].as<std::string>();
+        if (!task_ids.insert(tid).second) throw iq::ConfigError(iq::Where(t["id"], auction_tasks) + ": task id used twice");
+        expected.push_back({{"task_id", tid},
+                            {"robot", t["target"] ? t["target"].as<std::string>() : std::string()},
+                            {"ms_class", t["ms_class"] ? t["ms_class"].as<std::string>() : std::string()}});
+      }
+    }
+    const bool auction_mode = !auction_tasks.empty();
+    std::string decide_after;
+    if (auction_mode && s["auction"]["decide_after_s"]) decide_after = Num(s["auction"]["decide_after_s"].as<double>());
     for (const char* k : {"name", "world", "robots"})
       if (!s[k]) throw iq::ConfigError(scenario_path + ": missing '" + k + "'");
     name = s["name"].as<std::string>();
@@ -190,6 +225,13 @@ int main(int argc, char** argv) {
       RobotEntry e{r["id"].as<std::string>(), (base / r["config"].as<std::string>()).lexically_normal().string(), {}};
       if (!fs::exists(e.config)) throw iq::ConfigError(iq::Where(r["config"], scenario_path) + ": no such config " + e.config);
       if (r["start_yaw_deg"]) e.extra = {"--start-yaw-deg", Num(r["start_yaw_deg"].as<double>())};
+      if (auction_mode) {
+        if (r["task"])
+          throw iq::ConfigError(iq::Where(r["task"], scenario_path) +
+                                ": a robot of an auction scenario gets its task from the auctioneer (remove 'task')");
+        e.extra.push_back("--auction");
+        if (!decide_after.empty()) e.extra.insert(e.extra.end(), {"--decide-after", decide_after});
+      }
       if (const auto& t = r["task"]) {
         iq::CheckKeys(t, {"id", "ms_class", "goal", "goal_entity", "reference", "offset"}, scenario_path, "task");
         if (!t["id"] || !t["ms_class"]) throw iq::ConfigError(iq::Where(t, scenario_path) + ": a task needs id and ms_class");
@@ -284,6 +326,13 @@ int main(int argc, char** argv) {
     Spawn("sim_ode", {(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
                       "--duration", Num(timeout + 10), "--lcm-url", lcm_url},
           out_dir + "/logs/sim_ode.log", env);
+    if (!auction_tasks.empty()) {
+      fs::remove(out_dir + "/auction.json");
+      std::vector<std::string> args{(bin / "auctioneer").string(), "--tasks", auction_tasks, "--lcm", lcm_url,
+                                    "--log-json", out_dir + "/auction.json"};
+      args.insert(args.end(), auction_args.begin(), auction_args.end());
+      Spawn("auctioneer", args, out_dir + "/logs/auctioneer.log", env);
+    }
 
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM " + lcm_url);
@@ -318,7 +367,9 @@ int main(int argc, char** argv) {
       if (sim_t - last_progress >= 10) {
         last_progress = sim_t;
         std::cerr << "iq_run: t=" << static_cast<int>(sim_t) << " s simulated (" << static_cast<int>(wall)
-                  << " s wall), tasks done " << done.size() << "/" << task_ids.size() << "\n";
+                  << " s wall), tasks done " << std::count_if(done.begin(), done.end(), [&](const std::string& t) {
+                       return task_ids.count(t) > 0;
+                     }) << "/" << task_ids.size() << "\n";
       }
       for (auto& ev : events) {
         if (ev.fired || sim_t < ev.at_s) continue;
@@ -349,7 +400,9 @@ int main(int argc, char** argv) {
                                 out_dir + "/logs/inject_" + robot + ".log", env);
         (void)pub;
       }
-      if (!task_ids.empty() && done.size() == task_ids.size()) {
+      std::size_t expected_done = 0;
+      for (const auto& t : done) expected_done += task_ids.count(t);
+      if (!task_ids.empty() && expected_done == task_ids.size()) {
         // Let the logger catch the last heartbeats.
         for (int i = 0; i < 10; ++i) lcm.handleTimeout(100);
         break;
@@ -380,10 +433,19 @@ int main(int argc, char** argv) {
   StopAll();
   try {
     auto report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+    bool rewrite = false;
     if (!fired_events.empty()) {
       report["events"] = fired_events;
-      std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
+      rewrite = true;
     }
+    if (!auction_tasks.empty()) {
+      // The auctioneer's own summary (rounds, bids, assignments, IMS tasks), written on SIGINT.
+      std::ifstream in(out_dir + "/auction.json");
+      const auto a = nlohmann::json::parse(in, nullptr, false);
+      report["auction"] = a.is_discarded() ? nlohmann::json{{"error", "no auction.json (see logs/auctioneer.log)"}} : a;
+      rewrite = true;
+    }
+    if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
     int ok = 0;
     for (const auto& t : report["tasks"]) ok += t["outcome"] == "done";
     std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done; wrote " << out_dir

@@ -22,6 +22,10 @@
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/lcm_transport.hpp"
+#ifdef IQ_HAVE_BIDDER
+#include "iq/agent/task_bidder.hpp"
+#include "iq/auction/auction_client.hpp"
+#endif
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/localization.hpp"
 #include "iq/perception/fiducial_eps.h"
@@ -98,6 +102,8 @@ struct Options {
   double start_yaw_deg{0.0};
   double start_delay{2.0};
   double rate{20.0};
+  bool auction{false};
+  double decide_after{0.6};
 };
 
 }  // namespace
@@ -120,6 +126,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--start-delay", o.start_delay, "seconds of sensing before the MS class starts")->capture_default_str();
   app.add_option("--rate", o.rate, "control rate, Hz")->capture_default_str();
+  app.add_flag("--auction", o.auction,
+               "take tasks from the auctioneer (Alg. 12): search for an executable coalition for each "
+               "announced task this robot can lead, bid it, execute what it wins; excludes --ms-class");
+  app.add_option("--decide-after", o.decide_after,
+                 "--auction: seconds of search before bidding (capped by the bid deadline)")
+      ->capture_default_str();
   app.allow_extras();
   try {
     app.parse(argc, argv);
@@ -136,6 +148,16 @@ int main(int argc, char** argv) {
   }
   const std::string self = cfg.robot.id;
   std::optional<exec::MsTask> task;
+  if (o.auction && !o.ms_class.empty()) {
+    std::cerr << "robot_agent: --auction and --ms-class exclude each other (an auction robot's tasks come from the auctioneer)\n";
+    return 2;
+  }
+#ifndef IQ_HAVE_BIDDER
+  if (o.auction) {
+    std::cerr << "robot_agent: built without the allocation library (IQ_BUILD_ALLOCATION=OFF): no --auction\n";
+    return 2;
+  }
+#endif
   if (!o.ms_class.empty()) {
     exec::MsTask t;
     t.task_id = o.task_id.empty() ? self + "_task" : o.task_id;
@@ -175,6 +197,36 @@ int main(int argc, char** argv) {
   agent::CoalitionAgent ag(cfg.robot, cfg.costs, cfg.entities, cfg.options, cfg.agent, transport);
   Tee tee(ag, self);
   transport.SetSink(&tee);
+
+#ifdef IQ_HAVE_BIDDER
+  // Alg. 12: the robot side of the auction; one bidder per robot, for the MS classes it has
+  // that lead a task on their own (goto-*; maintain-formation needs a reference robot).
+  std::unique_ptr<iq::auction::AuctionClient> auction_client;
+  std::unique_ptr<agent::TaskBidder> bidder;
+  bool bid_done_reported = false;
+  if (o.auction) {
+    iq::auction::AuctionClient::Options ao;
+    ao.robot_id = self;
+    auction_client = std::make_unique<iq::auction::AuctionClient>(o.lcm_url, ao);
+    if (!auction_client->good()) {
+      std::cerr << "robot_agent: cannot open the auction's LCM at " << o.lcm_url << "\n";
+      return 3;
+    }
+    agent::TaskBidder::Config bc;
+    bc.decide_after_s = o.decide_after;
+    for (const auto& c : cfg.robot.ms_classes) {
+      if (c.name == "maintain-formation") continue;
+      try {
+        bc.requirements[c.name] = exec::RequiredInformation(cfg.robot, c.name);
+        std::cerr << "[" << self << "] bids for " << c.name << " tasks, requiring "
+                  << iq::ToString(bc.requirements[c.name]) << "\n";
+      } catch (const std::exception& e) {
+        std::cerr << "[" << self << "] cannot bid for " << c.name << ": " << e.what() << "\n";
+      }
+    }
+    bidder = std::make_unique<agent::TaskBidder>(ag, *auction_client, bc);
+  }
+#endif
 
   std::unique_ptr<exec::IqExecutor> executor;
   if (task) {
@@ -377,6 +429,49 @@ int main(int argc, char** argv) {
       publish_status(iq_lcm::task_status_t::STARTED, -1.0, {{"event", "search"}, {"ms_class", task->ms_class}}, now);
     }
     ag.Step(now);
+#ifdef IQ_HAVE_BIDDER
+    if (bidder) {
+      while (auction_client->Handle(0) > 0) {
+      }
+      if (now - t0 < o.start_delay) {
+        auction_client->TakeAnnouncements();  // still warming up its sensing: the task comes again
+      } else {
+        bidder->Step(now);
+      }
+      const auto& lead = bidder->leading();
+      if (lead && bidder->leading_announcement() && (!executor || executor->task().task_id != lead->task_id)) {
+        // Won a task: execute it with the coalition it bid (Alg. 12, then Alg. 7).
+        const auto& a = *bidder->leading_announcement();
+        exec::MsTask t;
+        t.task_id = a.task_id;
+        t.ms_class = a.ms_class;
+        t.goal = Eigen::Vector2d(a.goal_x, a.goal_y);
+        t.goal_entity = o.goal_entity;
+        t.tolerance = cfg.goal_tolerance;
+        task = t;
+        try {
+          executor = std::make_unique<exec::IqExecutor>(ag, cfg.robot, cfg.entities, *task, cfg.execution);
+        } catch (const std::exception& e) {
+          std::cerr << "[" << self << "] cannot execute " << t.task_id << ": " << e.what() << "\n";
+          bidder->ReportDone(now, std::string("cannot execute: ") + e.what());
+          executor.reset();
+          task.reset();
+        }
+        if (executor) {
+          executor->StartWithCoalition(now);
+          started = true;
+          done_reported = false;
+          bid_done_reported = false;
+          last_action.clear();
+          std::cerr << "[" << self << "] won " << t.task_id << " (" << t.ms_class << ") with";
+          for (const auto& m : lead->members) std::cerr << " " << m;
+          std::cerr << "\n";
+          publish_status(iq_lcm::task_status_t::STARTED, -1.0,
+                         {{"event", "search"}, {"ms_class", t.ms_class}, {"auction_id", lead->auction_id}}, now);
+        }
+      }
+    }
+#endif
 
     iq::Command u;
     if (executor && started) {
@@ -434,6 +529,12 @@ int main(int argc, char** argv) {
         publish_status(iq_lcm::task_status_t::DONE, s.goal_distance,
                        {{"event", "done"}, {"relaxations", executor->relaxations()}}, now);
       }
+#ifdef IQ_HAVE_BIDDER
+      if (bidder && done_reported && !bid_done_reported) {
+        bid_done_reported = true;
+        bidder->ReportDone(now, "at goal");  // frees the robot and its helpers for the next task
+      }
+#endif
       if (now - last_status >= 1.0) {
         last_status = now;
         if (std::getenv("IQ_AGENT_DEBUG")) {

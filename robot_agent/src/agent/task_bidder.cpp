@@ -1,6 +1,7 @@
 #include "iq/agent/task_bidder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <vector>
 
 namespace iq::agent {
@@ -18,13 +19,17 @@ void TaskBidder::Step(double now_s) {
     if (req == config_.requirements.end()) continue;  // no MS of that class here
     agent_.SetAPrioriValue(ParseInstance("F_G(goal)"), {a.goal_x, a.goal_y, 0.0});
     agent_.Evaluate(a.ms_class, req->second, now_s, a.task_id);
-    pending_ = Pending{a, now_s, false};
+    pending_ = Pending{a, now_s, false, std::chrono::steady_clock::now()};
   }
   if (pending_ && !pending_->answered) {
     const auto& a = pending_->announcement;
     const double limit = a.bid_deadline_s > 0 ? std::min(config_.decide_after_s, 0.8 * a.bid_deadline_s)
                                               : config_.decide_after_s;
-    if (now_s - pending_->started_s >= limit) {
+    // The auctioneer closes its round by its own (wall) clock; the robot's clock may run slower
+    // (a simulation behind real time), so the bid also goes out before 80 % of the round has
+    // passed on the wall clock.
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - pending_->started_wall).count();
+    if (now_s - pending_->started_s >= limit || (a.bid_deadline_s > 0 && wall >= 0.8 * a.bid_deadline_s)) {
       pending_->answered = true;
       if (auto c = agent_.Candidate()) {
         std::vector<std::string> members(c->members.begin(), c->members.end());
@@ -49,6 +54,7 @@ void TaskBidder::Step(double now_s) {
     if (w.i_lead) {
       agent_.Commit(now_s);
       leading_ = w;
+      leading_announcement_ = pending_->announcement;
     } else {
       agent_.Stop(now_s);  // lost the auction: drop the search
     }
@@ -62,6 +68,7 @@ void TaskBidder::ReportDone(double now_s, const std::string& detail) {
   agent_.Stop(now_s);
   agent_.SetStatus("done");
   leading_.reset();
+  leading_announcement_.reset();
 }
 
 }  // namespace iq::agent

@@ -6,6 +6,7 @@
 /// cost is cost / F(quality, task type)), set it up if the robot wins, or answer the IMS auction
 /// with the information it is missing when no coalition is executable (Sec. 6.1.2).
 
+#include <chrono>
 #include <map>
 #include <optional>
 #include <string>
@@ -39,6 +40,10 @@ class TaskBidder {
 
   /// The task this robot leads and executes, if any.
   const std::optional<auction::Assignment>& leading() const { return leading_; }
+  /// The announcement of the task in leading() (its MS class, goal, type, reward), if any.
+  const std::optional<auction::Announcement>& leading_announcement() const { return leading_announcement_; }
+  /// Whether the bidder has a search in progress for an announcement.
+  bool searching() const { return pending_.has_value(); }
   int bids_sent() const { return bids_sent_; }
   int information_requests_sent() const { return info_requests_sent_; }
 
@@ -47,12 +52,14 @@ class TaskBidder {
     auction::Announcement announcement;
     double started_s{0.0};
     bool answered{false};
+    std::chrono::steady_clock::time_point started_wall{};
   };
   CoalitionAgent& agent_;
   auction::AuctionClient& client_;
   Config config_;
   std::optional<Pending> pending_;
   std::optional<auction::Assignment> leading_;
+  std::optional<auction::Announcement> leading_announcement_;
   int bids_sent_{0};
   int info_requests_sent_{0};
 };

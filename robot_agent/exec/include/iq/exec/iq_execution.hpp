@@ -172,6 +172,10 @@ class IqExecutor {
 
   /// Alg. 7, line 1: forms the initial coalition (Alg. 6).
   void Start(double now_s);
+  /// Alg. 7 on a coalition set up elsewhere: the one this robot bid and won (Alg. 12,
+  /// CoalitionAgent::Commit). Starts monitoring without a new search; if that coalition cannot
+  /// be set up, the loop searches again as after Start.
+  void StartWithCoalition(double now_s) { started_s_ = now_s; }
   /// One pass of the loop of Alg. 7.
   ExecutionStep Step(double now_s, const Perception& perception);
   /// Tells a maintain-formation task that its reference finished (the task ends with it).
