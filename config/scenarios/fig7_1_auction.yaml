@@ -11,7 +11,8 @@ timeout_s: 100
 auction:
   tasks: ../tasks/fig7_1_auction.yaml
   method: rca
-  bid_time_s: 1.5
+  bid_time_s: 3.0
+  decide_after_s: 1.5
   retry_s: 2.0
   ims_after_s: 0
 robots:
