@@ -97,6 +97,8 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "exit after this many seconds (0: run until a signal)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("-v,--verbose", verbose, "debug logging (every bid)");
+  bool check_only = false;
+  app.add_flag("--check", check_only, "load and validate the tasks file, print a summary and exit (no LCM)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -114,6 +116,10 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  }
+  if (check_only) {
+    std::cout << tasks_path << ": " << tasks.size() << " tasks ok\n";
+    return 0;
   }
 
   iq::auction::AuctioneerOptions options;

@@ -204,8 +204,9 @@ int Main(int argc, char** argv) {
   const char* env_url = std::getenv("LCM_DEFAULT_URL");
   std::string lcm_url = env_url ? env_url : "udpm://239.255.76.67:7667?ttl=0";
   std::string lcm_channel = "SIM_GROUND_TRUTH";
-  bool no_lcm = false;
+  bool no_lcm = false, check_only = false;
   app.add_option("--world", world_path, "world YAML file")->required();
+  app.add_flag("--check", check_only, "load and validate the world, print a summary and exit (no ROS)");
   app.add_option("--rate-factor", rate_factor,
                  "simulated seconds per wall second to keep to (0: as fast as possible)")
       ->check(CLI::NonNegativeNumber);
@@ -227,6 +228,10 @@ int Main(int argc, char** argv) {
   } catch (const WorldError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  }
+  if (check_only) {
+    std::cout << world_path << ": world '" << world.name << "' ok (" << world.robots.size() << " robots)\n";
+    return 0;
   }
 
   int ros_argc = static_cast<int>(ros_args.size());

@@ -29,3 +29,19 @@ if(IQ_BUILD_SIMULATION)
     set_tests_properties(${name} PROPERTIES TIMEOUT 150 LABELS e2e RUN_SERIAL TRUE)
   endforeach()
 endif()
+
+# Every scenario shipped in config/scenarios validates: its world loads (sim_ode --check), every
+# robot config and task parses (robot_agent --check), the auction's tasks load (auctioneer --check).
+if(IQ_BUILD_SIMULATION)
+  file(GLOB iq_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
+  foreach(scenario IN LISTS iq_scenarios)
+    get_filename_component(stem ${scenario} NAME_WE)
+    add_test(NAME scenario_check_${stem} COMMAND iq_run --check ${scenario})
+    set_tests_properties(scenario_check_${stem} PROPERTIES TIMEOUT 60 LABELS scenario_check)
+  endforeach()
+  # A broken scenario is refused with its file and line and exit code 2.
+  add_test(NAME scenario_check_rejects_unknown_key
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_key.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_unknown_key PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_unknown_key.yaml:5: unknown key 'robts'.*exit=2")
+endif()

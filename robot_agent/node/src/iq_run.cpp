@@ -143,6 +143,10 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-port", lcm_port_override,
                  "use this LCM multicast port instead of the scenario's (e.g. a test run beside another)");
   app.add_option("--timeout", timeout_override, "simulated seconds before giving up (overrides the scenario)");
+  bool check_only = false;
+  app.add_flag("--check", check_only,
+               "validate the scenario, its world (sim_ode --check), every robot config with its task "
+               "(robot_agent --check) and the auction's tasks (auctioneer --check), then exit; starts nothing else");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -289,6 +293,32 @@ int main(int argc, char** argv) {
       return 2;
     }
     lcm_url = "udpm://239.255.76.67:" + std::to_string(lcm_port_override) + "?ttl=0";
+  }
+  if (check_only) {
+    const fs::path bin_dir = fs::canonical("/proc/self/exe").parent_path();
+    std::vector<std::vector<std::string>> checks{{(bin_dir / "sim_ode").string(), "--world", world, "--check"}};
+    for (const auto& r : robots) {
+      std::vector<std::string> args{(bin_dir / "robot_agent").string(), "--config", r.config, "--id", r.id, "--check"};
+      args.insert(args.end(), r.extra.begin(), r.extra.end());
+      checks.push_back(args);
+    }
+    if (!auction_tasks.empty()) checks.push_back({(bin_dir / "auctioneer").string(), "--tasks", auction_tasks, "--check"});
+    int bad = 0;
+    for (const auto& args : checks) {
+      const pid_t pid = fork();
+      if (pid == 0) {
+        std::vector<char*> argv_c;
+        for (const auto& a : args) argv_c.push_back(const_cast<char*>(a.c_str()));
+        argv_c.push_back(nullptr);
+        execv(argv_c[0], argv_c.data());
+        _exit(127);
+      }
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++bad;
+    }
+    std::cout << scenario_path << ": " << (bad ? "INVALID (" + std::to_string(bad) + " checks failed)" : "ok") << "\n";
+    return bad ? 2 : 0;
   }
   if (out_dir.empty()) out_dir = "out/" + name;
   fs::create_directories(out_dir + "/logs");

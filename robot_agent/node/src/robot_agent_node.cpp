@@ -103,6 +103,7 @@ struct Options {
   double start_delay{2.0};
   double rate{20.0};
   bool auction{false};
+  bool check{false};
   double decide_after{0.6};
 };
 
@@ -129,6 +130,7 @@ int main(int argc, char** argv) {
   app.add_flag("--auction", o.auction,
                "take tasks from the auctioneer (Alg. 12): search for an executable coalition for each "
                "announced task this robot can lead, bid it, execute what it wins; excludes --ms-class");
+  app.add_flag("--check", o.check, "load and validate the robot config and the task options, then exit (no ROS, no LCM)");
   app.add_option("--decide-after", o.decide_after,
                  "--auction: seconds of search before bidding (capped by the bid deadline)")
       ->capture_default_str();
@@ -182,6 +184,18 @@ int main(int argc, char** argv) {
       return 2;
     }
     task = t;
+  }
+
+  if (o.check) {
+    try {
+      if (task) exec::RequiredInformation(cfg.robot, task->ms_class, task->reference);
+    } catch (const std::exception& e) {
+      std::cerr << "robot_agent: " << o.config << ": " << e.what() << "\n";
+      return 2;
+    }
+    std::cout << o.config << ": robot " << self << " ok" << (task ? ", task " + task->task_id + " (" + task->ms_class + ")" : "")
+              << (o.auction ? ", bids in auctions" : "") << "\n";
+    return 0;
   }
 
   ros::init(argc, argv, "robot_agent_" + self, ros::init_options::NoRosout);
