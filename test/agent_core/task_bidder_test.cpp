@@ -33,10 +33,10 @@ TypeRegistry Types() {
 }
 
 struct Robot {
-  Robot(const std::string& id, bool gps, std::vector<SensedValue> what_it_senses)
-      : transport(kUrl, id, Types()),
+  Robot(const std::string& id, bool gps, std::vector<SensedValue> what_it_senses, const std::string& url = kUrl)
+      : transport(url, id, Types()),
         agent(Capabilities(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport),
-        client(kUrl, Options(id)),
+        client(url, Options(id)),
         bidder(agent, client, BidderConfig()),
         sensed(std::move(what_it_senses)) {
     transport.SetSink(&agent);
@@ -156,6 +156,77 @@ TEST(TaskAllocationWithExecutableCoalitions, Figure734) {
   EXPECT_EQ(tasks["nav_f1"]["outcome"], "done") << tasks["nav_f1"].dump(2);
   EXPECT_NE(tasks["nav_f3"]["outcome"], "done");
   EXPECT_FALSE(j["ims_plans"].empty()) << "f3's missing information should start the IMS auction";
+}
+
+TEST(TaskAllocationWithExecutableCoalitions, AReleasedTaskIsAnnouncedAgainAndWonAgain) {
+  // A leader gives its task back (its coalition broke, nothing else found): the auctioneer frees
+  // the robots, announces the task again, and the robot, once it has a coalition, wins it again.
+  constexpr const char* kUrl2 = "udpm://239.255.76.67:7722?ttl=0";
+  const std::string summary = ::testing::TempDir() + "/auction_release.json";
+  std::remove(summary.c_str());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    execl(IQ_AUCTIONEER, IQ_AUCTIONEER, "--tasks", IQ_SOURCE_DIR "/config/tasks/fig7_34_three_followers.yaml",
+          "--lcm", kUrl2, "--bid-time", "1.0", "--retry", "0.5", "--ims-after", "0", "--log-json",
+          summary.c_str(), "--timeout", "30", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  int wins = 0;
+  {
+    Robot f1("f1", false, {Sees("l1", 1, 0)}, kUrl2);
+    Robot l1("l1", true, {Gps(1, 4)}, kUrl2);
+    const double end = Now() + 20;
+    bool released = false, done = false;
+    bool was_leading = false;
+    double second_win = -1;
+    while (Now() < end && !done) {
+      const double now = Now();
+      f1.Step(now);
+      l1.Step(now);
+      const bool leading = f1.bidder.leading().has_value();
+      if (leading && !was_leading) ++wins;
+      was_leading = leading;
+      if (leading && f1.agent.state() == CoalitionAgent::State::kExecuting) {
+        if (!released) {
+          f1.bidder.Release(now, "test: coalition lost");
+          released = true;
+          was_leading = false;
+        } else if (second_win < 0) {
+          second_win = now;
+        } else if (now - second_win > 0.3) {
+          f1.bidder.ReportDone(now, "at goal");
+          done = true;
+        }
+      }
+      usleep(2000);
+    }
+    EXPECT_TRUE(released);
+    EXPECT_TRUE(done) << "the released task was not won again";
+    EXPECT_EQ(f1.bidder.releases(), 1);
+    for (int i = 0; i < 50; ++i) {  // let the DONE reach the auctioneer
+      f1.Step(Now());
+      l1.Step(Now());
+      usleep(2000);
+    }
+  }
+  EXPECT_EQ(wins, 2);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream f(summary);
+  ASSERT_TRUE(f.good()) << "the auctioneer wrote no summary";
+  const auto j = nlohmann::json::parse(f);
+  bool found = false;
+  for (const auto& t : j["tasks"]) {
+    if (t["id"] != "nav_f1") continue;
+    found = true;
+    EXPECT_EQ(t["winner"], "f1") << t.dump(2);
+    EXPECT_EQ(t["failures"], 1) << t.dump(2);
+    EXPECT_EQ(t["outcome"], "done") << t.dump(2);
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

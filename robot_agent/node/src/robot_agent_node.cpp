@@ -105,6 +105,7 @@ struct Options {
   bool auction{false};
   bool check{false};
   double decide_after{0.6};
+  double release_after{12.0};
 };
 
 }  // namespace
@@ -131,6 +132,9 @@ int main(int argc, char** argv) {
                "take tasks from the auctioneer (Alg. 12): search for an executable coalition for each "
                "announced task this robot can lead, bid it, execute what it wins; excludes --ms-class");
   app.add_flag("--check", o.check, "load and validate the robot config and the task options, then exit (no ROS, no LCM)");
+  app.add_option("--release-after", o.release_after,
+                 "--auction: give a won task back (RELEASED) after this many seconds without a coalition")
+      ->capture_default_str();
   app.add_option("--decide-after", o.decide_after,
                  "--auction: seconds of search before bidding (capped by the bid deadline)")
       ->capture_default_str();
@@ -218,6 +222,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<iq::auction::AuctionClient> auction_client;
   std::unique_ptr<agent::TaskBidder> bidder;
   bool bid_done_reported = false;
+  double waiting_since = -1.0;  // --auction: since when the won task has had no coalition
+  bool release_now = false;
   if (o.auction) {
     iq::auction::AuctionClient::Options ao;
     ao.robot_id = self;
@@ -548,6 +554,22 @@ int main(int argc, char** argv) {
         bid_done_reported = true;
         bidder->ReportDone(now, "at goal");  // frees the robot and its helpers for the next task
       }
+      if (bidder && !done_reported) {
+        if (s.action != exec::Alg7Action::kWaiting) {
+          waiting_since = -1.0;
+        } else if (waiting_since < 0) {
+          waiting_since = now;
+        } else if (now - waiting_since >= o.release_after && bidder->leading()) {
+          // The coalition broke and neither relaxation nor a new search found another: give the
+          // task back so that the auctioneer announces it again (Sec. 4.2, Alg. 11).
+          std::cerr << "[" << self << "] t=" << now << " gives " << task->task_id << " back after "
+                    << now - waiting_since << " s without a coalition\n";
+          publish_status(iq_lcm::task_status_t::RELEASED, s.goal_distance,
+                         {{"event", "released"}, {"relaxations", executor->relaxations()}}, now);
+          bidder->Release(now, "no coalition");
+          release_now = true;  // the executor goes at the end of this pass
+        }
+      }
 #endif
       if (now - last_status >= 1.0) {
         last_status = now;
@@ -601,6 +623,15 @@ int main(int argc, char** argv) {
     tw.linear.x = u.v;
     tw.angular.z = u.omega;
     cmd_pub.publish(tw);
+#ifdef IQ_HAVE_BIDDER
+    if (release_now) {
+      release_now = false;
+      executor.reset();
+      started = false;
+      waiting_since = -1.0;
+      last_action.clear();
+    }
+#endif
   }
   geometry_msgs::Twist stop;
   cmd_pub.publish(stop);

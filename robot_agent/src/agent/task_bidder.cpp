@@ -71,4 +71,13 @@ void TaskBidder::ReportDone(double now_s, const std::string& detail) {
   leading_announcement_.reset();
 }
 
+void TaskBidder::Release(double now_s, const std::string& detail) {
+  if (!leading_) return;
+  client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::RELEASED, 0.0, detail);
+  agent_.Stop(now_s);
+  leading_.reset();
+  leading_announcement_.reset();
+  ++releases_;
+}
+
 }  // namespace iq::agent

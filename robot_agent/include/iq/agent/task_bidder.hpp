@@ -37,6 +37,10 @@ class TaskBidder {
 
   /// Reports the task this robot leads as finished (DONE) and stops its MS.
   void ReportDone(double now_s, const std::string& detail = "");
+  /// Gives the task this robot leads back (RELEASED): its coalition broke and no relaxation
+  /// found another (Sec. 4.2); the auctioneer announces it again. Stops the MS.
+  void Release(double now_s, const std::string& detail = "");
+  int releases() const { return releases_; }
 
   /// The task this robot leads and executes, if any.
   const std::optional<auction::Assignment>& leading() const { return leading_; }
@@ -62,6 +66,7 @@ class TaskBidder {
   std::optional<auction::Announcement> leading_announcement_;
   int bids_sent_{0};
   int info_requests_sent_{0};
+  int releases_{0};
 };
 
 }  // namespace iq::agent
