@@ -87,6 +87,16 @@ SensedValue Sees(const std::string& other, double x, double y) {
 }
 SensedValue Gps(double x, double y) { return SensedValue{ParseInstance("F_G(local)"), "gps", {x, y, 0.0}, 1.0}; }
 
+/// Stops the auctioneer started by the test (SIGINT: it writes its summary) and reads the summary.
+nlohmann::json StopAuctioneerAndReadSummary(pid_t pid, const std::string& summary) {
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream f(summary);
+  if (!f.good()) return nlohmann::json();
+  return nlohmann::json::parse(f, nullptr, false);
+}
+
 TEST(TaskAllocationWithExecutableCoalitions, Figure734) {
   const std::string summary = ::testing::TempDir() + "/auction_fig7_34.json";
   std::remove(summary.c_str());
@@ -142,12 +152,8 @@ TEST(TaskAllocationWithExecutableCoalitions, Figure734) {
     // Leaders have no task of their own to lead.
     EXPECT_EQ(robots[3]->bidder.bids_sent(), 0);
   }
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  std::ifstream f(summary);
-  ASSERT_TRUE(f.good()) << "the auctioneer wrote no summary";
-  const auto j = nlohmann::json::parse(f);
+  const auto j = StopAuctioneerAndReadSummary(pid, summary);
+  ASSERT_TRUE(j.is_object()) << "the auctioneer wrote no summary";
   std::map<std::string, nlohmann::json> tasks;
   for (const auto& t : j["tasks"]) tasks[t["id"].get<std::string>()] = t;
   ASSERT_TRUE(tasks.count("nav_f1") && tasks.count("nav_f2") && tasks.count("nav_f3")) << j.dump(2);
@@ -212,12 +218,8 @@ TEST(TaskAllocationWithExecutableCoalitions, AReleasedTaskIsAnnouncedAgainAndWon
     }
   }
   EXPECT_EQ(wins, 2);
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  std::ifstream f(summary);
-  ASSERT_TRUE(f.good()) << "the auctioneer wrote no summary";
-  const auto j = nlohmann::json::parse(f);
+  const auto j = StopAuctioneerAndReadSummary(pid, summary);
+  ASSERT_TRUE(j.is_object()) << "the auctioneer wrote no summary";
   bool found = false;
   for (const auto& t : j["tasks"]) {
     if (t["id"] != "nav_f1") continue;
