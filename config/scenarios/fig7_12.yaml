@@ -12,16 +12,17 @@ robots:
   - id: r1
     config: ../robots/leader.yaml
     start_yaw_deg: 0
-    task: {id: t_r1, ms_class: goto-global, goal: [7.5, 0.0]}
+    v_max: 0.15  # slower than the followers (0.3 m/s), so that they can keep their places
+    task: {id: t_r1, ms_class: goto-global, goal: [0.0, 0.0]}
   - id: r2
     config: ../robots/follower.yaml
-    task: {id: t_r2, ms_class: maintain-formation, reference: r1, offset: [-1.2, 0.5]}
+    task: {id: t_r2, ms_class: maintain-formation, reference: r1, offset: [-1.5, 0.35]}
   - id: r3
     config: ../robots/follower.yaml
-    task: {id: t_r3, ms_class: maintain-formation, reference: r1, offset: [-1.2, -0.5]}
+    task: {id: t_r3, ms_class: maintain-formation, reference: r1, offset: [-1.5, -0.35]}
   - id: r4
     config: ../robots/follower.yaml
-    task: {id: t_r4, ms_class: maintain-formation, reference: r1, offset: [-2.4, 0.0]}
+    task: {id: t_r4, ms_class: maintain-formation, reference: r1, offset: [-3.0, 0.0]}
 events:
   - {at_s: 20, action: fault, robot: r2, sensor: camera, mode: stop}
   - {at_s: 35, action: fault, robot: r3, sensor: camera, mode: stop}

@@ -1,5 +1,5 @@
 # Fig. 7.12 of Zhang 2012: four robots in a diamond formation, r1 (position 1) leads with GPS;
-# r2 and r3 (positions 2, 3) 1.2 m behind and 0.5 m beside it, r4 (position 4) 2.4 m behind. The
+# r2 and r3 (positions 2, 3) 1.5 m behind and 0.35 m beside it, r4 (position 4) 3 m behind. The
 # diamond is narrower than the dissertation's so that with a 60 degree fiducial camera every
 # follower sees r1 and r4 sees r1, r2 and r3 (the relaxations need that). The fiducial faults
 # are events of the scenario (config/scenarios/fig7_12.yaml), not of the world.
@@ -31,7 +31,7 @@ robots:
       gps: {noise: 0.1, rate: 5}
       bumper: {rate: 10}
   - id: r2
-    pose: {x: -9.2, y: 0.5, yaw_deg: 0}
+    pose: {x: -9.5, y: 0.35, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.6, 0.2]
@@ -43,7 +43,7 @@ robots:
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r3
-    pose: {x: -9.2, y: -0.5, yaw_deg: 0}
+    pose: {x: -9.5, y: -0.35, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.9, 0.8, 0.1]
@@ -55,7 +55,7 @@ robots:
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r4
-    pose: {x: -10.4, y: 0.0, yaw_deg: 0}
+    pose: {x: -11.0, y: 0.0, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.3, 0.8]

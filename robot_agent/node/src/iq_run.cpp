@@ -224,11 +224,16 @@ int main(int argc, char** argv) {
     if (s["rate_factor"]) rate_factor = s["rate_factor"].as<double>();
     if (ros_port < 0 && s["ros_port"]) ros_port = s["ros_port"].as<int>();
     for (const auto& r : s["robots"]) {
-      iq::CheckKeys(r, {"id", "config", "start_yaw_deg", "task"}, scenario_path, "robot");
+      iq::CheckKeys(r, {"id", "config", "start_yaw_deg", "task", "v_max"}, scenario_path, "robot");
       if (!r["id"] || !r["config"]) throw iq::ConfigError(iq::Where(r, scenario_path) + ": a robot needs id and config");
       RobotEntry e{r["id"].as<std::string>(), (base / r["config"].as<std::string>()).lexically_normal().string(), {}};
       if (!fs::exists(e.config)) throw iq::ConfigError(iq::Where(r["config"], scenario_path) + ": no such config " + e.config);
       if (r["start_yaw_deg"]) e.extra = {"--start-yaw-deg", Num(r["start_yaw_deg"].as<double>())};
+      if (r["v_max"]) {
+        const double v = r["v_max"].as<double>();
+        if (!(v > 0)) throw iq::ConfigError(iq::Where(r["v_max"], scenario_path) + ": v_max must be positive");
+        e.extra.insert(e.extra.end(), {"--v-max", Num(v)});
+      }
       if (auction_mode) {
         if (r["task"])
           throw iq::ConfigError(iq::Where(r["task"], scenario_path) +

@@ -106,6 +106,7 @@ struct Options {
   bool check{false};
   double decide_after{0.6};
   double release_after{12.0};
+  double v_max{-1.0};
 };
 
 }  // namespace
@@ -132,6 +133,8 @@ int main(int argc, char** argv) {
                "take tasks from the auctioneer (Alg. 12): search for an executable coalition for each "
                "announced task this robot can lead, bid it, execute what it wins; excludes --ms-class");
   app.add_flag("--check", o.check, "load and validate the robot config and the task options, then exit (no ROS, no LCM)");
+  app.add_option("--v-max", o.v_max, "top speed of this robot's own MS, m/s (overrides execution.v_max of the config)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--release-after", o.release_after,
                  "--auction: give a won task back (RELEASED) after this many seconds without a coalition")
       ->capture_default_str();
@@ -153,6 +156,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string self = cfg.robot.id;
+  if (o.v_max > 0) cfg.execution.schemas.v_max = o.v_max;
   std::optional<exec::MsTask> task;
   if (o.auction && !o.ms_class.empty()) {
     std::cerr << "robot_agent: --auction and --ms-class exclude each other (an auction robot's tasks come from the auctioneer)\n";
