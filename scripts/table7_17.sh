@@ -41,5 +41,5 @@ PY
   [ $rc -le 1 ] || { echo "table7_17.sh: iq_run failed for configuration $n (see $OUT/$n.log)" >&2; exit 2; }
   runs+=("$OUT/$n"); sights+=("$OUT/sighted_$n.json")
 done
-"$BUILD/bin/iq_table7_17_summary" "${runs[@]}" --feasible "$OUT/feasible.json" --geometric "${sights[@]}" \
+"$BUILD/bin/iq_table7_17_summary" "${runs[@]}" --feasible "$OUT/feasible.json" --sighted "${sights[@]}" \
     --out docs/results/execution

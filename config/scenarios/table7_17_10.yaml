@@ -6,22 +6,22 @@ lcm_port: 7830
 timeout_s: 9
 robots:
   - id: r1
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r1, ms_class: goto-global, goal: [-1.09, 0.18]}
   - id: r2
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r2, ms_class: goto-global, goal: [-1.17, -1.03]}
   - id: r3
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r3, ms_class: goto-global, goal: [-1.25, 0.10]}
   - id: r4
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r4, ms_class: goto-global, goal: [-2.54, 0.07]}
-  - {id: r5, config: table7_17_leader.yaml}
-  - {id: r6, config: table7_17_leader.yaml}
-  - {id: r7, config: table7_17_leader.yaml}
-  - {id: r8, config: table7_17_leader.yaml}
-  - {id: r9, config: table7_17_leader.yaml}
-  - {id: r10, config: table7_17_leader.yaml}
-  - {id: r11, config: table7_17_leader.yaml}
-  - {id: r12, config: table7_17_leader.yaml}
+  - {id: r5, config: ../worlds/table7_17_leader.yaml}
+  - {id: r6, config: ../worlds/table7_17_leader.yaml}
+  - {id: r7, config: ../worlds/table7_17_leader.yaml}
+  - {id: r8, config: ../worlds/table7_17_leader.yaml}
+  - {id: r9, config: ../worlds/table7_17_leader.yaml}
+  - {id: r10, config: ../worlds/table7_17_leader.yaml}
+  - {id: r11, config: ../worlds/table7_17_leader.yaml}
+  - {id: r12, config: ../worlds/table7_17_leader.yaml}

@@ -6,22 +6,22 @@ lcm_port: 7828
 timeout_s: 9
 robots:
   - id: r1
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r1, ms_class: goto-global, goal: [1.48, -1.34]}
   - id: r2
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r2, ms_class: goto-global, goal: [-2.55, -2.40]}
   - id: r3
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r3, ms_class: goto-global, goal: [2.84, 2.40]}
   - id: r4
-    config: table7_17_follower.yaml
+    config: ../worlds/table7_17_follower.yaml
     task: {id: t_r4, ms_class: goto-global, goal: [3.40, 2.12]}
-  - {id: r5, config: table7_17_leader.yaml}
-  - {id: r6, config: table7_17_leader.yaml}
-  - {id: r7, config: table7_17_leader.yaml}
-  - {id: r8, config: table7_17_leader.yaml}
-  - {id: r9, config: table7_17_leader.yaml}
-  - {id: r10, config: table7_17_leader.yaml}
-  - {id: r11, config: table7_17_leader.yaml}
-  - {id: r12, config: table7_17_leader.yaml}
+  - {id: r5, config: ../worlds/table7_17_leader.yaml}
+  - {id: r6, config: ../worlds/table7_17_leader.yaml}
+  - {id: r7, config: ../worlds/table7_17_leader.yaml}
+  - {id: r8, config: ../worlds/table7_17_leader.yaml}
+  - {id: r9, config: ../worlds/table7_17_leader.yaml}
+  - {id: r10, config: ../worlds/table7_17_leader.yaml}
+  - {id: r11, config: ../worlds/table7_17_leader.yaml}
+  - {id: r12, config: ../worlds/table7_17_leader.yaml}

@@ -4,14 +4,16 @@
 //
 // Per configuration:
 //  - Foll. Enab.: followers whose task got a coalition (report.json tasks[].coalitions non-empty);
-//  - Exec. / Exec. n.s.a.: the followers' AgentStats executable_coalitions / executable_upto3
-//    summed over the followers, less the singleton {follower} each follower's count includes
+//  - Exec. / Exec. n.s.a.: the followers' AgentStats executable_coalitions / executable_upto3 at
+//    the end of the first search (the counts of the first "coalition" event the agent printed to
+//    RUN/logs/<robot>.log; for a follower that formed none, the last counts in report.json: its
+//    search ran to the end), summed over the followers, less the singleton {follower} each count includes
 //    (the independent parts F_A(local) and F_G(goal) of its requirement are solved by the robot
 //    alone, and AgentStats counts member sets per part); 0 for a follower with no count;
 //  - Feas. / Feas. n.s.a.: the team's count of the capability-only iq_feasible output (`team`);
-//  - Geom. / Geom. n.s.a. (optional, --geometric): iq_feasible --world of the configuration, the
-//    coalitions executable by geometry (range and field of view, no occlusion), summed over the
-//    followers like Exec.;
+//  - Sighted / Sighted n.s.a. (optional, --sighted): iq_feasible --sightings (or --world) of the
+//    configuration: every coalition executable with the sightings of the first camera frame, all
+//    alternatives, summed over the followers like Exec.;
 //  - Agent feas.: the agents' own "feasible" count (referents unchecked, limited to information
 //    received), summed like Exec.
 #include <CLI/CLI.hpp>
@@ -37,6 +39,19 @@ nlohmann::json ReadJson(const std::string& path, const char* what) {
 long Num(const nlohmann::json& j, const char* key) {
   if (!j.contains(key) || !j[key].is_number()) return 0;
   return j[key].get<long>();
+}
+
+/// The counts of the first coalition event in an agent's log ("[rX] coalition {json}"), or null.
+nlohmann::json FirstCoalition(const std::string& log_path) {
+  std::ifstream f(log_path);
+  std::string line;
+  while (std::getline(f, line)) {
+    const auto at = line.find("] coalition {");
+    if (at == std::string::npos) continue;
+    auto j = nlohmann::json::parse(line.substr(at + 12), nullptr, false);
+    if (!j.is_discarded() && j.is_object()) return j;
+  }
+  return nullptr;
 }
 
 struct Row {
@@ -70,12 +85,14 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
     Text(img, std::to_string(static_cast<long>(std::llround(std::pow(10.0, e)))), {left - 55, y + 5}, 0.45);
   }
   Text(img, "count + 1", {5, top - 10}, 0.45);
+  Text(img, "Exec., Sighted: sums over the followers; Feas.: union over the team (capabilities only)",
+       {left + 100, top - 10}, 0.42, 1, {90, 90, 90});
   struct Bar {
     const char* name;
     cv::Scalar color;
   };
   std::vector<Bar> bars{{"Exec.", {60, 60, 200}}, {"Exec. n.s.a.", {140, 140, 250}}};
-  if (with_geom) bars.push_back({"Geom. (all alternatives)", {60, 160, 60}});
+  if (with_geom) bars.push_back({"Sighted (1st frame, all alternatives)", {60, 160, 60}});
   bars.push_back({"Feas.", {200, 100, 40}});
   bars.push_back({"Feas. n.s.a.", {240, 190, 130}});
   const int groups = static_cast<int>(rows.size());
@@ -99,11 +116,11 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
   }
   cv::line(img, {left, H - bottom}, {W - right, H - bottom}, {0, 0, 0}, 1);
   Text(img, "configuration (followers enabled below)", {left, H - 25}, 0.5);
-  int lx = left + 330;
+  int lx = left + 300;
   for (const auto& b : bars) {
     cv::rectangle(img, {lx, H - 38}, {lx + 14, H - 24}, b.color, cv::FILLED);
     Text(img, b.name, {lx + 18, H - 26}, 0.42);
-    lx += 40 + static_cast<int>(std::string(b.name).size()) * 8;
+    lx += 32 + static_cast<int>(std::string(b.name).size()) * 7;
   }
   if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write PNG");
 }
@@ -120,12 +137,13 @@ int main(int argc, char** argv) {
   app.add_option("runs", runs, "iq_run output directories (each with report.json), in configuration order")
       ->required();
   app.add_option("--feasible", feasible, "iq_feasible JSON of the team (capabilities only)")->required();
-  app.add_option("--geometric", geometric, "iq_feasible --world JSON per configuration (same order as runs)");
+  app.add_option("--sighted", geometric,
+                 "iq_feasible --sightings/--world JSON per configuration (same order as runs)");
   app.add_option("--out", out, "output directory")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     if (!geometric.empty() && geometric.size() != runs.size())
-      throw std::runtime_error("--geometric needs one file per run (" + std::to_string(runs.size()) + "), got " +
+      throw std::runtime_error("--sighted needs one file per run (" + std::to_string(runs.size()) + "), got " +
                                std::to_string(geometric.size()));
     const auto feas = ReadJson(feasible, "iq_feasible output");
     if (!feas.contains("team") || !feas["team"].is_object())
@@ -143,16 +161,24 @@ int main(int argc, char** argv) {
         if (t.contains("coalitions") && !t["coalitions"].empty()) ++row.enabled;
       }
       for (const auto& [id, f] : r["followers"].items()) {
-        // Less the singleton {follower} (see the header).
-        row.exec += std::max(0L, Num(f, "executable_coalitions") - 1);
-        row.exec3 += std::max(0L, Num(f, "executable_upto3_coalitions") - 1);
-        row.agent_feas += std::max(0L, Num(f, "feasible_coalitions") - 1);
-        row.agent_feas3 += std::max(0L, Num(f, "feasible_upto3_coalitions") - 1);
+        // At the first coalition if there was one; less the singleton {follower} (see the header).
+        const auto first = FirstCoalition(runs[i] + "/logs/" + id + ".log");
+        if (first.is_object()) {
+          row.exec += std::max(0L, Num(first, "executable") - 1);
+          row.exec3 += std::max(0L, Num(first, "executable_upto3") - 1);
+          row.agent_feas += std::max(0L, Num(first, "feasible") - 1);
+          row.agent_feas3 += std::max(0L, Num(first, "feasible_upto3") - 1);
+        } else {
+          row.exec += std::max(0L, Num(f, "executable_coalitions") - 1);
+          row.exec3 += std::max(0L, Num(f, "executable_upto3_coalitions") - 1);
+          row.agent_feas += std::max(0L, Num(f, "feasible_coalitions") - 1);
+          row.agent_feas3 += std::max(0L, Num(f, "feasible_upto3_coalitions") - 1);
+        }
       }
       row.feas = Num(feas["team"], "feasible_coalitions");
       row.feas3 = Num(feas["team"], "feasible_upto3_coalitions");
       if (!geometric.empty()) {
-        const auto g = ReadJson(geometric[i], "iq_feasible --world output");
+        const auto g = ReadJson(geometric[i], "iq_feasible --sightings output");
         if (!g.contains("team")) throw std::runtime_error(geometric[i] + ": no 'team' object");
         row.geom = Num(g["team"], "sum_over_followers");
         row.geom3 = Num(g["team"], "sum_over_followers_upto3");
@@ -162,10 +188,10 @@ int main(int argc, char** argv) {
     const bool with_geom = !geometric.empty();
     std::ofstream csv(out + "/table7_17.csv");
     if (!csv) throw std::runtime_error(out + "/table7_17.csv: cannot write");
-    csv << "conf,followers_enabled,followers,exec,feas,exec_nsa,feas_nsa,geom,geom_nsa,agent_feas,agent_feas_nsa\n";
+    csv << "conf,followers_enabled,followers,exec,feas,exec_nsa,feas_nsa,sighted,sighted_nsa,agent_feas,agent_feas_nsa\n";
     std::ostringstream md;
     md << "| Conf. | Foll. Enab. | Exec. | Feas. | Exec. n.s.a. | Feas. n.s.a. |"
-       << (with_geom ? " Geom. | Geom. n.s.a. |" : "") << " agent feas. | agent feas. n.s.a. |\n";
+       << (with_geom ? " Sighted | Sighted n.s.a. |" : "") << " agent feas. | agent feas. n.s.a. |\n";
     md << "| --- | --- | --- | --- | --- | --- |" << (with_geom ? " --- | --- |" : "") << " --- | --- |\n";
     for (const auto& r : rows) {
       csv << r.name << "," << r.enabled << "," << r.followers << "," << r.exec << "," << r.feas << "," << r.exec3

@@ -12,9 +12,10 @@ Writes, relative to the repository root (--root):
   config/scenarios/table7_17_<n>.yaml    scenario for iq_run (lcm_port 7820 + n)
   config/worlds/table7_17_tags.yaml      tag map for 12 robots (config/tags/default.yaml has 10)
   config/worlds/table7_17_markers.yaml   body/tag table for 12 robots (config/robots/markers.yaml has 10)
-  config/scenarios/table7_17_{follower,leader}.yaml
+  config/worlds/table7_17_{follower,leader}.yaml
                                          config/robots/{follower,leader}.yaml with only the tag map,
-                                         the markers file and agent.search_time_s replaced
+                                         the markers file and agent.search_time_s replaced (not in
+                                         config/scenarios: every YAML there is checked as a scenario)
 
 Only the Python standard library is used. Exit status 2 with a message naming the file on errors.
 """
@@ -113,8 +114,8 @@ def derived_robot_config(src, search_time_s):
     except OSError as e:
         fail("%s: cannot read (%s)" % (src, e.strerror))
     subs = [
-        (r"^tag_map: \.\./tags/default\.yaml$", "tag_map: ../worlds/table7_17_tags.yaml"),
-        (r"^markers: markers\.yaml$", "markers: ../worlds/table7_17_markers.yaml"),
+        (r"^tag_map: \.\./tags/default\.yaml$", "tag_map: table7_17_tags.yaml"),
+        (r"^markers: markers\.yaml$", "markers: table7_17_markers.yaml"),
         (r"search_time_s: [0-9.]+", "search_time_s: %g" % search_time_s),
     ]
     for pat, rep in subs:
@@ -161,7 +162,7 @@ def main():
     write(os.path.join(root, "config/worlds/table7_17_markers.yaml"), "\n".join(bodies) + "\n")
     for kind in ("follower", "leader"):
         src = os.path.join(root, "config/robots/%s.yaml" % kind)
-        write(os.path.join(root, "config/scenarios/table7_17_%s.yaml" % kind),
+        write(os.path.join(root, "config/worlds/table7_17_%s.yaml" % kind),
               derived_robot_config(src, a.search_time))
 
     for n in range(1, a.count + 1):
@@ -206,10 +207,10 @@ def main():
                 gx = min(max(x + GOAL_AHEAD * math.cos(math.radians(yaw)), -HALF_X + MARGIN), HALF_X - MARGIN)
                 gy = min(max(y + GOAL_AHEAD * math.sin(math.radians(yaw)), -HALF_Y + MARGIN), HALF_Y - MARGIN)
                 s.append("  - id: %s" % rid)
-                s.append("    config: table7_17_follower.yaml")
+                s.append("    config: ../worlds/table7_17_follower.yaml")
                 s.append("    task: {id: t_%s, ms_class: goto-global, goal: [%.2f, %.2f]}" % (rid, gx, gy))
             else:
-                s.append("  - {id: %s, config: table7_17_leader.yaml}" % rid)
+                s.append("  - {id: %s, config: ../worlds/table7_17_leader.yaml}" % rid)
         write(os.path.join(root, "config/scenarios/table7_17_%d.yaml" % n), "\n".join(s) + "\n")
     print("wrote %d configurations under %s/config/{worlds,scenarios}" % (a.count, root))
     return 0

@@ -6,8 +6,8 @@
 types: ../types/navigation.yaml
 costs: {rps: 0.5, es_eps: 1.0, cs: 2.0, ms: 4.0}
 objects: [goal, box, goal_r, goal_g, goal_y, target1, target2]
-tag_map: ../worlds/table7_17_tags.yaml
-markers: ../worlds/table7_17_markers.yaml
+tag_map: table7_17_tags.yaml
+markers: table7_17_markers.yaml
 robot:
   id: follower
   sensors:
