@@ -1,6 +1,7 @@
 // iq_feasible: the feasible coalitions of Table 7.17 (Zhang 2012, Sec. 7.5.2), from the robots'
 // capabilities alone, with the reasoning core (Alg. 1 solution spaces, instantiation, Table 3.1
-// conversions). Optionally, the same computation restricted to who sees whom by geometry.
+// conversions). Optionally, the same computation restricted to who sees whom (--sightings: given
+// detections; --world: by range and field of view from the poses).
 //
 // The distributed search of CoalitionAgent is emulated centrally, to a fixed point:
 //  - every follower (a robot with a task) reasons on the kernel of the approximated MinIIS of its
@@ -10,7 +11,7 @@
 //    CS-root solution space; its own CS leaves are requests in turn;
 //  - a robot's observations are: for each sensor, every instance of what it yields with its
 //    variables bound to any other robot (capabilities: "any fiducial could see any robot"; with
-//    --world only the robots in its camera's range and field of view), its a-priori information,
+//    --sightings / --world only the robots it detects), its a-priori information,
 //    and every answer any other robot can give (all alternatives, not only the cheapest);
 //  - an answer carries every member set it can be built from: the provider plus the member sets
 //    of the answers it uses, none of which may contain the provider (the acyclicity check of
@@ -246,7 +247,8 @@ int main(int argc, char** argv) {
       "class's MinIIS, as the executor uses), emulating the distributed search (requests, CS-root\n"
       "answers, recursion) to a fixed point with every robot able to sense every other robot.\n"
       "With --world, a robot's fiducial sensor yields only the robots whose centre lies within its\n"
-      "camera's range and field of view (no occlusion): coalitions executable by geometry.\n"
+      "camera's range and field of view (no occlusion): coalitions executable by geometry; with\n"
+      "--sightings, exactly the given detections (e.g. from perception_probe).\n"
       "Prints JSON."};
   std::string scenario, world, sightings_file, out_file;
   std::vector<std::string> observable;

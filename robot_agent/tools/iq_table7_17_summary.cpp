@@ -58,7 +58,7 @@ struct Row {
   std::string name;
   int enabled{0}, followers{0};
   long exec{0}, exec3{0}, agent_feas{0}, agent_feas3{0};
-  long feas{0}, feas3{0};
+  long feas{0}, feas3{0}, feas_sum{0}, feas3_sum{0};
   long geom{-1}, geom3{-1};
 };
 
@@ -68,11 +68,11 @@ void Text(cv::Mat& img, const std::string& s, cv::Point p, double scale = 0.5, i
 }
 
 void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom) {
-  const int W = 1100, H = 560, left = 80, right = 20, top = 60, bottom = 90;
+  const int W = 1300, H = 600, left = 80, right = 20, top = 70, bottom = 110;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   Text(img, "Table 7.17: executable vs feasible coalitions (log scale)", {left, 30}, 0.7, 2);
   double vmax = 1;
-  for (const auto& r : rows) vmax = std::max<double>({vmax, double(r.feas), double(r.exec), double(r.geom)});
+  for (const auto& r : rows) vmax = std::max<double>({vmax, double(r.feas_sum), double(r.exec), double(r.geom)});
   const double lmax = std::ceil(std::log10(vmax * 1.5));
   auto ypix = [&](double v) {
     const double l = v <= 0 ? 0 : std::log10(v + 1);  // log10(1 + v): 0 stays on the axis
@@ -85,7 +85,7 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
     Text(img, std::to_string(static_cast<long>(std::llround(std::pow(10.0, e)))), {left - 55, y + 5}, 0.45);
   }
   Text(img, "count + 1", {5, top - 10}, 0.45);
-  Text(img, "Exec., Sighted: sums over the followers; Feas.: union over the team (capabilities only)",
+  Text(img, "all bars: sums over the 4 followers (Feas. as a union over the team: see the table)",
        {left + 100, top - 10}, 0.42, 1, {90, 90, 90});
   struct Bar {
     const char* name;
@@ -93,7 +93,7 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
   };
   std::vector<Bar> bars{{"Exec.", {60, 60, 200}}, {"Exec. n.s.a.", {140, 140, 250}}};
   if (with_geom) bars.push_back({"Sighted (1st frame, all alternatives)", {60, 160, 60}});
-  bars.push_back({"Feas.", {200, 100, 40}});
+  bars.push_back({"Feas. (capabilities)", {200, 100, 40}});
   bars.push_back({"Feas. n.s.a.", {240, 190, 130}});
   const int groups = static_cast<int>(rows.size());
   const double gw = double(W - left - right) / groups;
@@ -102,24 +102,24 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
     const Row& r = rows[g];
     std::vector<long> v{r.exec, r.exec3};
     if (with_geom) v.push_back(r.geom);
-    v.push_back(r.feas);
-    v.push_back(r.feas3);
+    v.push_back(r.feas_sum);
+    v.push_back(r.feas3_sum);
     for (size_t b = 0; b < bars.size(); ++b) {
       const int x0 = static_cast<int>(left + g * gw + gw * 0.1 + b * bw);
       const int y0 = static_cast<int>(ypix(std::max(0L, v[b])));
       cv::rectangle(img, {x0, y0}, {static_cast<int>(x0 + bw - 2), H - bottom}, bars[b].color, cv::FILLED);
-      Text(img, std::to_string(v[b]), {x0, y0 - 4}, 0.33);
+      Text(img, std::to_string(v[b]), {x0 - 2, y0 - 4 - static_cast<int>(b % 2) * 11}, 0.3);
     }
     Text(img, r.name, {static_cast<int>(left + g * gw + gw * 0.35), H - bottom + 20}, 0.5);
     Text(img, std::to_string(r.enabled) + "/" + std::to_string(r.followers),
          {static_cast<int>(left + g * gw + gw * 0.3), H - bottom + 40}, 0.45, 1, {90, 90, 90});
   }
   cv::line(img, {left, H - bottom}, {W - right, H - bottom}, {0, 0, 0}, 1);
-  Text(img, "configuration (followers enabled below)", {left, H - 25}, 0.5);
-  int lx = left + 300;
+  Text(img, "configuration (followers enabled below)", {left, H - 45}, 0.5);
+  int lx = left;
   for (const auto& b : bars) {
-    cv::rectangle(img, {lx, H - 38}, {lx + 14, H - 24}, b.color, cv::FILLED);
-    Text(img, b.name, {lx + 18, H - 26}, 0.42);
+    cv::rectangle(img, {lx, H - 22}, {lx + 14, H - 8}, b.color, cv::FILLED);
+    Text(img, b.name, {lx + 18, H - 10}, 0.42);
     lx += 32 + static_cast<int>(std::string(b.name).size()) * 7;
   }
   if (!cv::imwrite(path, img)) throw std::runtime_error(path + ": cannot write PNG");
@@ -177,6 +177,8 @@ int main(int argc, char** argv) {
       }
       row.feas = Num(feas["team"], "feasible_coalitions");
       row.feas3 = Num(feas["team"], "feasible_upto3_coalitions");
+      row.feas_sum = Num(feas["team"], "sum_over_followers");
+      row.feas3_sum = Num(feas["team"], "sum_over_followers_upto3");
       if (!geometric.empty()) {
         const auto g = ReadJson(geometric[i], "iq_feasible --sightings output");
         if (!g.contains("team")) throw std::runtime_error(geometric[i] + ": no 'team' object");
@@ -188,18 +190,20 @@ int main(int argc, char** argv) {
     const bool with_geom = !geometric.empty();
     std::ofstream csv(out + "/table7_17.csv");
     if (!csv) throw std::runtime_error(out + "/table7_17.csv: cannot write");
-    csv << "conf,followers_enabled,followers,exec,feas,exec_nsa,feas_nsa,sighted,sighted_nsa,agent_feas,agent_feas_nsa\n";
+    csv << "conf,followers_enabled,followers,exec,feas,exec_nsa,feas_nsa,sighted,sighted_nsa,agent_feas,agent_feas_nsa,"
+           "feas_sum,feas_nsa_sum\n";
     std::ostringstream md;
     md << "| Conf. | Foll. Enab. | Exec. | Feas. | Exec. n.s.a. | Feas. n.s.a. |"
-       << (with_geom ? " Sighted | Sighted n.s.a. |" : "") << " agent feas. | agent feas. n.s.a. |\n";
-    md << "| --- | --- | --- | --- | --- | --- |" << (with_geom ? " --- | --- |" : "") << " --- | --- |\n";
+       << (with_geom ? " Sighted | Sighted n.s.a. |" : "") << " Feas. sum | Feas. n.s.a. sum | agent feas. | agent feas. n.s.a. |\n";
+    md << "| --- | --- | --- | --- | --- | --- |" << (with_geom ? " --- | --- |" : "") << " --- | --- | --- | --- |\n";
     for (const auto& r : rows) {
       csv << r.name << "," << r.enabled << "," << r.followers << "," << r.exec << "," << r.feas << "," << r.exec3
-          << "," << r.feas3 << "," << r.geom << "," << r.geom3 << "," << r.agent_feas << "," << r.agent_feas3 << "\n";
+          << "," << r.feas3 << "," << r.geom << "," << r.geom3 << "," << r.agent_feas << "," << r.agent_feas3 << ","
+          << r.feas_sum << "," << r.feas3_sum << "\n";
       md << "| " << r.name << " | " << r.enabled << "/" << r.followers << " | " << r.exec << " | " << r.feas << " | "
          << r.exec3 << " | " << r.feas3 << " |";
       if (with_geom) md << " " << r.geom << " | " << r.geom3 << " |";
-      md << " " << r.agent_feas << " | " << r.agent_feas3 << " |\n";
+      md << " " << r.feas_sum << " | " << r.feas3_sum << " | " << r.agent_feas << " | " << r.agent_feas3 << " |\n";
     }
     std::ofstream mdf(out + "/table7_17_table.md");
     if (!mdf) throw std::runtime_error(out + "/table7_17_table.md: cannot write");
