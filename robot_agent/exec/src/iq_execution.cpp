@@ -57,23 +57,28 @@ Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_cl
 Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double rho1,
                         double rho2) {
   Alg7Decision d;
+  // A derived measure that is available counts as good enough (its sensor constraints decide).
+  const auto measure = [rho1](const ConstraintQuality& q) {
+    return q.derived && q.quality > 0 ? std::max(q.quality, rho1) : q.quality;
+  };
   double lowest = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < qualities.size(); ++i) {
     const auto& q = qualities[i];
+    const double m = measure(q);
     // The lowest measure decides; on a tie a locally retrieved instance is preferred, because
     // Algorithm 4 can act on it here.
-    if (q.quality < lowest - 1e-12 ||
-        (std::abs(q.quality - lowest) <= 1e-12 && q.local_sensor && d.constraint >= 0 &&
+    if (m < lowest - 1e-12 ||
+        (std::abs(m - lowest) <= 1e-12 && q.local_sensor && d.constraint >= 0 &&
          !qualities[d.constraint].local_sensor)) {
-      lowest = q.quality;
+      lowest = m;
       d.constraint = static_cast<int>(i);
     }
   }
   if (d.constraint < 0) return d;
   const auto& q = qualities[d.constraint];
-  if (q.quality < rho2) {
+  if (lowest < rho2) {
     d.action = Alg7Action::kRelax;
-  } else if (q.quality < rho1) {
+  } else if (lowest < rho1) {
     d.action = q.local_sensor && q.target_local ? Alg7Action::kImproveIq
                                                 : Alg7Action::kRequestImprove;
   }
@@ -184,6 +189,27 @@ std::optional<std::pair<Eigen::Vector2d, double>> IqExecutor::GoalThroughLeaves(
                                                             seen->payload[2]}));
     return std::make_pair(ToFrame(self, task_.goal), g->quality * seen->quality);
   }
+  // The goal relative to a member X, F_R(goal, X) (X localises and knows the goal, e.g. a GPS
+  // robot with a goto task of its own), and this robot's sighting F_R(X, local): F_R(goal, local)
+  // by the relative + relative RPS of Table 3.1 (X in local composed with goal in X).
+  for (const auto& leaf : c->leaves) {
+    const std::string prefix = "CS: F_R(goal, ";
+    if (leaf.rfind(prefix, 0) != 0 || leaf.back() != ')') continue;
+    const std::string x = leaf.substr(prefix.size(), leaf.size() - prefix.size() - 1);
+    const ReceivedValue* g = nullptr;
+    for (const auto& r : p.received) {
+      if (r.source == x && r.info == Instance("F_R", {"goal", x}) && r.payload.size() >= 2) g = &r;
+    }
+    const agent::SensedValue* seen = nullptr;
+    for (const auto& v : p.sensed) {
+      if (v.info == Instance("F_R", {x, kLocal}) && v.payload.size() >= 3) seen = &v;
+    }
+    if (!g || !seen) continue;
+    const Pose2 x_local{seen->payload[0], seen->payload[1], seen->payload[2]};
+    const Pose2 goal_in_x{g->payload[0], g->payload[1], g->payload.size() >= 3 ? g->payload[2] : 0.0};
+    const Pose2 goal_local = ComposePose(x_local, goal_in_x);
+    return std::make_pair(Eigen::Vector2d(goal_local.x, goal_local.y), g->quality * seen->quality);
+  }
   // A sighting of the goal itself.
   for (const auto& v : p.sensed) {
     if (v.info == Instance("F_R", {"goal", kLocal}) && v.payload.size() >= 2) {
@@ -256,6 +282,34 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_di
     u.v *= std::clamp((range - params_.follow_min_range) / (full - params_.follow_min_range), 0.0, 1.0);
   }
   return u;
+}
+
+std::set<std::string> IqExecutor::AlternativesTo(const agent::Coalition& coalition,
+                                                 const Perception& p) const {
+  // Only a sighting that is there but of very low IQ measure, above 0 and below rho2 (an
+  // occluder near the line of sight, Sec. 4.1.2), excludes its robot; without one (a sensor
+  // failed, a sighting or a teammate's information is gone) the constraints are relaxed among
+  // the coalition's robots.
+  std::set<std::string> low_robots;  // every robot this robot sees now below rho2
+  std::set<std::string> candidates(coalition.members.begin(), coalition.members.end());
+  for (const auto& v : p.sensed) {
+    if (v.info.type != "F_R" || v.info.referents.size() < 2 || !v.info.referents[1].IsLocal()) continue;
+    const Referent& who = v.info.referents[0];
+    if (entities_.IsObject(who)) continue;
+    // A measure of exactly 0 (on the sensing boundary) is information that is unavailable, like
+    // a sighting that is gone (Alg. 7: "the IQ measure becomes 0"), not a very low one.
+    if (v.quality >= params_.rho2) candidates.insert(who.name);
+    else if (v.quality > 0) low_robots.insert(who.name);
+  }
+  if (low_robots.empty()) return {};
+  for (const auto& r : p.received) candidates.insert(r.source);
+  std::set<std::string> out;
+  for (const auto& c : candidates) {
+    if (c != robot_.id && !low_robots.count(c)) out.insert(c);
+  }
+  if (out.empty()) return {};
+  out.insert(robot_.id);
+  return out;
 }
 
 ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
@@ -345,6 +399,7 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
     ConstraintQuality q;
     q.info = r;
     q.quality = leaves_present ? RequiredQuality(r, now_s, p) : 0.0;
+    q.derived = true;
     out.qualities.push_back(q);
   }
 
@@ -361,7 +416,14 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
         low_since_s_ = -1.0;
         ++relaxations_;
         out.relaxed = true;
-        agent_.Relax(now_s);
+        const auto alternatives = AlternativesTo(coalition, p);
+        if (alternatives.empty()) {
+          agent_.Relax(now_s);
+        } else {
+          // Alg. 7 "search alternative solutions": the coalition whose sighting is below rho2 is
+          // excluded from consideration (Sec. 7.2.1, Fig. 7.11); Alg. 6 runs among the others.
+          agent_.StartMs(task_.ms_class, required_, now_s, task_.task_id, alternatives);
+        }
         out.command = Command{};
         break;
       }

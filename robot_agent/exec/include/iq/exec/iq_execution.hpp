@@ -81,6 +81,11 @@ struct ConstraintQuality {
   bool local_sensor{false};     ///< retrieved by this robot's own sensor (Alg. 4 applies)
   double quality{0.0};
   std::optional<Eigen::Vector2d> target_local;  ///< for F_R(x, local): x in base_link
+  /// A required instance evaluated through the coalition (Def. 4.1.1: the product of the
+  /// measures of its inputs), not a sensor constraint: its inputs' sensor constraints are
+  /// monitored by the robots that sense them (Alg. 7). It triggers a relaxation only when it is
+  /// unavailable (0), not when the product of good-enough measures falls below rho2.
+  bool derived{false};
 };
 
 /// The branch of Algorithm 7 taken.
@@ -95,7 +100,8 @@ enum class Alg7Action {
 const char* Alg7ActionName(Alg7Action a);
 
 /// Alg. 7's decision for the measures of the current sensor constraints: the lowest measure
-/// decides (below rho2: relax; below rho1: improve, locally or by request). O(n).
+/// decides (below rho2: relax; below rho1: improve, locally or by request); a `derived` measure
+/// counts only when it is 0 (information unavailable). O(n).
 struct Alg7Decision {
   Alg7Action action{Alg7Action::kExecuteMs};
   int constraint{-1};  ///< the constraint with the lowest measure, -1 if none
@@ -201,6 +207,14 @@ class IqExecutor {
   /// The measure of a required instance now (0 when unavailable).
   double RequiredQuality(const InformationInstance& r, double now_s, const Perception& p) const;
   std::optional<Pose2> ReferenceLocal(double now_s, const Perception& p) const;
+  /// Alg. 7, a relaxation: coalitions of very low IQ measure are excluded from consideration
+  /// (Sec. 7.2.1, Fig. 7.11). When this robot sees some robot now with a measure above 0 and
+  /// below rho2 (0 is information that is unavailable),
+  /// the robots among which to search alternative solutions: the coalition's robots, the robots
+  /// it sees with a measure of at least rho2 and those it hears from, without every robot it sees
+  /// below rho2, itself included. Empty (relax among the coalition's robots,
+  /// CoalitionAgent::Relax) when it sees no robot below rho2, or if no other robot is left.
+  std::set<std::string> AlternativesTo(const agent::Coalition& coalition, const Perception& p) const;
   Command MsCommand(double now_s, const Perception& p, double* goal_distance);
 
   agent::CoalitionAgent& agent_;
