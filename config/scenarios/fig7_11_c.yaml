@@ -1,0 +1,23 @@
+# Fig. 7.11(c)/(f) of Zhang 2012, scenario 3 (world config/worlds/fig7_11_c.yaml).
+# All three robots are assigned goto-global to the same goal (3.0, 0.0). r1 localises with GPS and
+# navigates by itself; r2 and r3 have no localisation and must form coalitions (r1's F_R(goal, r1)
+# over LCM with their own fiducial sighting F_R(r1, local), or a localised teammate's F_G with the
+# sighting of it). What is measured: the coalition each follower sets up (report.json), and where
+# each robot stops. The goal is one point for all three, as in the dissertation; the followers
+# cannot stop within the 0.4 m goal tolerance of a point occupied by r1
+# (see docs/results/execution/fig7_11_7_13.md).
+name: fig7_11_c
+world: ../worlds/fig7_11_c.yaml
+lcm_port: 7817
+timeout_s: 45
+robots:
+  - id: r1
+    config: ../robots/leader.yaml
+    start_yaw_deg: 0
+    task: {id: t_r1, ms_class: goto-global, goal: [3.0, 0.0]}
+  - id: r2
+    config: ../robots/follower.yaml
+    task: {id: t_r2, ms_class: goto-global, goal: [3.0, 0.0]}
+  - id: r3
+    config: ../robots/follower.yaml
+    task: {id: t_r3, ms_class: goto-global, goal: [3.0, 0.0]}

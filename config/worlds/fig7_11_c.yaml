@@ -1,0 +1,59 @@
+# Fig. 7.11 of Zhang 2012: three robots navigate to the same goal; only the front robot r1 (blue)
+# localises (GPS). The two robots without localisation, r2 (green) and r3 (yellow), start behind
+# it (to the left, -x). Our fiducial camera covers 60 degrees (the dissertation's 180), so r3
+# starts behind r2 and turned 14 degrees left, where its camera sees both r1 (6 degrees right of
+# its axis, 2.8 m) and r2 (18 degrees left, 1.6 m); r2 sees r1 (18 degrees right, 1.5 m) and not
+# r3. The followers are staggered rather than side by side: side by side, each robot's laser
+# avoid-obstacle schema pushes it away from the other and out of view of r1.
+# Scenario 3, Fig. 7.11(c)/(f): as scenario 1, but r3 starts directly behind r2, on the line
+# through r1 and r2 (1.4 m behind r2, heading along the line), so r2's body hides r1 from r3's
+# camera. Expected: r3 prefers the coalition with the robot in the middle (r2), once r2 is
+# localised through r1 (line formation).
+name: fig7_11_c
+tag_map: ../tags/default.yaml
+seed: 7
+physics: {step: 0.005, gravity: 9.81}
+floor: {size: [16, 6]}
+walls:
+  - {name: wall_s, from: [-7.5, -2.5], to: [7.5, -2.5]}
+  - {name: wall_n, from: [-7.5, 2.5], to: [7.5, 2.5]}
+  - {name: wall_w, from: [-7.5, -2.5], to: [-7.5, 2.5]}
+  - {name: wall_e, from: [7.5, -2.5], to: [7.5, 2.5]}
+robots:
+  - id: r1
+    pose: {x: -2.00, y: 0.00, yaw_deg: 0}
+    size: [0.44, 0.38, 0.35]
+    mass: 12
+    color: [0.2, 0.3, 0.8]
+    tags: {front: 0, back: 1, left: 2, right: 3}
+    drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
+    sensors:
+      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
+      gps: {noise: 0.1, rate: 5}
+      bumper: {rate: 10}
+  - id: r2
+    pose: {x: -3.40, y: 0.40, yaw_deg: 0}
+    size: [0.44, 0.38, 0.35]
+    mass: 12
+    color: [0.2, 0.6, 0.2]
+    tags: {front: 4, back: 5, left: 6, right: 7}
+    drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
+    sensors:
+      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
+      bumper: {rate: 10}
+  - id: r3
+    pose: {x: -4.75, y: 0.78, yaw_deg: -16}
+    size: [0.44, 0.38, 0.35]
+    mass: 12
+    color: [0.9, 0.8, 0.1]
+    tags: {front: 8, back: 9, left: 10, right: 11}
+    drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
+    sensors:
+      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
+      bumper: {rate: 10}
