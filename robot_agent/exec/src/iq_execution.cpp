@@ -286,20 +286,27 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_di
 
 std::set<std::string> IqExecutor::AlternativesTo(const agent::Coalition& coalition,
                                                  const Perception& p) const {
-  // Only a sighting that is there but of very low IQ measure, above 0 and below rho2 (an
-  // occluder near the line of sight, Sec. 4.1.2), excludes its robot; without one (a sensor
-  // failed, a sighting or a teammate's information is gone) the constraints are relaxed among
-  // the coalition's robots.
+  // Only a sighting that is there but of very low IQ measure because of the environment excludes
+  // its robot; without one (a sensor failed, a sighting or a teammate's information is gone, a
+  // robot on the edge of the view) the constraints are relaxed among the coalition's robots.
   std::set<std::string> low_robots;  // every robot this robot sees now below rho2
   std::set<std::string> candidates(coalition.members.begin(), coalition.members.end());
   for (const auto& v : p.sensed) {
     if (v.info.type != "F_R" || v.info.referents.size() < 2 || !v.info.referents[1].IsLocal()) continue;
     const Referent& who = v.info.referents[0];
     if (entities_.IsObject(who)) continue;
-    // A measure of exactly 0 (on the sensing boundary) is information that is unavailable, like
-    // a sighting that is gone (Alg. 7: "the IQ measure becomes 0"), not a very low one.
-    if (v.quality >= params_.rho2) candidates.insert(who.name);
-    else if (v.quality > 0) low_robots.insert(who.name);
+    if (v.quality >= params_.rho2) {
+      candidates.insert(who.name);
+      continue;
+    }
+    // Excluded only when the environment makes the measure very low (w(F | P_Env), an occluder
+    // near the line of sight: "environmental reasoning", Sec. 7.2.1) while the sensor model
+    // alone, i(F) at that range and bearing, is at least rho2. A robot on the edge of the view or
+    // range (i(F) below rho2, 0 on the boundary) is information about to be unavailable, which
+    // turning (Alg. 4) or relaxing among the coalition's robots can restore.
+    if (v.payload.size() < 2) continue;
+    const Eigen::Vector2d at(v.payload[0], v.payload[1]);
+    if (SensorQuality(params_.fiducial, ToPolar(at)) >= params_.rho2) low_robots.insert(who.name);
   }
   if (low_robots.empty()) return {};
   for (const auto& r : p.received) candidates.insert(r.source);

@@ -208,12 +208,12 @@ class IqExecutor {
   double RequiredQuality(const InformationInstance& r, double now_s, const Perception& p) const;
   std::optional<Pose2> ReferenceLocal(double now_s, const Perception& p) const;
   /// Alg. 7, a relaxation: coalitions of very low IQ measure are excluded from consideration
-  /// (Sec. 7.2.1, Fig. 7.11). When this robot sees some robot now with a measure above 0 and
-  /// below rho2 (0 is information that is unavailable),
-  /// the robots among which to search alternative solutions: the coalition's robots, the robots
-  /// it sees with a measure of at least rho2 and those it hears from, without every robot it sees
-  /// below rho2, itself included. Empty (relax among the coalition's robots,
-  /// CoalitionAgent::Relax) when it sees no robot below rho2, or if no other robot is left.
+  /// (Sec. 7.2.1, Fig. 7.11). When this robot sees some robot now with a measure below rho2 while
+  /// the sensor model alone (i(F), range and bearing) gives at least rho2, i.e. the environment
+  /// makes it very low, the robots among which to search alternative solutions: the coalition's
+  /// robots, the robots it sees with a measure of at least rho2 and those it hears from, without
+  /// those robots, itself included. Empty (relax among the coalition's robots,
+  /// CoalitionAgent::Relax) when it sees no such robot, or if no other robot is left.
   std::set<std::string> AlternativesTo(const agent::Coalition& coalition, const Perception& p) const;
   Command MsCommand(double now_s, const Perception& p, double* goal_distance);
 
