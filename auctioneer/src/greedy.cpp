@@ -111,51 +111,38 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
     coalition_q_[c] = static_cast<double>(q);
   }
   std::fill(count_all_.begin(), count_all_.end(), 0);
-  // Pass 1: w = U / |M_jl(lambda)|, summed per coalition and per task.
-  for (std::size_t i = 0; i < n; ++i) {
-    const Assignment& a = (*space_)[remaining[i]];
-    const int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[a.task]) * nc;
-    const long own = AlternatingSum<int, long>(counts, ct.subsets_begin(a.coalition),
-                                               ct.subsets_split(a.coalition), ct.subsets_end(a.coalition));
-    const double conflicts = count_of_task_[a.task] + coalition_q_[a.coalition] - static_cast<double>(own);
-    const double w = a.utility / conflicts;
-    w_[i] = w;
-    sum_of_task_[a.task] += w;
-    coalition_w_[a.coalition] += w;
-  }
-  // F[S] from the coalition totals, then the all-task term of each coalition.
-  for (const int c : coalitions_) {
-    const double w = coalition_w_[c];
-    for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] += w;
-  }
-  for (const int c : coalitions_) {
-    coalition_q_[c] = AlternatingSum<double, double>(sum_all_.data(), ct.subsets_begin(c), ct.subsets_split(c),
-                                                     ct.subsets_end(c));
-  }
-  // Pass 2, one task at a time (the assignments of a task are contiguous): F_t[S] in a single
-  // scratch array, then rho = U - (F_t + all-task term - per-task term), then reset: entry by
-  // entry when the task has few assignments, by one memset of the array when that is cheaper.
+  // One pass per task (the assignments of a task are contiguous), with one scratch array F_t[S]:
+  //   A: w = U / |M_jl(lambda)| from the counts, scattered into F_t[S] and summed per coalition;
+  //   B: rho = U - F_t + (per-task term), the all-task term still to subtract;
+  // then the reset of F_t[S]: entry by entry when the task has few assignments, by one memset
+  // of the array when that is cheaper.
   std::size_t begin = 0;
   double* const ft = sum_task_.data();
   while (begin < n) {
     const int task = (*space_)[remaining[begin]].task;
+    const int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[task]) * nc;
+    const double n_task = count_of_task_[task];
     std::size_t end = begin;
     long touched = 0;
+    double term = 0.0;
     while (end < n && (*space_)[remaining[end]].task == task) {
-      const int c = (*space_)[remaining[end]].coalition;
-      const double w = w_[end];
-      const int* p = ct.subsets_begin(c);
-      const int* const e = ct.subsets_end(c);
-      touched += e - p;
-      for (; p != e; ++p) ft[*p] += w;
+      const Assignment& a = (*space_)[remaining[end]];
+      const int* const b = ct.subsets_begin(a.coalition);
+      const int* const e = ct.subsets_end(a.coalition);
+      const long own = AlternatingSum<int, long>(counts, b, ct.subsets_split(a.coalition), e);
+      const double w = a.utility / (n_task + coalition_q_[a.coalition] - static_cast<double>(own));
+      w_[end] = w;
+      term += w;
+      coalition_w_[a.coalition] += w;
+      touched += e - b;
+      for (const int* p = b; p != e; ++p) ft[*p] += w;
       ++end;
     }
-    const double term = sum_of_task_[task];
     for (std::size_t i = begin; i < end; ++i) {
       const Assignment& a = (*space_)[remaining[i]];
       const double own = AlternatingSum<double, double>(ft, ct.subsets_begin(a.coalition),
                                                         ct.subsets_split(a.coalition), ct.subsets_end(a.coalition));
-      rho[i] = a.utility - (term + coalition_q_[a.coalition] - own);
+      rho[i] = a.utility - term + own;
     }
     if (static_cast<std::size_t>(touched) * 4 > nc) {
       std::fill(sum_task_.begin(), sum_task_.end(), 0.0);
@@ -165,9 +152,18 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
         for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) ft[*p] = 0.0;
       }
     }
-    sum_of_task_[task] = 0.0;
     begin = end;
   }
+  // F[S] from the coalition totals, then the all-task term of each coalition, subtracted.
+  for (const int c : coalitions_) {
+    const double w = coalition_w_[c];
+    for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] += w;
+  }
+  for (const int c : coalitions_) {
+    coalition_q_[c] = AlternatingSum<double, double>(sum_all_.data(), ct.subsets_begin(c), ct.subsets_split(c),
+                                                     ct.subsets_end(c));
+  }
+  for (std::size_t i = 0; i < n; ++i) rho[i] -= coalition_q_[(*space_)[remaining[i]].coalition];
   long touched = 0;
   for (const int c : coalitions_) {
     coalition_seen_[c] = 0;
