@@ -140,20 +140,6 @@ struct Robot {
   std::unique_ptr<SolutionSpaceBuilder> builder;
 };
 
-InformationInstance Rename(InformationInstance x, const std::string& from, const std::string& to) {
-  for (auto& r : x.referents)
-    if (r.instantiated && r.name == from) r.name = to;
-  return x;
-}
-
-InformationInstance Bound(InformationInstance x, const std::map<std::string, std::string>& b) {
-  for (auto& r : x.referents)
-    if (!r.instantiated) {
-      auto it = b.find(r.name);
-      if (it != b.end()) r = Referent::Entity(it->second);
-    }
-  return x;
-}
 
 /// Canonical text of a pattern under renaming of variables (X, Y in order of appearance).
 std::string Canonical(const InformationInstance& x) {
@@ -370,7 +356,7 @@ int main(int argc, char** argv) {
                 visible = false;
             }
             if (vars.empty() || !ents.empty()) {
-              const InformationInstance inst = Bound(pattern, b);
+              const InformationInstance inst = BindVariables(pattern, b);
               if (visible && inst.FullyInstantiated() && IsInformative(inst))
                 own[h].push_back(Observation{inst, Observation::Source::kSensor, sensor.name, "", 1.0});
             }
@@ -395,7 +381,7 @@ int main(int argc, char** argv) {
         for (int leaf : ps.leaves) {
           const SchemaNode& node = p.space.nodes()[leaf];
           if (node.kind != SchemaKind::kCs) continue;
-          const InformationInstance net = Rename(node.output, kLocal, robots[h].id);
+          const InformationInstance net = RenameEntity(node.output, kLocal, robots[h].id);
           if (requests_seen.insert(std::to_string(h) + "|" + Canonical(net)).second) queue.emplace_back(h, net);
         }
     };
@@ -454,7 +440,7 @@ int main(int argc, char** argv) {
       for (const auto& o : sol.used) {
         if (o.source != Observation::Source::kCommunicated) continue;
         const int k = index.at(o.robot);
-        const InformationInstance net = Rename(o.info, kLocal, robots[h].id);
+        const InformationInstance net = RenameEntity(o.info, kLocal, robots[h].id);
         if (!used.insert(net.ToString() + "@" + o.robot).second) continue;
         const auto it = offers[k].find(net.ToString());
         // A member set that contains this robot is built on its own information: a loop.
@@ -472,7 +458,7 @@ int main(int argc, char** argv) {
           bool usable = false;
           offer.masks.ForEach([&](uint32_t m) { usable |= !(m >> h & 1); });
           if (usable)
-            obs.push_back(Observation{Rename(offer.info, robots[h].id, kLocal),
+            obs.push_back(Observation{RenameEntity(offer.info, robots[h].id, kLocal),
                                       Observation::Source::kCommunicated, "", robots[k].id, 1.0});
         }
       }
@@ -493,12 +479,12 @@ int main(int argc, char** argv) {
         const int h = p.robot;
         for (const auto& ps : p.pos)
           for (const auto& sol : Instantiate(p.space, ps, obs[h], robots[h].id, io)) {
-            const InformationInstance answer = Rename(Bound(p.asked, sol.binding), kLocal, robots[h].id);
+            const InformationInstance answer = RenameEntity(BindVariables(p.asked, sol.binding), kLocal, robots[h].id);
             // Offers only grow: a solution whose inputs have not changed adds nothing new.
             std::string key = std::to_string(h) + "|" + answer.ToString();
             for (const auto& o : sol.used) {
               if (o.source != Observation::Source::kCommunicated) continue;
-              const std::string net = Rename(o.info, kLocal, robots[h].id).ToString();
+              const std::string net = RenameEntity(o.info, kLocal, robots[h].id).ToString();
               const auto it = offers[index.at(o.robot)].find(net);
               key += "|" + net + "@" + o.robot + "#" + std::to_string(it == offers[index.at(o.robot)].end() ? -1 : it->second.version);
             }

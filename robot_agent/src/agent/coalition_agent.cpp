@@ -17,24 +17,11 @@ namespace {
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
 /// Network naming (robot ids) to local naming ("local" for this robot), and back.
-InformationInstance ToLocal(InformationInstance x, const std::string& self) {
-  for (auto& r : x.referents)
-    if (r.instantiated && r.name == self) r.name = kLocal;
-  return x;
+InformationInstance ToLocal(const InformationInstance& x, const std::string& self) {
+  return RenameEntity(x, self, kLocal);
 }
-InformationInstance ToNetwork(InformationInstance x, const std::string& self) {
-  for (auto& r : x.referents)
-    if (r.instantiated && r.name == kLocal) r.name = self;
-  return x;
-}
-
-InformationInstance Bound(InformationInstance x, const std::map<std::string, std::string>& b) {
-  for (auto& r : x.referents)
-    if (!r.instantiated) {
-      auto it = b.find(r.name);
-      if (it != b.end()) r = Referent::Entity(it->second);
-    }
-  return x;
+InformationInstance ToNetwork(const InformationInstance& x, const std::string& self) {
+  return RenameEntity(x, kLocal, self);
 }
 
 int64_t Micros(double s) { return static_cast<int64_t>(std::llround(s * 1e6)); }
@@ -432,7 +419,7 @@ struct CoalitionAgent::Impl {
       const auto& pos = p.pos[p.best_pos];
       for (size_t k = 0; k < pos.leaves.size(); ++k) {
         const SchemaNode& n = p.space.nodes()[pos.leaves[k]];
-        const InformationInstance inst = Bound(n.output, p.best->binding);
+        const InformationInstance inst = BindVariables(n.output, p.best->binding);
         std::string label = SchemaKindName(n.kind);
         if (n.kind == SchemaKind::kEsEps) label += "(" + n.name + ")";
         c.leaves.push_back(label + ": " + inst.ToString());
@@ -515,7 +502,7 @@ struct CoalitionAgent::Impl {
           InfoMessage m;
           m.utime_us = Micros(now_s);
           m.source = config.robot_id;
-          m.info = ToNetwork(Bound(v.asked, v.problem.best->binding), config.robot_id);
+          m.info = ToNetwork(BindVariables(v.asked, v.problem.best->binding), config.robot_id);
           m.quality = v.problem.best->quality;
           m.payload = *value;
           m.request_id = v.request_id;
@@ -629,7 +616,7 @@ struct CoalitionAgent::Impl {
         const Provision* source = nullptr;
         for (auto& [k, v] : provisions) {
           if (!v.problem.best) continue;
-          if (Bound(v.asked, v.problem.best->binding) == ToLocal(item, config.robot_id)) source = &v;
+          if (BindVariables(v.asked, v.problem.best->binding) == ToLocal(item, config.robot_id)) source = &v;
         }
         if (!source) {
           ok = false;

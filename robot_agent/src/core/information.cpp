@@ -134,4 +134,19 @@ std::string ToString(const Iis& iis) {
   return s + "}";
 }
 
+InformationInstance RenameEntity(InformationInstance x, const std::string& from, const std::string& to) {
+  for (auto& r : x.referents)
+    if (r.instantiated && r.name == from) r.name = to;
+  return x;
+}
+
+InformationInstance BindVariables(InformationInstance x, const std::map<std::string, std::string>& binding) {
+  for (auto& r : x.referents)
+    if (!r.instantiated) {
+      auto it = binding.find(r.name);
+      if (it != binding.end()) r = Referent::Entity(it->second);
+    }
+  return x;
+}
+
 }  // namespace iq

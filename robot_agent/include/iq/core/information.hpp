@@ -93,6 +93,13 @@ Generality CompareGenerality(const InformationInstance& x, const InformationInst
 /// Throws ParseError (rule_parser.hpp) with the column on failure.
 InformationInstance ParseInstance(const std::string& text, const TypeRegistry* types = nullptr);
 
+/// `x` with every instantiated referent named `from` renamed `to` (e.g. local <-> a robot id when
+/// information crosses the network). O(N).
+InformationInstance RenameEntity(InformationInstance x, const std::string& from, const std::string& to);
+
+/// `x` with each variable referent that `binding` names replaced by that entity. O(N log |binding|).
+InformationInstance BindVariables(InformationInstance x, const std::map<std::string, std::string>& binding);
+
 /// An information instance set (IIS, Def. 4.1.2): instances joined by AND.
 using Iis = std::vector<InformationInstance>;
 
