@@ -1,4 +1,4 @@
-# Two GPS leaders in r2's view (r1 1.7 m ahead right, r3 3.2 m ahead left); r2 cannot localise. For the e2e
+# Two GPS leaders in r2's view (r1 1.7 m ahead right, r3 3.2 m straight ahead); r2 cannot localise. For the e2e
 # tests of relaxation: a helper killed mid-task, a sensor fault.
 name: pair_spare
 tag_map: ../tags/default.yaml
@@ -37,7 +37,7 @@ robots:
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r3
-    pose: {x: -0.3, y: 0.45, yaw_deg: 0}
+    pose: {x: -0.3, y: 0.0, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.7, 0.3]
