@@ -137,6 +137,16 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   EXPECT_NEAR((*g)[0], 0.0, 1e-9);
   // Coalition cost: c1's local coalition plus c2's for F_G(c2) (Def. 3.2.9).
   EXPECT_GT(a.agent.coalition()->cost, 8.0);
+  // The set-up is nested: c2, committed to c1, commits c3's provision to itself in turn, so
+  // that c3 keeps providing after the temporary activation of its schemas expires (5 s).
+  const double formed = Now();
+  RunUntil({&a, &b, &f}, 6.5, [&] {
+    sense(Now());
+    return false;
+  });
+  EXPECT_TRUE(f.agent.Helping(Now()).count("c2")) << "c3 stopped providing to c2 " << Now() - formed << " s after the set-up";
+  EXPECT_EQ(a.agent.state(), CoalitionAgent::State::kExecuting);
+  EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
 }
 
 // A helper that stops (no heartbeats, no information) is noticed and the coalition is dropped

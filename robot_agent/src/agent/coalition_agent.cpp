@@ -118,6 +118,9 @@ struct CoalitionAgent::Impl {
   double setup_resend_s{0.0};
 
   std::map<std::string, Provision> provisions;  // key: requester + asked
+  /// Nested set-up (Def. 3.2.9): for each robot this one is committed to, the robots whose
+  /// provisions its own provision uses, set up in turn and released with it.
+  std::map<std::string, std::set<std::string>> upstream;
   std::map<std::string, OutstandingRequest> outstanding;  // key: instance text
   DistinctRequests distinct;
   int32_t next_request_id{1};
@@ -472,7 +475,11 @@ struct CoalitionAgent::Impl {
       if (v.committed) {
         auto hb = last_heartbeat.find(v.requester);
         if (hb != last_heartbeat.end() && now_s - hb->second > config.helper_timeout_s) {
+          const std::string requester = v.requester;
           it = provisions.erase(it);
+          bool more = false;
+          for (const auto& [k, w] : provisions) more |= w.requester == requester;
+          if (!more) ReleaseUpstream(requester, SetupMessage{}, now_s);
           continue;
         }
       }
@@ -602,6 +609,59 @@ struct CoalitionAgent::Impl {
     }
   }
 
+  /// A provision committed to `m.sender` that is built on information other robots provide to
+  /// this one (a recursive coalition, Def. 3.2.9): asks those robots to commit their provisions
+  /// to this robot in turn, so that they do not expire while the requester executes. Their
+  /// answers are not awaited (the requester's own set-up already succeeded); a lost request
+  /// leaves that provision temporary, as before.
+  void SetUpUpstream(const SetupMessage& m, const std::vector<std::string>& keys, double now_s) {
+    std::map<std::string, std::vector<InformationInstance>> items;
+    for (const auto& k : keys) {
+      const Provision& v = provisions[k];
+      if (!v.problem.best) continue;
+      const auto& leaves = v.problem.pos[v.problem.best_pos].leaves;
+      for (size_t i = 0; i < leaves.size() && i < v.problem.best->used.size(); ++i) {
+        const Observation& o = v.problem.best->used[i];
+        if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id && o.robot != m.sender)
+          items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
+      }
+    }
+    for (const auto& [robot, list] : items) {
+      SetupMessage r;
+      r.utime_us = Micros(now_s);
+      r.sender = config.robot_id;
+      r.receiver = robot;
+      r.setup_id = -1;  // not this robot's own set-up: answers are ignored
+      r.kind = SetupMessage::Kind::kRequest;
+      r.task_id = m.task_id;
+      r.ms_name = m.ms_name;
+      r.items = list;
+      Send(r);
+      upstream[m.sender].insert(robot);
+      Debug("nested set-up: " + robot + " commits to this robot for " + m.sender);
+    }
+  }
+
+  void ReleaseUpstream(const std::string& requester, const SetupMessage& m, double now_s) {
+    auto it = upstream.find(requester);
+    if (it == upstream.end()) return;
+    for (const auto& robot : it->second) {
+      bool still_needed = false;  // another requester's provision may use the same robot
+      for (const auto& [other, robots] : upstream)
+        if (other != requester && robots.count(robot)) still_needed = true;
+      if (still_needed) continue;
+      SetupMessage r;
+      r.utime_us = Micros(now_s);
+      r.sender = config.robot_id;
+      r.receiver = robot;
+      r.kind = SetupMessage::Kind::kRelease;
+      r.task_id = m.task_id;
+      r.ms_name = m.ms_name;
+      Send(r);
+    }
+    upstream.erase(it);
+  }
+
   void HandleSetup(const SetupMessage& m, double now_s) {
     if (m.receiver != config.robot_id) return;
     if (m.kind == SetupMessage::Kind::kRequest) {
@@ -629,8 +689,10 @@ struct CoalitionAgent::Impl {
         }
         keys.push_back(key);
       }
-      if (ok)
+      if (ok) {
         for (const auto& k : keys) provisions[k].committed = true;
+        SetUpUpstream(m, keys, now_s);
+      }
       Debug(std::string(ok ? "accept " : "reject ") + m.sender);
       SetupMessage r;
       r.utime_us = Micros(now_s);
@@ -646,6 +708,7 @@ struct CoalitionAgent::Impl {
         if (it->second.requester == m.sender) it = provisions.erase(it);
         else ++it;
       }
+      ReleaseUpstream(m.sender, m, now_s);
     } else if (m.setup_id == pending_setup && state == State::kSettingUp) {
       if (m.kind == SetupMessage::Kind::kAccept) {
         awaiting.erase(m.sender);
