@@ -376,27 +376,41 @@ struct CoalitionAgent::Impl {
     if (on) std::fprintf(stderr, "[%s] %s\n", config.robot_id.c_str(), s.c_str());
   }
 
+  /// A set-up message from this robot (request, accept, reject or release).
+  SetupMessage MakeSetup(SetupMessage::Kind kind, const std::string& receiver, int32_t setup_id,
+                         const std::string& task, const std::string& ms, double now_s) const {
+    SetupMessage m;
+    m.utime_us = Micros(now_s);
+    m.sender = config.robot_id;
+    m.receiver = receiver;
+    m.setup_id = setup_id;
+    m.kind = kind;
+    m.task_id = task;
+    m.ms_name = ms;
+    return m;
+  }
+
+  /// The communicated leaves of a solved problem, per providing robot (network naming), except
+  /// those from `skip`.
+  void AddProviders(const Problem& p, const std::string& skip,
+                    std::map<std::string, std::vector<InformationInstance>>& items) const {
+    if (!p.best) return;
+    const auto& leaves = p.pos[p.best_pos].leaves;
+    for (size_t k = 0; k < leaves.size() && k < p.best->used.size(); ++k) {
+      const Observation& o = p.best->used[k];
+      if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id && o.robot != skip)
+        items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
+    }
+  }
+
   void BeginSetup(double now_s) {
     pending_setup = next_setup_id++;
     awaiting.clear();
     setup_out.clear();
     std::map<std::string, std::vector<InformationInstance>> items;
-    for (const auto& p : problems) {
-      for (size_t k = 0; k < p.pos[p.best_pos].leaves.size(); ++k) {
-        const Observation& o = p.best->used[k];
-        if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id)
-          items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
-      }
-    }
+    for (const auto& p : problems) AddProviders(p, "", items);
     for (const auto& [member, list] : items) {
-      SetupMessage m;
-      m.utime_us = Micros(now_s);
-      m.sender = config.robot_id;
-      m.receiver = member;
-      m.setup_id = pending_setup;
-      m.kind = SetupMessage::Kind::kRequest;
-      m.task_id = task_id;
-      m.ms_name = ms_name;
+      SetupMessage m = MakeSetup(SetupMessage::Kind::kRequest, member, pending_setup, task_id, ms_name, now_s);
       m.items = list;
       Send(m);
       setup_out.push_back(m);
@@ -440,14 +454,7 @@ struct CoalitionAgent::Impl {
     if (!coalition) return;
     for (const auto& m : coalition->members) {
       if (m == config.robot_id) continue;
-      SetupMessage s;
-      s.utime_us = Micros(now_s);
-      s.sender = config.robot_id;
-      s.receiver = m;
-      s.kind = SetupMessage::Kind::kRelease;
-      s.task_id = task_id;
-      s.ms_name = ms_name;
-      Send(s);
+      Send(MakeSetup(SetupMessage::Kind::kRelease, m, 0, task_id, ms_name, now_s));
     }
     coalition.reset();
   }
@@ -616,48 +623,26 @@ struct CoalitionAgent::Impl {
   /// leaves that provision temporary, as before.
   void SetUpUpstream(const SetupMessage& m, const std::vector<std::string>& keys, double now_s) {
     std::map<std::string, std::vector<InformationInstance>> items;
-    for (const auto& k : keys) {
-      const Provision& v = provisions[k];
-      if (!v.problem.best) continue;
-      const auto& leaves = v.problem.pos[v.problem.best_pos].leaves;
-      for (size_t i = 0; i < leaves.size() && i < v.problem.best->used.size(); ++i) {
-        const Observation& o = v.problem.best->used[i];
-        if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id && o.robot != m.sender)
-          items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
-      }
-    }
-    for (const auto& [robot, list] : items) {
-      SetupMessage r;
-      r.utime_us = Micros(now_s);
-      r.sender = config.robot_id;
-      r.receiver = robot;
-      r.setup_id = -1;  // not this robot's own set-up: answers are ignored
-      r.kind = SetupMessage::Kind::kRequest;
-      r.task_id = m.task_id;
-      r.ms_name = m.ms_name;
+    for (const auto& k : keys) AddProviders(provisions[k].problem, m.sender, items);
+    for (const auto& [provider, list] : items) {
+      // setup_id -1: not this robot's own set-up, so the answers are ignored
+      SetupMessage r = MakeSetup(SetupMessage::Kind::kRequest, provider, -1, m.task_id, m.ms_name, now_s);
       r.items = list;
       Send(r);
-      upstream[m.sender].insert(robot);
-      Debug("nested set-up: " + robot + " commits to this robot for " + m.sender);
+      upstream[m.sender].insert(provider);
+      Debug("nested set-up: " + provider + " commits to this robot for " + m.sender);
     }
   }
 
   void ReleaseUpstream(const std::string& requester, const SetupMessage& m, double now_s) {
     auto it = upstream.find(requester);
     if (it == upstream.end()) return;
-    for (const auto& robot : it->second) {
+    for (const auto& provider : it->second) {
       bool still_needed = false;  // another requester's provision may use the same robot
       for (const auto& [other, robots] : upstream)
-        if (other != requester && robots.count(robot)) still_needed = true;
+        if (other != requester && robots.count(provider)) still_needed = true;
       if (still_needed) continue;
-      SetupMessage r;
-      r.utime_us = Micros(now_s);
-      r.sender = config.robot_id;
-      r.receiver = robot;
-      r.kind = SetupMessage::Kind::kRelease;
-      r.task_id = m.task_id;
-      r.ms_name = m.ms_name;
-      Send(r);
+      Send(MakeSetup(SetupMessage::Kind::kRelease, provider, 0, m.task_id, m.ms_name, now_s));
     }
     upstream.erase(it);
   }
@@ -694,15 +679,8 @@ struct CoalitionAgent::Impl {
         SetUpUpstream(m, keys, now_s);
       }
       Debug(std::string(ok ? "accept " : "reject ") + m.sender);
-      SetupMessage r;
-      r.utime_us = Micros(now_s);
-      r.sender = config.robot_id;
-      r.receiver = m.sender;
-      r.setup_id = m.setup_id;
-      r.kind = ok ? SetupMessage::Kind::kAccept : SetupMessage::Kind::kReject;
-      r.task_id = m.task_id;
-      r.ms_name = m.ms_name;
-      Send(r);
+      Send(MakeSetup(ok ? SetupMessage::Kind::kAccept : SetupMessage::Kind::kReject, m.sender, m.setup_id,
+                     m.task_id, m.ms_name, now_s));
     } else if (m.kind == SetupMessage::Kind::kRelease) {
       for (auto it = provisions.begin(); it != provisions.end();) {
         if (it->second.requester == m.sender) it = provisions.erase(it);
