@@ -46,8 +46,6 @@ class TaskBidder {
   const std::optional<auction::Assignment>& leading() const { return leading_; }
   /// The announcement of the task in leading() (its MS class, goal, type, reward), if any.
   const std::optional<auction::Announcement>& leading_announcement() const { return leading_announcement_; }
-  /// Whether the bidder has a search in progress for an announcement.
-  bool searching() const { return pending_.has_value(); }
   int bids_sent() const { return bids_sent_; }
   int information_requests_sent() const { return info_requests_sent_; }
 
