@@ -53,56 +53,39 @@ GreedySolver::GreedySolver(const AssignmentSpace& space) : space_(&space) {}
 void GreedySolver::EnsureScratch() {
   if (scratch_ready_) return;
   const std::size_t nc = static_cast<std::size_t>(space_->coalitions().size());
-  const std::size_t nt = static_cast<std::size_t>(space_->problem().num_tasks());
   space_->coalitions().BuildSubsets();
   count_all_.assign(nc, 0);
   sum_all_.assign(nc, 0.0);
-  count_task_.assign(nc * nt, 0);
+  count_task_.assign(nc, 0);
   sum_task_.assign(nc, 0.0);
-  count_of_task_.assign(nt, 0);
-  sum_of_task_.assign(nt, 0.0);
-  slot_of_task_.assign(nt, -1);
   coalition_w_.assign(nc, 0.0);
   coalition_q_.assign(nc, 0.0);
-  coalition_seen_.assign(nc, 0);
+  coalition_n_.assign(nc, 0);
   scratch_ready_ = true;
 }
 
-void GreedySolver::UpdateCounts(int m, int sign) {
-  const Assignment& a = (*space_)[m];
-  const CoalitionTable& ct = space_->coalitions();
-  int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[a.task]) * ct.size();
-  count_of_task_[a.task] += sign;
-  for (const int* s = ct.subsets_begin(a.coalition); s != ct.subsets_end(a.coalition); ++s) counts[*s] += sign;
-}
-
-void GreedySolver::ClearCounts(int slots) {
-  const std::size_t nc = static_cast<std::size_t>(space_->coalitions().size());
-  std::fill(count_task_.begin(), count_task_.begin() + static_cast<std::ptrdiff_t>(nc * slots), 0);
-  std::fill(count_of_task_.begin(), count_of_task_.end(), 0);
-}
-
 void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<double>& rho) {
+  EnsureScratch();
   const CoalitionTable& ct = space_->coalitions();
   const std::size_t nc = static_cast<std::size_t>(ct.size());
   const std::size_t n = remaining.size();
   rho.resize(n);
   w_.resize(n);
-  // The coalitions present, and their all-task conflict count sum_S sign N[S].
-  // N[S] is rebuilt each step from the number of remaining assignments of each coalition
-  // (O(|C_lambda| 2^k), fewer coalitions than assignments), then reset.
+  coal_.resize(n);
+  util_.resize(n);
+  // The remaining assignments as two flat arrays, and the coalitions present with their number of
+  // remaining assignments.
   coalitions_.clear();
-  for (const int m : remaining) {
-    const int c = (*space_)[m].coalition;
-    if (!coalition_seen_[c]) {
-      coalition_seen_[c] = 1;
-      coalitions_.push_back(c);
-    }
-    coalition_w_[c] += 1.0;  // the assignment count of c, for now
+  for (std::size_t i = 0; i < n; ++i) {
+    const Assignment& a = (*space_)[remaining[i]];
+    coal_[i] = a.coalition;
+    util_[i] = a.utility;
+    if (coalition_n_[a.coalition]++ == 0) coalitions_.push_back(a.coalition);
   }
+  // All-task conflict count of each coalition, sum_S sign N[S], with N[S] built from the
+  // per-coalition counts (O(|C_lambda| 2^k), fewer coalitions than assignments).
   for (const int c : coalitions_) {
-    const int count = static_cast<int>(coalition_w_[c]);
-    coalition_w_[c] = 0.0;
+    const int count = coalition_n_[c];
     for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) count_all_[*p] += count;
   }
   for (const int c : coalitions_) {
@@ -110,46 +93,58 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
                                              ct.subsets_end(c));
     coalition_q_[c] = static_cast<double>(q);
   }
-  std::fill(count_all_.begin(), count_all_.end(), 0);
-  // One pass per task (the assignments of a task are contiguous), with one scratch array F_t[S]:
-  //   A: w = U / |M_jl(lambda)| from the counts, scattered into F_t[S] and summed per coalition;
-  //   B: rho = U - F_t + (per-task term), the all-task term still to subtract;
-  // then the reset of F_t[S]: entry by entry when the task has few assignments, by one memset
-  // of the array when that is cheaper.
+  // One pass per task (the assignments of a task are contiguous), with the scratch arrays
+  // N_t[S] and F_t[S] of that task:
+  //   0: N_t[S] from the task's assignments;
+  //   A: |M_jl(lambda)| = N_t + (all-task term) - (per-task term), w = U / |M_jl(lambda)|,
+  //      scattered into F_t[S] and summed per coalition;
+  //   B: rho = U - F_t + (per-task term of F), the all-task term of F still to subtract;
+  // then both scratch arrays are reset, entry by entry when the task has few assignments, by a
+  // memset when that is cheaper.
   std::size_t begin = 0;
+  int* const nt = count_task_.data();
   double* const ft = sum_task_.data();
   while (begin < n) {
     const int task = (*space_)[remaining[begin]].task;
-    const int* counts = count_task_.data() + static_cast<std::size_t>(slot_of_task_[task]) * nc;
-    const double n_task = count_of_task_[task];
     std::size_t end = begin;
     long touched = 0;
-    double term = 0.0;
     while (end < n && (*space_)[remaining[end]].task == task) {
-      const Assignment& a = (*space_)[remaining[end]];
-      const int* const b = ct.subsets_begin(a.coalition);
-      const int* const e = ct.subsets_end(a.coalition);
-      const long own = AlternatingSum<int, long>(counts, b, ct.subsets_split(a.coalition), e);
-      const double w = a.utility / (n_task + coalition_q_[a.coalition] - static_cast<double>(own));
-      w_[end] = w;
-      term += w;
-      coalition_w_[a.coalition] += w;
-      touched += e - b;
-      for (const int* p = b; p != e; ++p) ft[*p] += w;
+      const int c = coal_[end];
+      const int* const e = ct.subsets_end(c);
+      const int* p = ct.subsets_begin(c);
+      touched += e - p;
+      for (; p != e; ++p) ++nt[*p];
       ++end;
     }
+    const double n_task = static_cast<double>(end - begin);
     for (std::size_t i = begin; i < end; ++i) {
-      const Assignment& a = (*space_)[remaining[i]];
-      const double own = AlternatingSum<double, double>(ft, ct.subsets_begin(a.coalition),
-                                                        ct.subsets_split(a.coalition), ct.subsets_end(a.coalition));
-      rho[i] = a.utility - term + own;
+      const int c = coal_[i];
+      const long own = AlternatingSum<int, long>(nt, ct.subsets_begin(c), ct.subsets_split(c), ct.subsets_end(c));
+      w_[i] = util_[i] / (n_task + coalition_q_[c] - static_cast<double>(own));
+    }
+    double term = 0.0;
+    for (std::size_t i = begin; i < end; ++i) {
+      const int c = coal_[i];
+      const double w = w_[i];
+      term += w;
+      coalition_w_[c] += w;
+      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) ft[*p] += w;
+    }
+    for (std::size_t i = begin; i < end; ++i) {
+      const int c = coal_[i];
+      const double own = AlternatingSum<double, double>(ft, ct.subsets_begin(c), ct.subsets_split(c), ct.subsets_end(c));
+      rho[i] = util_[i] - term + own;
     }
     if (static_cast<std::size_t>(touched) * 4 > nc) {
+      std::fill(count_task_.begin(), count_task_.end(), 0);
       std::fill(sum_task_.begin(), sum_task_.end(), 0.0);
     } else {
       for (std::size_t i = begin; i < end; ++i) {
-        const int c = (*space_)[remaining[i]].coalition;
-        for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) ft[*p] = 0.0;
+        const int c = coal_[i];
+        for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) {
+          nt[*p] = 0;
+          ft[*p] = 0.0;
+        }
       }
     }
     begin = end;
@@ -163,18 +158,22 @@ void GreedySolver::RhoExact(const std::vector<int>& remaining, std::vector<doubl
     coalition_q_[c] = AlternatingSum<double, double>(sum_all_.data(), ct.subsets_begin(c), ct.subsets_split(c),
                                                      ct.subsets_end(c));
   }
-  for (std::size_t i = 0; i < n; ++i) rho[i] -= coalition_q_[(*space_)[remaining[i]].coalition];
+  for (std::size_t i = 0; i < n; ++i) rho[i] -= coalition_q_[coal_[i]];
   long touched = 0;
   for (const int c : coalitions_) {
-    coalition_seen_[c] = 0;
+    coalition_n_[c] = 0;
     coalition_w_[c] = 0.0;
     touched += ct.num_subsets(c);
   }
   if (static_cast<std::size_t>(touched) * 4 > nc) {
+    std::fill(count_all_.begin(), count_all_.end(), 0);
     std::fill(sum_all_.begin(), sum_all_.end(), 0.0);
   } else {
     for (const int c : coalitions_) {
-      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) sum_all_[*p] = 0.0;
+      for (const int* p = ct.subsets_begin(c); p != ct.subsets_end(c); ++p) {
+        count_all_[*p] = 0;
+        sum_all_[*p] = 0.0;
+      }
     }
   }
 }
@@ -255,19 +254,7 @@ std::vector<double> GreedySolver::Score(Method method, const std::vector<int>& r
     case Method::kMaxUtility:
       for (std::size_t i = 0; i < remaining.size(); ++i) scores[i] = (*space_)[remaining[i]].utility;
       break;
-    case Method::kResourceCentric: {
-      EnsureScratch();
-      int slots = 0;
-      for (const int m : remaining) {
-        int& s = slot_of_task_[(*space_)[m].task];
-        if (s < 0) s = slots++;
-      }
-      for (const int m : remaining) UpdateCounts(m, +1);
-      RhoExact(remaining, scores);
-      for (const int m : remaining) UpdateCounts(m, -1);
-      for (const int m : remaining) slot_of_task_[(*space_)[m].task] = -1;
-      break;
-    }
+    case Method::kResourceCentric: RhoExact(remaining, scores); break;
     case Method::kResourceCentricOracle: RhoOracle(remaining, scores); break;
     case Method::kResourceCentricApprox: RhoApprox(remaining, scores); break;
   }
@@ -285,24 +272,12 @@ GreedyResult GreedySolver::Run(Method method, const std::vector<int>& candidates
   GreedyResult result;
   std::vector<int> remaining = candidates;
   std::vector<double> scores;
-  const bool fast_rc = method == Method::kResourceCentric;
-  const CoalitionTable& ct = space_->coalitions();
-  std::vector<int> removed;
-  int slots = 0;
-  if (fast_rc) {
-    EnsureScratch();
-    for (const int m : remaining) {
-      int& s = slot_of_task_[(*space_)[m].task];
-      if (s < 0) s = slots++;
-    }
-    for (const int m : remaining) UpdateCounts(m, +1);  // O(|M| 2^k), once
-  }
   // Static scores (AverageUtility, MaxUtility) are computed once.
   const bool static_scores = method == Method::kAverageUtility || method == Method::kMaxUtility;
   if (static_scores) scores = Score(method, remaining);
 
   while (!remaining.empty()) {
-    if (fast_rc) {
+    if (method == Method::kResourceCentric) {
       RhoExact(remaining, scores);
     } else if (method == Method::kResourceCentricOracle) {
       RhoOracle(remaining, scores);
@@ -321,36 +296,15 @@ GreedyResult GreedySolver::Run(Method method, const std::vector<int>& candidates
 
     const Assignment& c = (*space_)[chosen];
     std::size_t keep = 0;
-    long removed_work = 0, kept_work = 0;
     for (std::size_t i = 0; i < remaining.size(); ++i) {
       const int m = remaining[i];
-      if (Conflicts(c, (*space_)[m])) {
-        removed.push_back(m);
-        if (fast_rc) removed_work += ct.num_subsets((*space_)[m].coalition);
-      } else {
-        remaining[keep] = m;
-        if (static_scores) scores[keep] = scores[i];
-        if (fast_rc) kept_work += ct.num_subsets((*space_)[m].coalition);
-        ++keep;
-      }
+      if (Conflicts(c, (*space_)[m])) continue;
+      remaining[keep] = m;
+      if (static_scores) scores[keep] = scores[i];
+      ++keep;
     }
-    if (fast_rc) {
-      // Keep the counts exact: decrement the removed assignments, or, when the survivors are
-      // fewer, clear and re-add them (same result, less work).
-      const long clear_work = static_cast<long>(ct.size()) * (slots + 1) / 8;
-      if (kept_work + clear_work < removed_work) {
-        ClearCounts(slots);
-        for (std::size_t i = 0; i < keep; ++i) UpdateCounts(remaining[i], +1);
-      } else {
-        for (const int m : removed) UpdateCounts(m, -1);
-      }
-    }
-    removed.clear();
     remaining.resize(keep);
     if (static_scores) scores.resize(keep);
-  }
-  if (fast_rc) {
-    for (const int m : candidates) slot_of_task_[(*space_)[m].task] = -1;
   }
   return result;
 }

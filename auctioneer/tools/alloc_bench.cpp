@@ -382,25 +382,25 @@ struct Measured {
   long max_rss_kb{0};
   double value{0.0};
   double solve_seconds{0.0};  ///< the method alone, without enumerating the assignment space
+  double warm_seconds{0.0};   ///< the method alone, median of repeated calls after the first
 };
 
 /// Runs `fn` in a forked child so that its peak resident memory is its own. `fn` returns its
-/// value and may set the time of its solve phase.
-Measured Isolated(const std::function<double(double&)>& fn) {
+/// value and sets the times in the Measured it is given (peak RSS is filled in here).
+Measured Isolated(const std::function<double(Measured&)>& fn) {
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
-    const auto t0 = Clock::now();
-    double solve = 0.0;
-    const double v = fn(solve);
-    const double s[3] = {Seconds(t0), v, solve};
+    Measured t;
+    const double v = fn(t);
+    const double s[4] = {t.seconds, v, t.solve_seconds, t.warm_seconds};
     if (write(fds[1], s, sizeof s) != static_cast<ssize_t>(sizeof s)) _exit(1);
     _exit(0);
   }
   close(fds[1]);
-  double s[3] = {0.0, 0.0, 0.0};
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
   const ssize_t n = read(fds[0], s, sizeof s);
   close(fds[0]);
   int status = 0;
@@ -409,7 +409,7 @@ Measured Isolated(const std::function<double(double&)>& fn) {
   if (n != static_cast<ssize_t>(sizeof s) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error("measurement child failed");
   }
-  return Measured{s[0], ru.ru_maxrss, s[1], s[2]};
+  return Measured{s[0], ru.ru_maxrss, s[1], s[2], s[3]};
 }
 
 void RunSpeed(const Options& o) {
@@ -427,17 +427,20 @@ void RunSpeed(const Options& o) {
     std::string label;
     int robots, tasks, k;
     std::vector<Method> methods;
+    int warm_repeats;
   };
   const std::vector<Case> cases{{"20 robots, 20 tasks, k = 5 (7.20 settings)", 20, 20, 5,
                                  {Method::kAverageUtility, Method::kMaxUtility, Method::kResourceCentricApprox,
-                                  Method::kResourceCentric}},
+                                  Method::kResourceCentric},
+                                 0},
                                 {"12 robots, 12 tasks, k = 4 (7.20 settings)", 12, 12, 4,
-                                 {Method::kResourceCentric, Method::kResourceCentricOracle}}};
+                                 {Method::kResourceCentric, Method::kResourceCentricOracle},
+                                 5}};
   std::ofstream csv(dir / "speed.csv");
-  csv << "case,run,method,seconds,solve_seconds,max_rss_kb,assignments,total_utility\n";
+  csv << "case,run,method,seconds,solve_seconds,warm_solve_seconds,max_rss_kb,assignments,total_utility\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const Case& cs = cases[c];
-    std::map<Method, std::vector<double>> secs, solve_secs;
+    std::map<Method, std::vector<double>> secs, solve_secs, warm_secs;
     std::map<Method, long> rss;
     std::vector<double> sizes;
     bool same_rc = true;
@@ -453,18 +456,29 @@ void RunSpeed(const Options& o) {
       for (const Method m : cs.methods) {
         std::fprintf(stderr, "\r[speed] case %zu run %d/%d %s        ", c + 1, r + 1, o.runs, MethodName(m).c_str());
         std::fflush(stderr);
-        const Measured x = Isolated([&](double& solve) {
-          const AssignmentSpace space(pb);
+        const Measured x = Isolated([&](Measured& t) {
           const auto t0 = Clock::now();
+          const AssignmentSpace space(pb);
+          const auto t1 = Clock::now();
           const double value = SolveGreedy(space, m).total_utility;
-          solve = Seconds(t0);
+          t.solve_seconds = Seconds(t1);
+          t.seconds = Seconds(t0);
+          // Warm: the median of repeated calls on the same space (as Google Benchmark times it).
+          std::vector<double> reps;
+          for (int i = 0; i < cs.warm_repeats; ++i) {
+            const auto t2 = Clock::now();
+            if (SolveGreedy(space, m).total_utility != value) throw std::runtime_error("greedy is not deterministic");
+            reps.push_back(Seconds(t2));
+          }
+          t.warm_seconds = reps.empty() ? t.solve_seconds : median(reps);
           return value;
         });
         secs[m].push_back(x.seconds);
         solve_secs[m].push_back(x.solve_seconds);
+        warm_secs[m].push_back(x.warm_seconds);
         rss[m] = std::max(rss[m], x.max_rss_kb);
         values[m] = x.value;
-        csv << c << "," << r << "," << MethodName(m) << "," << Fmt(x.seconds, 6) << "," << Fmt(x.solve_seconds, 6) << "," << x.max_rss_kb << ","
+        csv << c << "," << r << "," << MethodName(m) << "," << Fmt(x.seconds, 6) << "," << Fmt(x.solve_seconds, 6) << "," << Fmt(x.warm_seconds, 6) << "," << x.max_rss_kb << ","
             << sizes.back() << "," << Fmt(x.value, 6) << "\n";
       }
       if (values.count(Method::kResourceCentricOracle) &&
@@ -473,28 +487,38 @@ void RunSpeed(const Options& o) {
       }
     }
     md << "### " << cs.label << "\n\nmedian |M| = " << Fmt(median(sizes), 0) << " assignments\n\n"
-       << "| method | median s (enumeration + method) | max s | median s of the method alone | peak RSS (MiB) |\n"
-          "|---|---|---|---|---|\n";
+       << "| method | median s (enumeration + method) | max s | median s of the method alone (first call)"
+       << (cs.warm_repeats > 0 ? " | median s of the method alone (warm, median of " + std::to_string(cs.warm_repeats) + " calls)" : "")
+       << " | peak RSS (MiB) |\n|---|---|---|---|" << (cs.warm_repeats > 0 ? "---|" : "") << "---|\n";
     for (const Method m : cs.methods) {
       double mx = 0.0;
       for (const double v : secs[m]) mx = std::max(mx, v);
       md << "| " << MethodName(m) << " | " << Fmt(median(secs[m]), 4) << " | " << Fmt(mx, 4) << " | "
-         << Fmt(median(solve_secs[m]), 5) << " | " << Fmt(rss[m] / 1024.0, 1) << " |\n";
+         << Fmt(median(solve_secs[m]), 5) << " | ";
+      if (cs.warm_repeats > 0) md << Fmt(median(warm_secs[m]), 5) << " | ";
+      md << Fmt(rss[m] / 1024.0, 1) << " |\n";
     }
     if (c == 0) {
       md << "\nRCA / AU median time ratio: "
          << Fmt(median(secs[Method::kResourceCentricApprox]) / median(secs[Method::kAverageUtility]), 2) << "\n\n";
     } else {
-      std::vector<double> ratio, solve_ratio;
+      std::vector<double> ratio, solve_ratio, warm_ratio;
+      md << "\n| run | \\|M\\| | oracle / fast RC, warm | first call | with the enumeration |\n|---|---|---|---|---|\n";
       for (std::size_t i = 0; i < secs[Method::kResourceCentric].size(); ++i) {
         ratio.push_back(secs[Method::kResourceCentricOracle][i] / secs[Method::kResourceCentric][i]);
         solve_ratio.push_back(solve_secs[Method::kResourceCentricOracle][i] / solve_secs[Method::kResourceCentric][i]);
+        warm_ratio.push_back(warm_secs[Method::kResourceCentricOracle][i] / warm_secs[Method::kResourceCentric][i]);
+        md << "| " << i << " | " << Fmt(sizes[i], 0) << " | " << Fmt(warm_ratio.back(), 1) << " | "
+           << Fmt(solve_ratio.back(), 1) << " | " << Fmt(ratio.back(), 1) << " |\n";
       }
-      md << "\nOracle / fast RC time ratio (same instance, same run), the method alone: median "
-         << Fmt(median(solve_ratio), 1) << ", minimum " << Fmt(*std::min_element(solve_ratio.begin(), solve_ratio.end()), 1)
+      auto low = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+      md << "\nOracle / fast RC time ratio (same instance, same process): the method alone, warm: median "
+         << Fmt(median(warm_ratio), 1) << ", minimum " << Fmt(low(warm_ratio), 1)
+         << "; first call of each (cold caches, scratch allocation, the subset table built): median "
+         << Fmt(median(solve_ratio), 1) << ", minimum " << Fmt(low(solve_ratio), 1)
          << "; with the enumeration of the assignment space that both share: median " << Fmt(median(ratio), 1)
-         << ", minimum " << Fmt(*std::min_element(ratio.begin(), ratio.end()), 1)
-         << ". Same total utility in every run: " << (same_rc ? "yes" : "NO") << "\n\n";
+         << ", minimum " << Fmt(low(ratio), 1) << ". Same total utility in every run: " << (same_rc ? "yes" : "NO")
+         << "\n\n";
     }
   }
   std::fprintf(stderr, "\r[speed] done%40s\n", "");

@@ -80,37 +80,31 @@ class GreedySolver {
   /// m = (c, t) of f is
   ///   F_t + sum_{S subset c} (-1)^{|S|+1} (F[S] - F_t[S]),
   /// where F[S] sums f over the remaining assignments whose coalition contains S, F_t[S] does the
-  /// same over those of task t and F_t over all of task t. Used with f = 1 for |M_jl(lambda)|
-  /// (counts kept incrementally by UpdateCounts) and f = U/|M_jl(lambda)| for the subtraction
-  /// term. The all-task terms are computed once per remaining coalition, the per-task ones once
-  /// per assignment: O(|M| 2^k) per step, exact.
+  /// same over those of task t and F_t over all of task t. Used with f = 1 for |M_jl(lambda)| and
+  /// f = U/|M_jl(lambda)| for the subtraction term. The all-task terms are built once per
+  /// remaining coalition, the per-task ones once per assignment, all from scratch each step:
+  /// O(|M| 2^k) per step, exact.
   void RhoExact(const std::vector<int>& remaining, std::vector<double>& rho);
-  /// Adds (sign = +1) or removes (-1) assignment m from the incremental per-task conflict counts
-  /// N_t[S]. O(2^k).
-  void UpdateCounts(int m, int sign);
-  /// Zeroes every conflict count of the run's tasks (memset). O(|C| (slots + 1)).
-  void ClearCounts(int slots);
   void RhoOracle(const std::vector<int>& remaining, std::vector<double>& rho) const;
   void RhoApprox(const std::vector<int>& remaining, std::vector<double>& rho);
   void EnsureScratch();
 
   const AssignmentSpace* space_;
-  // Scratch of the fast ResourceCentric; all zero between runs. Per-task arrays are indexed
-  // slot * |C| + coalition, where slot is the task's rank among the tasks of the run.
+  // Scratch of the fast ResourceCentric, indexed by coalition id (the subsets of a coalition are
+  // coalitions too); all zero between steps.
   bool scratch_ready_{false};
-  std::vector<int> count_all_;        ///< N[S]: remaining assignments whose coalition contains S,
-                                      ///< rebuilt each step from the per-coalition counts
+  std::vector<int> count_all_;        ///< N[S]: remaining assignments whose coalition contains S
   std::vector<double> sum_all_;       ///< F[S]
-  std::vector<int> count_task_;       ///< N_t[S]
-  std::vector<double> sum_task_;      ///< F_t[S] of the task being processed (one task at a time)
-  std::vector<double> w_;             ///< f = U / |M_jl| of each remaining assignment
-  std::vector<int> count_of_task_;    ///< N_t, remaining assignments of task t
-  std::vector<double> sum_of_task_;   ///< F_t
-  std::vector<int> slot_of_task_;     ///< -1 for tasks absent from the run
+  std::vector<int> count_task_;       ///< N_t[S] of the task being processed (one task at a time)
+  std::vector<double> sum_task_;      ///< F_t[S] of the task being processed
+  std::vector<int> coalition_n_;      ///< remaining assignments of a coalition
   std::vector<double> coalition_w_;   ///< sum of f over the remaining assignments of a coalition
   std::vector<double> coalition_q_;   ///< the all-task inclusion-exclusion term of a coalition
-  std::vector<char> coalition_seen_;
   std::vector<int> coalitions_;       ///< the coalitions of the remaining assignments
+  // The remaining assignments of the step, flat.
+  std::vector<int> coal_;             ///< coalition id
+  std::vector<double> util_;          ///< U
+  std::vector<double> w_;             ///< f = U / |M_jl| of each remaining assignment
 };
 
 }  // namespace iq::alloc
