@@ -1,8 +1,9 @@
 # Fig. 7.12 of Zhang 2012: four robots in a diamond formation, r1 (position 1) leads with GPS;
-# r2 and r3 (positions 2, 3) 1.5 m behind and 0.35 m beside it, r4 (position 4) 3 m behind. The
-# diamond is narrower than the dissertation's so that with a 60 degree fiducial camera every
-# follower sees r1 and r4 sees r1, r2 and r3 (the relaxations need that). The fiducial faults
-# are events of the scenario (config/scenarios/fig7_12.yaml), not of the world.
+# r2 and r3 (positions 2, 3) 1.1 m behind and 0.65 m beside it, r4 (position 4) 1.9 m behind.
+# r2, r3 and r4 have a 140 degree, 640x480 camera (the dissertation's fiducial sensor: 180
+# degrees, 4 m), so that r2 and r3 see r1 and r4 sees r1 between r2 and r3 as well as r2 and r3
+# (the relaxations need that); r1 sees nothing it needs and keeps the 60 degree, 320x240 one. The fiducial faults are events of the scenario
+# (config/scenarios/fig7_12.yaml), not of the world.
 name: fig7_12_diamond
 tag_map: ../tags/default.yaml
 seed: 7
@@ -18,7 +19,7 @@ markers:
      tags: {front: 200, back: 201, left: 202, right: 203}}
 robots:
   - id: r1
-    pose: {x: -8.0, y: 0.0, yaw_deg: 0}
+    pose: {x: -9.0, y: 0.0, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.8, 0.2, 0.2]
@@ -31,38 +32,38 @@ robots:
       gps: {noise: 0.1, rate: 5}
       bumper: {rate: 10}
   - id: r2
-    pose: {x: -9.5, y: 0.35, yaw_deg: 0}
+    pose: {x: -10.1, y: 0.65, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.6, 0.2]
     tags: {front: 4, back: 5, left: 6, right: 7}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 140, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 140}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r3
-    pose: {x: -9.5, y: -0.35, yaw_deg: 0}
+    pose: {x: -10.1, y: -0.65, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.9, 0.8, 0.1]
     tags: {front: 8, back: 9, left: 10, right: 11}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 140, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 140}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r4
-    pose: {x: -11.0, y: 0.0, yaw_deg: 0}
+    pose: {x: -10.9, y: 0.0, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.3, 0.8]
     tags: {front: 12, back: 13, left: 14, right: 15}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 140, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 140}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}

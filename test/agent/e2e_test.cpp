@@ -40,7 +40,7 @@ struct ScenarioRun {
 };
 /// A multicast port of its own for this test process, so that the same test run from another
 /// build tree at the same time does not hear this one (the scenario files' ports are defaults).
-int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 9000) * 5 + k; }
+int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 7000) * 6 + k; }
 std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
 
 ScenarioRun RunScenario(const std::string& scenario, int port) {
@@ -171,6 +171,38 @@ TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
   }
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
   EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(3))), 0) << "a process on the test's LCM port is left";
+}
+
+// Fig. 7.12, second stage: r2's fiducial camera stops (t = 9 s) while its coalition is {r2}. It
+// must relax to {r2, r4} (r4 sends F_R(r1, r4) and F_R(r2, r4), r2's RPS combines them into
+// F_R(r1, r2)) within a few seconds, and keep its place in the diamond behind r1 to the end.
+TEST(EndToEnd, Fig712CameraFaultRelaxesToTheRobotBehind) {
+  const ScenarioRun run = RunScenario("fig7_12_relax_e2e", TestLcmPort(5));
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  ASSERT_EQ(run.report["events"].size(), 1u);
+  const double fault_at = run.report["events"][0]["at_s"];
+  const nlohmann::json* r2 = nullptr;
+  for (const auto& t : run.report["tasks"])
+    if (t["robot"] == "r2") r2 = &t;
+  ASSERT_NE(r2, nullptr);
+  ASSERT_GE((*r2)["coalitions"].size(), 2u) << "no coalition after the fault; see " << run.out << "/logs/r2.log";
+  EXPECT_EQ((*r2)["coalitions"][0]["members"].get<std::set<std::string>>(), (std::set<std::string>{"r2"}));
+  // The first coalition after the fault. The fault is applied when the simulator gets it (1-2 s
+  // after the scripted time); the dissertation relaxed within 3 s.
+  const nlohmann::json* relaxed = nullptr;
+  for (const auto& c : (*r2)["coalitions"])
+    if (!relaxed && c["formed_at_s"].get<double>() > fault_at) relaxed = &c;
+  ASSERT_NE(relaxed, nullptr) << "no coalition after the fault; see " << run.out << "/logs/r2.log";
+  EXPECT_EQ((*relaxed)["members"].get<std::set<std::string>>(), (std::set<std::string>{"r2", "r4"}));
+  EXPECT_LT((*relaxed)["formed_at_s"].get<double>() - fault_at, 7.0);
+  EXPECT_GE((*r2)["relaxations"].get<int>(), 1);
+  // Still in its place at the end: 1.1 m behind r1 and 0.65 m to its left (r1 drives along +x).
+  const auto r1_end = run.report["robots"]["r1"]["end"].get<std::vector<double>>();
+  ASSERT_EQ(r1_end.size(), 2u);
+  EXPECT_GT(r1_end[0] - run.report["robots"]["r1"]["start"][0].get<double>(), 2.0) << "r1 did not drive";
+  EXPECT_LT(Distance(run.report["robots"]["r2"]["end"], r1_end[0] - 1.1, r1_end[1] + 0.65), 0.6);
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(5))), 0) << "a process on the test's LCM port is left";
 }
 
 TEST(EndToEnd, AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid) {

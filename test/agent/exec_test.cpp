@@ -330,5 +330,60 @@ TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
   EXPECT_GE(ex.relaxations(), 1);
 }
 
+// Fig. 7.12's position 4 saw r1 only past r2 and r3 (measure 0.01, below rho2). Until Algorithm 7
+// relaxes (grace_s after the set-up, relax_persist_s below rho2) the robot must not drive on that
+// sighting: doing so turned it away from every teammate, after which no search found anything.
+TEST(Algorithm7, NoMsIsExecutedOnASightingBelowRho2) {
+  RobotCapabilities r = LoadKind("follower");
+  r.id = "r4";
+  EntityCatalog e;
+  NoNetwork net;
+  agent::AgentConfig ac;
+  ac.robot_id = "r4";
+  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  MsTask task;
+  task.task_id = "t4";
+  task.ms_class = "maintain-formation";
+  task.reference = "r1";
+  task.offset = {-2.2, 0.0};
+  ExecutionParams params;
+  IqExecutor ex(ag, r, e, task, params);
+  double quality = 0.8;
+  auto sensing = [&] {
+    Perception p;
+    p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
+    // r1 ahead and to the left: the formation's place is behind-left, a sharp turn.
+    p.sensed.push_back(Sensed("F_R(r1, local)", "fiducial", {1.0, 1.5, 0.0}, quality));
+    return p;
+  };
+  double t = 0.0;
+  ag.UpdateSensed(sensing().sensed, t);
+  ex.Start(t);
+  ExecutionStep s;
+  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) {
+    t += 0.05;
+    const auto p = sensing();
+    ag.UpdateSensed(p.sensed, t);
+    ag.Step(t);
+    s = ex.Step(t, p);
+  }
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  EXPECT_GT(std::abs(s.command.omega) + std::abs(s.command.v), 0.05);  // a good sighting is driven on
+  quality = 0.01;
+  int low_steps = 0;
+  for (int i = 0; i < 20 && ex.relaxations() == 0; ++i) {
+    t += 0.05;
+    const auto p = sensing();
+    ag.UpdateSensed(p.sensed, t);
+    ag.Step(t);
+    s = ex.Step(t, p);
+    if (s.action != Alg7Action::kRelax) continue;
+    ++low_steps;
+    EXPECT_EQ(s.command.v, 0.0) << "t=" << t;
+    EXPECT_EQ(s.command.omega, 0.0) << "t=" << t;
+  }
+  EXPECT_GT(low_steps, 5);
+}
+
 }  // namespace
 }  // namespace iq::exec

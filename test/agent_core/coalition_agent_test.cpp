@@ -245,3 +245,45 @@ TEST(CoalitionAgent, ValueFollowsItsOwnObservationsAsOthersComeAndGo) {
 
 }  // namespace
 }  // namespace iq::agent
+
+namespace iq::agent {
+namespace {
+
+// Constraint relaxation of a coalition of one (Fig. 7.12: r2's fiducial fails while its coalition
+// is {r2}): among this robot alone nothing is waited for; the search widens at once, and the
+// teammate that can supply the information is in the new coalition well before the relaxed
+// search's timeout (5 s) would have widened it.
+TEST(CoalitionAgent, RelaxingACoalitionOfOneWidensAtOnce) {
+  Node r1("s1", true, 7842), r2("s2", true, 7842);
+  ASSERT_EQ(r1.agent.config().relax_timeout_s, 5.0);
+  bool gps = true;
+  auto sense = [&](double now) {
+    std::vector<SensedValue> own{Sees("s2", 2, 0, M_PI)};  // s1 at (3, 0, 0), s2 at (5, 0, pi)
+    if (gps) own.push_back(Gps(3, 0, 0));
+    r1.agent.UpdateSensed(own, now);
+    r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
+  };
+  const double t0 = Now();
+  sense(t0);
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
+    sense(Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  }));
+  ASSERT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"s1"}));  // its own GPS
+  gps = false;  // the sensor fails; Algorithm 7 relaxes
+  sense(Now());
+  const double relaxed = Now();
+  r1.agent.Relax(relaxed);
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 2.5, [&] {
+    sense(Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  })) << "no coalition " << Now() - relaxed << " s after the relaxation";
+  EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"s1", "s2"}));
+  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 3.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace iq::agent

@@ -434,9 +434,11 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
         out.command = Command{};
         break;
       }
-      // Not yet persistent: keep executing (a single missed frame must not stop the robot),
-      // unless a sensor of the coalition has failed.
-      if (leaves_present) out.command = MsCommand(now_s, p, &out.goal_distance);
+      // Not yet persistent: hold still; the MS is not executed on information below rho2 (a
+      // formation robot that drove on a sighting of 0.01 until it relaxed, grace_s plus
+      // relax_persist_s, turned away from every teammate, and then no search could find
+      // anything: it saw nobody and nobody saw it). Missing information gave no command before
+      // either; a missed frame does not come here (the node holds a sighting for 0.4 s).
       break;
     }
     case Alg7Action::kImproveIq: {

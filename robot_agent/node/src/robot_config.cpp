@@ -97,7 +97,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   if (const auto& x = root["execution"]) {
     CheckKeys(x, {"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples",
                   "seed", "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s",
-                  "relax_persist_s", "restart_after_s"},
+                  "relax_persist_s", "restart_after_s", "formation_gain"},
               path, "execution");
     if (x["rho1"]) e.rho1 = Num(x["rho1"], path, "rho1");
     if (x["rho2"]) e.rho2 = Num(x["rho2"], path, "rho2");
@@ -107,6 +107,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     if (x["v_max"]) e.schemas.v_max = Num(x["v_max"], path, "v_max");
     if (x["omega_max"]) e.schemas.omega_max = Num(x["omega_max"], path, "omega_max");
     if (x["avoid_radius"]) e.schemas.avoid_radius = Num(x["avoid_radius"], path, "avoid_radius");
+    if (x["formation_gain"]) e.schemas.formation_gain = Num(x["formation_gain"], path, "formation_gain");
     if (x["goal_tolerance"]) c.goal_tolerance = Num(x["goal_tolerance"], path, "goal_tolerance");
     if (x["uncertainty_samples"]) e.uncertainty_samples = x["uncertainty_samples"].as<int>();
     if (x["seed"]) e.seed = x["seed"].as<uint64_t>();

@@ -211,6 +211,9 @@ struct CoalitionAgent::Impl {
 
   /// Requests the CS leaves of PoS `i` (temporary activation; Distinct Requests).
   void ActivateCs(const Problem& p, size_t i, double now_s, int hops) {
+    // The MS's search among this robot alone asks nobody (an empty target list would ask
+    // everyone).
+    if (hops == 0 && restrict_to.size() == 1) return;
     for (int leaf : p.pos[i].leaves) {
       const SchemaNode& n = p.space.nodes()[leaf];
       if (n.kind != SchemaKind::kCs) continue;
@@ -324,8 +327,14 @@ struct CoalitionAgent::Impl {
     stats.executable_upto3 = static_cast<int64_t>(executable_upto3.size());
     if (state == State::kSearching) {
       // A relaxed search (among the coalition's robots only) that finds nothing in time widens
-      // to every robot, as a re-allocation would.
-      if (!all_feasible && !restrict_to.empty() && now_s - restart_s > config.relax_timeout_s) {
+      // to every robot, as a re-allocation would. Among this robot alone (a coalition of one)
+      // nothing is waited for: once every PoS is checked against its own information and none
+      // is feasible, it widens at once.
+      bool all_checked = true;
+      for (const auto& p : problems) all_checked &= p.next >= p.pos.size();
+      const bool alone = restrict_to.size() == 1;  // restrict_to always holds this robot
+      if (!all_feasible && !restrict_to.empty() &&
+          (now_s - restart_s > config.relax_timeout_s || (alone && all_checked))) {
         Debug("relaxation found nothing; searching among all robots");
         Restart(now_s, {});
         return;
@@ -651,6 +660,7 @@ struct CoalitionAgent::Impl {
     if (m.receiver != config.robot_id) return;
     if (m.kind == SetupMessage::Kind::kRequest) {
       bool ok = true;
+      std::string missing;  // for the log
       std::vector<std::string> keys;
       for (const auto& item : m.items) {
         const std::string key = m.sender + "|" + ToLocal(item, config.robot_id).ToString();
@@ -665,6 +675,7 @@ struct CoalitionAgent::Impl {
         }
         if (!source) {
           ok = false;
+          missing += " " + item.ToString();
           continue;
         }
         if (!provisions.count(key) || !provisions[key].problem.best) {
@@ -678,7 +689,7 @@ struct CoalitionAgent::Impl {
         for (const auto& k : keys) provisions[k].committed = true;
         SetUpUpstream(m, keys, now_s);
       }
-      Debug(std::string(ok ? "accept " : "reject ") + m.sender);
+      Debug(std::string(ok ? "accept " : "reject ") + m.sender + (ok ? "" : ": cannot provide" + missing));
       Send(MakeSetup(ok ? SetupMessage::Kind::kAccept : SetupMessage::Kind::kReject, m.sender, m.setup_id,
                      m.task_id, m.ms_name, now_s));
     } else if (m.kind == SetupMessage::Kind::kRelease) {
