@@ -3,9 +3,9 @@
 # navigates by itself; r2 and r3 have no localisation and must form coalitions (r1's F_R(goal, r1)
 # over LCM with their own fiducial sighting F_R(r1, local), or a localised teammate's F_G with the
 # sighting of it). What is measured: the coalition each follower sets up (report.json), and where
-# each robot stops. The goal is one point for all three, as in the dissertation; the followers
-# cannot stop within the 0.4 m goal tolerance of a point occupied by r1
-# (see docs/results/execution/fig7_11_7_13.md).
+# each robot stops. The team shares one goal F_G(goal) = (3, 0), as in the dissertation; each
+# follower's destination is its place in the line there (goal_offset, map axes; r1 goes to the
+# goal point itself), see docs/results/execution/fig7_11_7_13.md.
 name: fig7_11_c
 world: ../worlds/fig7_11_c.yaml
 lcm_port: 7817
@@ -17,7 +17,7 @@ robots:
     task: {id: t_r1, ms_class: goto-global, goal: [3.0, 0.0]}
   - id: r2
     config: ../robots/follower.yaml
-    task: {id: t_r2, ms_class: goto-global, goal: [3.0, 0.0]}
+    task: {id: t_r2, ms_class: goto-global, goal: [3.0, 0.0], goal_offset: [-1.2, 0.0]}
   - id: r3
     config: ../robots/follower.yaml
-    task: {id: t_r3, ms_class: goto-global, goal: [3.0, 0.0]}
+    task: {id: t_r3, ms_class: goto-global, goal: [3.0, 0.0], goal_offset: [-2.4, 0.0]}

@@ -6,6 +6,9 @@
 # fall in behind it. Expected (dissertation): r3's measure of F_R(r1, local) deteriorates (r2 and
 # the obstacles near its line of sight), it breaks the coalition with r1 and sets up one with r2
 # (line formation), and the robots reach the goal.
+# The followers' cameras are 640x480 pinholes with a 120 degree field of view (robot config
+# follower_wide_713.yaml; the dissertation's fiducial sensor covers 180 degrees), the same 5.3
+# pixels per degree as the 320x240 / 60 degree camera of r1.
 name: fig7_13_corridor
 tag_map: ../tags/default.yaml
 seed: 7
@@ -41,8 +44,8 @@ robots:
     tags: {front: 4, back: 5, left: 6, right: 7}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 120, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 120}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r3
@@ -53,7 +56,7 @@ robots:
     tags: {front: 8, back: 9, left: 10, right: 11}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 120, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 120}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}

@@ -330,5 +330,84 @@ TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
   EXPECT_GE(ex.relaxations(), 1);
 }
 
+TEST(Algorithm7, LowByEnvironmentOnlyForAnOccludedSightingInsideTheView) {
+  SensorModel m;
+  m.max_range = 4.0;
+  m.max_angle = M_PI / 6;  // a 60 degree camera
+  ConstraintQuality q;
+  q.local_sensor = true;
+  q.quality = 0.02;                               // below rho2
+  q.target_local = Eigen::Vector2d(2.0, 0.0);     // i(F) = 0.5: the environment made it low
+  EXPECT_TRUE(LowByEnvironment(q, m, 0.05));
+  q.target_local = Eigen::Vector2d(2.0, 1.1);     // 28.8 of 30 degrees off-axis: i(F) < 0.05
+  EXPECT_FALSE(LowByEnvironment(q, m, 0.05));      // on the edge of the view, not the environment
+  q.target_local = Eigen::Vector2d(2.0, 0.0);
+  q.quality = 0.2;                                 // not below rho2
+  EXPECT_FALSE(LowByEnvironment(q, m, 0.05));
+  q.quality = 0.02;
+  q.local_sensor = false;                          // through the coalition: not a sighting here
+  EXPECT_FALSE(LowByEnvironment(q, m, 0.05));
+  q.local_sensor = true;
+  q.target_local.reset();                          // nothing seen
+  EXPECT_FALSE(LowByEnvironment(q, m, 0.05));
+}
+
+TEST(Algorithm7, GoalOffsetIsThisRobotsPlaceAtTheCommonGoal) {
+  RobotCapabilities r = LoadKind("leader");
+  r.id = "r1";
+  EntityCatalog e;
+  NoNetwork net;
+  agent::AgentConfig ac;
+  ac.robot_id = "r1";
+  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  MsTask task;
+  task.task_id = "t1";
+  task.ms_class = "goto-global";
+  task.goal = {5.0, 0.0};
+  task.goal_offset = {-2.0, 1.0};  // its place: 2 m behind and 1 m left of the goal (map axes)
+  task.tolerance = 0.4;
+  ExecutionParams params;
+  IqExecutor ex(ag, r, e, task, params);
+  double t = 0.0;
+  Pose2 pose{0.0, 0.0, 0.5};
+  auto sensing = [&] {
+    Perception p;
+    p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
+    p.sensed.push_back(Sensed("F_G(local)", "gps", {pose.x, pose.y, pose.theta}));
+    return p;
+  };
+  ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {5.0, 0.0, 0.0});
+  ag.UpdateSensed(sensing().sensed, t);
+  ex.Start(t);
+  ExecutionStep s;
+  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) {
+    t += 0.05;
+    const auto p = sensing();
+    ag.UpdateSensed(p.sensed, t);
+    ag.Step(t);
+    s = ex.Step(t, p);
+  }
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  EXPECT_NEAR(s.goal_distance, std::hypot(3.0, 1.0), 1e-6);  // to (3, 1), not to the goal
+  // Standing on the goal point itself is not this robot's place.
+  pose = Pose2{5.0, 0.0, 0.0};
+  t += 0.05;
+  auto p = sensing();
+  ag.UpdateSensed(p.sensed, t);
+  ag.Step(t);
+  s = ex.Step(t, p);
+  EXPECT_NEAR(s.goal_distance, std::hypot(2.0, 1.0), 1e-6);
+  EXPECT_FALSE(ex.done());
+  // Within the tolerance of its place, the task is done.
+  pose = Pose2{3.2, 0.9, 0.0};
+  t += 0.05;
+  p = sensing();
+  ag.UpdateSensed(p.sensed, t);
+  ag.Step(t);
+  s = ex.Step(t, p);
+  EXPECT_TRUE(ex.done());
+  EXPECT_EQ(s.action, Alg7Action::kDone);
+}
+
 }  // namespace
 }  // namespace iq::exec

@@ -85,6 +85,11 @@ Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double 
   return d;
 }
 
+bool LowByEnvironment(const ConstraintQuality& q, const SensorModel& fiducial, double rho2) {
+  return q.local_sensor && !q.derived && q.target_local && q.quality < rho2 &&
+         SensorQuality(fiducial, ToPolar(*q.target_local)) >= rho2;
+}
+
 std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
                                                  const Eigen::Vector2d& target,
                                                  double target_radius,
@@ -163,10 +168,13 @@ std::optional<std::pair<Eigen::Vector2d, double>> IqExecutor::GoalThroughLeaves(
     const Perception& p) const {
   const auto& c = agent_.coalition();
   if (!c) return std::nullopt;
+  // This robot's destination in the map: its place at the goal (goal + offset, map axes).
+  const Eigen::Vector2d destination = task_.goal + task_.goal_offset;
+  const Pose2 place{task_.goal_offset.x(), task_.goal_offset.y(), 0.0};
   // This robot's own localisation, when the coalition uses it.
   for (const auto& v : p.sensed) {
     if (v.info == Instance("F_G", {kLocal}) && v.payload.size() >= 3) {
-      return std::make_pair(ToFrame(Pose2{v.payload[0], v.payload[1], v.payload[2]}, task_.goal),
+      return std::make_pair(ToFrame(Pose2{v.payload[0], v.payload[1], v.payload[2]}, destination),
                             v.quality);
     }
   }
@@ -187,7 +195,7 @@ std::optional<std::pair<Eigen::Vector2d, double>> IqExecutor::GoalThroughLeaves(
     const Pose2 x_map{g->payload[0], g->payload[1], g->payload[2]};
     const Pose2 self = ComposePose(x_map, InversePose(Pose2{seen->payload[0], seen->payload[1],
                                                             seen->payload[2]}));
-    return std::make_pair(ToFrame(self, task_.goal), g->quality * seen->quality);
+    return std::make_pair(ToFrame(self, destination), g->quality * seen->quality);
   }
   // The goal relative to a member X, F_R(goal, X) (X localises and knows the goal, e.g. a GPS
   // robot with a goto task of its own), and this robot's sighting F_R(X, local): F_R(goal, local)
@@ -207,13 +215,16 @@ std::optional<std::pair<Eigen::Vector2d, double>> IqExecutor::GoalThroughLeaves(
     if (!g || !seen) continue;
     const Pose2 x_local{seen->payload[0], seen->payload[1], seen->payload[2]};
     const Pose2 goal_in_x{g->payload[0], g->payload[1], g->payload.size() >= 3 ? g->payload[2] : 0.0};
-    const Pose2 goal_local = ComposePose(x_local, goal_in_x);
+    // goal_in_x carries the map's axes (F_G(goal) has heading 0), so the place is offset in them.
+    const Pose2 goal_local = ComposePose(ComposePose(x_local, goal_in_x), place);
     return std::make_pair(Eigen::Vector2d(goal_local.x, goal_local.y), g->quality * seen->quality);
   }
   // A sighting of the goal itself.
   for (const auto& v : p.sensed) {
     if (v.info == Instance("F_R", {"goal", kLocal}) && v.payload.size() >= 2) {
-      return std::make_pair(Eigen::Vector2d(v.payload[0], v.payload[1]), v.quality);
+      const Pose2 marker{v.payload[0], v.payload[1], v.payload.size() >= 3 ? v.payload[2] : 0.0};
+      const Pose2 at = ComposePose(marker, place);  // the place in the marker's own axes
+      return std::make_pair(Eigen::Vector2d(at.x, at.y), v.quality);
     }
   }
   return std::nullopt;
@@ -435,8 +446,14 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
         break;
       }
       // Not yet persistent: keep executing (a single missed frame must not stop the robot),
-      // unless a sensor of the coalition has failed.
-      if (leaves_present) out.command = MsCommand(now_s, p, &out.goal_distance);
+      // unless a sensor of the coalition has failed, or the measure is a sighting made very low
+      // by the environment: that one excludes its robot when the relaxation comes
+      // (AlternativesTo), so the robot holds its pose until then. Driving on meanwhile (goto +
+      // avoid-obstacle next to the occluder) can turn it until the robots of the alternatives
+      // are out of view (Fig. 7.13: the search after the relaxation then finds nobody).
+      if (leaves_present && !LowByEnvironment(out.qualities[d.constraint], params_.fiducial, params_.rho2)) {
+        out.command = MsCommand(now_s, p, &out.goal_distance);
+      }
       break;
     }
     case Alg7Action::kImproveIq: {

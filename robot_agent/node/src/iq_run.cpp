@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
         if (!decide_after.empty()) e.extra.insert(e.extra.end(), {"--decide-after", decide_after});
       }
       if (const auto& t = r["task"]) {
-        iq::CheckKeys(t, {"id", "ms_class", "goal", "goal_entity", "reference", "offset"}, scenario_path, "task");
+        iq::CheckKeys(t, {"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset"}, scenario_path, "task");
         if (!t["id"] || !t["ms_class"]) throw iq::ConfigError(iq::Where(t, scenario_path) + ": a task needs id and ms_class");
         const auto tid = t["id"].as<std::string>();
         if (!task_ids.insert(tid).second) throw iq::ConfigError(iq::Where(t["id"], scenario_path) + ": task id used twice");
@@ -250,6 +250,14 @@ int main(int argc, char** argv) {
         if (t["goal"]) {
           if (!t["goal"].IsSequence() || t["goal"].size() != 2) throw iq::ConfigError(iq::Where(t["goal"], scenario_path) + ": goal must be [x, y]");
           e.extra.insert(e.extra.end(), {"--goal", Num(t["goal"][0].as<double>()), Num(t["goal"][1].as<double>())});
+        }
+        if (t["goal_offset"]) {
+          if (!t["goal_offset"].IsSequence() || t["goal_offset"].size() != 2)
+            throw iq::ConfigError(iq::Where(t["goal_offset"], scenario_path) + ": goal_offset must be [x, y]");
+          if (!t["goal"])
+            throw iq::ConfigError(iq::Where(t["goal_offset"], scenario_path) + ": goal_offset needs a goal");
+          e.extra.insert(e.extra.end(), {"--goal-offset", Num(t["goal_offset"][0].as<double>()),
+                                         Num(t["goal_offset"][1].as<double>())});
         }
         if (t["goal_entity"]) e.extra.insert(e.extra.end(), {"--goal-entity", t["goal_entity"].as<std::string>()});
         if (t["reference"]) e.extra.insert(e.extra.end(), {"--reference", t["reference"].as<std::string>()});

@@ -96,6 +96,7 @@ struct Options {
   std::string task_id;
   std::string ms_class;
   std::vector<double> goal;
+  std::vector<double> goal_offset;
   std::string goal_entity{"goal"};
   std::string reference;
   std::vector<double> offset;
@@ -121,6 +122,9 @@ int main(int argc, char** argv) {
   app.add_option("--task-id", o.task_id, "task id of the assigned MS class");
   app.add_option("--ms-class", o.ms_class, "assigned MS class: goto-global, goto-relative, maintain-formation");
   app.add_option("--goal", o.goal, "goal x y in map (goto-*)")->expected(2);
+  app.add_option("--goal-offset", o.goal_offset,
+                 "goto-*: this robot's place at the goal, x y relative to it in map axes (a team sent to one goal)")
+      ->expected(2);
   app.add_option("--goal-entity", o.goal_entity, "the marker entity that stands for 'goal'")->capture_default_str();
   app.add_option("--reference", o.reference, "reference robot (maintain-formation)");
   app.add_option("--offset", o.offset, "place x y in the reference's frame (maintain-formation)")->expected(2);
@@ -173,6 +177,7 @@ int main(int argc, char** argv) {
     t.task_id = o.task_id.empty() ? self + "_task" : o.task_id;
     t.ms_class = o.ms_class;
     if (o.goal.size() == 2) t.goal = Eigen::Vector2d(o.goal[0], o.goal[1]);
+    if (o.goal_offset.size() == 2) t.goal_offset = Eigen::Vector2d(o.goal_offset[0], o.goal_offset[1]);
     t.goal_entity = o.goal_entity;
     t.reference = o.reference;
     if (o.offset.size() == 2) t.offset = Eigen::Vector2d(o.offset[0], o.offset[1]);
@@ -185,6 +190,10 @@ int main(int argc, char** argv) {
     }
     if (t.ms_class == "maintain-formation" && (t.reference.empty() || o.offset.size() != 2)) {
       std::cerr << "robot_agent: maintain-formation needs --reference and --offset\n";
+      return 2;
+    }
+    if (t.ms_class == "maintain-formation" && o.goal_offset.size() == 2) {
+      std::cerr << "robot_agent: --goal-offset is for goto-* (maintain-formation has --offset)\n";
       return 2;
     }
     if (t.ms_class != "maintain-formation" && o.goal.size() != 2) {

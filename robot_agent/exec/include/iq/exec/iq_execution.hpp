@@ -35,6 +35,11 @@ struct MsTask {
   std::string task_id;
   std::string ms_class;
   Eigen::Vector2d goal{Eigen::Vector2d::Zero()};  ///< goto-*: F_G(goal), map frame
+  /// goto-*: this robot's place at the goal, relative to it in the goal's frame (the map's axes
+  /// for the a-priori F_G(goal); a sighted goal marker's own axes). A team sent to one goal
+  /// (Fig. 7.11, 7.13) shares F_G(goal), and each member's destination is its formation place
+  /// there, goal + goal_offset; zero for a robot that goes to the goal point itself.
+  Eigen::Vector2d goal_offset{Eigen::Vector2d::Zero()};
   std::string goal_entity{"goal"};                ///< the marker entity standing for `goal`
   std::string reference;                          ///< maintain-formation: reference robot id
   Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< maintain-formation: place in reference frame
@@ -107,6 +112,12 @@ struct Alg7Decision {
   int constraint{-1};  ///< the constraint with the lowest measure, -1 if none
 };
 Alg7Decision DecideAlg7(const std::vector<ConstraintQuality>& qualities, double rho1, double rho2);
+
+/// Whether `q` is a sighting by the robot's own sensor whose measure is below rho2 because of the
+/// environment (w(F | P_Env), an occluder near the line of sight) while the sensor model alone,
+/// i(F) of `fiducial` at that range and bearing, is at least rho2 (the rule by which Alg. 7
+/// excludes a robot from the alternatives): false for a robot on the edge of the view or range.
+bool LowByEnvironment(const ConstraintQuality& q, const SensorModel& fiducial, double rho2);
 
 /// Environment samples prepared for the IQ measure of F_R(target, local) (Sec. 4.1.2): the
 /// uncertainty samples of each, and its likelihood eta_z of being the target. The target is a
