@@ -16,8 +16,8 @@ robots:
     start_yaw_deg: 0
     task: {id: t_r1, ms_class: goto-global, goal: [3.0, 0.0]}
   - id: r2
-    config: ../robots/follower.yaml
+    config: ../robots/follower_wide_713.yaml
     task: {id: t_r2, ms_class: goto-global, goal: [3.0, 0.0], goal_offset: [-1.2, 0.0]}
   - id: r3
-    config: ../robots/follower.yaml
+    config: ../robots/follower_wide_713.yaml
     task: {id: t_r3, ms_class: goto-global, goal: [3.0, 0.0], goal_offset: [-2.4, 0.0]}

@@ -1,16 +1,19 @@
-# Fig. 7.11 of Zhang 2012: three robots navigate to the same goal; only the front robot r1 (blue)
-# localises (GPS). The two robots without localisation, r2 (green) and r3 (yellow), start behind
-# it (to the left, -x). Our fiducial camera covers 60 degrees (the dissertation's 180), so r3
-# starts behind r2 and turned 14 degrees left, where its camera sees both r1 (6 degrees right of
-# its axis, 2.8 m) and r2 (18 degrees left, 1.6 m); r2 sees r1 (18 degrees right, 1.5 m) and not
-# r3. The followers are staggered rather than side by side: side by side, each robot's laser
-# avoid-obstacle schema pushes it away from the other and out of view of r1.
-# Scenario 2, Fig. 7.11(b)/(e): as scenario 1 plus an obstacle (a box 0.6 m x 0.1 m) along r3's
-# line of sight to r1, 1.2-1.8 m from r3's camera, its near face 0.10 m to the right of the line:
+# Fig. 7.11 of Zhang 2012: three robots navigate to the same goal (3, 0); only the front robot r1
+# (blue) localises (GPS). The two robots without localisation, r2 (green) and r3 (yellow), start
+# behind it (to the left, -x). r1 starts 0.9 m to the right (-y) of the followers' way to the goal,
+# so that an obstacle can lie on r3's line of sight to r1 without lying on r3's way (in the
+# earlier layout with r1 at (-2, 0) it did both, and going round it the obstacle came within the
+# risk radius of r3's line of sight to r2 too). r3 at (-4.8, -0.4) facing +x sees r1 (2.6 m, 11
+# degrees right) and r2 (1.6 m, 30 degrees left); r2 at (-3.4, 0.4), turned 15 degrees right,
+# sees r1 (1.9 m, 28 degrees right of its axis).
+# Scenario 2, Fig. 7.11(b)/(e): an obstacle (a box 0.6 m x 0.1 m) along r3's line of sight to
+# r1, 1.2-1.8 m from r3's camera, its near face 0.10 m to the right of the line:
 # it does not hide r1's tag from r3's camera, but it lies inside the line-of-sight risk radius
 # (0.3 m), so the IQ measure of F_R(r1, local) at r3 is low. Expected (dissertation): r3 ignores
 # the coalition with r1 (measure below rho2) and sets up one with r2 once r2 is localised through
 # r1 (line formation).
+# The followers' cameras are 640x480 pinholes with a 120 degree field of view (robot config
+# follower_wide_713.yaml), the same 5.3 pixels per degree as r1's 320x240 / 60 degree camera.
 name: fig7_11_b
 tag_map: ../tags/default.yaml
 seed: 7
@@ -22,10 +25,10 @@ walls:
   - {name: wall_w, from: [-7.5, -2.5], to: [-7.5, 2.5]}
   - {name: wall_e, from: [7.5, -2.5], to: [7.5, 2.5]}
 obstacles:
-  - {name: blocker, shape: box, size: [0.6, 0.1, 0.5], pose: {x: -3.10, y: -0.30, yaw_deg: 7.7}}
+  - {name: blocker, shape: box, size: [0.6, 0.1, 0.5], pose: {x: -3.155, y: -0.831, yaw_deg: -10.9}}
 robots:
   - id: r1
-    pose: {x: -2.00, y: 0.00, yaw_deg: 0}
+    pose: {x: -2.00, y: -0.90, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.3, 0.8]
@@ -38,26 +41,26 @@ robots:
       gps: {noise: 0.1, rate: 5}
       bumper: {rate: 10}
   - id: r2
-    pose: {x: -3.40, y: 0.40, yaw_deg: 0}
+    pose: {x: -3.40, y: 0.40, yaw_deg: -15}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.6, 0.2]
     tags: {front: 4, back: 5, left: 6, right: 7}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 120, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 120}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
   - id: r3
-    pose: {x: -4.80, y: -0.40, yaw_deg: 14}
+    pose: {x: -4.80, y: -0.40, yaw_deg: 0}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.9, 0.8, 0.1]
     tags: {front: 8, back: 9, left: 10, right: 11}
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors:
-      camera: {width: 320, height: 240, hfov_deg: 60, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
-               fiducial_range: 4.0, fiducial_fov_deg: 60}
+      camera: {width: 640, height: 480, hfov_deg: 120, rate: 10, mount: {x: 0.2, z: 0.3}, noise: 2.0,
+               fiducial_range: 4.0, fiducial_fov_deg: 120}
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       bumper: {rate: 10}
