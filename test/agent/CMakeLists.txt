@@ -44,4 +44,8 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_key.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_unknown_key PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_scenario_unknown_key.yaml:5: unknown key 'robts'.*exit=2")
+  add_test(NAME scenario_check_rejects_bad_goal_offset
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_offset.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_bad_goal_offset PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_goal_offset.yaml:9: goal_offset must be \\[x, y\\].*exit=2")
 endif()
