@@ -35,6 +35,11 @@ struct MsTask {
   std::string task_id;
   std::string ms_class;
   Eigen::Vector2d goal{Eigen::Vector2d::Zero()};  ///< goto-*: F_G(goal), map frame
+  /// goto-*: this robot's place at the goal, relative to it in the goal's frame (the map's axes
+  /// for the a-priori F_G(goal); a sighted goal marker's own axes). A team sent to one goal
+  /// (Fig. 7.11, 7.13) shares F_G(goal), and each member's destination is its formation place
+  /// there, goal + goal_offset; zero for a robot that goes to the goal point itself.
+  Eigen::Vector2d goal_offset{Eigen::Vector2d::Zero()};
   std::string goal_entity{"goal"};                ///< the marker entity standing for `goal`
   std::string reference;                          ///< maintain-formation: reference robot id
   Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< maintain-formation: place in reference frame
