@@ -385,7 +385,6 @@ TEST(Algorithm7, NoMsIsExecutedOnASightingBelowRho2) {
   EXPECT_GT(low_steps, 5);
 }
 
-}  // namespace
 TEST(Algorithm7, GoalOffsetIsThisRobotsPlaceAtTheCommonGoal) {
   RobotCapabilities r = LoadKind("leader");
   r.id = "r1";
