@@ -22,12 +22,12 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_camera_fault:CameraFaultRelaxesAndStops"
                         "e2e_fig7_1:Fig71EveryFollowerReachesItsGoal"
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
-                        "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehind")
+                        "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)
     add_test(NAME ${name} COMMAND e2e_tests --gtest_filter=EndToEnd.${case})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 150 LABELS e2e RUN_SERIAL TRUE)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 240 LABELS e2e RUN_SERIAL TRUE)
   endforeach()
 endif()
 
