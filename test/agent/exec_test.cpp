@@ -3,6 +3,8 @@
 // configured MS classes, marker geometry, GPS/odometry registration, and Algorithm 7 driving a
 // real CoalitionAgent of a single robot.
 #include <gtest/gtest.h>
+
+#include <memory>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -283,14 +285,26 @@ agent::SensedValue Sensed(const std::string& info, const std::string& sensor,
   return agent::SensedValue{ParseInstance(info), sensor, std::move(payload), q};
 }
 
-TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
-  RobotCapabilities r = LoadKind("leader");
-  r.id = "r1";
+/// One robot's agent and what it needs, without a network: the robot of `kind` (leader or
+/// follower) with id `id`.
+struct OfflineRobot {
+  OfflineRobot(const std::string& kind, const std::string& id) : r(LoadKind(kind)) {
+    r.id = id;
+    ac.robot_id = id;
+    agent = std::make_unique<agent::CoalitionAgent>(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  }
+  RobotCapabilities r;
   EntityCatalog e;
   NoNetwork net;
   agent::AgentConfig ac;
-  ac.robot_id = "r1";
-  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  std::unique_ptr<agent::CoalitionAgent> agent;
+};
+
+TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
+  OfflineRobot robot("leader", "r1");
+  const RobotCapabilities& r = robot.r;
+  const EntityCatalog& e = robot.e;
+  agent::CoalitionAgent& ag = *robot.agent;
   MsTask task;
   task.task_id = "t1";
   task.ms_class = "goto-global";
@@ -334,13 +348,10 @@ TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
 // relaxes (grace_s after the set-up, relax_persist_s below rho2) the robot must not drive on that
 // sighting: doing so turned it away from every teammate, after which no search found anything.
 TEST(Algorithm7, NoMsIsExecutedOnASightingBelowRho2) {
-  RobotCapabilities r = LoadKind("follower");
-  r.id = "r4";
-  EntityCatalog e;
-  NoNetwork net;
-  agent::AgentConfig ac;
-  ac.robot_id = "r4";
-  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  OfflineRobot robot("follower", "r4");
+  const RobotCapabilities& r = robot.r;
+  const EntityCatalog& e = robot.e;
+  agent::CoalitionAgent& ag = *robot.agent;
   MsTask task;
   task.task_id = "t4";
   task.ms_class = "maintain-formation";
@@ -386,13 +397,10 @@ TEST(Algorithm7, NoMsIsExecutedOnASightingBelowRho2) {
 }
 
 TEST(Algorithm7, GoalOffsetIsThisRobotsPlaceAtTheCommonGoal) {
-  RobotCapabilities r = LoadKind("leader");
-  r.id = "r1";
-  EntityCatalog e;
-  NoNetwork net;
-  agent::AgentConfig ac;
-  ac.robot_id = "r1";
-  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  OfflineRobot robot("leader", "r1");
+  const RobotCapabilities& r = robot.r;
+  const EntityCatalog& e = robot.e;
+  agent::CoalitionAgent& ag = *robot.agent;
   MsTask task;
   task.task_id = "t1";
   task.ms_class = "goto-global";

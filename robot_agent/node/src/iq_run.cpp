@@ -265,7 +265,16 @@ int main(int argc, char** argv) {
           if (!t["offset"].IsSequence() || t["offset"].size() != 2) throw iq::ConfigError(iq::Where(t["offset"], scenario_path) + ": offset must be [x, y]");
           e.extra.insert(e.extra.end(), {"--offset", Num(t["offset"][0].as<double>()), Num(t["offset"][1].as<double>())});
         }
-        expected.push_back({{"task_id", tid}, {"robot", e.id}, {"ms_class", t["ms_class"].as<std::string>()}});
+        nlohmann::json task{{"task_id", tid}, {"robot", e.id}, {"ms_class", t["ms_class"].as<std::string>()}};
+        if (t["goal"]) {  // where the robot is to stop: the goal plus its place there, map frame
+          double gx = t["goal"][0].as<double>(), gy = t["goal"][1].as<double>();
+          if (t["goal_offset"]) {
+            gx += t["goal_offset"][0].as<double>();
+            gy += t["goal_offset"][1].as<double>();
+          }
+          task["goal"] = {gx, gy};
+        }
+        expected.push_back(task);
       }
       robots.push_back(e);
     }

@@ -126,6 +126,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       t["task_id"] = e["task_id"];
       t["robot"] = e["robot"];
       if (!t.contains("ms_class")) t["ms_class"] = e["ms_class"];
+      if (e.contains("goal")) t["goal"] = e["goal"];
     }
   }
   for (auto& [id, t] : tasks) {
@@ -172,6 +173,9 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     for (const auto& s : v) grow(s.x, s.y);
   for (const auto& [n, p] : statics)
     if (kind_of[n] != "wall") grow(p.first, p.second);
+  for (const auto& [id, t] : tasks)
+    if (t.contains("goal") && t["goal"].is_array() && t["goal"].size() == 2)
+      grow(t["goal"][0].get<double>(), t["goal"][1].get<double>());
   if (x0 > x1) {
     x0 = -1;
     x1 = 1;
@@ -208,6 +212,16 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     cv::circle(img, pts.back(), 6, colour[r], cv::FILLED, cv::LINE_AA);
     cv::putText(img, r, pts.front() + cv::Point(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5, colour[r], 2);
   }
+  // Each task's goal (goal + the robot's place there, from the scenario): a cross in the colour
+  // of the robot that has the task.
+  for (const auto& [id, t] : tasks) {
+    if (!t.contains("goal") || !t["goal"].is_array() || t["goal"].size() != 2) continue;
+    const std::string robot = t.value("robot", "");
+    const cv::Scalar c = colour.count(robot) ? colour[robot] : cv::Scalar(0, 0, 0);
+    const cv::Point g = px(t["goal"][0].get<double>(), t["goal"][1].get<double>());
+    cv::drawMarker(img, g, c, cv::MARKER_TILTED_CROSS, 16, 2, cv::LINE_AA);
+    cv::putText(img, "goal of " + robot, g + cv::Point(9, 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, c, 1);
+  }
   // Coalitions: members joined to the robot running the MS at the moment it was formed.
   auto at = [&](const std::string& r, double t) -> std::optional<Sample> {
     const auto it = traj.find(r);
@@ -236,7 +250,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
     }
   }
-  cv::putText(img, "trajectories (ground truth from the log); ellipses: coalitions when formed; filled dot: end",
+  cv::putText(img, "trajectories (ground truth from the log); ellipses: coalitions when formed; filled dot: end; x: a task's goal",
               {10, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
   cv::imwrite(out_dir + "/trajectories.png", img);
 
