@@ -285,6 +285,24 @@ agent::SensedValue Sensed(const std::string& info, const std::string& sensor,
   return agent::SensedValue{ParseInstance(info), sensor, std::move(payload), q};
 }
 
+/// One 20 Hz control step: the agent gets the perception `p`, reasons, and the executor steps.
+ExecutionStep Tick(agent::CoalitionAgent& ag, IqExecutor& ex, double& t, const Perception& p) {
+  t += 0.05;
+  ag.UpdateSensed(p.sensed, t);
+  ag.Step(t);
+  return ex.Step(t, p);
+}
+
+/// Starts `ex` at t and steps it on `sensing()` until it executes its MS (at most 2 s).
+template <typename Sensing>
+ExecutionStep StartUntilExecuting(agent::CoalitionAgent& ag, IqExecutor& ex, double& t, Sensing sensing) {
+  ag.UpdateSensed(sensing().sensed, t);
+  ex.Start(t);
+  ExecutionStep s;
+  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) s = Tick(ag, ex, t, sensing());
+  return s;
+}
+
 /// One robot's agent and what it needs, without a network: the robot of `kind` (leader or
 /// follower) with id `id`.
 struct OfflineRobot {
@@ -319,27 +337,14 @@ TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
     return p;
   };
   ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {5.0, 0.0, 0.0});
-  ag.UpdateSensed(sensing(true).sensed, t);
-  ex.Start(t);
-  ExecutionStep s;
-  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) {
-    t += 0.05;
-    const auto p = sensing(true);
-    ag.UpdateSensed(p.sensed, t);
-    ag.Step(t);
-    s = ex.Step(t, p);
-  }
+  ExecutionStep s = StartUntilExecuting(ag, ex, t, [&] { return sensing(true); });
   ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
   EXPECT_GT(s.command.v, 0.0);
   EXPECT_NEAR(s.goal_distance, 5.0, 1e-6);
   EXPECT_EQ(ex.relaxations(), 0);
   // The GPS stops: the information disappears, Algorithm 7 relaxes.
   for (int i = 0; i < 80 && ex.relaxations() == 0; ++i) {
-    t += 0.05;
-    const auto p = sensing(false);
-    ag.UpdateSensed(p.sensed, t);
-    ag.Step(t);
-    s = ex.Step(t, p);
+    s = Tick(ag, ex, t, sensing(false));
   }
   EXPECT_GE(ex.relaxations(), 1);
 }
@@ -368,26 +373,13 @@ TEST(Algorithm7, NoMsIsExecutedOnASightingBelowRho2) {
     return p;
   };
   double t = 0.0;
-  ag.UpdateSensed(sensing().sensed, t);
-  ex.Start(t);
-  ExecutionStep s;
-  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) {
-    t += 0.05;
-    const auto p = sensing();
-    ag.UpdateSensed(p.sensed, t);
-    ag.Step(t);
-    s = ex.Step(t, p);
-  }
+  ExecutionStep s = StartUntilExecuting(ag, ex, t, sensing);
   ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
   EXPECT_GT(std::abs(s.command.omega) + std::abs(s.command.v), 0.05);  // a good sighting is driven on
   quality = 0.01;
   int low_steps = 0;
   for (int i = 0; i < 20 && ex.relaxations() == 0; ++i) {
-    t += 0.05;
-    const auto p = sensing();
-    ag.UpdateSensed(p.sensed, t);
-    ag.Step(t);
-    s = ex.Step(t, p);
+    s = Tick(ag, ex, t, sensing());
     if (s.action != Alg7Action::kRelax) continue;
     ++low_steps;
     EXPECT_EQ(s.command.v, 0.0) << "t=" << t;
@@ -418,34 +410,17 @@ TEST(Algorithm7, GoalOffsetIsThisRobotsPlaceAtTheCommonGoal) {
     return p;
   };
   ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {5.0, 0.0, 0.0});
-  ag.UpdateSensed(sensing().sensed, t);
-  ex.Start(t);
-  ExecutionStep s;
-  for (int i = 0; i < 40 && s.action != Alg7Action::kExecuteMs; ++i) {
-    t += 0.05;
-    const auto p = sensing();
-    ag.UpdateSensed(p.sensed, t);
-    ag.Step(t);
-    s = ex.Step(t, p);
-  }
+  ExecutionStep s = StartUntilExecuting(ag, ex, t, sensing);
   ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
   EXPECT_NEAR(s.goal_distance, std::hypot(3.0, 1.0), 1e-6);  // to (3, 1), not to the goal
   // Standing on the goal point itself is not this robot's place.
   pose = Pose2{5.0, 0.0, 0.0};
-  t += 0.05;
-  auto p = sensing();
-  ag.UpdateSensed(p.sensed, t);
-  ag.Step(t);
-  s = ex.Step(t, p);
+  s = Tick(ag, ex, t, sensing());
   EXPECT_NEAR(s.goal_distance, std::hypot(2.0, 1.0), 1e-6);
   EXPECT_FALSE(ex.done());
   // Within the tolerance of its place, the task is done.
   pose = Pose2{3.2, 0.9, 0.0};
-  t += 0.05;
-  p = sensing();
-  ag.UpdateSensed(p.sensed, t);
-  ag.Step(t);
-  s = ex.Step(t, p);
+  s = Tick(ag, ex, t, sensing());
   EXPECT_TRUE(ex.done());
   EXPECT_EQ(s.action, Alg7Action::kDone);
 }
