@@ -440,12 +440,13 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
         out.command = Command{};
         break;
       }
-      // Not yet persistent: hold still; the MS is not executed on information below rho2 (a
-      // formation robot that drove on a sighting of 0.01 until it relaxed, grace_s plus
-      // relax_persist_s, turned away from every teammate, and then no search could find
-      // anything: it saw nobody and nobody saw it; Fig. 7.12's position 4, and Fig. 7.13's r3,
-      // whose goto + avoid-obstacle beside the occluder turned it away from both robots). Missing information gave no command before
-      // either; a missed frame does not come here (the node holds a sighting for 0.4 s).
+      // Not yet persistent: hold still; the MS is not executed on information below rho2. A
+      // robot that drove on such a sighting until it relaxed (grace_s plus relax_persist_s)
+      // turned away from every teammate, and then no search found anything: it saw nobody and
+      // nobody saw it (Fig. 7.12's position 4 on a sighting of 0.01; Fig. 7.13's r3, whose
+      // goto + avoid-obstacle beside the occluder turned it away from both robots). Missing
+      // information gave no command before either; a missed frame does not come here (the node
+      // holds a sighting for 0.4 s).
       break;
     }
     case Alg7Action::kImproveIq: {
