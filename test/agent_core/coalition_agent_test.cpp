@@ -170,6 +170,7 @@ TEST(CoalitionAgent, LostHelperIsNoticed) {
     return r1.agent.state() != CoalitionAgent::State::kExecuting;
   }));
   EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+  EXPECT_EQ(r1.agent.stats().helper_lost_relaxations, 1);  // counted as a relaxation (Alg. 6)
 }
 
 // Malformed or unknown messages on the wire are dropped and counted, never a crash.

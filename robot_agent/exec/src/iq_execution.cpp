@@ -117,6 +117,7 @@ double QualityFilter::Update(const std::string& entity, double quality, double n
 IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& robot,
                        EntityCatalog entities, MsTask task, ExecutionParams params)
     : agent_(agent),
+      helper_losses_before_(agent.stats().helper_lost_relaxations),
       robot_(robot),
       entities_(std::move(entities)),
       task_(std::move(task)),

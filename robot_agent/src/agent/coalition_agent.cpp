@@ -373,6 +373,7 @@ struct CoalitionAgent::Impl {
           std::set<std::string> keep = coalition->members;
           keep.erase(m);
           Refuse(m, now_s);
+          ++stats.helper_lost_relaxations;  // Alg. 6 among the coalition's other robots
           Restart(now_s, keep);
           return;
         }

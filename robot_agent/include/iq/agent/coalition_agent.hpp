@@ -80,6 +80,7 @@ struct AgentStats {
   int64_t executable_two_robot{0};
   int64_t feasible_upto3{0};         ///< restricted to coalitions of at most three robots (Table 7.17)
   int64_t executable_upto3{0};
+  int64_t helper_lost_relaxations{0};  ///< relaxed searches started because a helper's heartbeat stopped
   double search_started_s{-1.0};
   double coalition_formed_s{-1.0};
 };

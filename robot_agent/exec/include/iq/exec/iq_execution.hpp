@@ -200,7 +200,11 @@ class IqExecutor {
   const Iis& required() const { return required_; }
   const MsTask& task() const { return task_; }
   bool done() const { return done_; }
-  int relaxations() const { return relaxations_; }
+  /// Constraint relaxations: those of Alg. 7 here and those the agent started itself when a
+  /// helper's heartbeat stopped (whichever notices a lost helper first relaxes).
+  int relaxations() const {
+    return relaxations_ + static_cast<int>(agent_.stats().helper_lost_relaxations - helper_losses_before_);
+  }
 
  private:
   /// The goal in base_link through the coalition's leaves (own GPS; a member's F_G(X) composed
@@ -223,6 +227,7 @@ class IqExecutor {
   Command MsCommand(double now_s, const Perception& p, double* goal_distance);
 
   agent::CoalitionAgent& agent_;
+  int64_t helper_losses_before_;  ///< the agent's helper-lost relaxations before this task
   RobotCapabilities robot_;
   EntityCatalog entities_;
   MsTask task_;
