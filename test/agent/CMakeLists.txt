@@ -49,4 +49,9 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_offset.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_bad_goal_offset PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_scenario_goal_offset.yaml:9: goal_offset must be \\[x, y\\].*exit=2")
+  # A robot config with a value out of range is refused with its file and line and exit code 2.
+  add_test(NAME robot_check_rejects_bad_keep_view_quality
+           COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_keep_view.yaml --check 2>&1; echo exit=$?")
+  set_tests_properties(robot_check_rejects_bad_keep_view_quality PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_robot_keep_view.yaml:45:.*keep_view_quality must be in \\[0, 1\\].*exit=2")
 endif()

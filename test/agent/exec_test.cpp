@@ -177,6 +177,97 @@ TEST(Algorithm7, DecisionFollowsTheThresholds) {
   EXPECT_EQ(DecideAlg7({Q(0.05, true)}, 0.3, 0.05).action, Alg7Action::kImproveIq);
 }
 
+// Fig. 7.12: position 4 runs its own formation MS and provides its sightings of r1 and r2 to the
+// faulted r2. A command that turns it so far that r2 leaves its view is replaced by the nearest
+// one that keeps r2 in view; a command that keeps every view is left alone.
+TEST(KeepViews, AHelperDoesNotTurnAwayFromTheRobotItProvidesFor) {
+  SensorModel model;
+  model.max_range = 4.0;
+  model.max_angle = 70.0 * M_PI / 180.0;  // a 140 degree view
+  const LineOfSightRisk risk;
+  const auto grid = SampleCommands(0.3, 1.0, 3, 9);
+  // r2 ahead-left at 18 degrees, 1.6 m: measure 0.45 (Sec. 7.2's product form).
+  const std::vector<TargetView> r2{{Eigen::Vector2d(1.5, 0.5), {}}};
+  // Turning right at 1 rad/s for 1 s puts r2 at 76 degrees: out of view.
+  const Command away{0.0, -1.0};
+  const auto keeps = KeepsViews(model, {away, Command{}, Command{0.0, -0.5}}, r2, 1.0, risk, 0.12);
+  EXPECT_FALSE(keeps[0]);
+  EXPECT_TRUE(keeps[1]);  // standing still always keeps
+  EXPECT_TRUE(keeps[2]);  // 29 degrees to the right: r2 at 47 degrees, measure 0.2
+  const Command kept = KeepViews(away, grid, r2, model, 1.0, risk, 0.12, 0.3, 1.0);
+  EXPECT_GT(kept.omega, away.omega + 0.1);
+  const Polar after = ToPolar(ToFrame(PredictDiffDrive(Pose2{}, kept, 1.0), r2[0].target));
+  EXPECT_LT(std::abs(after.bearing), model.max_angle);
+  // Among the commands that keep the view, the one nearest the MS's: still turning right.
+  EXPECT_LT(kept.omega, 0.0);
+  // A gentle command keeps the view and is not touched.
+  const Command gentle{0.2, -0.1};
+  const Command same = KeepViews(gentle, grid, r2, model, 1.0, risk, 0.12, 0.3, 1.0);
+  EXPECT_EQ(same.v, gentle.v);
+  EXPECT_EQ(same.omega, gentle.omega);
+  // No views: nothing to keep.
+  EXPECT_EQ(KeepViews(away, grid, {}, model, 1.0, risk, 0.12, 0.3, 1.0).omega, away.omega);
+}
+
+// Algorithm 4 for the robot's own constraint (its target far to the right) picks, among the
+// commands that keep the view it provides (left), the one with the best own measure.
+TEST(KeepViews, Algorithm4ChoosesTheBestOwnMeasureThatKeepsTheProvidedView) {
+  SensorModel model;
+  model.max_range = 4.0;
+  model.max_angle = 60.0 * M_PI / 180.0;
+  const LineOfSightRisk risk;
+  const auto grid = SampleCommands(0.3, 1.0, 3, 9);
+  const Eigen::Vector2d own_target(1.0, -1.0);                         // 45 degrees right
+  const std::vector<TargetView> provided{{Eigen::Vector2d(1.0, 1.2), {}}};  // 50 degrees left
+  const auto own = ChooseCommand(model, own_target, {}, grid, 1.0, risk);
+  ASSERT_LT(own.best.omega, -0.2);  // alone, Alg. 4 turns right
+  const Command kept = KeepViews(own.best, grid, provided, model, 1.0, risk, 0.12, 0.3, 1.0, &own.qualities);
+  const auto keeps = KeepsViews(model, {kept}, provided, 1.0, risk, 0.12);
+  EXPECT_TRUE(keeps[0]);
+  EXPECT_GT(kept.omega, own.best.omega);
+  // Nothing in the grid that keeps the view does better for the own target.
+  const auto all = KeepsViews(model, grid, provided, 1.0, risk, 0.12);
+  const auto kept_own = ChooseCommand(model, own_target, {}, {kept}, 1.0, risk).best_quality;
+  for (size_t i = 0; i < grid.size(); ++i) {
+    if (all[i]) {
+      EXPECT_LE(own.qualities[i], kept_own + 1e-12) << i;
+    }
+  }
+}
+
+// Fig. 7.12's position 4 saw r1's tag face-on at 1.9 m: single frames flipped r1's heading by
+// 30-60 degrees either way (AprilTag's mirrored pose solution), and the formation MS turned it
+// at 1 rad/s after each. The filter keeps the heading through isolated flips, follows a real
+// change once it persists, and predicts the robot's own turning.
+TEST(HeadingFilter, IgnoresIsolatedFlipsAndFollowsARealChange) {
+  HeadingFilter f(0.3, 0.45, 0.8);
+  double t = 0.0, h = 0.0;
+  for (int i = 0; i < 60; ++i, t += 0.1) {
+    const double measured = i % 3 == 2 ? (i % 2 ? 0.9 : -0.8) : 0.1;  // every third frame flipped
+    h = f.Update(measured, t, 0.0);
+    if (i > 5) {
+      EXPECT_NEAR(h, 0.1, 0.03) << "frame " << i;
+    }
+  }
+  // The other robot really turns by 0.8 rad: followed within persist_s plus a frame.
+  double changed_at = -1.0;
+  for (int i = 0; i < 20; ++i, t += 0.1) {
+    h = f.Update(0.9, t, 0.0);
+    if (changed_at < 0 && std::abs(h - 0.9) < 0.05) changed_at = i * 0.1;
+  }
+  EXPECT_GE(changed_at, 0.7);
+  EXPECT_LE(changed_at, 1.0);
+  // This robot turns left at 0.5 rad/s and the readings say so; nothing is gated away.
+  double reading = h;
+  for (int i = 0; i < 20; ++i, t += 0.1) {
+    reading -= 0.05;
+    h = f.Update(reading, t, 0.5);
+    EXPECT_NEAR(h, reading, 0.02) << "frame " << i;
+  }
+  // Unseen for longer than reset_after_s: starts again from the next reading.
+  EXPECT_NEAR(f.Update(-2.0, t + 2.0, 0.0), -2.0, 1e-12);
+}
+
 TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {
   SensorModel m;
   m.max_range = 4.0;

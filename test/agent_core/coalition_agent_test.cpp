@@ -145,6 +145,16 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
     return false;
   });
   EXPECT_TRUE(f.agent.Helping(Now()).count("c2")) << "c3 stopped providing to c2 " << Now() - formed << " s after the set-up";
+  // The sightings the helpers' provisions are built on, which their own motion must keep: c2's
+  // sighting of c3 (for c1), c3's GPS (for c2); c1 helps nobody.
+  auto provided = [](const CoalitionAgent& ag) {
+    std::set<std::string> out;
+    for (const auto& c : ag.ProvidedSightings(Now())) out.insert(c.sensor + ": " + c.info.ToString());
+    return out;
+  };
+  EXPECT_EQ(provided(b.agent), (std::set<std::string>{"fiducial: F_R(c3, local)"}));
+  EXPECT_EQ(provided(f.agent), (std::set<std::string>{"gps: F_G(local)"}));
+  EXPECT_TRUE(provided(a.agent).empty());
   EXPECT_EQ(a.agent.state(), CoalitionAgent::State::kExecuting);
   EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 #include "iq/core/min_iis.hpp"
@@ -102,6 +103,57 @@ double MeasureRelativeIq(const SensorModel& model, const Eigen::Vector2d& target
   return InformationQuality(model, target, samples, risk);
 }
 
+std::vector<bool> KeepsViews(const SensorModel& model, const std::vector<Command>& candidates,
+                             const std::vector<TargetView>& views, double dt,
+                             const LineOfSightRisk& risk, double keep_quality) {
+  std::vector<bool> keeps(candidates.size(), true);
+  const std::vector<Command> still{Command{}};
+  for (const auto& view : views) {
+    const double now = ChooseCommand(model, view.target, view.samples, still, dt, risk).best_quality;
+    const double floor = std::min(keep_quality, now) - 1e-3;
+    const auto predicted = ChooseCommand(model, view.target, view.samples, candidates, dt, risk);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      if (predicted.qualities[i] < floor) keeps[i] = false;
+    }
+  }
+  return keeps;
+}
+
+Command KeepViews(const Command& u, const std::vector<Command>& grid,
+                  const std::vector<TargetView>& views, const SensorModel& model, double dt,
+                  const LineOfSightRisk& risk, double keep_quality, double v_max, double omega_max,
+                  const std::vector<double>* own) {
+  if (views.empty()) return u;
+  // Candidates: u, the grid (Alg. 4's commands, with `own` measures), turns on the spot, still.
+  std::vector<Command> candidates{u};
+  candidates.insert(candidates.end(), grid.begin(), grid.end());
+  std::set<double> turns{0.0};
+  for (const auto& c : grid) turns.insert(c.omega);
+  for (const double w : turns) candidates.push_back(Command{0.0, w});
+  const auto keeps = KeepsViews(model, candidates, views, dt, risk, keep_quality);
+  if (keeps[0]) return u;
+  int best = -1;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < candidates.size(); ++i) {
+    if (!keeps[i]) continue;
+    const auto& c = candidates[i];
+    double score;
+    if (own && i - 1 < grid.size()) {
+      score = (*own)[i - 1];
+    } else if (own) {
+      score = -1.0;  // a turn on the spot or standing still: only when no grid command keeps the views
+    } else {
+      score = -(std::abs(c.v - u.v) / std::max(1e-6, v_max) +
+                std::abs(c.omega - u.omega) / std::max(1e-6, omega_max));
+    }
+    if (score > best_score) {
+      best_score = score;
+      best = static_cast<int>(i);
+    }
+  }
+  return best >= 0 ? candidates[best] : Command{};
+}
+
 double QualityFilter::Update(const std::string& entity, double quality, double now_s) {
   auto it = state_.find(entity);
   if (it == state_.end() || now_s - it->second.first > reset_after_s_ || now_s < it->second.first) {
@@ -112,6 +164,31 @@ double QualityFilter::Update(const std::string& entity, double quality, double n
   it->second.second += alpha * (quality - it->second.second);
   it->second.first = now_s;
   return it->second.second;
+}
+
+double HeadingFilter::Update(double measured, double now_s, double own_omega) {
+  const double dt = now_s - last_s_;
+  if (!init_ || dt > reset_after_s_ || dt < 0) {
+    init_ = true;
+    estimate_ = std::remainder(measured, 2 * M_PI);
+    last_s_ = now_s;
+    outlier_since_s_ = -1.0;
+    return estimate_;
+  }
+  last_s_ = now_s;
+  // This robot turning left by omega dt turns the other robot's relative heading right.
+  estimate_ = std::remainder(estimate_ - own_omega * dt, 2 * M_PI);
+  const double e = std::remainder(measured - estimate_, 2 * M_PI);
+  if (std::abs(e) > gate_rad_) {
+    if (outlier_since_s_ < 0) outlier_since_s_ = now_s;
+    if (now_s - outlier_since_s_ < persist_s_) return estimate_;
+    estimate_ = std::remainder(measured, 2 * M_PI);  // it persisted: the heading did change
+    outlier_since_s_ = -1.0;
+    return estimate_;
+  }
+  outlier_since_s_ = -1.0;
+  estimate_ = std::remainder(estimate_ + (1.0 - std::exp(-dt / std::max(1e-6, tau_s_))) * e, 2 * M_PI);
+  return estimate_;
 }
 
 IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& robot,
@@ -267,8 +344,9 @@ std::optional<Pose2> IqExecutor::ReferenceLocal(double now_s, const Perception& 
 
 Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_distance) {
   if (behaviour_ == Behaviour::kMaintainFormation) {
-    const auto ref = ReferenceLocal(now_s, p);
+    auto ref = ReferenceLocal(now_s, p);
     if (!ref) return Command{};
+    ref->theta = reference_heading_.Update(ref->theta, now_s, last_command_.omega);
     return MaintainFormation(*ref, task_.offset, p.laser_points, params_.schemas);
   }
   const auto goal = GoalLocal(now_s, p);
@@ -289,6 +367,32 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_di
     u.v *= std::clamp((range - params_.follow_min_range) / (full - params_.follow_min_range), 0.0, 1.0);
   }
   return u;
+}
+
+std::vector<TargetView> ProvidedViews(const agent::CoalitionAgent& agent, double now_s,
+                                      const Perception& p, const ExecutionParams& params,
+                                      std::mt19937_64& rng) {
+  std::vector<TargetView> views;
+  if (params.keep_view_quality <= 0) return views;
+  for (const auto& c : agent.ProvidedSightings(now_s)) {
+    if (c.info.type != "F_R" || c.info.referents.size() < 2 || !c.info.referents[1].IsLocal()) continue;
+    const auto* v = FindSensed(p.sensed, c);
+    if (!v || v->payload.size() < 2) continue;
+    const Eigen::Vector2d target(v->payload[0], v->payload[1]);
+    views.push_back(TargetView{target, PrepareTargetSamples(params.fiducial, target,
+                                                            params.target_radius, p.env_samples,
+                                                            params.uncertainty_samples, rng)});
+  }
+  return views;
+}
+
+Command KeepProvidedViews(const Command& u, const agent::CoalitionAgent& agent, double now_s,
+                          const Perception& p, const ExecutionParams& params,
+                          const std::vector<Command>& grid, std::mt19937_64& rng,
+                          const std::vector<double>* own) {
+  return KeepViews(u, grid, ProvidedViews(agent, now_s, p, params, rng), params.fiducial,
+                   params.predict_dt, params.risk, params.keep_view_quality, params.schemas.v_max,
+                   params.schemas.omega_max, own);
 }
 
 std::set<std::string> IqExecutor::AlternativesTo(const agent::Coalition& coalition,
@@ -327,6 +431,12 @@ std::set<std::string> IqExecutor::AlternativesTo(const agent::Coalition& coaliti
 }
 
 ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
+  ExecutionStep out = Decide(now_s, p);
+  last_command_ = out.command;
+  return out;
+}
+
+ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
   ExecutionStep out;
   if (done_) {
     out.action = Alg7Action::kDone;
@@ -458,6 +568,11 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
       const CommandChoice choice = ChooseCommand(params_.fiducial, *q.target_local, samples,
                                                  commands_, params_.predict_dt, params_.risk);
       out.command = choice.best;
+      // Not at the cost of a sighting this robot provides to a teammate.
+      const Command kept =
+          KeepProvidedViews(choice.best, agent_, now_s, p, params_, commands_, rng_, &choice.qualities);
+      out.kept_views = kept.v != out.command.v || kept.omega != out.command.omega;
+      out.command = kept;
       // Keep the goal distance up to date for reports.
       double dist = -1.0;
       if (behaviour_ != Behaviour::kMaintainFormation && leaves_present) {
@@ -475,6 +590,12 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
       if (done_) {
         agent_.Stop(now_s);
         out.action = Alg7Action::kDone;
+        break;
+      }
+      {
+        const Command kept = KeepProvidedViews(out.command, agent_, now_s, p, params_, commands_, rng_);
+        out.kept_views = kept.v != out.command.v || kept.omega != out.command.omega;
+        out.command = kept;
       }
       break;
   }

@@ -275,6 +275,10 @@ int main(int argc, char** argv) {
   exec::MotorSchemaParams helper_params = cfg.execution.schemas;
   helper_params.v_max = cfg.helper_v_max;
   exec::FormationHelper helper(helper_params);
+  int64_t kept_view_steps = 0;  // control steps whose command KeepProvidedViews changed
+  const std::vector<iq::Command> helper_grid =
+      iq::SampleCommands(cfg.helper_v_max, helper_params.omega_max, cfg.execution.command_speeds,
+                     cfg.execution.command_turns);
   exec::QualityFilter quality_filter(cfg.quality_filter_s, 0.5);
   if (task && task->ms_class != "maintain-formation") {
     // F_G(goal) is a-priori information of the task (Sec. 7.1.1, Table 7.2).
@@ -514,6 +518,7 @@ int main(int argc, char** argv) {
       }
       const exec::ExecutionStep s = executor->Step(now, p);
       u = s.command;
+      if (s.kept_views) ++kept_view_steps;
       const std::string action = exec::Alg7ActionName(s.action);
       if (action != last_action) {
         std::cerr << "[" << self << "] t=" << now << " Alg. 7: " << action << " goal " << s.goal_distance;
@@ -588,7 +593,7 @@ int main(int argc, char** argv) {
         last_status = now;
         if (std::getenv("IQ_AGENT_DEBUG")) {
           std::cerr << "[" << self << "] t=" << now << " " << action << " goal " << s.goal_distance
-                    << " cmd " << u.v << "," << u.omega;
+                    << " cmd " << u.v << "," << u.omega << " kept-views " << kept_view_steps;
           for (const auto& q : s.qualities) std::cerr << " " << q.info.ToString() << "=" << q.quality;
           std::cerr << "\n";
         }
@@ -600,6 +605,7 @@ int main(int argc, char** argv) {
                         {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
                         {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
                         {"sent", st.messages_sent}, {"received", st.messages_received},
+                        {"kept_views", kept_view_steps},
                         {"dropped", transport.dropped()}},
                        now);
       }
@@ -628,6 +634,13 @@ int main(int argc, char** argv) {
           if (const auto seen = tee.SeenBy(h, now, 1.0)) h_local = exec::InversePose(*seen);
         }
         u = helper.Step(h, h_local, p.laser_points);
+        // MS^Delta holds the helped robot's frame; every sighting this robot provides (to it
+        // or to others) stays in view while it does.
+        exec::ExecutionParams keep = cfg.execution;
+        keep.schemas.v_max = cfg.helper_v_max;
+        const iq::Command kept = exec::KeepProvidedViews(u, ag, now, p, keep, helper_grid, iq_rng);
+        if (kept.v != u.v || kept.omega != u.omega) ++kept_view_steps;
+        u = kept;
       } else {
         helper.Reset();
       }

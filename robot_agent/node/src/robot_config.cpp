@@ -97,7 +97,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   if (const auto& x = root["execution"]) {
     CheckKeys(x, {"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples",
                   "seed", "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s",
-                  "relax_persist_s", "restart_after_s", "formation_gain"},
+                  "relax_persist_s", "restart_after_s", "formation_gain", "keep_view_quality", "follow_min_range"},
               path, "execution");
     if (x["rho1"]) e.rho1 = Num(x["rho1"], path, "rho1");
     if (x["rho2"]) e.rho2 = Num(x["rho2"], path, "rho2");
@@ -115,6 +115,15 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     if (x["quality_filter_s"]) c.quality_filter_s = Num(x["quality_filter_s"], path, "quality_filter_s");
     if (x["relax_persist_s"]) e.relax_persist_s = Num(x["relax_persist_s"], path, "relax_persist_s");
     if (x["restart_after_s"]) e.restart_after_s = Num(x["restart_after_s"], path, "restart_after_s");
+    if (x["follow_min_range"]) {
+      e.follow_min_range = Num(x["follow_min_range"], path, "follow_min_range");
+      if (!(e.follow_min_range >= 0)) throw ConfigError(Where(x["follow_min_range"], path) + ": follow_min_range must be >= 0");
+    }
+    if (x["keep_view_quality"]) {
+      e.keep_view_quality = Num(x["keep_view_quality"], path, "keep_view_quality");
+      if (!(e.keep_view_quality >= 0 && e.keep_view_quality <= 1))
+        throw ConfigError(Where(x["keep_view_quality"], path) + ": keep_view_quality must be in [0, 1]");
+    }
     if (e.uncertainty_samples < 1 || e.uncertainty_samples > 1000)
       throw ConfigError(Where(x, path) + ": uncertainty_samples must be in [1, 1000]");
     if (x["relax_cooldown_s"]) e.relax_cooldown_s = Num(x["relax_cooldown_s"], path, "relax_cooldown_s");

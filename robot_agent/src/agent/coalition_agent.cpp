@@ -433,6 +433,17 @@ struct CoalitionAgent::Impl {
     if (awaiting.empty()) FinishSetup(now_s);
   }
 
+  /// Calls f(node, instantiated output) for every leaf of the problem's chosen PoS.
+  template <typename F>
+  static void ForEachLeaf(const Problem& p, F&& f) {
+    if (!p.best || p.best_pos < 0) return;
+    const auto& pos = p.pos[p.best_pos];
+    for (size_t k = 0; k < pos.leaves.size(); ++k) {
+      const SchemaNode& n = p.space.nodes()[pos.leaves[k]];
+      f(n, BindVariables(n.output, p.best->binding));
+    }
+  }
+
   void FinishSetup(double now_s) {
     Coalition c;
     c.ms_name = ms_name;
@@ -443,15 +454,12 @@ struct CoalitionAgent::Impl {
       c.cost += p.best->cost;
       c.quality *= p.best->quality;
       c.members.insert(p.best->members.begin(), p.best->members.end());
-      const auto& pos = p.pos[p.best_pos];
-      for (size_t k = 0; k < pos.leaves.size(); ++k) {
-        const SchemaNode& n = p.space.nodes()[pos.leaves[k]];
-        const InformationInstance inst = BindVariables(n.output, p.best->binding);
+      ForEachLeaf(p, [&](const SchemaNode& n, const InformationInstance& inst) {
         std::string label = SchemaKindName(n.kind);
         if (n.kind == SchemaKind::kEsEps) label += "(" + n.name + ")";
         c.leaves.push_back(label + ": " + inst.ToString());
         if (n.kind == SchemaKind::kEsEps) c.constraints.push_back(SensorConstraint{n.name, inst});
-      }
+      });
     }
     c.members.insert(config.robot_id);
     for (auto& p : problems) p.locked = true;
@@ -907,6 +915,21 @@ std::set<std::string> CoalitionAgent::Helping(double now_s) const {
   std::set<std::string> out;
   for (const auto& [k, v] : impl_->provisions)
     if ((v.committed || now_s <= v.expires_s) && v.problem.best) out.insert(v.requester);
+  return out;
+}
+
+std::vector<SensorConstraint> CoalitionAgent::ProvidedSightings(double now_s) const {
+  std::vector<SensorConstraint> out;
+  for (const auto& [k, v] : impl_->provisions) {
+    if (!(v.committed || now_s <= v.expires_s)) continue;
+    Impl::ForEachLeaf(v.problem, [&](const SchemaNode& n, const InformationInstance& inst) {
+      if (n.kind != SchemaKind::kEsEps) return;
+      for (const auto& c : out) {
+        if (c.info == inst && c.sensor == n.name) return;
+      }
+      out.push_back(SensorConstraint{n.name, inst});
+    });
+  }
   return out;
 }
 

@@ -140,6 +140,10 @@ class CoalitionAgent : public MessageSink {
   double Quality(const InformationInstance& required, double now_s) const;
   /// Robots this one currently provides information to (helping).
   std::set<std::string> Helping(double now_s) const;
+  /// The sightings of this robot's own sensors that its current provisions (temporarily
+  /// activated or committed, for any requester) are built on, e.g. F_R(r1, local): the sensor
+  /// constraints this robot keeps for its teammates' coalitions (Alg. 3).
+  std::vector<SensorConstraint> ProvidedSightings(double now_s) const;
   const AgentStats& stats() const;
   AgentStats& mutable_stats();
   const AgentConfig& config() const;

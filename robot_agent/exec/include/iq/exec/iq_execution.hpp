@@ -74,9 +74,16 @@ struct ExecutionParams {
   /// goto-* with a sensor constraint on a helper seen by this robot (F_R(helper, local)): the
   /// speed is scaled down as the helper comes closer than `follow_range_fraction` of its range
   /// when the coalition formed (zero at `follow_min_range`), so the robot does not outrun the
-  /// helper that holds its place ahead (MS^Delta, Alg. 3) and the helper stays in view.
+  /// helper that holds its place ahead (MS^Delta, Alg. 3) and the helper stays in view. The
+  /// default minimum is where the simulated 320x240 camera (0.3 m up, 45 degree vertical view)
+  /// still sees a whole tag on the robot ahead: at 0.9 m the tag's lower edge leaves the image
+  /// and the detector loses it (perception_probe, docs/results/execution.md, Fig. 7.3).
   double follow_range_fraction{0.9};
-  double follow_min_range{0.8};
+  double follow_min_range{1.0};
+  /// A helper keeps the sightings its provisions are built on (KeepViews): a command may not
+  /// bring the predicted measure of one below min(keep_view_quality, its measure if the robot
+  /// stood still): well above rho2, at which the teammate relaxes. 0 turns the guard off.
+  double keep_view_quality{0.12};
   uint64_t seed{1};
 };
 
@@ -124,6 +131,31 @@ std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
                                                  const std::vector<Eigen::Vector2d>& env_samples,
                                                  int uncertainty_samples, std::mt19937_64& rng);
 
+/// A sighting F_R(target, local) of this robot's sensor that a command must not lose: the target
+/// in base_link and its prepared samples (PrepareTargetSamples).
+struct TargetView {
+  Eigen::Vector2d target;
+  std::vector<WeightedSample> samples;
+};
+
+/// For each candidate command, whether it keeps every view: Alg. 4's predicted measure after `dt`
+/// (ChooseCommand's model, the world static) at least min(keep_quality, the predicted measure of
+/// standing still) - 1e-3. Standing still always keeps every view. O(|candidates| |views| |S| M).
+std::vector<bool> KeepsViews(const SensorModel& model, const std::vector<Command>& candidates,
+                             const std::vector<TargetView>& views, double dt,
+                             const LineOfSightRisk& risk, double keep_quality);
+
+/// What Algorithm 3 asks of a robot in several coalitions at once (its own and those it helps,
+/// Sec. 4.1.1: every sensor constraint of the coalitions it is in is maintained): `u` when it
+/// keeps every view; otherwise, among `grid`, the turns on the spot and standing still, the
+/// command that keeps every view and is nearest to `u` (speeds scaled by v_max and omega_max), or,
+/// when `own` is given (one predicted measure per command of `grid`, Alg. 4 for this robot's own
+/// constraint), the one that keeps every view with the best own measure.
+Command KeepViews(const Command& u, const std::vector<Command>& grid,
+                  const std::vector<TargetView>& views, const SensorModel& model, double dt,
+                  const LineOfSightRisk& risk, double keep_quality, double v_max, double omega_max,
+                  const std::vector<double>* own = nullptr);
+
 /// The IQ measure of F_R(target, local) retrieved by the local sensor, from real laser
 /// environment samples (base_link): Qual = i(F) w(F | P_Env) (Sec. 4.1.2), with the samples of
 /// PrepareTargetSamples.
@@ -146,6 +178,27 @@ class QualityFilter {
   std::map<std::string, std::pair<double, double>> state_;  ///< entity -> (time, filtered)
 };
 
+/// The heading of a sighted robot relative to this one, filtered: a planar tag seen nearly
+/// face-on has two pose solutions mirrored about the line of sight (AprilTag's pose ambiguity),
+/// so single frames flip the heading by tens of degrees. A reading more than `gate_rad` from the
+/// estimate is ignored until such readings persist for `persist_s` (then the estimate jumps to
+/// it); the rest are low-passed with time constant `tau_s`. The robot's own turning (`own_omega`,
+/// the last command) is predicted out between readings. Reset after `reset_after_s` unseen.
+class HeadingFilter {
+ public:
+  HeadingFilter(double tau_s = 0.3, double gate_rad = 0.45, double persist_s = 0.8,
+                double reset_after_s = 1.0)
+      : tau_s_(tau_s), gate_rad_(gate_rad), persist_s_(persist_s), reset_after_s_(reset_after_s) {}
+  double Update(double measured, double now_s, double own_omega);
+
+ private:
+  double tau_s_, gate_rad_, persist_s_, reset_after_s_;
+  bool init_{false};
+  double estimate_{0.0};
+  double last_s_{0.0};
+  double outlier_since_s_{-1.0};
+};
+
 /// Information a teammate sent over LCM (as the network names it, e.g. F_G(r1)).
 struct ReceivedValue {
   std::string source;
@@ -164,6 +217,19 @@ struct Perception {
   std::vector<ReceivedValue> received;             ///< fresh information from teammates
 };
 
+/// The sightings this robot provides to teammates (CoalitionAgent::ProvidedSightings: the own
+/// sensor leaves of its provisions) that it sees now, prepared for KeepViews.
+std::vector<TargetView> ProvidedViews(const agent::CoalitionAgent& agent, double now_s,
+                                      const Perception& p, const ExecutionParams& params,
+                                      std::mt19937_64& rng);
+
+/// KeepViews on ProvidedViews with the parameters' sensor model, horizon and floor: what a robot
+/// that helps teammates executes instead of `u` (its own MS, Alg. 4 or MS^Delta).
+Command KeepProvidedViews(const Command& u, const agent::CoalitionAgent& agent, double now_s,
+                          const Perception& p, const ExecutionParams& params,
+                          const std::vector<Command>& grid, std::mt19937_64& rng,
+                          const std::vector<double>* own = nullptr);
+
 /// What one step of Algorithm 7 produced.
 struct ExecutionStep {
   Command command;
@@ -172,6 +238,9 @@ struct ExecutionStep {
   std::vector<Activation> activations;  ///< Alg. 3 for the current coalition
   double goal_distance{-1.0};
   bool relaxed{false};
+  /// The MS's or Alg. 4's command was changed so that a sighting this robot provides to a
+  /// teammate stays in view (KeepViews).
+  bool kept_views{false};
 };
 
 /// Algorithm 7 for one MS class on one robot: invokes Alg. 6 (CoalitionAgent::StartMs on the
@@ -225,6 +294,7 @@ class IqExecutor {
   /// CoalitionAgent::Relax) when it sees no such robot, or if no other robot is left.
   std::set<std::string> AlternativesTo(const agent::Coalition& coalition, const Perception& p) const;
   Command MsCommand(double now_s, const Perception& p, double* goal_distance);
+  ExecutionStep Decide(double now_s, const Perception& p);  ///< Step without the bookkeeping
 
   agent::CoalitionAgent& agent_;
   int64_t helper_losses_before_;  ///< the agent's helper-lost relaxations before this task
@@ -240,6 +310,8 @@ class IqExecutor {
   double formed_at_s_{-1.0};
   std::map<std::string, double> formed_range_;  ///< helper -> its range when the coalition formed
   double last_relax_s_{-1e9};
+  HeadingFilter reference_heading_;  ///< maintain-formation: the reference's heading
+  Command last_command_;
   double low_since_s_{-1.0};
   double idle_since_s_{-1.0};
   bool done_{false};
