@@ -268,6 +268,32 @@ TEST(HeadingFilter, IgnoresIsolatedFlipsAndFollowsARealChange) {
   EXPECT_NEAR(f.Update(-2.0, t + 2.0, 0.0), -2.0, 1e-12);
 }
 
+// The column's front robot holds its place ahead of r2 by MS^Delta from r2's sightings of it,
+// whose heading flips now and then. The place is measured over the first frames with the filtered
+// heading: a flipped first frame does not send the helper sideways for the rest of the run.
+TEST(FormationHelper, AFlippedFirstFrameDoesNotRotateThePlace) {
+  FormationHelper helper(MotorSchemaParams{});
+  double t = 0.0;
+  // r2 1.3 m straight behind, same heading; the first reading is flipped by 0.5 rad.
+  Command u = helper.Step("r2", Pose2{-1.3, 0.0, 0.5}, {}, t);
+  EXPECT_EQ(u.v, 0.0);  // measuring
+  for (int i = 1; i < FormationHelper::kMeasureSteps; ++i) {
+    t += 0.05;
+    u = helper.Step("r2", Pose2{-1.3, 0.0, i % 4 == 0 ? -0.5 : 0.0}, {}, t);
+    EXPECT_EQ(u.v, 0.0);
+    EXPECT_EQ(u.omega, 0.0);
+  }
+  // r2 drives 0.4 m closer: the helper drives straight ahead to keep 1.3 m.
+  t += 0.05;
+  u = helper.Step("r2", Pose2{-0.9, 0.0, 0.0}, {}, t);
+  EXPECT_GT(u.v, 0.1);
+  EXPECT_LT(std::abs(u.omega), 0.15);
+  // A flipped frame now changes nothing much either.
+  t += 0.05;
+  const Command flipped = helper.Step("r2", Pose2{-0.9, 0.0, 0.6}, {}, t);
+  EXPECT_LT(std::abs(flipped.omega), 0.15);
+}
+
 TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {
   SensorModel m;
   m.max_range = 4.0;

@@ -603,14 +603,23 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
 }
 
 Command FormationHelper::Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
-                              const std::vector<Eigen::Vector2d>& laser_points) {
-  if (helped.empty() || !helped_in_local) return Command{};
+                              const std::vector<Eigen::Vector2d>& laser_points, double now_s) {
+  if (helped.empty() || !helped_in_local) return last_ = Command{};
   if (helped != helped_) {
     helped_ = helped;
-    const Pose2 self_in_helped = InversePose(*helped_in_local);
-    offset_ = Eigen::Vector2d(self_in_helped.x, self_in_helped.y);
+    measured_ = 0;
+    offset_.setZero();
+    heading_ = HeadingFilter();
   }
-  return MaintainFormation(*helped_in_local, offset_, laser_points, params_);
+  Pose2 pose = *helped_in_local;
+  pose.theta = heading_.Update(pose.theta, now_s, last_.omega);
+  if (measured_ < kMeasureSteps) {
+    const Pose2 self_in_helped = InversePose(pose);
+    ++measured_;
+    offset_ += (Eigen::Vector2d(self_in_helped.x, self_in_helped.y) - offset_) / measured_;
+    return last_ = Command{};
+  }
+  return last_ = MaintainFormation(pose, offset_, laser_points, params_);
 }
 
 }  // namespace iq::exec

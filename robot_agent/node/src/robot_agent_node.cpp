@@ -633,7 +633,7 @@ int main(int argc, char** argv) {
         if (!h_local) {
           if (const auto seen = tee.SeenBy(h, now, 1.0)) h_local = exec::InversePose(*seen);
         }
-        u = helper.Step(h, h_local, p.laser_points);
+        u = helper.Step(h, h_local, p.laser_points, now);
         // MS^Delta holds the helped robot's frame; every sighting this robot provides (to it
         // or to others) stays in view while it does.
         exec::ExecutionParams keep = cfg.execution;
@@ -641,6 +641,7 @@ int main(int argc, char** argv) {
         const iq::Command kept = exec::KeepProvidedViews(u, ag, now, p, keep, helper_grid, iq_rng);
         if (kept.v != u.v || kept.omega != u.omega) ++kept_view_steps;
         u = kept;
+        helper.Executed(u);
       } else {
         helper.Reset();
       }

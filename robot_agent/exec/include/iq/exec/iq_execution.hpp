@@ -325,16 +325,25 @@ class IqExecutor {
 class FormationHelper {
  public:
   explicit FormationHelper(MotorSchemaParams params) : params_(params) {}
-  /// `helped_in_local`: the helped robot's pose in base_link now, if known.
+  /// `helped_in_local`: the helped robot's pose in base_link now, if known. Its heading is
+  /// filtered (HeadingFilter). The place to hold is measured while standing still over the first
+  /// `kMeasureSteps` poses after the helped robot changes (a single frame's heading error would
+  /// rotate the place for the whole coalition: 0.6 m sideways at 1.3 m for a 0.5 rad flip).
   Command Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
-               const std::vector<Eigen::Vector2d>& laser_points);
+               const std::vector<Eigen::Vector2d>& laser_points, double now_s);
+  /// The command actually executed after Step (it may have been changed, e.g. by KeepViews).
+  void Executed(const Command& u) { last_ = u; }
   void Reset() { helped_.clear(); }
   const std::string& helped() const { return helped_; }
+  static constexpr int kMeasureSteps = 10;
 
  private:
   MotorSchemaParams params_;
   std::string helped_;
   Eigen::Vector2d offset_{Eigen::Vector2d::Zero()};  ///< own place in the helped robot's frame
+  int measured_{0};
+  HeadingFilter heading_;
+  Command last_;
 };
 
 }  // namespace iq::exec
