@@ -78,6 +78,10 @@ TEST(MotorSchemas, MaintainFormationHoldsTheOffset) {
   // Too close (desired spot behind): do not drive into the reference.
   const Command close = MaintainFormation(Pose2{1.0, 0.0, 0.0}, {-1.2, 0.0}, {}, p);
   EXPECT_EQ(close.v, 0.0);
+  // A spot 0.15 m away beside the robot: a gentle turn, not a spin at omega_max.
+  const Command near = MaintainFormation(Pose2{1.2, 0.15, 0.0}, {-1.2, 0.0}, {}, p);
+  EXPECT_GT(near.omega, 0.0);
+  EXPECT_LE(near.omega, 0.5 * p.omega_max + 1e-9);
   // Reference at our position turned left by 90 deg: its right-hand side (0, -1) is our (1, 0).
   const Command side = MaintainFormation(Pose2{0.0, 0.0, M_PI / 2}, {0.0, -1.0}, {}, p);
   EXPECT_GT(side.v, 0.0);

@@ -159,6 +159,46 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
 }
 
+// Fig. 7.12: position 4's sighting of the faulted robot missed a few frames just when that robot's
+// set-up request came, and position 4 rejected it ("cannot provide F_R(r2, r4)"); the faulted
+// robot then did not build on it for refusal_s and ended far behind. A provision whose solution
+// lapsed less than provision_hold_s ago still accepts the set-up.
+TEST(CoalitionAgent, AHelperWhoseSightingMissedAFrameStillAcceptsTheSetup) {
+  Node r1("s1", false, 7716), r2("s2", true, 7716);
+  bool gps = true;
+  auto sense = [&](double now) {
+    r1.agent.UpdateSensed({Sees("s2", 2, 0, M_PI)}, now);
+    r2.agent.UpdateSensed(gps ? std::vector<SensedValue>{Gps(5, 0, M_PI)} : std::vector<SensedValue>{}, now);
+  };
+  sense(Now());
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, Now());
+  // Until s1 has sent its set-up request (s2 has not handled it yet).
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
+    sense(Now());
+    return r1.agent.state() == CoalitionAgent::State::kSettingUp;
+  }));
+  // s2's GPS misses frames: its provision is evaluated without it and lapses.
+  gps = false;
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  sense(Now());
+  r2.agent.Step(Now());
+  EXPECT_TRUE(r2.agent.ProvidedSightings(Now()).size() == 1u) << "the lapsed provision is held";
+  // The set-up is handled while the GPS is still out; it comes back 0.3 s later.
+  const double back_at = Now() + 0.3;
+  ASSERT_TRUE(RunUntil({&r1, &r2}, 3.0, [&] {
+    gps = Now() >= back_at;
+    sense(Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  })) << "the set-up was rejected";
+  EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"s1", "s2"}));
+  RunUntil({&r1, &r2}, 0.3, [&] {
+    sense(Now());
+    return false;
+  });
+  EXPECT_TRUE(r2.agent.Helping(Now()).count("s1"));
+  EXPECT_TRUE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+}
+
 // A helper that stops (no heartbeats, no information) is noticed and the coalition is dropped
 // for a relaxed search.
 TEST(CoalitionAgent, LostHelperIsNoticed) {

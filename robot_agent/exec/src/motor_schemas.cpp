@@ -78,6 +78,10 @@ Command MaintainFormation(const Pose2& reference_local, const Eigen::Vector2d& o
   v += AvoidObstacles(obstacles, params);
   // Behind the desired spot and nearly there: blend in the reference heading.
   Command u = VectorToCommand(v, params);
+  // A spot this close is not worth a spin: the turn towards it shrinks with the error (sensor
+  // noise moves a spot 0.1 m beside the robot from one side to the other, and the full turn
+  // rate swung Fig. 7.12's position 4 by +-1 rad/s, out of view of the robot it helped).
+  if (err < params.formation_turn_radius) u.omega *= err / params.formation_turn_radius;
   if (desired.x() < 0.0 && err < 0.4) {
     u.v = 0.0;
     u.omega = std::clamp(params.heading_gain * std::remainder(reference_local.theta, 2 * M_PI),

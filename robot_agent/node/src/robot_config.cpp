@@ -76,7 +76,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   if (const auto& a = root["agent"]) {
     CheckKeys(a, {"t_g", "t_c", "search_time_s", "request_expiry_s", "resend_initial_s",
                   "resend_max_s", "info_ttl_s", "heartbeat_period_s", "helper_timeout_s",
-                  "communication_scale", "provide_period_s"},
+                  "communication_scale", "provide_period_s", "provision_hold_s"},
               path, "agent");
     auto get = [&](const char* k, double& v) {
       if (a[k]) v = Num(a[k], path, k);
@@ -92,6 +92,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     get("helper_timeout_s", c.agent.helper_timeout_s);
     get("communication_scale", c.agent.communication_scale);
     get("provide_period_s", c.agent.provide_period_s);
+    get("provision_hold_s", c.agent.provision_hold_s);
   }
   auto& e = c.execution;
   if (const auto& x = root["execution"]) {

@@ -53,6 +53,10 @@ struct Provision {
   bool committed{false};      ///< set up: keep providing until released
   double last_sent_s{-kNever};
   bool dirty{true};           ///< new information arrived since the last evaluation
+  /// The last solution the provision had, and when: held AgentConfig::provision_hold_s.
+  std::optional<LocalCoalitionSolution> recent_best;
+  int recent_best_pos{-1};
+  double recent_best_s{-kNever};
 };
 
 struct Received {
@@ -433,15 +437,29 @@ struct CoalitionAgent::Impl {
     if (awaiting.empty()) FinishSetup(now_s);
   }
 
-  /// Calls f(node, instantiated output) for every leaf of the problem's chosen PoS.
+  /// Calls f(node, instantiated output) for every leaf of PoS `pos_index` of `p` bound by `lcs`.
   template <typename F>
-  static void ForEachLeaf(const Problem& p, F&& f) {
-    if (!p.best || p.best_pos < 0) return;
-    const auto& pos = p.pos[p.best_pos];
+  static void ForEachLeaf(const Problem& p, const LocalCoalitionSolution& lcs, int pos_index, F&& f) {
+    if (pos_index < 0) return;
+    const auto& pos = p.pos[pos_index];
     for (size_t k = 0; k < pos.leaves.size(); ++k) {
       const SchemaNode& n = p.space.nodes()[pos.leaves[k]];
-      f(n, BindVariables(n.output, p.best->binding));
+      f(n, BindVariables(n.output, lcs.binding));
     }
+  }
+  /// The same for the problem's chosen PoS.
+  template <typename F>
+  static void ForEachLeaf(const Problem& p, F&& f) {
+    if (p.best) ForEachLeaf(p, *p.best, p.best_pos, std::forward<F>(f));
+  }
+
+  /// The provision's solution now, or the one it had within provision_hold_s (a sighting that
+  /// missed a few frames does not end what the helper can provide).
+  std::pair<const LocalCoalitionSolution*, int> HeldBest(const Provision& v, double now_s) const {
+    if (v.problem.best) return {&*v.problem.best, v.problem.best_pos};
+    if (v.recent_best && now_s - v.recent_best_s <= config.provision_hold_s)
+      return {&*v.recent_best, v.recent_best_pos};
+    return {nullptr, -1};
   }
 
   void FinishSetup(double now_s) {
@@ -529,6 +547,9 @@ struct CoalitionAgent::Impl {
           Debug("can provide " + v.asked.ToString() + " to " + v.requester + " at " + std::to_string(now_s));
       }
       if (v.problem.best) {
+        v.recent_best = v.problem.best;
+        v.recent_best_pos = v.problem.best_pos;
+        v.recent_best_s = now_s;
         auto value = Evaluate(v.problem, v.problem.best_pos, *v.problem.best, v.asked, now_s);
         if (value) {
           InfoMessage m;
@@ -678,18 +699,25 @@ struct CoalitionAgent::Impl {
         // Any provision that yields the item now will do (the requester may have used an answer
         // this robot sent to someone else); it is kept for the requester from now on.
         const Provision* source = nullptr;
+        std::pair<const LocalCoalitionSolution*, int> held{nullptr, -1};
         for (auto& [k, v] : provisions) {
-          if (!v.problem.best) continue;
-          if (BindVariables(v.asked, v.problem.best->binding) == ToLocal(item, config.robot_id)) source = &v;
+          const auto h = HeldBest(v, now_s);
+          if (!h.first) continue;
+          if (BindVariables(v.asked, h.first->binding) == ToLocal(item, config.robot_id)) {
+            source = &v;
+            held = h;
+          }
         }
         if (!source) {
           ok = false;
           missing += " " + item.ToString();
           continue;
         }
-        if (!provisions.count(key) || !provisions[key].problem.best) {
+        if (!provisions.count(key) || !HeldBest(provisions[key], now_s).first) {
           Provision copy = *source;
           copy.requester = m.sender;
+          copy.problem.best = *held.first;  // the next evaluation recomputes it from what is sensed
+          copy.problem.best_pos = held.second;
           provisions[key] = std::move(copy);
         }
         keys.push_back(key);
@@ -914,7 +942,7 @@ double CoalitionAgent::Quality(const InformationInstance& required, double now_s
 std::set<std::string> CoalitionAgent::Helping(double now_s) const {
   std::set<std::string> out;
   for (const auto& [k, v] : impl_->provisions)
-    if ((v.committed || now_s <= v.expires_s) && v.problem.best) out.insert(v.requester);
+    if ((v.committed || now_s <= v.expires_s) && impl_->HeldBest(v, now_s).first) out.insert(v.requester);
   return out;
 }
 
@@ -922,7 +950,9 @@ std::vector<SensorConstraint> CoalitionAgent::ProvidedSightings(double now_s) co
   std::vector<SensorConstraint> out;
   for (const auto& [k, v] : impl_->provisions) {
     if (!(v.committed || now_s <= v.expires_s)) continue;
-    Impl::ForEachLeaf(v.problem, [&](const SchemaNode& n, const InformationInstance& inst) {
+    const auto held = impl_->HeldBest(v, now_s);
+    if (!held.first) continue;
+    Impl::ForEachLeaf(v.problem, *held.first, held.second, [&](const SchemaNode& n, const InformationInstance& inst) {
       if (n.kind != SchemaKind::kEsEps) return;
       for (const auto& c : out) {
         if (c.info == inst && c.sensor == n.name) return;

@@ -37,6 +37,9 @@ struct AgentConfig {
   double relax_timeout_s{5.0};      ///< a relaxed search finding nothing this long widens to all
   double communication_scale{1.0};  ///< quality factor for communicated information (4.1.3)
   double provide_period_s{0.1};     ///< how often a helper re-sends what it provides
+  /// A provision whose solution lapsed (its sighting missed a few frames) still counts this
+  /// long: a set-up for it is accepted and its sightings are kept in view (ProvidedSightings).
+  double provision_hold_s{1.0};
   size_t max_potential_solutions{5000};
 };
 

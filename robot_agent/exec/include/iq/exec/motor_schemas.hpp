@@ -23,6 +23,7 @@ struct MotorSchemaParams {
   double avoid_gain{0.8};
   double body_radius{0.28};     ///< points inside this are treated as touching
   double formation_gain{0.9};   ///< maintain-formation: speed per metre of position error
+  double formation_turn_radius{0.3};  ///< maintain-formation: closer than this, turn less (omega * err / radius)
   double formation_deadband{0.08};  ///< position error below which only the heading is aligned, m
 };
 
