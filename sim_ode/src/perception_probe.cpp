@@ -28,9 +28,13 @@ int main(int argc, char** argv) {
   std::string world_path, robot_id, save_image;
   bool json = false;
   double settle = 0.2;
+  int camera = 0;
   app.add_option("--world", world_path, "world YAML file")->required();
   app.add_option("--robot", robot_id, "robot id")->required();
   app.add_flag("--json", json, "print JSON instead of a table");
+  app.add_option("--camera", camera, "which camera of a robot with a rig (sensors.cameras), from 0")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--save-image", save_image, "write the rendered frame as PNG");
   app.add_option("--settle", settle, "simulated seconds to step before sensing (bodies settle)")
       ->check(CLI::NonNegativeNumber);
@@ -48,6 +52,12 @@ int main(int argc, char** argv) {
     std::cerr << world_path << ": no robot '" << robot_id << "'\n";
     return 2;
   }
+  const auto cameras = spec->Cameras();
+  if (!cameras.empty() && camera >= static_cast<int>(cameras.size())) {
+    std::cerr << world_path << ": robot '" << robot_id << "' has " << cameras.size()
+              << " camera(s), no camera " << camera << "\n";
+    return 2;
+  }
   sim::Simulator sim(world);
   const int r = sim.RobotIndex(robot_id);
   while (sim.time() < settle) sim.Step(nullptr);
@@ -60,14 +70,15 @@ int main(int argc, char** argv) {
   out["fiducials"] = nlohmann::json::array();
   out["clusters"] = nlohmann::json::array();
 
-  if (spec->camera) {
+  if (!cameras.empty()) {
+    const sim::CameraSpec& cam = cameras[camera];
     const auto t0 = std::chrono::steady_clock::now();
-    const sim::CameraFrame frame = sim.RenderCamera(r);
+    const sim::CameraFrame frame = sim.RenderCamera(r, camera);
     const auto t1 = std::chrono::steady_clock::now();
     perception::FiducialConfig cfg;
-    cfg.max_range = spec->camera->fiducial_range;
-    cfg.fov = spec->camera->fiducial_fov;
-    cfg.camera_in_base = sim::Simulator::MountTransform(spec->camera->mount);
+    cfg.max_range = cam.fiducial_range;
+    cfg.fov = cam.fiducial_fov;
+    cfg.camera_in_base = sim::Simulator::MountTransform(cam.mount);
     perception::FiducialEps eps(world.tag_map, cfg);
     const auto gray = frame.image.ToGray();
     const auto t2 = std::chrono::steady_clock::now();
@@ -77,7 +88,7 @@ int main(int argc, char** argv) {
     const auto t3 = std::chrono::steady_clock::now();
     out["render_ms"] = Ms(t1 - t0);
     out["detect_ms"] = Ms(t3 - t2);
-    out["image"] = {{"width", frame.image.width}, {"height", frame.image.height}};
+    out["image"] = {{"width", frame.image.width}, {"height", frame.image.height}, {"camera", camera}};
     for (const auto& d : dets) {
       nlohmann::json j{{"entity", d.entity},
                        {"tag_id", d.tag_id},

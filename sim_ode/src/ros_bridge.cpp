@@ -1,6 +1,7 @@
 // sim_ode: the simulator as a roscpp node. Per robot namespace /<id>: camera/image_raw,
-// camera/camera_info, scan, points, gps (only robots with one), bumper, odom, cmd_vel (in);
-// tf (odom -> base_link) and tf_static (base_link -> camera_link -> camera_optical, laser).
+// camera/camera_info (a rig of cameras: camera_<i>/image_raw, camera_<i>/camera_info), scan, points, gps (only robots with one), bumper, odom, cmd_vel (in);
+// tf (odom -> base_link) and tf_static (base_link -> camera_link -> camera_optical, or
+// camera_<i>_link -> camera_<i>_optical for each camera of a rig; laser).
 // Global: /clock, /sim/ground_truth (tf2_msgs/TFMessage, map -> each body), /sim/faults,
 // /sim/inject_fault (in), /sim/real_time_factor; ground truth also on LCM (SIM_GROUND_TRUTH).
 // This is the only translation unit with ROS headers.
@@ -57,7 +58,9 @@ geometry_msgs::Quaternion YawToQuaternion(double yaw) {
 /// Publishers of one robot.
 struct RobotIo {
   std::string id;
-  ros::Publisher image, info, scan, points, gps, bumper, odom;
+  std::vector<std::string> camera_names;  ///< RobotSpec::CameraName of each camera
+  std::vector<ros::Publisher> image, info;  ///< one per camera
+  ros::Publisher scan, points, gps, bumper, odom;
   ros::Subscriber cmd_vel;
 };
 
@@ -73,13 +76,13 @@ class RosSink : public SensorSink {
     const ros::Time stamp(f.stamp);
     sensor_msgs::Image img;
     img.header.stamp = stamp;
-    img.header.frame_id = io.id + "/camera_optical";
+    img.header.frame_id = io.id + "/" + io.camera_names.at(f.camera) + "_optical";
     img.width = f.image.width;
     img.height = f.image.height;
     img.encoding = "rgb8";
     img.step = f.image.width * 3;
     img.data = f.image.rgb;
-    io.image.publish(img);
+    io.image.at(f.camera).publish(img);
     sensor_msgs::CameraInfo info;
     info.header = img.header;
     info.width = f.model.width;
@@ -89,7 +92,7 @@ class RosSink : public SensorSink {
     info.K = {f.model.fx, 0, f.model.cx, 0, f.model.fy, f.model.cy, 0, 0, 1};
     info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     info.P = {f.model.fx, 0, f.model.cx, 0, 0, f.model.fy, f.model.cy, 0, 0, 0, 1, 0};
-    io.info.publish(info);
+    io.info.at(f.camera).publish(info);
   }
 
   void OnScan(int r, const Scan& s) override {
@@ -271,13 +274,16 @@ int Main(int argc, char** argv) {
       s.transform = ToMsg(t);
       statics.push_back(s);
     };
-    if (spec.camera) {
-      r.image = rn.advertise<sensor_msgs::Image>("camera/image_raw", 2);
-      r.info = rn.advertise<sensor_msgs::CameraInfo>("camera/camera_info", 2);
-      add_static("base_link", "camera_link", Simulator::MountTransform(spec.camera->mount));
+    const auto cameras = spec.Cameras();
+    for (int c = 0; c < static_cast<int>(cameras.size()); ++c) {
+      const std::string name = spec.CameraName(c);
+      r.camera_names.push_back(name);
+      r.image.push_back(rn.advertise<sensor_msgs::Image>(name + "/image_raw", 2));
+      r.info.push_back(rn.advertise<sensor_msgs::CameraInfo>(name + "/camera_info", 2));
+      add_static("base_link", name + "_link", Simulator::MountTransform(cameras[c].mount));
       Eigen::Isometry3d optical = Eigen::Isometry3d::Identity();
       optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // z forward, x right, y down
-      add_static("camera_link", "camera_optical", optical);
+      add_static(name + "_link", name + "_optical", optical);
     }
     if (spec.laser) {
       r.scan = rn.advertise<sensor_msgs::LaserScan>("scan", 5);

@@ -52,6 +52,7 @@ int SensorIndex(const std::string& s) {
 }  // namespace
 
 struct Simulator::RobotState {
+  std::vector<CameraSpec> cameras;  ///< RobotSpec::Cameras(); a rig shares one schedule and health
   double next_due[5]{};  ///< camera, laser, gps, bumper, odom
   SensorHealth health[5]{SensorHealth::kOk, SensorHealth::kOk, SensorHealth::kOk,
                          SensorHealth::kOk, SensorHealth::kOk};
@@ -71,13 +72,14 @@ Simulator::Simulator(World world)
     const auto& spec = world_.robots[i];
     const double phase = static_cast<double>(i) / n;
     auto& st = robots_[i];
+    st.cameras = spec.Cameras();
     // First frames go out after a fraction of a period, staggered by robot.
-    st.next_due[0] = spec.camera ? phase / spec.camera->rate : 0;
+    st.next_due[0] = st.cameras.empty() ? 0 : phase / st.cameras[0].rate;
     st.next_due[1] = spec.laser ? phase / spec.laser->rate : 0;
     st.next_due[2] = spec.gps ? phase / spec.gps->rate : 0;
     st.next_due[3] = spec.bumper ? phase / spec.bumper->rate : 0;
     st.next_due[4] = phase / spec.odom_rate;
-    any_camera = any_camera || spec.camera.has_value();
+    any_camera = any_camera || !st.cameras.empty();
   }
   if (any_camera) {
     renderer_ = std::make_unique<Renderer>(world_.tag_map.tag_size());
@@ -174,21 +176,26 @@ Eigen::Isometry3d Simulator::MountTransform(const Mount& m) {
   return t;
 }
 
-Eigen::Isometry3d Simulator::CameraPose(int robot) const {
-  return physics_->RobotPose(robot) * MountTransform(world_.robots.at(robot).camera.value().mount);
+const std::vector<CameraSpec>& Simulator::Cameras(int robot) const {
+  return robots_.at(robot).cameras;
+}
+
+Eigen::Isometry3d Simulator::CameraPose(int robot, int camera) const {
+  return physics_->RobotPose(robot) * MountTransform(Cameras(robot).at(camera).mount);
 }
 
 Eigen::Isometry3d Simulator::LaserPose(int robot) const {
   return physics_->RobotPose(robot) * MountTransform(world_.robots.at(robot).laser.value().mount);
 }
 
-CameraFrame Simulator::RenderCamera(int robot) {
+CameraFrame Simulator::RenderCamera(int robot, int camera) {
   const auto& spec = world_.robots.at(robot);
-  const CameraSpec& cam = spec.camera.value();
+  const CameraSpec& cam = Cameras(robot).at(camera);
   CameraFrame f;
+  f.camera = camera;
   f.stamp = time();
   f.model = CameraModel::FromFov(cam.width, cam.height, cam.hfov);
-  f.image = renderer_->Render(physics_->Bodies(), CameraPose(robot), f.model, spec.id);
+  f.image = renderer_->Render(physics_->Bodies(), CameraPose(robot, camera), f.model, spec.id);
   if (cam.noise_stddev > 0) {
     // Gaussian pixel noise from a seeded table, indexed by a seeded xorshift stream: cheap
     // enough for every frame, and deterministic.
@@ -237,20 +244,25 @@ void Simulator::ProduceSensors(int robot, SensorSink* sink) {
     if (st.next_due[s] <= now) st.next_due[s] = now + 1.0 / rate;  // fell behind: skip
     return st.health[s] != SensorHealth::kStopped;
   };
-  if (spec.camera && due(0, spec.camera->rate)) {
-    CameraFrame f;
-    if (st.health[0] == SensorHealth::kGarbage) {
-      f.stamp = time();
-      f.model = CameraModel::FromFov(spec.camera->width, spec.camera->height, spec.camera->hfov);
-      f.image.width = spec.camera->width;
-      f.image.height = spec.camera->height;
-      f.image.rgb.resize(static_cast<size_t>(f.image.width) * f.image.height * 3);
-      std::uint64_t x = rng_() | 1;
-      for (auto& p : f.image.rgb) x ^= x << 13, x ^= x >> 7, x ^= x << 17, p = x & 0xff;
-    } else {
-      f = RenderCamera(robot);
+  // The cameras of a rig fire together: one frame of the fiducial sensor, one stamp.
+  if (!st.cameras.empty() && due(0, st.cameras[0].rate)) {
+    for (int c = 0; c < static_cast<int>(st.cameras.size()); ++c) {
+      const CameraSpec& cam = st.cameras[c];
+      CameraFrame f;
+      if (st.health[0] == SensorHealth::kGarbage) {
+        f.camera = c;
+        f.stamp = time();
+        f.model = CameraModel::FromFov(cam.width, cam.height, cam.hfov);
+        f.image.width = cam.width;
+        f.image.height = cam.height;
+        f.image.rgb.resize(static_cast<size_t>(f.image.width) * f.image.height * 3);
+        std::uint64_t x = rng_() | 1;
+        for (auto& p : f.image.rgb) x ^= x << 13, x ^= x >> 7, x ^= x << 17, p = x & 0xff;
+      } else {
+        f = RenderCamera(robot, c);
+      }
+      if (sink) sink->OnCamera(robot, f);
     }
-    if (sink) sink->OnCamera(robot, f);
   }
   if (spec.laser && due(1, spec.laser->rate)) {
     Scan s = CastLaser(robot);

@@ -26,9 +26,19 @@ const RobotSpec* World::FindRobot(const std::string& id) const {
   return nullptr;
 }
 
+std::vector<CameraSpec> RobotSpec::Cameras() const {
+  if (camera) return {*camera};
+  return cameras;
+}
+
+std::string RobotSpec::CameraName(int i) const {
+  return camera ? "camera" : "camera_" + std::to_string(i);
+}
+
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+constexpr size_t kMaxRigCameras = 8;
 
 /// Parsing context: the file name for messages.
 class Parser {
@@ -256,8 +266,25 @@ RobotSpec ParseRobot(const Parser& p, const YAML::Node& n) {
     r.drive.max_force = p.PositiveOr(d, "max_force", r.drive.max_force, w + ".drive");
   }
   if (const YAML::Node s = n["sensors"]) {
-    p.CheckKeys(s, {"camera", "laser", "gps", "bumper"}, w + ".sensors");
+    p.CheckKeys(s, {"camera", "cameras", "laser", "gps", "bumper"}, w + ".sensors");
     if (s["camera"]) r.camera = ParseCamera(p, s["camera"], w + ".sensors.camera");
+    if (const YAML::Node cs = s["cameras"]) {
+      const std::string cw = w + ".sensors.cameras";
+      if (s["camera"]) {
+        p.Fail(cs, w + ".sensors: 'camera' (one camera) and 'cameras' (a rig) exclude each other");
+      }
+      if (!cs.IsSequence() || cs.size() == 0 || cs.size() > kMaxRigCameras) {
+        p.Fail(cs, cw + " must be a list of 1.." + std::to_string(kMaxRigCameras) + " cameras");
+      }
+      for (size_t i = 0; i < cs.size(); ++i) {
+        r.cameras.push_back(ParseCamera(p, cs[i], cw + "[" + std::to_string(i) + "]"));
+        if (r.cameras[i].rate != r.cameras[0].rate) {
+          p.Fail(cs[i]["rate"], cw + "[" + std::to_string(i) +
+                                    "].rate differs from the rig's first camera: the cameras of a "
+                                    "rig are one sensor and share one rate");
+        }
+      }
+    }
     if (s["laser"]) r.laser = ParseLaser(p, s["laser"], w + ".sensors.laser");
     if (const YAML::Node g = s["gps"]) {
       const std::string gw = w + ".sensors.gps";
@@ -316,7 +343,7 @@ FaultSpec ParseFaultNode(const Parser& p, const YAML::Node& n, const World& worl
     p.Fail(n["mode"], "fault.mode must be 'stop', 'garbage' or 'die'");
   }
   f.sensor = p.Get<std::string>(n, "sensor", "fault");
-  const bool has = (f.sensor == "camera" && robot->camera) || (f.sensor == "laser" && robot->laser) ||
+  const bool has = (f.sensor == "camera" && !robot->Cameras().empty()) || (f.sensor == "laser" && robot->laser) ||
                    (f.sensor == "gps" && robot->gps) || (f.sensor == "bumper" && robot->bumper) ||
                    f.sensor == "odom";
   if (!has) p.Fail(n["sensor"], "robot '" + f.robot + "' has no sensor '" + f.sensor + "'");

@@ -34,6 +34,7 @@ std::vector<Eigen::Vector3d> ScanToPoints(const Scan& scan);
 
 /// One rendered camera frame.
 struct CameraFrame {
+  int camera{0};  ///< index in RobotSpec::Cameras() (0 for a robot with one camera)
   double stamp{0};
   Image image;
   CameraModel model;
@@ -113,16 +114,19 @@ class Simulator {
   /// Schedules a fault; one whose time has passed applies on the next step.
   void InjectFault(const FaultSpec& fault);
 
-  /// Health of a sensor ("camera", "laser", "gps", "bumper", "odom") of a robot.
+  /// Health of a sensor ("camera", "laser", "gps", "bumper", "odom") of a robot. A rig of
+  /// cameras is one sensor, "camera": a fault stops (or garbles) all its cameras.
   SensorHealth Health(int robot, const std::string& sensor) const;
 
-  /// Renders the robot's camera now, with configured noise (no fault handling).
-  CameraFrame RenderCamera(int robot);
+  /// The robot's cameras (RobotSpec::Cameras()): one, a rig of several, or none.
+  const std::vector<CameraSpec>& Cameras(int robot) const;
+  /// Renders camera `camera` of the robot now, with configured noise (no fault handling).
+  CameraFrame RenderCamera(int robot, int camera = 0);
   /// Casts the robot's laser now, with configured noise (no fault handling).
   Scan CastLaser(int robot);
 
-  /// Camera optical centre in map (x along the optical axis, REP 103 body axes).
-  Eigen::Isometry3d CameraPose(int robot) const;
+  /// Optical centre of camera `camera` in map (x along the optical axis, REP 103 body axes).
+  Eigen::Isometry3d CameraPose(int robot, int camera = 0) const;
   /// Laser origin in map.
   Eigen::Isometry3d LaserPose(int robot) const;
   /// Mount of a sensor relative to base_link as an isometry.

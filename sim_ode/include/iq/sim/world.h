@@ -102,12 +102,22 @@ struct RobotSpec {
   Color color{{0.8, 0.2, 0.2}};
   std::vector<TagPlacement> tags;
   DriveSpec drive;
-  std::optional<CameraSpec> camera;
+  std::optional<CameraSpec> camera;  ///< `camera:`: one camera, topics camera/...
+  /// `cameras:`: a rig of several cameras that make one fiducial sensor (e.g. three 60 degree
+  /// cameras at yaw -60, 0, +60 for a 180 degree view). They share one rate and fire together;
+  /// topics camera_<i>/... A robot has `camera` or `cameras`, not both.
+  std::vector<CameraSpec> cameras;
   std::optional<LaserSpec> laser;
   std::optional<GpsSpec> gps;
   std::optional<BumperSpec> bumper;
   double odom_rate{20.0};
   int line{0};  ///< line in the world file, for messages
+
+  /// Every camera of the robot: the one of `camera`, or those of `cameras` (empty: none).
+  std::vector<CameraSpec> Cameras() const;
+  /// Topic namespace and frame prefix of camera `i`: "camera" for `camera:`, "camera_<i>" for
+  /// a rig (`cameras:`).
+  std::string CameraName(int i) const;
 };
 
 /// Shape of a static obstacle or marker.
@@ -143,7 +153,7 @@ struct FaultSpec {
   double time{0.0};  ///< simulated seconds
   Kind kind{Kind::kSensorStops};
   std::string robot;   ///< for sensor faults and deaths
-  std::string sensor;  ///< "camera", "laser", "gps", "bumper", "odom"
+  std::string sensor;  ///< "camera" (a rig: all its cameras), "laser", "gps", "bumper", "odom"
   std::optional<StaticSpec> obstacle;
   int line{0};
 };
