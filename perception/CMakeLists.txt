@@ -3,6 +3,7 @@
 add_library(iq_perception STATIC
   src/tag_map.cpp
   src/fiducial_eps.cpp
+  src/fiducial_rig.cpp
   src/laser_eps.cpp
   src/laser_eps_pcl.cpp)
 target_include_directories(iq_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

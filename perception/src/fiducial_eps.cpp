@@ -98,6 +98,7 @@ std::vector<FiducialDetection> FiducialEps::Detect(const GrayImageView& image,
     d.decision_margin = det->decision_margin;
     d.hamming = det->hamming;
     d.pose_error = err;
+    d.off_axis = std::abs(sensor_bearing);
     for (int c = 0; c < 4; ++c) d.corners[c] = Eigen::Vector2d(det->p[c][0], det->p[c][1]);
     out.push_back(std::move(d));
   }

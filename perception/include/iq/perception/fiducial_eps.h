@@ -61,6 +61,10 @@ struct FiducialDetection {
   int hamming{0};
   double pose_error{0};  ///< apriltag object-space error of the pose
   std::array<Eigen::Vector2d, 4> corners{};  ///< pixels
+  /// Angle between the tag centre and the camera's optical axis, seen from the camera (0 at the
+  /// image centre, fov / 2 at its edge); a rig keeps the sighting with the smallest.
+  double off_axis{0};
+  int camera{0};  ///< which camera of a rig saw it (FiducialRig); 0 for a single camera
 };
 
 /// An F_R(entity, local) information instance (the relative position of `entity` in the local
