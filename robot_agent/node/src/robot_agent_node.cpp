@@ -1,5 +1,5 @@
-// robot_agent: one robot's IQ-ASyMTRe / IQ-ASyMTRe+ agent as a roscpp node. Sensors in (camera,
-// scan, gps, odom) through the perception EPSs, LCM between robots, cmd_vel out. It knows only
+// robot_agent: one robot's IQ-ASyMTRe / IQ-ASyMTRe+ agent as a roscpp node. Sensors in (camera
+// or a rig of cameras camera_<i>, scan, gps, odom) through the perception EPSs, LCM between robots, cmd_vel out. It knows only
 // what its sensors and teammates tell it: no ground truth.
 #include <CLI/CLI.hpp>
 #include <geometry_msgs/PointStamped.h>
@@ -28,7 +28,7 @@
 #endif
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/localization.hpp"
-#include "iq/perception/fiducial_eps.h"
+#include "iq/perception/fiducial_rig.h"
 #include "iq/perception/laser_eps.h"
 #include "iq_lcm/task_status_t.hpp"
 #include "robot_config.hpp"
@@ -282,17 +282,19 @@ int main(int argc, char** argv) {
   }
 
   // --- perception --------------------------------------------------------------------------
+  // The fiducial sensor: one camera, or a rig of several (hardware.camera.rig) whose images
+  // of one instant are merged into one sighting per tag (FiducialRig).
   iq::perception::FiducialConfig fc;
   fc.max_range = cfg.fiducial_range;
-  fc.fov = cfg.fiducial_fov;
-  fc.camera_in_base.translation() = cfg.camera_mount;
-  iq::perception::FiducialEps fiducial(cfg.tag_map, fc);
+  std::vector<iq::perception::RigCamera> rig_cameras;
+  for (const auto& c : cfg.fiducial_cameras) rig_cameras.push_back({c.InBase(), c.fov});
+  iq::perception::FiducialRig fiducial(cfg.tag_map, fc, rig_cameras);
   iq::perception::LaserEpsConfig lc;
   lc.seed = static_cast<unsigned>(cfg.execution.seed);
   iq::perception::LaserEps laser(lc);
   std::mt19937_64 iq_rng(cfg.execution.seed + 17);
 
-  std::optional<iq::perception::CameraIntrinsics> intrinsics;
+  std::vector<std::optional<iq::perception::CameraIntrinsics>> intrinsics(cfg.fiducial_cameras.size());
   // Last sighting per entity; a sighting is held for kFiducialHold seconds across missed frames.
   constexpr double kFiducialHold = 0.4;
   std::map<std::string, std::pair<double, agent::SensedValue>> fiducial_values;
@@ -303,66 +305,77 @@ int main(int argc, char** argv) {
   exec::GpsOdomLocalizer localizer(o.start_yaw_deg * M_PI / 180.0, 0.5);
   bool have_odom = false;
 
-  ros::Subscriber info_sub = nh.subscribe<sensor_msgs::CameraInfo>(
-      "camera/camera_info", 2, [&](const sensor_msgs::CameraInfo::ConstPtr& m) {
-        iq::perception::CameraIntrinsics k;
-        k.width = static_cast<int>(m->width);
-        k.height = static_cast<int>(m->height);
-        k.fx = m->K[0];
-        k.fy = m->K[4];
-        k.cx = m->K[2];
-        k.cy = m->K[5];
-        if (k.width > 0 && k.fx > 0) intrinsics = k;
-      });
-  ros::Subscriber image_sub = nh.subscribe<sensor_msgs::Image>(
-      "camera/image_raw", 1, [&](const sensor_msgs::Image::ConstPtr& m) {
-        if (!intrinsics || m->encoding != "rgb8" || m->step < 3 * m->width ||
-            m->data.size() < static_cast<size_t>(m->step) * m->height) {
-          return;  // garbage frames are ignored
-        }
-        std::vector<uint8_t> grey(static_cast<size_t>(m->width) * m->height);
-        for (uint32_t r = 0; r < m->height; ++r) {
-          const uint8_t* row = &m->data[static_cast<size_t>(r) * m->step];
-          for (uint32_t c = 0; c < m->width; ++c) {
-            grey[r * m->width + c] = static_cast<uint8_t>(
-                (77 * row[3 * c] + 150 * row[3 * c + 1] + 29 * row[3 * c + 2]) >> 8);
+  // One merged frame of the fiducial sensor: the F_R(entity, local) sightings it yields.
+  auto on_fiducial_frame = [&](const iq::perception::RigFrame& frame) {
+    std::map<std::string, std::pair<double, Pose2>> best;  // entity -> (margin, pose)
+    for (const auto& d : frame.detections) {
+      const auto* mount = cfg.markers.Find(d.tag_id);
+      if (!mount || mount->entity == self) continue;
+      const Eigen::Vector3d nx = d.tag_in_base.rotation().col(0);
+      const Pose2 body = exec::BodyPoseFromTag(*mount, d.tag_in_base.translation().head<2>(),
+                                               std::atan2(nx.y(), nx.x()));
+      std::string entity = mount->entity;
+      if (task && entity == task->goal_entity) entity = "goal";
+      auto& b = best[entity];
+      if (d.decision_margin > b.first) b = {d.decision_margin, body};
+    }
+    const double stamp = frame.stamp;
+    for (auto it = fiducial_values.begin(); it != fiducial_values.end();) {
+      it = stamp - it->second.first > kFiducialHold ? fiducial_values.erase(it) : std::next(it);
+    }
+    for (const auto& [entity, mp] : best) {
+      const Pose2& p = mp.second;
+      agent::SensedValue v;
+      v.info = ParseInstance("F_R(" + entity + ", local)");
+      v.sensor = "fiducial";
+      v.payload = {p.x, p.y, p.theta};
+      // Env samples of the target's own body carry little risk: PrepareTargetSamples gives
+      // them a likelihood ~1 of being the target (Sec. 4.1.2).
+      const double q = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
+                                               cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng,
+                                               cfg.execution.target_radius);
+      v.quality = quality_filter.Update(entity, q, stamp);
+      fiducial_values[entity] = {stamp, v};
+    }
+    fiducial_at = stamp;
+  };
+
+  std::vector<ros::Subscriber> camera_subs;
+  for (int cam = 0; cam < fiducial.size(); ++cam) {
+    const std::string& topic = cfg.fiducial_cameras[cam].topic;
+    camera_subs.push_back(nh.subscribe<sensor_msgs::CameraInfo>(
+        topic + "/camera_info", 2, [&, cam](const sensor_msgs::CameraInfo::ConstPtr& m) {
+          iq::perception::CameraIntrinsics k;
+          k.width = static_cast<int>(m->width);
+          k.height = static_cast<int>(m->height);
+          k.fx = m->K[0];
+          k.fy = m->K[4];
+          k.cx = m->K[2];
+          k.cy = m->K[5];
+          if (k.width > 0 && k.fx > 0) intrinsics[cam] = k;
+        }));
+    camera_subs.push_back(nh.subscribe<sensor_msgs::Image>(
+        topic + "/image_raw", 1, [&, cam](const sensor_msgs::Image::ConstPtr& m) {
+          if (!intrinsics[cam] || m->encoding != "rgb8" || m->step < 3 * m->width ||
+              m->data.size() < static_cast<size_t>(m->step) * m->height) {
+            return;  // garbage frames are ignored
           }
-        }
-        iq::perception::GrayImageView view{static_cast<int>(m->width), static_cast<int>(m->height),
-                                           static_cast<int>(m->width), grey.data()};
-        const auto dets = fiducial.Detect(view, *intrinsics);
-        std::map<std::string, std::pair<double, Pose2>> best;  // entity -> (margin, pose)
-        for (const auto& d : dets) {
-          const auto* mount = cfg.markers.Find(d.tag_id);
-          if (!mount || mount->entity == self) continue;
-          const Eigen::Vector3d nx = d.tag_in_base.rotation().col(0);
-          const Pose2 body = exec::BodyPoseFromTag(*mount, d.tag_in_base.translation().head<2>(),
-                                                   std::atan2(nx.y(), nx.x()));
-          std::string entity = mount->entity;
-          if (task && entity == task->goal_entity) entity = "goal";
-          auto& b = best[entity];
-          if (d.decision_margin > b.first) b = {d.decision_margin, body};
-        }
-        const double stamp = m->header.stamp.toSec();
-        for (auto it = fiducial_values.begin(); it != fiducial_values.end();) {
-          it = stamp - it->second.first > kFiducialHold ? fiducial_values.erase(it) : std::next(it);
-        }
-        for (const auto& [entity, mp] : best) {
-          const Pose2& p = mp.second;
-          agent::SensedValue v;
-          v.info = ParseInstance("F_R(" + entity + ", local)");
-          v.sensor = "fiducial";
-          v.payload = {p.x, p.y, p.theta};
-          // Env samples of the target's own body carry little risk: PrepareTargetSamples gives
-          // them a likelihood ~1 of being the target (Sec. 4.1.2).
-          const double q = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
-                                                   cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng,
-                                                   cfg.execution.target_radius);
-          v.quality = quality_filter.Update(entity, q, stamp);
-          fiducial_values[entity] = {stamp, v};
-        }
-        fiducial_at = m->header.stamp.toSec();
-      });
+          std::vector<uint8_t> grey(static_cast<size_t>(m->width) * m->height);
+          for (uint32_t r = 0; r < m->height; ++r) {
+            const uint8_t* row = &m->data[static_cast<size_t>(r) * m->step];
+            for (uint32_t c = 0; c < m->width; ++c) {
+              grey[r * m->width + c] = static_cast<uint8_t>(
+                  (77 * row[3 * c] + 150 * row[3 * c + 1] + 29 * row[3 * c + 2]) >> 8);
+            }
+          }
+          iq::perception::GrayImageView view{static_cast<int>(m->width), static_cast<int>(m->height),
+                                             static_cast<int>(m->width), grey.data()};
+          auto dets = fiducial.Detect(cam, view, *intrinsics[cam]);
+          if (const auto frame = fiducial.Add(cam, m->header.stamp.toSec(), std::move(dets))) {
+            on_fiducial_frame(*frame);
+          }
+        }));
+  }
   ros::Subscriber scan_sub = nh.subscribe<sensor_msgs::LaserScan>(
       "scan", 2, [&](const sensor_msgs::LaserScan::ConstPtr& m) {
         std::vector<Eigen::Vector3d> pts;

@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 
 namespace iq::node {
 namespace {
@@ -24,7 +27,72 @@ Eigen::Vector3d Vec3(const YAML::Node& n, const std::string& file, const std::st
   return {Num(n[0], file, what), Num(n[1], file, what), Num(n[2], file, what)};
 }
 
+constexpr double kDeg = M_PI / 180.0;
+
+std::string Deg(double rad) {
+  std::ostringstream os;
+  os << rad / kDeg;
+  return os.str();
+}
+
+/// hardware.camera.rig: the cameras, and the union of their views (it must be one sector
+/// centred on the heading: that is the view the IQ measure models, Sec. 4.1.2).
+double LoadRig(const YAML::Node& rig, const std::string& path, std::vector<FiducialCamera>* out) {
+  if (!rig.IsSequence() || rig.size() == 0) {
+    throw ConfigError(Where(rig, path) + ": hardware.camera.rig must be a non-empty list of cameras");
+  }
+  out->clear();
+  for (size_t i = 0; i < rig.size(); ++i) {
+    const YAML::Node& e = rig[i];
+    const std::string what = "hardware.camera.rig[" + std::to_string(i) + "]";
+    CheckKeys(e, {"mount", "yaw_deg", "fov_deg"}, path, what);
+    FiducialCamera c;
+    c.topic = "camera_" + std::to_string(i);
+    if (e["mount"]) c.mount = Vec3(e["mount"], path, what + ".mount");
+    if (e["yaw_deg"]) c.yaw = Num(e["yaw_deg"], path, what + ".yaw_deg") * kDeg;
+    if (!e["fov_deg"]) throw ConfigError(Where(e, path) + ": " + what + " is missing 'fov_deg'");
+    c.fov = Num(e["fov_deg"], path, what + ".fov_deg") * kDeg;
+    if (!(c.fov > 0 && c.fov < 171 * kDeg)) {
+      throw ConfigError(Where(e["fov_deg"], path) + ": " + what +
+                        ".fov_deg must be in (0, 171) (one pinhole camera)");
+    }
+    if (!(std::abs(c.yaw) <= M_PI)) {
+      throw ConfigError(Where(e["yaw_deg"], path) + ": " + what + ".yaw_deg must be in [-180, 180]");
+    }
+    out->push_back(c);
+  }
+  // Union of the sectors [yaw - fov/2, yaw + fov/2], in order of their right edges.
+  std::vector<std::pair<double, size_t>> order;
+  for (size_t i = 0; i < out->size(); ++i) order.push_back({(*out)[i].yaw - (*out)[i].fov / 2, i});
+  std::sort(order.begin(), order.end());
+  const double lo = order.front().first;
+  double hi = lo;
+  for (const auto& [right, i] : order) {
+    constexpr double kSlack = 1e-9;
+    if (right > hi + kSlack) {
+      throw ConfigError(Where(rig[i], path) + ": hardware.camera.rig leaves a gap from " + Deg(hi) +
+                        " to " + Deg(right) + " deg: the cameras must cover one sector");
+    }
+    hi = std::max(hi, (*out)[i].yaw + (*out)[i].fov / 2);
+  }
+  if (hi - lo > 2 * M_PI + 1e-9) {
+    throw ConfigError(Where(rig, path) + ": hardware.camera.rig covers more than 360 deg");
+  }
+  if (std::abs((lo + hi) / 2) > 0.5 * kDeg) {
+    throw ConfigError(Where(rig, path) + ": hardware.camera.rig covers " + Deg(lo) + " to " + Deg(hi) +
+                      " deg, not centred on the heading (the IQ measure models one sector centred on it)");
+  }
+  return hi - lo;
+}
+
 }  // namespace
+
+Eigen::Isometry3d FiducialCamera::InBase() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = mount;
+  return t;
+}
 
 RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   RobotConfig c;
@@ -57,12 +125,25 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   if (const auto& h = root["hardware"]) {
     CheckKeys(h, {"camera", "laser"}, path, "hardware");
     if (const auto& cam = h["camera"]) {
-      CheckKeys(cam, {"mount", "range", "fov_deg"}, path, "hardware.camera");
-      if (cam["mount"]) c.camera_mount = Vec3(cam["mount"], path, "camera mount");
+      CheckKeys(cam, {"mount", "range", "fov_deg", "rig"}, path, "hardware.camera");
+      if (cam["mount"]) c.fiducial_cameras[0].mount = Vec3(cam["mount"], path, "camera mount");
       if (cam["range"]) c.fiducial_range = Num(cam["range"], path, "camera range");
-      if (cam["fov_deg"]) c.fiducial_fov = Num(cam["fov_deg"], path, "fov_deg") * M_PI / 180.0;
+      if (cam["fov_deg"]) c.fiducial_fov = Num(cam["fov_deg"], path, "fov_deg") * kDeg;
       if (!(c.fiducial_range > 0) || !(c.fiducial_fov > 0 && c.fiducial_fov <= 2 * M_PI)) {
         throw ConfigError(Where(cam, path) + ": camera range must be > 0 and fov_deg in (0, 360]");
+      }
+      c.fiducial_cameras[0].fov = c.fiducial_fov;
+      if (const auto& rig = cam["rig"]) {
+        if (cam["mount"]) {
+          throw ConfigError(Where(cam["mount"], path) +
+                            ": hardware.camera has a 'rig': each camera of it has its own 'mount'");
+        }
+        const double view = LoadRig(rig, path, &c.fiducial_cameras);
+        if (cam["fov_deg"] && std::abs(c.fiducial_fov - view) > 1e-6 * kDeg) {
+          throw ConfigError(Where(cam["fov_deg"], path) + ": hardware.camera.fov_deg " + Deg(c.fiducial_fov) +
+                            " is not the union of the rig's cameras (" + Deg(view) + " deg)");
+        }
+        c.fiducial_fov = view;
       }
     }
     if (const auto& l = h["laser"]) {

@@ -3,7 +3,10 @@
 /// The robot_agent configuration file (config/robots/*.yaml): domain, capabilities, hardware
 /// mounts, agent timing and Algorithm 7 parameters. Errors name the file and line.
 
+#include <Eigen/Geometry>
+
 #include <string>
+#include <vector>
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/core/config.hpp"
@@ -12,6 +15,18 @@
 #include "iq/perception/tag_map.h"
 
 namespace iq::node {
+
+/// One camera of the fiducial sensor: hardware.camera itself, or each entry of
+/// hardware.camera.rig (several cameras that together make one wider fiducial view).
+struct FiducialCamera {
+  Eigen::Vector3d mount{0.2, 0.0, 0.3};  ///< optical centre in base_link
+  double yaw{0.0};                       ///< radians, the camera's heading on the robot
+  double fov{M_PI / 3};                  ///< radians, this camera's own field of view
+  std::string topic{"camera"};           ///< "camera" without a rig, "camera_<i>" in one
+
+  /// Camera body frame (REP 103, x along the optical axis) in base_link.
+  Eigen::Isometry3d InBase() const;
+};
 
 struct RobotConfig {
   std::string file;
@@ -22,9 +37,9 @@ struct RobotConfig {
   RobotCapabilities robot;
   perception::TagMap tag_map;
   exec::MarkerCatalog markers;
-  Eigen::Vector3d camera_mount{0.2, 0.0, 0.3};
+  std::vector<FiducialCamera> fiducial_cameras{FiducialCamera{}};  ///< one, or a rig
   double fiducial_range{4.0};
-  double fiducial_fov{M_PI / 3};
+  double fiducial_fov{M_PI / 3};  ///< the whole sensor's (a rig's: the union), for the IQ measure
   Eigen::Vector3d laser_mount{0.15, 0.0, 0.12};
   double laser_max_range{8.0};
   agent::AgentConfig agent;
