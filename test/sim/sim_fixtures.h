@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "iq/sim/world.h"
 
@@ -46,6 +47,25 @@ inline RobotSpec TestRobot(int k, double x, double y, double yaw) {
   l.mount = {0.15, 0.0, 0.12, 0.0};
   r.laser = l;
   r.bumper = BumperSpec{};
+  return r;
+}
+
+/// Robot r<k> like TestRobot, but its fiducial sensor is a rig (`cameras:`): one 320x240
+/// camera of `hfov` per entry of `yaws` (radians, the camera's heading on the robot), all at the
+/// single camera's mount point, fiducial range 4 m.
+inline RobotSpec RigRobot(int k, double x, double y, double yaw, double hfov,
+                          const std::vector<double>& yaws) {
+  RobotSpec r = TestRobot(k, x, y, yaw);
+  CameraSpec c = *r.camera;
+  r.camera.reset();
+  c.width = 320;
+  c.height = 240;
+  c.hfov = hfov;
+  c.fiducial_fov = hfov;
+  for (const double a : yaws) {
+    c.mount.yaw = a;
+    r.cameras.push_back(c);
+  }
   return r;
 }
 

@@ -4,8 +4,10 @@
 #include "iq/core/iq_measure.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "iq/perception/fiducial_eps.h"
+#include "iq/perception/fiducial_rig.h"
 #include "iq/perception/laser_eps.h"
 #include "iq/sim/simulator.h"
 #include "sim_fixtures.h"
@@ -128,6 +130,154 @@ TEST(FiducialEpsTest, NoiseImageGivesNoDetections) {
   for (auto& p : noise) p = rng() & 0xff;
   FiducialEps eps(EmptyWorld().tag_map, FiducialConfig{});
   EXPECT_TRUE(eps.Detect({640, 480, 640, noise.data()}, {640, 480, 554, 554, 319.5, 239.5}).empty());
+}
+
+/// A fiducial rig for robot 0's cameras (each with its mount and its own field of view).
+perception::FiducialRig RigOf(const Simulator& sim) {
+  std::vector<perception::RigCamera> cams;
+  for (const auto& c : sim.Cameras(0)) cams.push_back({Simulator::MountTransform(c.mount), c.fiducial_fov});
+  FiducialConfig base;
+  base.max_range = 4.0;
+  return perception::FiducialRig(sim.world().tag_map, base, cams);
+}
+
+/// Renders camera `c` of robot 0 and runs the rig's EPS of that camera on it.
+std::vector<perception::FiducialDetection> DetectWith(perception::FiducialRig& rig, Simulator& sim,
+                                                      int c) {
+  const CameraFrame f = sim.RenderCamera(0, c);
+  EXPECT_EQ(f.camera, c);
+  const auto gray = f.image.ToGray();
+  return rig.Detect(c, {f.image.width, f.image.height, f.image.width, gray.data()},
+                    {f.model.width, f.model.height, f.model.fx, f.model.fy, f.model.cx, f.model.cy});
+}
+
+/// One frame of robot 0's rig: every camera rendered now, detected, merged.
+perception::RigFrame RigFrameNow(perception::FiducialRig& rig, Simulator& sim) {
+  std::optional<perception::RigFrame> frame;
+  for (int c = 0; c < rig.size(); ++c) {
+    EXPECT_FALSE(frame) << "the frame completed before camera " << c;
+    frame = rig.Add(c, sim.time(), DetectWith(rig, sim, c));
+  }
+  EXPECT_TRUE(frame);
+  return frame.value_or(perception::RigFrame{});
+}
+
+/// A robot r2 whose front tag (id 4) faces robot 0 at the origin from `range` at `bearing`.
+RobotSpec TagAt(double range, double bearing) {
+  constexpr double kHalfLength = 0.22;  // the tag is on r2's front face
+  const double d = range + kHalfLength;
+  return TestRobot(2, d * std::cos(bearing), d * std::sin(bearing), bearing + M_PI);
+}
+
+constexpr double kDeg = M_PI / 180;
+
+TEST(FiducialRigTest, SideCameraSeesATag75DegreesOffWithItsBearingInBaseLink) {
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, 60 * kDeg, {-60 * kDeg, 0, 60 * kDeg}));
+  w.robots.push_back(TagAt(2.0, 75 * kDeg));
+  w.robots[0].cameras[2].noise_stddev = 2.0;
+  Simulator sim(w);
+  const Eigen::Vector2d truth = TrueRangeBearing(sim, 4);
+  ASSERT_NEAR(truth.y(), 75 * kDeg, 0.5 * kDeg);
+  ASSERT_NEAR(truth.x(), 2.0, 0.01);
+
+  auto rig = RigOf(sim);
+  ASSERT_EQ(rig.size(), 3);
+  const perception::RigFrame frame = RigFrameNow(rig, sim);
+  EXPECT_EQ(frame.cameras_reported, 3);
+  EXPECT_DOUBLE_EQ(frame.stamp, sim.time());
+  ASSERT_EQ(frame.detections.size(), 1u);
+  const auto& d = frame.detections[0];
+  EXPECT_EQ(d.tag_id, 4);
+  EXPECT_EQ(d.entity, "r2");
+  EXPECT_EQ(d.camera, 2);  // the left camera, yaw +60
+  EXPECT_NEAR(d.bearing, truth.y(), 2 * kDeg);
+  EXPECT_NEAR(d.range, truth.x(), 0.03 * truth.x());
+  // The tag faces back at the robot: its normal points along -75 + 180 degrees in base_link.
+  const Eigen::Vector3d n = d.tag_in_base.linear().col(0);
+  EXPECT_NEAR(std::remainder(std::atan2(n.y(), n.x()) - (75 * kDeg + M_PI), 2 * M_PI), 0, 5 * kDeg);
+  // The other two cameras do not see it.
+  EXPECT_TRUE(DetectWith(rig, sim, 0).empty());
+  EXPECT_TRUE(DetectWith(rig, sim, 1).empty());
+
+  // A robot with one forward 60 degree camera, in the same place, does not see it.
+  World single = EmptyWorld();
+  single.robots.push_back(TestRobot(1, 0, 0, 0));
+  single.robots.push_back(TagAt(2.0, 75 * kDeg));
+  Simulator one(single);
+  EXPECT_TRUE(Detect(one, 4.0, 60 * kDeg).empty());
+}
+
+TEST(FiducialRigTest, TagWhereTwoCamerasOverlapGivesOneDetectionFromTheNearerCentre) {
+  // Two 60 degree cameras at yaw -20 and +20: they overlap from -10 to +10 degrees. The tag is
+  // 5 degrees to the left: 15 degrees off the left camera's axis, 25 off the right one's.
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, 60 * kDeg, {-20 * kDeg, 20 * kDeg}));
+  w.robots.push_back(TagAt(2.0, 5 * kDeg));
+  Simulator sim(w);
+  auto rig = RigOf(sim);
+  const auto right = DetectWith(rig, sim, 0);
+  const auto left = DetectWith(rig, sim, 1);
+  ASSERT_EQ(right.size(), 1u);  // both cameras see the tag
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_EQ(right[0].tag_id, 4);
+  EXPECT_EQ(left[0].tag_id, 4);
+  EXPECT_GT(right[0].off_axis, left[0].off_axis);
+
+  const perception::RigFrame frame = RigFrameNow(rig, sim);
+  ASSERT_EQ(frame.detections.size(), 1u);  // one merged sighting
+  const auto& d = frame.detections[0];
+  EXPECT_EQ(d.tag_id, 4);
+  EXPECT_EQ(d.camera, 1);
+  EXPECT_NEAR(d.off_axis, left[0].off_axis, 1e-9);
+  const Eigen::Vector2d truth = TrueRangeBearing(sim, 4);
+  EXPECT_NEAR(d.bearing, truth.y(), 1 * kDeg);
+  EXPECT_NEAR(d.range, truth.x(), 0.03 * truth.x());
+}
+
+TEST(FiducialRigTest, FramesAreAssembledFromOneImagePerCamera) {
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, 60 * kDeg, {-60 * kDeg, 0, 60 * kDeg}));
+  w.robots.push_back(TagAt(2.0, 0));
+  Simulator sim(w);
+  auto rig = RigOf(sim);
+  const auto ahead = DetectWith(rig, sim, 1);
+  ASSERT_EQ(ahead.size(), 1u);
+  // Frame at t = 1: camera 2's image is lost; the frame comes out when t = 2 begins.
+  EXPECT_FALSE(rig.Add(0, 1.0, {}));
+  EXPECT_FALSE(rig.Add(1, 1.0, ahead));
+  EXPECT_FALSE(rig.Add(1, 1.0, {}));  // the same camera again: ignored
+  const auto lost = rig.Add(0, 2.0, {});
+  ASSERT_TRUE(lost);
+  EXPECT_DOUBLE_EQ(lost->stamp, 1.0);
+  EXPECT_EQ(lost->cameras_reported, 2);
+  ASSERT_EQ(lost->detections.size(), 1u);
+  EXPECT_EQ(lost->detections[0].tag_id, 4);
+  EXPECT_FALSE(rig.Add(2, 1.0, ahead));  // late image of t = 1: dropped
+  EXPECT_FALSE(rig.Add(1, 2.0, {}));
+  const auto complete = rig.Add(2, 2.0, {});
+  ASSERT_TRUE(complete);
+  EXPECT_DOUBLE_EQ(complete->stamp, 2.0);
+  EXPECT_EQ(complete->cameras_reported, 3);
+  EXPECT_TRUE(complete->detections.empty());
+  EXPECT_FALSE(rig.Add(0, 2.0, ahead));  // t = 2 has been given out
+  EXPECT_THROW(rig.Add(3, 3.0, {}), std::out_of_range);
+}
+
+TEST(FiducialRigTest, SingleCameraIsARigOfOneAndMatchesTheEps) {
+  World w = EmptyWorld();
+  w.robots.push_back(TestRobot(1, 0, 0, 0));
+  w.robots.push_back(TagAt(2.5, 10 * kDeg));
+  Simulator sim(w);
+  const auto plain = Detect(sim);
+  auto rig = RigOf(sim);
+  ASSERT_EQ(rig.size(), 1);
+  const auto frame = rig.Add(0, 0.5, DetectWith(rig, sim, 0));  // complete at once
+  ASSERT_TRUE(frame);
+  ASSERT_EQ(plain.size(), frame->detections.size());
+  ASSERT_FALSE(plain.empty());
+  EXPECT_EQ(frame->detections[0].tag_id, plain[0].tag_id);
+  EXPECT_NEAR(frame->detections[0].bearing, plain[0].bearing, 1e-9);
 }
 
 TEST(LaserEpsTest, ClustersMatchKnownObjects) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "iq/sim/simulator.h"
 #include "sim_fixtures.h"
@@ -152,6 +153,37 @@ TEST(FaultTest, StoppedSensorStopsAndDeadRobotStops) {
   RunFor(sim, 1.0, &rec, 0.3, 0.0);
   EXPECT_EQ(rec.odoms, odoms);
   EXPECT_NEAR(sim.physics().RobotTwist(0).x(), 0.0, 1e-3);  // it brakes and stays
+}
+
+TEST(FaultTest, CameraFaultStopsEveryCameraOfTheRig) {
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, M_PI / 3, {-M_PI / 3, 0, M_PI / 3}));
+  FaultSpec stop;
+  stop.time = 1.0;
+  stop.kind = FaultSpec::Kind::kSensorStops;
+  stop.robot = "r1";
+  stop.sensor = "camera";
+  w.faults.push_back(stop);
+  Simulator sim(w);
+  struct PerCamera : SensorSink {
+    std::map<int, int> frames;  ///< camera -> frames
+    std::map<int, double> stamp;
+    bool same_stamp = true;     ///< the cameras of one frame share its stamp
+    void OnCamera(int, const CameraFrame& f) override {
+      ++frames[f.camera];
+      if (f.camera > 0) same_stamp = same_stamp && stamp[0] == f.stamp;
+      stamp[f.camera] = f.stamp;
+    }
+  } rec;
+  RunFor(sim, 1.0, &rec);
+  ASSERT_EQ(rec.frames.size(), 3u);
+  for (const auto& [c, n] : rec.frames) EXPECT_GE(n, 9) << c;  // 10 Hz each
+  EXPECT_EQ(rec.frames[0], rec.frames[2]);
+  EXPECT_TRUE(rec.same_stamp);
+  const auto before = rec.frames;
+  RunFor(sim, 1.0, &rec);
+  EXPECT_EQ(rec.frames, before);  // the whole rig stopped
+  EXPECT_EQ(sim.Health(0, "camera"), SensorHealth::kStopped);
 }
 
 TEST(FaultTest, GarbageLaserReadsNothingLikeTheWorld) {

@@ -27,7 +27,7 @@ std::string ErrorOf(const std::string& file) {
 
 TEST(WorldTest, ShippedWorldsLoad) {
   for (const char* name : {"rostest_small", "navigation_clusters", "box_pushing", "corridor",
-                           "formation_faults", "ten_robots"}) {
+                           "formation_faults", "ten_robots", "navigation_clusters_rig180"}) {
     SCOPED_TRACE(name);
     const World w = LoadWorld(kWorlds + "/" + name + ".yaml");
     EXPECT_EQ(w.name, name);
@@ -90,6 +90,43 @@ TEST(WorldTest, SensorWithoutItsParametersIsRejected) {
   e = ErrorOf("bad_laser_params.yaml");
   EXPECT_NE(e.find("bad_laser_params.yaml:8:"), std::string::npos) << e;
   EXPECT_NE(e.find("missing 'beams'"), std::string::npos) << e;
+}
+
+TEST(WorldTest, CameraRigIsParsedWithEachMountAndName) {
+  const World w = LoadWorld(kWorlds + "/navigation_clusters_rig180.yaml");
+  ASSERT_EQ(w.robots.size(), 9u);
+  for (const auto& r : w.robots) {
+    SCOPED_TRACE(r.id);
+    EXPECT_FALSE(r.camera);
+    const auto cams = r.Cameras();
+    ASSERT_EQ(cams.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(cams[i].mount.yaw, (i - 1) * M_PI / 3, 1e-12);
+      EXPECT_NEAR(cams[i].mount.x, 0.2, 1e-12);
+      EXPECT_NEAR(cams[i].hfov, M_PI / 3, 1e-12);
+      EXPECT_EQ(cams[i].width, 320);
+      EXPECT_EQ(r.CameraName(i), "camera_" + std::to_string(i));
+    }
+  }
+  // A robot with one camera keeps the topic name "camera".
+  const World single = LoadWorld(kWorlds + "/navigation_clusters.yaml");
+  ASSERT_EQ(single.robots[0].Cameras().size(), 1u);
+  EXPECT_EQ(single.robots[0].CameraName(0), "camera");
+}
+
+TEST(WorldTest, BadCameraRigIsRejected) {
+  std::string e = ErrorOf("bad_rig_both.yaml");
+  EXPECT_NE(e.find("bad_rig_both.yaml:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'camera' (one camera) and 'cameras' (a rig) exclude each other"), std::string::npos) << e;
+  e = ErrorOf("bad_rig_empty.yaml");
+  EXPECT_NE(e.find("bad_rig_empty.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("sensors.cameras must be a list of 1..8 cameras"), std::string::npos) << e;
+  e = ErrorOf("bad_rig_rate.yaml");
+  EXPECT_NE(e.find("bad_rig_rate.yaml:11:"), std::string::npos) << e;
+  EXPECT_NE(e.find("cameras[2].rate differs"), std::string::npos) << e;
+  e = ErrorOf("bad_rig_entry_key.yaml");
+  EXPECT_NE(e.find("bad_rig_entry_key.yaml:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'yaw_deg' in robot 'r1'.sensors.cameras[1]"), std::string::npos) << e;
 }
 
 TEST(WorldTest, SyntaxErrorNamesFileAndLine) {
