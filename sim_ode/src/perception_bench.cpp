@@ -16,6 +16,7 @@
 #include <random>
 
 #include "iq/perception/fiducial_eps.h"
+#include "iq/perception/fiducial_rig.h"
 #include "iq/sim/simulator.h"
 
 using namespace iq;
@@ -282,6 +283,54 @@ int Speed(const std::string& world_dir, int frames, double sim_seconds) {
                 {"tags_per_frame_decimate1", double(found) / frames},
                 {"tags_per_frame_decimate2", double(found2) / frames}};
   }
+  // A 180 degree rig of three 320x240 60 degree cameras (navigation_clusters_rig180, robot r1):
+  // one frame of the fiducial sensor is three renders and three detections, merged.
+  {
+    sim::World world = sim::LoadWorld(world_dir + "/navigation_clusters_rig180.yaml");
+    for (auto& c : world.robots[0].cameras) c.noise_stddev = 0;
+    sim::Simulator sim(world);
+    std::vector<perception::RigCamera> cams;
+    for (const auto& c : sim.Cameras(0)) cams.push_back({sim::Simulator::MountTransform(c.mount), c.fiducial_fov});
+    perception::FiducialRig rig(world.tag_map, perception::FiducialConfig{}, cams);
+    sim.RenderCamera(0);  // warm-up: textures
+    std::vector<double> render, detect;
+    size_t found = 0;
+    for (int i = 0; i < frames; ++i) {
+      double r_ms = 0, d_ms = 0;
+      for (int c = 0; c < rig.size(); ++c) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const sim::CameraFrame frame = sim.RenderCamera(0, c);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto gray = frame.image.ToGray();
+        const perception::CameraIntrinsics k{frame.model.width, frame.model.height, frame.model.fx,
+                                             frame.model.fy, frame.model.cx, frame.model.cy};
+        auto dets = rig.Detect(c, {frame.image.width, frame.image.height, frame.image.width, gray.data()}, k);
+        if (const auto merged = rig.Add(c, i, std::move(dets))) found += merged->detections.size();
+        const auto t2 = std::chrono::steady_clock::now();
+        r_ms += Ms(t1 - t0);
+        d_ms += Ms(t2 - t1);
+      }
+      render.push_back(r_ms);
+      detect.push_back(d_ms);
+    }
+    const Stats r = Summarise(render), d = Summarise(detect);
+    out["rig180_3x320x240"] = {{"render_ms_per_rig_frame", {{"mean", r.mean}, {"median", r.median}, {"p95", r.p95}}},
+                               {"detect_ms_per_rig_frame", {{"mean", d.mean}, {"median", d.median}, {"p95", d.p95}}},
+                               {"tags_per_rig_frame", double(found) / frames}};
+  }
+  // The simulator without transport on the Fig. 7.1 world, 9 cameras against 27 (the rig).
+  for (const char* name : {"navigation_clusters", "navigation_clusters_rig180"}) {
+    sim::Simulator sim(sim::LoadWorld(world_dir + "/" + name + ".yaml"));
+    struct Count : sim::SensorSink {
+      int images = 0;
+      void OnCamera(int, const sim::CameraFrame&) override { ++images; }
+    } count;
+    const auto t0 = std::chrono::steady_clock::now();
+    while (sim.time() < sim_seconds) sim.Step(&count);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out[std::string(name) + "_headless"] = {{"sim_seconds", sim.time()}, {"wall_seconds", wall},
+                                            {"real_time_factor", sim.time() / wall}, {"images", count.images}};
+  }
   // The whole simulator (no transport): ten robots, 320x240 cameras and 180-beam lasers at 10 Hz.
   {
     sim::World world = sim::LoadWorld(world_dir + "/ten_robots.yaml");
@@ -322,8 +371,8 @@ int main(int argc, char** argv) {
   acc->add_option("--reps", reps, "noisy renders per grid cell")->check(CLI::PositiveNumber);
   acc->add_option("--seed", seed, "pixel-noise seed");
   acc->add_option("--noise", noise, "pixel noise stddev (grey levels)");
-  auto* speed = app.add_subcommand("speed", "time rendering, detection and the 10-robot simulator");
-  speed->add_option("--worlds", worlds, "folder with navigation_clusters.yaml and ten_robots.yaml");
+  auto* speed = app.add_subcommand("speed", "time rendering and detection (one camera, the 180 degree rig) and the simulator");
+  speed->add_option("--worlds", worlds, "folder with navigation_clusters.yaml, navigation_clusters_rig180.yaml and ten_robots.yaml");
   speed->add_option("--frames", frames, "frames to time")->check(CLI::PositiveNumber);
   speed->add_option("--sim-seconds", sim_seconds, "simulated seconds for the 10-robot run");
   CLI11_PARSE(app, argc, argv);
