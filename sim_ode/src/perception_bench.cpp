@@ -2,6 +2,7 @@
 // angles (with heat-map PNGs), and speed of rendering, detection and the whole simulator.
 //   perception_bench accuracy --out-dir docs/results/perception
 //   perception_bench speed
+//   perception_bench rig [--world config/worlds/navigation_clusters_rig180.yaml --robot r1]
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 
 #include "iq/perception/fiducial_eps.h"
@@ -230,6 +232,96 @@ int Accuracy(const std::string& tag_map_path, const std::string& out_dir, int re
   return 0;
 }
 
+/// Where a rig sees: a tag facing the robot swept over bearings at several ranges, each camera
+/// of the rig rendered and detected, merged by FiducialRig. Reports per range the bearings
+/// (in base_link, from the robot's centre) at which the tag is detected, the blind intervals
+/// within the rig's view, how often two cameras saw it at once, and the worst bearing error.
+int RigSweep(const std::string& world_path, const std::string& robot_id, double noise, unsigned seed) {
+  const sim::World world = sim::LoadWorld(world_path);
+  const sim::RobotSpec* robot = world.FindRobot(robot_id);
+  if (!robot || robot->Cameras().empty()) {
+    std::cerr << world_path << ": no robot '" << robot_id << "' with a camera\n";
+    return 2;
+  }
+  const auto cameras = robot->Cameras();
+  std::vector<perception::RigCamera> rig_cams;
+  for (const auto& c : cameras) rig_cams.push_back({sim::Simulator::MountTransform(c.mount), c.fiducial_fov});
+  perception::FiducialConfig base_cfg;
+  base_cfg.max_range = cameras[0].fiducial_range;
+  perception::FiducialRig rig(world.tag_map, base_cfg, rig_cams);
+  sim::Renderer renderer(world.tag_map.tag_size());
+  renderer.SetFloor(30, 30, {0.55, 0.55, 0.55});
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> unit(0, 1);
+  const int tag_id = 216;  // target1's front tag
+
+  nlohmann::json out;
+  out["world"] = world.name;
+  out["robot"] = robot_id;
+  out["cameras"] = nlohmann::json::array();
+  for (const auto& c : cameras) {
+    out["cameras"].push_back({{"yaw_deg", c.mount.yaw / kDeg}, {"hfov_deg", c.hfov / kDeg},
+                              {"width", c.width}, {"height", c.height}});
+  }
+  out["ranges"] = nlohmann::json::array();
+  double stamp = 0;
+  for (double range : {1.0, 2.0, 3.0, 3.8}) {
+    int seen = 0, total = 0, both = 0;
+    double worst_bearing = 0;
+    nlohmann::json blind = nlohmann::json::array();
+    double blind_from = NAN;
+    for (int b = -100; b <= 100; ++b) {
+      const double bearing = b * kDeg;
+      // The post's front face centre at `range` from base_link's origin, facing it.
+      const Eigen::Vector2d tag_xy(range * std::cos(bearing), range * std::sin(bearing));
+      sim::BodyState post;
+      post.name = "target1";
+      post.size = {0.32, 0.32, 0.6};
+      post.color = {0.15, 0.15, 0.15};
+      post.tags = {{tag_id, sim::Face::kFront}};
+      post.pose = Eigen::Isometry3d::Identity();
+      post.pose.linear() = Eigen::AngleAxisd(bearing + M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Eigen::Vector3d front = post.pose.linear() * Eigen::Vector3d(0.16, 0, 0);
+      post.pose.translation() = Eigen::Vector3d(tag_xy.x(), tag_xy.y(), 0.3) - front;
+      std::optional<perception::RigFrame> frame;
+      int cams_seeing = 0;
+      stamp += 1;
+      for (int c = 0; c < rig.size(); ++c) {
+        const auto model = sim::CameraModel::FromFov(cameras[c].width, cameras[c].height, cameras[c].hfov);
+        sim::Image img = renderer.Render({post}, rig_cams[c].camera_in_base, model);
+        for (auto& p : img.rgb) p = static_cast<std::uint8_t>(std::clamp(std::lround(p + noise * unit(rng)), 0L, 255L));
+        const auto gray = img.ToGray();
+        auto dets = rig.Detect(c, {img.width, img.height, img.width, gray.data()},
+                               {model.width, model.height, model.fx, model.fy, model.cx, model.cy});
+        cams_seeing += !dets.empty();
+        frame = rig.Add(c, stamp, std::move(dets));
+      }
+      const bool in_view = std::abs(b) < 90;
+      bool detected = false;
+      for (const auto& d : frame.value().detections) {
+        if (d.tag_id != tag_id) continue;
+        detected = true;
+        worst_bearing = std::max(worst_bearing, std::abs(std::remainder(d.bearing - bearing, 2 * M_PI)));
+      }
+      if (in_view) {
+        ++total;
+        seen += detected;
+        both += cams_seeing > 1;
+        if (!detected && std::isnan(blind_from)) blind_from = b;
+        if ((detected || b == 89) && !std::isnan(blind_from)) {
+          blind.push_back({blind_from, detected ? b - 1 : b});
+          blind_from = NAN;
+        }
+      }
+    }
+    out["ranges"].push_back({{"range_m", range}, {"bearings_in_view", total}, {"detected", seen},
+                             {"blind_deg", blind}, {"seen_by_two_cameras", both},
+                             {"max_bearing_error_deg", worst_bearing / kDeg}});
+  }
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
 struct Stats {
   double mean{0}, median{0}, p95{0};
 };
@@ -375,9 +467,19 @@ int main(int argc, char** argv) {
   speed->add_option("--worlds", worlds, "folder with navigation_clusters.yaml, navigation_clusters_rig180.yaml and ten_robots.yaml");
   speed->add_option("--frames", frames, "frames to time")->check(CLI::PositiveNumber);
   speed->add_option("--sim-seconds", sim_seconds, "simulated seconds for the 10-robot run");
+  std::string rig_world = std::string(IQ_SOURCE_DIR) + "/config/worlds/navigation_clusters_rig180.yaml";
+  std::string rig_robot = "r1";
+  auto* rig = app.add_subcommand(
+      "rig", "sweep a tag facing the robot over bearings -100..100 deg at 1, 2, 3, 3.8 m through a robot's "
+             "rig of cameras (or its one camera): where it is seen, blind bearings, overlaps");
+  rig->add_option("--world", rig_world, "world with the robot")->capture_default_str();
+  rig->add_option("--robot", rig_robot, "robot whose cameras to use")->capture_default_str();
+  rig->add_option("--noise", noise, "pixel noise stddev (grey levels)")->capture_default_str();
+  rig->add_option("--seed", seed, "pixel-noise seed");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*acc) return Accuracy(tag_map, out_dir, reps, seed, noise);
+    if (*rig) return RigSweep(rig_world, rig_robot, noise, seed);
     return Speed(worlds, frames, sim_seconds);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
