@@ -53,6 +53,7 @@ int SensorIndex(const std::string& s) {
 
 struct Simulator::RobotState {
   std::vector<CameraSpec> cameras;  ///< RobotSpec::Cameras(); a rig shares one schedule and health
+  std::vector<SensorHealth> camera_health;  ///< each camera's own ("camera_<i>" faults)
   double next_due[5]{};  ///< camera, laser, gps, bumper, odom
   SensorHealth health[5]{SensorHealth::kOk, SensorHealth::kOk, SensorHealth::kOk,
                          SensorHealth::kOk, SensorHealth::kOk};
@@ -73,6 +74,7 @@ Simulator::Simulator(World world)
     const double phase = static_cast<double>(i) / n;
     auto& st = robots_[i];
     st.cameras = spec.Cameras();
+    st.camera_health.assign(st.cameras.size(), SensorHealth::kOk);
     // First frames go out after a fraction of a period, staggered by robot.
     st.next_due[0] = st.cameras.empty() ? 0 : phase / st.cameras[0].rate;
     st.next_due[1] = spec.laser ? phase / spec.laser->rate : 0;
@@ -109,8 +111,17 @@ void Simulator::InjectFault(const FaultSpec& fault) { pending_faults_.push_back(
 
 SensorHealth Simulator::Health(int robot, const std::string& sensor) const {
   const int s = SensorIndex(sensor);
-  if (s < 0) return SensorHealth::kStopped;
-  return robots_.at(robot).health[s];
+  if (s >= 0) return robots_.at(robot).health[s];
+  const int c = RigCameraIndex(robot, sensor);
+  return c < 0 ? SensorHealth::kStopped : robots_.at(robot).camera_health[c];
+}
+
+int Simulator::RigCameraIndex(int robot, const std::string& sensor) const {
+  const auto& spec = world_.robots.at(robot);
+  for (size_t c = 0; c < spec.cameras.size(); ++c) {
+    if (sensor == spec.CameraName(static_cast<int>(c))) return static_cast<int>(c);
+  }
+  return -1;
 }
 
 void Simulator::ApplyFault(const FaultSpec& f, SensorSink* sink) {
@@ -128,10 +139,16 @@ void Simulator::ApplyFault(const FaultSpec& f, SensorSink* sink) {
     case FaultSpec::Kind::kSensorStops:
     case FaultSpec::Kind::kSensorGarbage: {
       const int r = RobotIndex(f.robot);
-      const int s = SensorIndex(f.sensor);
-      if (r < 0 || s < 0) return;
-      robots_[r].health[s] = f.kind == FaultSpec::Kind::kSensorStops ? SensorHealth::kStopped
-                                                                      : SensorHealth::kGarbage;
+      if (r < 0) return;
+      const SensorHealth h =
+          f.kind == FaultSpec::Kind::kSensorStops ? SensorHealth::kStopped : SensorHealth::kGarbage;
+      if (const int s = SensorIndex(f.sensor); s >= 0) {
+        robots_[r].health[s] = h;
+      } else if (const int c = RigCameraIndex(r, f.sensor); c >= 0) {
+        robots_[r].camera_health[c] = h;
+      } else {
+        return;
+      }
       break;
     }
   }
@@ -247,9 +264,10 @@ void Simulator::ProduceSensors(int robot, SensorSink* sink) {
   // The cameras of a rig fire together: one frame of the fiducial sensor, one stamp.
   if (!st.cameras.empty() && due(0, st.cameras[0].rate)) {
     for (int c = 0; c < static_cast<int>(st.cameras.size()); ++c) {
+      if (st.camera_health[c] == SensorHealth::kStopped) continue;
       const CameraSpec& cam = st.cameras[c];
       CameraFrame f;
-      if (st.health[0] == SensorHealth::kGarbage) {
+      if (st.health[0] == SensorHealth::kGarbage || st.camera_health[c] == SensorHealth::kGarbage) {
         f.camera = c;
         f.stamp = time();
         f.model = CameraModel::FromFov(cam.width, cam.height, cam.hfov);

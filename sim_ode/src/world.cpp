@@ -343,9 +343,11 @@ FaultSpec ParseFaultNode(const Parser& p, const YAML::Node& n, const World& worl
     p.Fail(n["mode"], "fault.mode must be 'stop', 'garbage' or 'die'");
   }
   f.sensor = p.Get<std::string>(n, "sensor", "fault");
-  const bool has = (f.sensor == "camera" && !robot->Cameras().empty()) || (f.sensor == "laser" && robot->laser) ||
-                   (f.sensor == "gps" && robot->gps) || (f.sensor == "bumper" && robot->bumper) ||
-                   f.sensor == "odom";
+  bool has = (f.sensor == "camera" && !robot->Cameras().empty()) || (f.sensor == "laser" && robot->laser) ||
+             (f.sensor == "gps" && robot->gps) || (f.sensor == "bumper" && robot->bumper) ||
+             f.sensor == "odom";
+  // One camera of a rig by its name, camera_<i>.
+  for (size_t i = 0; i < robot->cameras.size(); ++i) has = has || f.sensor == robot->CameraName(static_cast<int>(i));
   if (!has) p.Fail(n["sensor"], "robot '" + f.robot + "' has no sensor '" + f.sensor + "'");
   return f;
 }

@@ -20,9 +20,17 @@ constexpr double kDeg = M_PI / 180;
 /// A robot config like config/robots/follower.yaml (absolute paths) whose `hardware` block is
 /// `hardware`; it starts on line 14 of the file.
 std::string WriteConfig(const std::string& name, const std::string& hardware) {
-  const auto dir = std::filesystem::temp_directory_path() / ("iq_robot_config_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
+  // This process's own folder, removed when the tests end.
+  static const struct TempDir {
+    std::filesystem::path path{std::filesystem::temp_directory_path() /
+                               ("iq_robot_config_test_" + std::to_string(::getpid()))};
+    TempDir() { std::filesystem::create_directories(path); }
+    ~TempDir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } dir;
+  const std::string path = (dir.path / name).string();
   std::ofstream out(path);
   out << "types: " << kConfig << "/types/navigation.yaml\n"                       // 1
       << "costs: {rps: 0.5, es_eps: 1.0, cs: 2.0, ms: 4.0}\n"                      // 2

@@ -186,6 +186,32 @@ TEST(FaultTest, CameraFaultStopsEveryCameraOfTheRig) {
   EXPECT_EQ(sim.Health(0, "camera"), SensorHealth::kStopped);
 }
 
+TEST(FaultTest, OneCameraOfARigCanStopAlone) {
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, M_PI / 3, {-M_PI / 3, 0, M_PI / 3}));
+  FaultSpec stop;
+  stop.time = 1.0;
+  stop.kind = FaultSpec::Kind::kSensorStops;
+  stop.robot = "r1";
+  stop.sensor = "camera_1";
+  w.faults.push_back(stop);
+  Simulator sim(w);
+  struct PerCamera : SensorSink {
+    std::map<int, int> frames;
+    void OnCamera(int, const CameraFrame& f) override { ++frames[f.camera]; }
+  } rec;
+  RunFor(sim, 1.0, &rec);
+  const auto before = rec.frames;
+  ASSERT_EQ(before.size(), 3u);
+  RunFor(sim, 1.0, &rec);
+  EXPECT_EQ(rec.frames[1], before.at(1));  // camera_1 stopped
+  EXPECT_GE(rec.frames[0], before.at(0) + 9);  // the others go on at 10 Hz
+  EXPECT_GE(rec.frames[2], before.at(2) + 9);
+  EXPECT_EQ(sim.Health(0, "camera_1"), SensorHealth::kStopped);
+  EXPECT_EQ(sim.Health(0, "camera_0"), SensorHealth::kOk);
+  EXPECT_EQ(sim.Health(0, "camera"), SensorHealth::kOk);
+}
+
 TEST(FaultTest, GarbageLaserReadsNothingLikeTheWorld) {
   World w = NoCameraWorld();
   w.statics.push_back(StaticBox("wall", 3.0, 0.0, 0.0, 0.1, 20.0, 0.5));

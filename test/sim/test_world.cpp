@@ -161,6 +161,21 @@ TEST(WorldTest, RuntimeFaultParsesAndChecks) {
   EXPECT_THROW(ParseFault("{robot: r1, sensor: camera, mode: explode}", w), WorldError);
 }
 
+TEST(WorldTest, FaultOnOneCameraOfARig) {
+  const World rig = LoadWorld(kWorlds + "/navigation_clusters_rig180.yaml");
+  EXPECT_EQ(ParseFault("{robot: r2, sensor: camera, mode: stop}", rig).sensor, "camera");
+  EXPECT_EQ(ParseFault("{robot: r2, sensor: camera_2, mode: stop}", rig).sensor, "camera_2");
+  try {
+    ParseFault("{robot: r2, sensor: camera_3, mode: stop}", rig, "inject");
+    ADD_FAILURE() << "camera_3 of a rig of 3 accepted";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("inject:1: robot 'r2' has no sensor 'camera_3'"), std::string::npos) << e.what();
+  }
+  // A robot with one camera has "camera", not "camera_0".
+  const World single = LoadWorld(kWorlds + "/navigation_clusters.yaml");
+  EXPECT_THROW(ParseFault("{robot: r2, sensor: camera_0, mode: stop}", single), WorldError);
+}
+
 TEST(TagMapTest, DefaultMapNamesEntities) {
   const perception::TagMap m = perception::LoadTagMap(kWorlds + "/../tags/default.yaml");
   EXPECT_EQ(m.family(), "tag36h11");

@@ -115,7 +115,8 @@ class Simulator {
   void InjectFault(const FaultSpec& fault);
 
   /// Health of a sensor ("camera", "laser", "gps", "bumper", "odom") of a robot. A rig of
-  /// cameras is one sensor, "camera": a fault stops (or garbles) all its cameras.
+  /// cameras is one sensor, "camera": a fault on it stops (or garbles) all its cameras; one
+  /// camera of a rig is "camera_<i>" (its own health; the rig's applies as well).
   SensorHealth Health(int robot, const std::string& sensor) const;
 
   /// The robot's cameras (RobotSpec::Cameras()): one, a rig of several, or none.
@@ -140,6 +141,8 @@ class Simulator {
  private:
   struct RobotState;
   void ApplyFault(const FaultSpec& fault, SensorSink* sink);
+  /// Index of the rig camera named `sensor` ("camera_<i>"), or -1.
+  int RigCameraIndex(int robot, const std::string& sensor) const;
   void ProduceSensors(int robot, SensorSink* sink);
 
   World world_;

@@ -153,7 +153,9 @@ struct FaultSpec {
   double time{0.0};  ///< simulated seconds
   Kind kind{Kind::kSensorStops};
   std::string robot;   ///< for sensor faults and deaths
-  std::string sensor;  ///< "camera" (a rig: all its cameras), "laser", "gps", "bumper", "odom"
+  /// "camera" (a rig: all its cameras), "camera_<i>" (one camera of a rig), "laser", "gps",
+  /// "bumper", "odom"
+  std::string sensor;
   std::optional<StaticSpec> obstacle;
   int line{0};
 };
