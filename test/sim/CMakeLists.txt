@@ -29,3 +29,16 @@ add_test(NAME rostest_sim_basic
                  ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ${ROSTEST_EXECUTABLE} --text
                  ${IQ_ROSTEST_PKG}/sim_basic.test)
 set_tests_properties(rostest_sim_basic PROPERTIES TIMEOUT 180 LABELS rostest)
+
+# The same for a robot with a rig of cameras (config/worlds/rostest_rig.yaml).
+add_executable(sim_rig_rostest_node rostest/sim_rig_rostest_node.cpp)
+target_link_libraries(sim_rig_rostest_node PRIVATE iq::ros GTest::gtest Threads::Threads)
+set(IQ_ROSTEST_RIG_WORLD ${PROJECT_SOURCE_DIR}/config/worlds/rostest_rig.yaml)
+configure_file(rostest/sim_rig.test.in ${IQ_ROSTEST_PKG}/sim_rig.test @ONLY)
+file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_rig_rostest_node
+     ${IQ_ROSTEST_PKG}/sim_rig_rostest_node SYMBOLIC)
+add_test(NAME rostest_sim_rig
+         COMMAND ${CMAKE_COMMAND} -E env PATH=/usr/bin:/bin ROS_PACKAGE_PATH=${IQ_ROSTEST_PKG}
+                 ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ${ROSTEST_EXECUTABLE} --text
+                 ${IQ_ROSTEST_PKG}/sim_rig.test)
+set_tests_properties(rostest_sim_rig PROPERTIES TIMEOUT 180 LABELS rostest)

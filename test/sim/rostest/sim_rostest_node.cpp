@@ -14,7 +14,14 @@
 #include <mutex>
 #include <vector>
 
+#include "rostest_util.h"
+
 namespace {
+
+using iq::rostest_util::MeanRate;
+using iq::rostest_util::SimNow;
+using iq::rostest_util::Subscribe;
+using iq::rostest_util::WaitUntilSim;
 
 /// Everything the test listens to, recorded from the start.
 struct Recorder {
@@ -31,18 +38,6 @@ struct Recorder {
 Recorder rec;
 ros::Publisher r1_cmd, r2_cmd, inject;
 
-double SimNow() { return ros::Time::now().toSec(); }
-
-/// Waits (in wall time, at most `wall_limit` s) until simulated time reaches `t`.
-bool WaitUntilSim(double t, double wall_limit = 60) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(wall_limit);
-  while (ros::ok() && SimNow() < t) {
-    if (ros::WallTime::now() > end) return false;
-    ros::WallDuration(0.01).sleep();
-  }
-  return true;
-}
-
 /// Publishes a velocity for `seconds` of simulated time, at 20 Hz of wall time.
 void Drive(ros::Publisher& pub, double v, double seconds) {
   const double end = SimNow() + seconds;
@@ -58,15 +53,6 @@ void Drive(ros::Publisher& pub, double v, double seconds) {
 geometry_msgs::Transform Truth(const std::string& name) {
   std::lock_guard<std::mutex> l(rec.mu);
   return rec.truth.at(name);
-}
-
-double MeanRate(const std::vector<double>& stamps, double from, double to) {
-  std::vector<double> in;
-  for (double s : stamps) {
-    if (s >= from && s <= to) in.push_back(s);
-  }
-  if (in.size() < 2) return 0;
-  return (in.size() - 1) / (in.back() - in.front());
 }
 
 TEST(SimOde, ImagesAndScansArriveAtConfiguredRates) {
@@ -147,12 +133,6 @@ TEST(SimOde, RobotDrivingIntoABoxMovesTheBox) {
   EXPECT_NEAR(box1.translation.y, box0.translation.y, 0.1);
   // The robot is behind the box, in contact or nearly.
   EXPECT_NEAR(box1.translation.x - r2.translation.x, 0.22 + 0.25, 0.05);
-}
-
-/// Subscribes a callable (captureless lambdas are ambiguous for NodeHandle::subscribe).
-template <typename M, typename F>
-ros::Subscriber Subscribe(ros::NodeHandle& nh, const std::string& topic, int queue, F f) {
-  return nh.subscribe<M>(topic, queue, boost::function<void(const typename M::ConstPtr&)>(f));
 }
 
 }  // namespace
