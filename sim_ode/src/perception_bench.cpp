@@ -31,6 +31,21 @@ double Ms(std::chrono::steady_clock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
 }
 
+/// The target post (target1, 0.32 x 0.32 x 0.6 m) with tag `tag_id` on its front face, turned
+/// to `yaw` and placed so that the front face's centre is at `tag_xy`.
+sim::BodyState TargetPost(int tag_id, const Eigen::Vector2d& tag_xy, double yaw) {
+  sim::BodyState post;
+  post.name = "target1";
+  post.size = {0.32, 0.32, 0.6};
+  post.color = {0.15, 0.15, 0.15};
+  post.tags = {{tag_id, sim::Face::kFront}};
+  post.pose = Eigen::Isometry3d::Identity();
+  post.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d front = post.pose.linear() * Eigen::Vector3d(0.16, 0, 0);
+  post.pose.translation() = Eigen::Vector3d(tag_xy.x(), tag_xy.y(), 0.3) - front;
+  return post;
+}
+
 /// One grid cell's outcome.
 struct Cell {
   double range{0}, bearing{0}, facing{0};
@@ -119,17 +134,7 @@ int Accuracy(const std::string& tag_map_path, const std::string& out_dir, int re
     const Eigen::Vector3d cam_pos = cam_in_base.translation();
     const Eigen::Vector2d tag_xy(cam_pos.x() + range * std::cos(bearing), range * std::sin(bearing));
     const double to_cam = std::atan2(-tag_xy.y(), cam_pos.x() - tag_xy.x());
-    const double yaw = to_cam + facing;
-    sim::BodyState post;
-    post.name = "target1";
-    post.size = {0.32, 0.32, 0.6};
-    post.color = {0.15, 0.15, 0.15};
-    post.tags = {{tag_id, sim::Face::kFront}};
-    post.pose = Eigen::Isometry3d::Identity();
-    post.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    // Place the post so that its front face centre is at tag_xy.
-    const Eigen::Vector3d front = post.pose.linear() * Eigen::Vector3d(0.16, 0, 0);
-    post.pose.translation() = Eigen::Vector3d(tag_xy.x(), tag_xy.y(), 0.3) - front;
+    const sim::BodyState post = TargetPost(tag_id, tag_xy, to_cam + facing);
     std::vector<sim::BodyState> bodies{post};
     if (occluded) {
       sim::BodyState wall;
@@ -274,15 +279,7 @@ int RigSweep(const std::string& world_path, const std::string& robot_id, double 
       const double bearing = b * kDeg;
       // The post's front face centre at `range` from base_link's origin, facing it.
       const Eigen::Vector2d tag_xy(range * std::cos(bearing), range * std::sin(bearing));
-      sim::BodyState post;
-      post.name = "target1";
-      post.size = {0.32, 0.32, 0.6};
-      post.color = {0.15, 0.15, 0.15};
-      post.tags = {{tag_id, sim::Face::kFront}};
-      post.pose = Eigen::Isometry3d::Identity();
-      post.pose.linear() = Eigen::AngleAxisd(bearing + M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      const Eigen::Vector3d front = post.pose.linear() * Eigen::Vector3d(0.16, 0, 0);
-      post.pose.translation() = Eigen::Vector3d(tag_xy.x(), tag_xy.y(), 0.3) - front;
+      const sim::BodyState post = TargetPost(tag_id, tag_xy, bearing + M_PI);
       std::optional<perception::RigFrame> frame;
       int cams_seeing = 0;
       stamp += 1;

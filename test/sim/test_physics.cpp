@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "iq/sim/simulator.h"
 #include "sim_fixtures.h"
@@ -26,6 +27,32 @@ struct Recorder : SensorSink {
   void OnBumper(int, const BumperState& b) override { ++bumpers, bumped = bumped || b.pressed; }
   void OnFault(const FaultSpec&) override { ++faults; }
 };
+
+/// Counts the frames of each camera of a rig.
+struct RigRecorder : SensorSink {
+  std::map<int, int> frames;  ///< camera -> frames
+  std::map<int, double> stamp;
+  bool same_stamp = true;     ///< the cameras of one frame share its stamp
+  void OnCamera(int, const CameraFrame& f) override {
+    ++frames[f.camera];
+    if (f.camera > 0) same_stamp = same_stamp && stamp[0] == f.stamp;
+    stamp[f.camera] = f.stamp;
+  }
+};
+
+/// Robot r1 with a rig of three 60 degree cameras at yaw -60, 0, +60 and a fault on `sensor`
+/// that stops it at t = 1 s.
+World RigWorldWithStop(const std::string& sensor) {
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, M_PI / 3, {-M_PI / 3, 0, M_PI / 3}));
+  FaultSpec stop;
+  stop.time = 1.0;
+  stop.kind = FaultSpec::Kind::kSensorStops;
+  stop.robot = "r1";
+  stop.sensor = sensor;
+  w.faults.push_back(stop);
+  return w;
+}
 
 World NoCameraWorld() {
   World w = EmptyWorld();
@@ -156,25 +183,8 @@ TEST(FaultTest, StoppedSensorStopsAndDeadRobotStops) {
 }
 
 TEST(FaultTest, CameraFaultStopsEveryCameraOfTheRig) {
-  World w = EmptyWorld();
-  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, M_PI / 3, {-M_PI / 3, 0, M_PI / 3}));
-  FaultSpec stop;
-  stop.time = 1.0;
-  stop.kind = FaultSpec::Kind::kSensorStops;
-  stop.robot = "r1";
-  stop.sensor = "camera";
-  w.faults.push_back(stop);
-  Simulator sim(w);
-  struct PerCamera : SensorSink {
-    std::map<int, int> frames;  ///< camera -> frames
-    std::map<int, double> stamp;
-    bool same_stamp = true;     ///< the cameras of one frame share its stamp
-    void OnCamera(int, const CameraFrame& f) override {
-      ++frames[f.camera];
-      if (f.camera > 0) same_stamp = same_stamp && stamp[0] == f.stamp;
-      stamp[f.camera] = f.stamp;
-    }
-  } rec;
+  Simulator sim(RigWorldWithStop("camera"));
+  RigRecorder rec;
   RunFor(sim, 1.0, &rec);
   ASSERT_EQ(rec.frames.size(), 3u);
   for (const auto& [c, n] : rec.frames) EXPECT_GE(n, 9) << c;  // 10 Hz each
@@ -187,19 +197,8 @@ TEST(FaultTest, CameraFaultStopsEveryCameraOfTheRig) {
 }
 
 TEST(FaultTest, OneCameraOfARigCanStopAlone) {
-  World w = EmptyWorld();
-  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, M_PI / 3, {-M_PI / 3, 0, M_PI / 3}));
-  FaultSpec stop;
-  stop.time = 1.0;
-  stop.kind = FaultSpec::Kind::kSensorStops;
-  stop.robot = "r1";
-  stop.sensor = "camera_1";
-  w.faults.push_back(stop);
-  Simulator sim(w);
-  struct PerCamera : SensorSink {
-    std::map<int, int> frames;
-    void OnCamera(int, const CameraFrame& f) override { ++frames[f.camera]; }
-  } rec;
+  Simulator sim(RigWorldWithStop("camera_1"));
+  RigRecorder rec;
   RunFor(sim, 1.0, &rec);
   const auto before = rec.frames;
   ASSERT_EQ(before.size(), 3u);

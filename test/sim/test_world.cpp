@@ -27,7 +27,7 @@ std::string ErrorOf(const std::string& file) {
 
 TEST(WorldTest, ShippedWorldsLoad) {
   for (const char* name : {"rostest_small", "navigation_clusters", "box_pushing", "corridor",
-                           "formation_faults", "ten_robots", "navigation_clusters_rig180"}) {
+                           "formation_faults", "ten_robots", "navigation_clusters_rig180", "rostest_rig"}) {
     SCOPED_TRACE(name);
     const World w = LoadWorld(kWorlds + "/" + name + ".yaml");
     EXPECT_EQ(w.name, name);
