@@ -10,6 +10,11 @@ if(IQ_BUILD_SIMULATION)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(robot_config_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(robot_config_tests DISCOVERY_MODE PRE_TEST)
+  # robot_agent --check refuses a rig with a gap, with its file and line and exit code 2.
+  add_test(NAME robot_check_rejects_rig_gap
+           COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_rig_gap.yaml --check 2>&1; echo exit=$?")
+  set_tests_properties(robot_check_rejects_rig_gap PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_robot_rig_gap.yaml:38: hardware.camera.rig leaves a gap from 30 to 40 deg.*exit=2")
 endif()
 
 if(IQ_BUILD_SIMULATION)
