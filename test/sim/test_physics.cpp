@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "iq/sim/simulator.h"
 #include "sim_fixtures.h"
@@ -25,6 +27,32 @@ struct Recorder : SensorSink {
   void OnBumper(int, const BumperState& b) override { ++bumpers, bumped = bumped || b.pressed; }
   void OnFault(const FaultSpec&) override { ++faults; }
 };
+
+/// Counts the frames of each camera of a rig.
+struct RigRecorder : SensorSink {
+  std::map<int, int> frames;  ///< camera -> frames
+  std::map<int, double> stamp;
+  bool same_stamp = true;     ///< the cameras of one frame share its stamp
+  void OnCamera(int, const CameraFrame& f) override {
+    ++frames[f.camera];
+    if (f.camera > 0) same_stamp = same_stamp && stamp[0] == f.stamp;
+    stamp[f.camera] = f.stamp;
+  }
+};
+
+/// Robot r1 with a rig of three 60 degree cameras at yaw -60, 0, +60 and a fault on `sensor`
+/// that stops it at t = 1 s.
+World RigWorldWithStop(const std::string& sensor) {
+  World w = EmptyWorld();
+  w.robots.push_back(testing::RigRobot(1, 0, 0, 0, M_PI / 3, {-M_PI / 3, 0, M_PI / 3}));
+  FaultSpec stop;
+  stop.time = 1.0;
+  stop.kind = FaultSpec::Kind::kSensorStops;
+  stop.robot = "r1";
+  stop.sensor = sensor;
+  w.faults.push_back(stop);
+  return w;
+}
 
 World NoCameraWorld() {
   World w = EmptyWorld();
@@ -152,6 +180,35 @@ TEST(FaultTest, StoppedSensorStopsAndDeadRobotStops) {
   RunFor(sim, 1.0, &rec, 0.3, 0.0);
   EXPECT_EQ(rec.odoms, odoms);
   EXPECT_NEAR(sim.physics().RobotTwist(0).x(), 0.0, 1e-3);  // it brakes and stays
+}
+
+TEST(FaultTest, CameraFaultStopsEveryCameraOfTheRig) {
+  Simulator sim(RigWorldWithStop("camera"));
+  RigRecorder rec;
+  RunFor(sim, 1.0, &rec);
+  ASSERT_EQ(rec.frames.size(), 3u);
+  for (const auto& [c, n] : rec.frames) EXPECT_GE(n, 9) << c;  // 10 Hz each
+  EXPECT_EQ(rec.frames[0], rec.frames[2]);
+  EXPECT_TRUE(rec.same_stamp);
+  const auto before = rec.frames;
+  RunFor(sim, 1.0, &rec);
+  EXPECT_EQ(rec.frames, before);  // the whole rig stopped
+  EXPECT_EQ(sim.Health(0, "camera"), SensorHealth::kStopped);
+}
+
+TEST(FaultTest, OneCameraOfARigCanStopAlone) {
+  Simulator sim(RigWorldWithStop("camera_1"));
+  RigRecorder rec;
+  RunFor(sim, 1.0, &rec);
+  const auto before = rec.frames;
+  ASSERT_EQ(before.size(), 3u);
+  RunFor(sim, 1.0, &rec);
+  EXPECT_EQ(rec.frames[1], before.at(1));  // camera_1 stopped
+  EXPECT_GE(rec.frames[0], before.at(0) + 9);  // the others go on at 10 Hz
+  EXPECT_GE(rec.frames[2], before.at(2) + 9);
+  EXPECT_EQ(sim.Health(0, "camera_1"), SensorHealth::kStopped);
+  EXPECT_EQ(sim.Health(0, "camera_0"), SensorHealth::kOk);
+  EXPECT_EQ(sim.Health(0, "camera"), SensorHealth::kOk);
 }
 
 TEST(FaultTest, GarbageLaserReadsNothingLikeTheWorld) {

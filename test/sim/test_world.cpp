@@ -27,7 +27,7 @@ std::string ErrorOf(const std::string& file) {
 
 TEST(WorldTest, ShippedWorldsLoad) {
   for (const char* name : {"rostest_small", "navigation_clusters", "box_pushing", "corridor",
-                           "formation_faults", "ten_robots"}) {
+                           "formation_faults", "ten_robots", "navigation_clusters_rig180", "rostest_rig"}) {
     SCOPED_TRACE(name);
     const World w = LoadWorld(kWorlds + "/" + name + ".yaml");
     EXPECT_EQ(w.name, name);
@@ -92,6 +92,43 @@ TEST(WorldTest, SensorWithoutItsParametersIsRejected) {
   EXPECT_NE(e.find("missing 'beams'"), std::string::npos) << e;
 }
 
+TEST(WorldTest, CameraRigIsParsedWithEachMountAndName) {
+  const World w = LoadWorld(kWorlds + "/navigation_clusters_rig180.yaml");
+  ASSERT_EQ(w.robots.size(), 9u);
+  for (const auto& r : w.robots) {
+    SCOPED_TRACE(r.id);
+    EXPECT_FALSE(r.camera);
+    const auto cams = r.Cameras();
+    ASSERT_EQ(cams.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(cams[i].mount.yaw, (i - 1) * M_PI / 3, 1e-12);
+      EXPECT_NEAR(cams[i].mount.x, 0.2, 1e-12);
+      EXPECT_NEAR(cams[i].hfov, M_PI / 3, 1e-12);
+      EXPECT_EQ(cams[i].width, 320);
+      EXPECT_EQ(r.CameraName(i), "camera_" + std::to_string(i));
+    }
+  }
+  // A robot with one camera keeps the topic name "camera".
+  const World single = LoadWorld(kWorlds + "/navigation_clusters.yaml");
+  ASSERT_EQ(single.robots[0].Cameras().size(), 1u);
+  EXPECT_EQ(single.robots[0].CameraName(0), "camera");
+}
+
+TEST(WorldTest, BadCameraRigIsRejected) {
+  std::string e = ErrorOf("bad_rig_both.yaml");
+  EXPECT_NE(e.find("bad_rig_both.yaml:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'camera' (one camera) and 'cameras' (a rig) exclude each other"), std::string::npos) << e;
+  e = ErrorOf("bad_rig_empty.yaml");
+  EXPECT_NE(e.find("bad_rig_empty.yaml:8:"), std::string::npos) << e;
+  EXPECT_NE(e.find("sensors.cameras must be a list of 1..8 cameras"), std::string::npos) << e;
+  e = ErrorOf("bad_rig_rate.yaml");
+  EXPECT_NE(e.find("bad_rig_rate.yaml:11:"), std::string::npos) << e;
+  EXPECT_NE(e.find("cameras[2].rate differs"), std::string::npos) << e;
+  e = ErrorOf("bad_rig_entry_key.yaml");
+  EXPECT_NE(e.find("bad_rig_entry_key.yaml:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'yaw_deg' in robot 'r1'.sensors.cameras[1]"), std::string::npos) << e;
+}
+
 TEST(WorldTest, SyntaxErrorNamesFileAndLine) {
   const std::string e = ErrorOf("bad_syntax.yaml");
   EXPECT_NE(e.find("bad_syntax.yaml:"), std::string::npos) << e;
@@ -122,6 +159,21 @@ TEST(WorldTest, RuntimeFaultParsesAndChecks) {
   EXPECT_THROW(ParseFault("{robot: r9, mode: die}", w), WorldError);
   EXPECT_THROW(ParseFault("{robot: r2, sensor: camera, mode: stop}", w), WorldError);
   EXPECT_THROW(ParseFault("{robot: r1, sensor: camera, mode: explode}", w), WorldError);
+}
+
+TEST(WorldTest, FaultOnOneCameraOfARig) {
+  const World rig = LoadWorld(kWorlds + "/navigation_clusters_rig180.yaml");
+  EXPECT_EQ(ParseFault("{robot: r2, sensor: camera, mode: stop}", rig).sensor, "camera");
+  EXPECT_EQ(ParseFault("{robot: r2, sensor: camera_2, mode: stop}", rig).sensor, "camera_2");
+  try {
+    ParseFault("{robot: r2, sensor: camera_3, mode: stop}", rig, "inject");
+    ADD_FAILURE() << "camera_3 of a rig of 3 accepted";
+  } catch (const WorldError& e) {
+    EXPECT_NE(std::string(e.what()).find("inject:1: robot 'r2' has no sensor 'camera_3'"), std::string::npos) << e.what();
+  }
+  // A robot with one camera has "camera", not "camera_0".
+  const World single = LoadWorld(kWorlds + "/navigation_clusters.yaml");
+  EXPECT_THROW(ParseFault("{robot: r2, sensor: camera_0, mode: stop}", single), WorldError);
 }
 
 TEST(TagMapTest, DefaultMapNamesEntities) {
