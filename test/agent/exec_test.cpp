@@ -296,6 +296,11 @@ TEST(FormationHelper, AFlippedFirstFrameDoesNotRotateThePlace) {
   t += 0.05;
   const Command flipped = helper.Step("r2", Pose2{-0.9, 0.0, 0.6}, {}, t);
   EXPECT_LT(std::abs(flipped.omega), 0.15);
+  // Helping r3 for a while and then r2 again (a column: every robot behind names this one): the
+  // place behind r2 is not measured again where r2 has come closer; it still drives ahead.
+  for (int i = 0; i < 3; ++i) helper.Step("r3", Pose2{-2.6, 0.0, 0.0}, {}, t += 0.05);
+  u = helper.Step("r2", Pose2{-0.9, 0.0, 0.0}, {}, t += 0.05);
+  EXPECT_GT(u.v, 0.1);
 }
 
 TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {

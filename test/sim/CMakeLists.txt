@@ -24,11 +24,16 @@ configure_file(rostest/sim_basic.test.in ${IQ_ROSTEST_PKG}/sim_basic.test @ONLY)
 file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_ode ${IQ_ROSTEST_PKG}/sim_ode SYMBOLIC)
 file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_rostest_node
      ${IQ_ROSTEST_PKG}/sim_rostest_node SYMBOLIC)
-add_test(NAME rostest_sim_basic
-         COMMAND ${CMAKE_COMMAND} -E env PATH=/usr/bin:/bin ROS_PACKAGE_PATH=${IQ_ROSTEST_PKG}
-                 ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ${ROSTEST_EXECUTABLE} --text
-                 ${IQ_ROSTEST_PKG}/sim_basic.test)
-set_tests_properties(rostest_sim_basic PROPERTIES TIMEOUT 180 LABELS rostest)
+# rostest NAME FILE: runs rostest (Debian's /usr/bin first, the generated package on
+# ROS_PACKAGE_PATH) on FILE of the generated package.
+function(iq_add_rostest name file)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -E env PATH=/usr/bin:/bin ROS_PACKAGE_PATH=${IQ_ROSTEST_PKG}
+                   ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ${ROSTEST_EXECUTABLE} --text
+                   ${IQ_ROSTEST_PKG}/${file})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 180 LABELS rostest)
+endfunction()
+iq_add_rostest(rostest_sim_basic sim_basic.test)
 
 # The same for a robot with a rig of cameras (config/worlds/rostest_rig.yaml).
 add_executable(sim_rig_rostest_node rostest/sim_rig_rostest_node.cpp)
@@ -37,8 +42,4 @@ set(IQ_ROSTEST_RIG_WORLD ${PROJECT_SOURCE_DIR}/config/worlds/rostest_rig.yaml)
 configure_file(rostest/sim_rig.test.in ${IQ_ROSTEST_PKG}/sim_rig.test @ONLY)
 file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_rig_rostest_node
      ${IQ_ROSTEST_PKG}/sim_rig_rostest_node SYMBOLIC)
-add_test(NAME rostest_sim_rig
-         COMMAND ${CMAKE_COMMAND} -E env PATH=/usr/bin:/bin ROS_PACKAGE_PATH=${IQ_ROSTEST_PKG}
-                 ROS_HOME=${CMAKE_BINARY_DIR}/ros_home ${ROSTEST_EXECUTABLE} --text
-                 ${IQ_ROSTEST_PKG}/sim_rig.test)
-set_tests_properties(rostest_sim_rig PROPERTIES TIMEOUT 180 LABELS rostest)
+iq_add_rostest(rostest_sim_rig sim_rig.test)

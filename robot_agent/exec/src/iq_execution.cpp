@@ -605,21 +605,19 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
 Command FormationHelper::Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
                               const std::vector<Eigen::Vector2d>& laser_points, double now_s) {
   if (helped.empty() || !helped_in_local) return last_ = Command{};
-  if (helped != helped_) {
-    helped_ = helped;
-    measured_ = 0;
-    offset_.setZero();
-    heading_ = HeadingFilter();
-  }
+  helped_ = helped;
+  Place& place = places_[helped];
+  if (place.measured > 0 && now_s - place.last_s > kForgetAfterS) place = Place{};
+  place.last_s = now_s;
   Pose2 pose = *helped_in_local;
-  pose.theta = heading_.Update(pose.theta, now_s, last_.omega);
-  if (measured_ < kMeasureSteps) {
+  pose.theta = place.heading.Update(pose.theta, now_s, last_.omega);
+  if (place.measured < kMeasureSteps) {
     const Pose2 self_in_helped = InversePose(pose);
-    ++measured_;
-    offset_ += (Eigen::Vector2d(self_in_helped.x, self_in_helped.y) - offset_) / measured_;
+    ++place.measured;
+    place.offset += (Eigen::Vector2d(self_in_helped.x, self_in_helped.y) - place.offset) / place.measured;
     return last_ = Command{};
   }
-  return last_ = MaintainFormation(pose, offset_, laser_points, params_);
+  return last_ = MaintainFormation(pose, place.offset, laser_points, params_);
 }
 
 }  // namespace iq::exec

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -627,25 +628,37 @@ int main(int argc, char** argv) {
       // Only a committed helper moves: the helped robot's heartbeat names this robot among the
       // members of the coalition it executes (a provision that is only temporarily activated
       // during someone's search does not move the robot).
+      // The place is held relative to the nearest robot whose pose relative to this one is
+      // known: this robot sees it, or it sends what it sees of this robot (Alg. 3). In a column
+      // every robot behind names the front robot among its members, and the first of them in
+      // name order ("r10" before "r2") sends F_R(r1, r10) composed over nine hops of sightings;
+      // the robot right behind sees the front robot itself.
+      auto pose_of = [&](const std::string& r) -> std::optional<Pose2> {
+        for (const auto& v : p.sensed) {
+          if (v.info.type == "F_R" && v.info.referents[0].name == r && v.payload.size() >= 3) {
+            return Pose2{v.payload[0], v.payload[1], v.payload[2]};
+          }
+        }
+        if (const auto seen = tee.SeenBy(r, now, 1.0)) return exec::InversePose(*seen);
+        return std::nullopt;
+      };
       std::string h;
+      std::optional<Pose2> h_local;
       for (const auto& r : ag.Helping(now)) {
         const auto hb = ag.LastHeartbeat(r);
-        if (hb && hb->state == "executing" &&
-            std::find(hb->members.begin(), hb->members.end(), self) != hb->members.end()) {
+        if (!hb || hb->state != "executing" ||
+            std::find(hb->members.begin(), hb->members.end(), self) == hb->members.end())
+          continue;
+        const auto pose = pose_of(r);
+        const auto range = [](const std::optional<Pose2>& q) {
+          return q ? std::hypot(q->x, q->y) : std::numeric_limits<double>::infinity();
+        };
+        if (h.empty() || range(pose) < range(h_local)) {
           h = r;
-          break;
+          h_local = pose;
         }
       }
       if (!h.empty()) {
-        std::optional<Pose2> h_local;
-        for (const auto& v : p.sensed) {
-          if (v.info.type == "F_R" && v.info.referents[0].name == h && v.payload.size() >= 3) {
-            h_local = Pose2{v.payload[0], v.payload[1], v.payload[2]};
-          }
-        }
-        if (!h_local) {
-          if (const auto seen = tee.SeenBy(h, now, 1.0)) h_local = exec::InversePose(*seen);
-        }
         u = helper.Step(h, h_local, p.laser_points, now);
         // MS^Delta holds the helped robot's frame; every sighting this robot provides (to it
         // or to others) stays in view while it does.
@@ -657,6 +670,14 @@ int main(int argc, char** argv) {
         helper.Executed(u);
       } else {
         helper.Reset();
+      }
+      if (std::getenv("IQ_AGENT_DEBUG") && now - last_status >= 1.0) {
+        last_status = now;
+        std::cerr << "[" << self << "] t=" << now << " helping";
+        for (const auto& r : ag.Helping(now)) std::cerr << " " << r;
+        std::cerr << "; MS-delta for '" << h << "'";
+        if (h_local) std::cerr << " at " << h_local->x << "," << h_local->y << "," << h_local->theta;
+        std::cerr << " cmd " << u.v << "," << u.omega << "\n";
       }
     }
     geometry_msgs::Twist tw;

@@ -326,9 +326,12 @@ class FormationHelper {
  public:
   explicit FormationHelper(MotorSchemaParams params) : params_(params) {}
   /// `helped_in_local`: the helped robot's pose in base_link now, if known. Its heading is
-  /// filtered (HeadingFilter). The place to hold is measured while standing still over the first
-  /// `kMeasureSteps` poses after the helped robot changes (a single frame's heading error would
-  /// rotate the place for the whole coalition: 0.6 m sideways at 1.3 m for a 0.5 rad flip).
+  /// filtered (HeadingFilter). The place to hold relative to a robot is measured while standing
+  /// still over the first `kMeasureSteps` poses of it (a single frame's heading error would
+  /// rotate the place for the whole coalition: 0.6 m sideways at 1.3 m for a 0.5 rad flip) and
+  /// kept for that robot: switching to another helped robot and back does not measure it again
+  /// (it would measure the place where the robot has come closer in the meantime), unless the
+  /// robot was not helped for `kForgetAfterS`.
   Command Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
                const std::vector<Eigen::Vector2d>& laser_points, double now_s);
   /// The command actually executed after Step (it may have been changed, e.g. by KeepViews).
@@ -336,13 +339,18 @@ class FormationHelper {
   void Reset() { helped_.clear(); }
   const std::string& helped() const { return helped_; }
   static constexpr int kMeasureSteps = 10;
+  static constexpr double kForgetAfterS = 10.0;
 
  private:
+  struct Place {
+    Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< own place in the helped robot's frame
+    int measured{0};
+    double last_s{0.0};
+    HeadingFilter heading;
+  };
   MotorSchemaParams params_;
   std::string helped_;
-  Eigen::Vector2d offset_{Eigen::Vector2d::Zero()};  ///< own place in the helped robot's frame
-  int measured_{0};
-  HeadingFilter heading_;
+  std::map<std::string, Place> places_;
   Command last_;
 };
 
