@@ -203,11 +203,13 @@ std::string Fig712RelaxationProblem(const ScenarioRun& run) {
 }
 
 // The relaxation depends on position 4 still seeing r2 when r2's camera has stopped, and position
-// 4 turns (Alg. 4 on its measure of r1, which sits near rho1 = 0.3, and its alignment with r1's
-// heading): in single runs on this 2-core machine it failed in 3 of 7 (position 4 answered
-// without F_R(r2, r4) or rejected the set-up because it no longer saw r2; docs/results/
-// execution.md, Fig. 7.12). So the scenario runs up to three times and must relax correctly in
-// one of them; every run must start from the single-robot coalition {r2} and leave nothing behind.
+// 4 turns (Alg. 4 on its measure of r1, which sits near rho1 = 0.3, and its formation MS). With a
+// single 140 degree camera single runs failed in 3 of 7 before the helper kept its provided
+// sightings in view and held a lapsed provision for a set-up, and sometimes after (docs/results/
+// execution.md, Fig. 7.12); with the 190 degree rig the scenario now uses, 3 of 3 first attempts
+// and 5 of 5 runs of the whole figure relaxed correctly. The scenario still runs up to three times
+// and must relax correctly in one of them (a 2-core machine shared with the rest of the suite);
+// every run must start from the single-robot coalition {r2} and leave nothing behind.
 TEST(EndToEnd, Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns) {
   std::vector<std::string> problems;
   for (int attempt = 1; attempt <= 3; ++attempt) {
