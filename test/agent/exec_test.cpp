@@ -444,25 +444,30 @@ struct OfflineRobot {
   std::unique_ptr<agent::CoalitionAgent> agent;
 };
 
-TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
-  OfflineRobot robot("leader", "r1");
-  const RobotCapabilities& r = robot.r;
-  const EntityCatalog& e = robot.e;
-  agent::CoalitionAgent& ag = *robot.agent;
+/// A GPS robot's goto-global task to (5, 0); the goal is set as the agent's a-priori F_G(goal).
+MsTask GotoFiveMetres(agent::CoalitionAgent& ag) {
   MsTask task;
   task.task_id = "t1";
   task.ms_class = "goto-global";
   task.goal = {5.0, 0.0};
-  ExecutionParams params;
-  IqExecutor ex(ag, r, e, task, params);
-  double t = 0.0;
-  auto sensing = [&](bool gps) {
-    Perception p;
-    p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
-    if (gps) p.sensed.push_back(Sensed("F_G(local)", "gps", {0.0, 0.0, 0.0}));
-    return p;
-  };
   ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {5.0, 0.0, 0.0});
+  return task;
+}
+
+/// What a GPS robot senses: its laser, and its GPS fix at `pose` unless the GPS is out.
+Perception GpsSensing(bool gps, const Pose2& pose = Pose2{}) {
+  Perception p;
+  p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
+  if (gps) p.sensed.push_back(Sensed("F_G(local)", "gps", {pose.x, pose.y, pose.theta}));
+  return p;
+}
+
+TEST(Algorithm7, LeaderDrivesToGoalAndRelaxesWhenGpsGoes) {
+  OfflineRobot robot("leader", "r1");
+  agent::CoalitionAgent& ag = *robot.agent;
+  IqExecutor ex(ag, robot.r, robot.e, GotoFiveMetres(ag), ExecutionParams{});
+  double t = 0.0;
+  auto sensing = [](bool gps) { return GpsSensing(gps); };
   ExecutionStep s = StartUntilExecuting(ag, ex, t, [&] { return sensing(true); });
   ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
   EXPECT_GT(s.command.v, 0.0);
@@ -516,26 +521,14 @@ TEST(Algorithm7, NoMsIsExecutedOnASightingBelowRho2) {
 
 TEST(Algorithm7, GoalOffsetIsThisRobotsPlaceAtTheCommonGoal) {
   OfflineRobot robot("leader", "r1");
-  const RobotCapabilities& r = robot.r;
-  const EntityCatalog& e = robot.e;
   agent::CoalitionAgent& ag = *robot.agent;
-  MsTask task;
-  task.task_id = "t1";
-  task.ms_class = "goto-global";
-  task.goal = {5.0, 0.0};
+  MsTask task = GotoFiveMetres(ag);
   task.goal_offset = {-2.0, 1.0};  // its place: 2 m behind and 1 m left of the goal (map axes)
   task.tolerance = 0.4;
-  ExecutionParams params;
-  IqExecutor ex(ag, r, e, task, params);
+  IqExecutor ex(ag, robot.r, robot.e, task, ExecutionParams{});
   double t = 0.0;
   Pose2 pose{0.0, 0.0, 0.5};
-  auto sensing = [&] {
-    Perception p;
-    p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
-    p.sensed.push_back(Sensed("F_G(local)", "gps", {pose.x, pose.y, pose.theta}));
-    return p;
-  };
-  ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {5.0, 0.0, 0.0});
+  auto sensing = [&] { return GpsSensing(true, pose); };
   ExecutionStep s = StartUntilExecuting(ag, ex, t, sensing);
   ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
   EXPECT_NEAR(s.goal_distance, std::hypot(3.0, 1.0), 1e-6);  // to (3, 1), not to the goal

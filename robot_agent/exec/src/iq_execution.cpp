@@ -605,7 +605,6 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
 Command FormationHelper::Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
                               const std::vector<Eigen::Vector2d>& laser_points, double now_s) {
   if (helped.empty() || !helped_in_local) return last_ = Command{};
-  helped_ = helped;
   Place& place = places_[helped];
   if (place.measured > 0 && now_s - place.last_s > kForgetAfterS) place = Place{};
   place.last_s = now_s;

@@ -1,6 +1,6 @@
 // robot_agent: one robot's IQ-ASyMTRe / IQ-ASyMTRe+ agent as a roscpp node. Sensors in (camera
-// or a rig of cameras camera_<i>, scan, gps, odom) through the perception EPSs, LCM between robots, cmd_vel out. It knows only
-// what its sensors and teammates tell it: no ground truth.
+// or a rig of cameras camera_<i>, scan, gps, odom) through the perception EPSs, LCM between
+// robots, cmd_vel out. It knows only what its sensors and teammates tell it: no ground truth.
 #include <CLI/CLI.hpp>
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -277,9 +277,12 @@ int main(int argc, char** argv) {
   helper_params.v_max = cfg.helper_v_max;
   exec::FormationHelper helper(helper_params);
   int64_t kept_view_steps = 0;  // control steps whose command KeepProvidedViews changed
+  // KeepProvidedViews for MS^Delta: the helper's speed and command grid.
+  exec::ExecutionParams helper_keep = cfg.execution;
+  helper_keep.schemas.v_max = cfg.helper_v_max;
   const std::vector<iq::Command> helper_grid =
       iq::SampleCommands(cfg.helper_v_max, helper_params.omega_max, cfg.execution.command_speeds,
-                     cfg.execution.command_turns);
+                         cfg.execution.command_turns);
   exec::QualityFilter quality_filter(cfg.quality_filter_s, 0.5);
   if (task && task->ms_class != "maintain-formation") {
     // F_G(goal) is a-priori information of the task (Sec. 7.1.1, Table 7.2).
@@ -662,9 +665,7 @@ int main(int argc, char** argv) {
         u = helper.Step(h, h_local, p.laser_points, now);
         // MS^Delta holds the helped robot's frame; every sighting this robot provides (to it
         // or to others) stays in view while it does.
-        exec::ExecutionParams keep = cfg.execution;
-        keep.schemas.v_max = cfg.helper_v_max;
-        const iq::Command kept = exec::KeepProvidedViews(u, ag, now, p, keep, helper_grid, iq_rng);
+        const iq::Command kept = exec::KeepProvidedViews(u, ag, now, p, helper_keep, helper_grid, iq_rng);
         if (kept.v != u.v || kept.omega != u.omega) ++kept_view_steps;
         u = kept;
         helper.Executed(u);

@@ -461,6 +461,11 @@ struct CoalitionAgent::Impl {
       return {&*v.recent_best, v.recent_best_pos};
     return {nullptr, -1};
   }
+  /// HeldBest of a provision still in force (committed, or its temporary activation unexpired).
+  std::pair<const LocalCoalitionSolution*, int> ActiveBest(const Provision& v, double now_s) const {
+    if (!(v.committed || now_s <= v.expires_s)) return {nullptr, -1};
+    return HeldBest(v, now_s);
+  }
 
   void FinishSetup(double now_s) {
     Coalition c;
@@ -942,15 +947,14 @@ double CoalitionAgent::Quality(const InformationInstance& required, double now_s
 std::set<std::string> CoalitionAgent::Helping(double now_s) const {
   std::set<std::string> out;
   for (const auto& [k, v] : impl_->provisions)
-    if ((v.committed || now_s <= v.expires_s) && impl_->HeldBest(v, now_s).first) out.insert(v.requester);
+    if (impl_->ActiveBest(v, now_s).first) out.insert(v.requester);
   return out;
 }
 
 std::vector<SensorConstraint> CoalitionAgent::ProvidedSightings(double now_s) const {
   std::vector<SensorConstraint> out;
   for (const auto& [k, v] : impl_->provisions) {
-    if (!(v.committed || now_s <= v.expires_s)) continue;
-    const auto held = impl_->HeldBest(v, now_s);
+    const auto held = impl_->ActiveBest(v, now_s);
     if (!held.first) continue;
     Impl::ForEachLeaf(v.problem, *held.first, held.second, [&](const SchemaNode& n, const InformationInstance& inst) {
       if (n.kind != SchemaKind::kEsEps) return;

@@ -336,8 +336,8 @@ class FormationHelper {
                const std::vector<Eigen::Vector2d>& laser_points, double now_s);
   /// The command actually executed after Step (it may have been changed, e.g. by KeepViews).
   void Executed(const Command& u) { last_ = u; }
-  void Reset() { helped_.clear(); }
-  const std::string& helped() const { return helped_; }
+  /// Nobody to help: the robot stands still (the places measured so far are kept).
+  void Reset() { last_ = Command{}; }
   static constexpr int kMeasureSteps = 10;
   static constexpr double kForgetAfterS = 10.0;
 
@@ -349,8 +349,7 @@ class FormationHelper {
     HeadingFilter heading;
   };
   MotorSchemaParams params_;
-  std::string helped_;
-  std::map<std::string, Place> places_;
+  std::map<std::string, Place> places_;  ///< per helped robot
   Command last_;
 };
 
