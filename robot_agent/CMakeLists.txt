@@ -9,6 +9,9 @@ add_library(iq_core STATIC
   src/core/instantiation.cpp
   src/core/iq_measure.cpp
   src/core/motion.cpp
+  src/core/se2.cpp
+  src/core/info_value.cpp
+  src/core/conversions.cpp
 )
 target_include_directories(iq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp PRIVATE iq_warnings)
@@ -23,7 +26,6 @@ target_compile_definitions(core_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DI
 # The distributed layer (Alg. 2 over a Transport; LCM adapter).
 add_library(iq_agent STATIC
   src/agent/coalition_agent.cpp
-  src/agent/rps_compute.cpp
   src/agent/lcm_transport.cpp
 )
 target_include_directories(iq_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,6 @@
 # Tests of the distributed layer (robot_agent/src/agent): real LCM multicast on loopback, one
 # port per test so tests can run in parallel.
-add_executable(agent_core_tests coalition_agent_test.cpp rps_compute_test.cpp)
+add_executable(agent_core_tests coalition_agent_test.cpp)
 target_link_libraries(agent_core_tests PRIVATE iq_agent iq_lcmtypes GTest::gtest_main iq_warnings)
 target_compile_definitions(agent_core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(agent_core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core.")

@@ -7,6 +7,7 @@ add_executable(core_tests
   config_test.cpp
   instantiation_test.cpp
   iq_measure_test.cpp
+  conversions_test.cpp
 )
 target_link_libraries(core_tests PRIVATE iq_core GTest::gtest_main iq_warnings)
 target_compile_definitions(core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

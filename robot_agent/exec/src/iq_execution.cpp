@@ -10,12 +10,11 @@
 
 namespace iq::exec {
 
-Behaviour BehaviourOf(const std::string& ms_class) {
-  if (ms_class == "goto-global") return Behaviour::kGotoGlobal;
-  if (ms_class == "goto-relative") return Behaviour::kGotoRelative;
-  if (ms_class == "maintain-formation") return Behaviour::kMaintainFormation;
-  throw std::invalid_argument("unknown MS class '" + ms_class +
-                              "' (goto-global, goto-relative, maintain-formation)");
+void CheckMsClass(const std::string& ms_class) {
+  if (MsRegistry::Default().Find(ms_class)) return;
+  std::string names;
+  for (const auto& n : MsRegistry::Default().Names()) names += (names.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown MS class '" + ms_class + "' (registered: " + names + ")");
 }
 
 const char* Alg7ActionName(Alg7Action a) {
@@ -199,7 +198,7 @@ IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& ro
       entities_(std::move(entities)),
       task_(std::move(task)),
       params_(params),
-      behaviour_(BehaviourOf(task_.ms_class)),
+      controller_(MsRegistry::Default().Make(task_, params_.schemas, agent.conversions())),
       required_(RequiredInformation(robot_, task_.ms_class, task_.reference)),
       rng_(params.seed),
       commands_(SampleCommands(params.schemas.v_max, params.schemas.omega_max,
@@ -220,13 +219,6 @@ const agent::SensedValue* FindSensed(const std::vector<agent::SensedValue>& sens
   return nullptr;
 }
 
-InformationInstance Instance(const std::string& type, std::vector<std::string> names) {
-  InformationInstance i;
-  i.type = type;
-  for (auto& n : names) i.referents.push_back(Referent::Entity(std::move(n)));
-  return i;
-}
-
 }  // namespace
 
 bool IqExecutor::OwnLeavesPresent(const Perception& p) const {
@@ -237,126 +229,34 @@ bool IqExecutor::OwnLeavesPresent(const Perception& p) const {
   return true;
 }
 
-std::optional<std::pair<Eigen::Vector2d, double>> IqExecutor::GoalThroughLeaves(
-    const Perception& p) const {
-  const auto& c = agent_.coalition();
-  if (!c) return std::nullopt;
-  // This robot's destination in the map: its place at the goal (goal + offset, map axes).
-  const Eigen::Vector2d destination = task_.goal + task_.goal_offset;
-  const Pose2 place{task_.goal_offset.x(), task_.goal_offset.y(), 0.0};
-  // This robot's own localisation, when the coalition uses it.
-  for (const auto& v : p.sensed) {
-    if (v.info == Instance("F_G", {kLocal}) && v.payload.size() >= 3) {
-      return std::make_pair(ToFrame(Pose2{v.payload[0], v.payload[1], v.payload[2]}, destination),
-                            v.quality);
-    }
+EvaluatedInputs IqExecutor::EvaluateRequired(double now_s) const {
+  EvaluatedInputs out;
+  for (const auto& r : required_) {
+    if (auto e = agent_.Evaluate(r, now_s)) out.emplace(r, std::move(*e));
   }
-  // A member X's global position F_G(X) and this robot's sighting F_R(X, local): F_G(local).
-  for (const auto& leaf : c->leaves) {
-    const std::string prefix = "CS: F_G(";
-    if (leaf.rfind(prefix, 0) != 0 || leaf.back() != ')') continue;
-    const std::string x = leaf.substr(prefix.size(), leaf.size() - prefix.size() - 1);
-    const ReceivedValue* g = nullptr;
-    for (const auto& r : p.received) {
-      if (r.source == x && r.info == Instance("F_G", {x}) && r.payload.size() >= 3) g = &r;
-    }
-    const agent::SensedValue* seen = nullptr;
-    for (const auto& v : p.sensed) {
-      if (v.info == Instance("F_R", {x, kLocal}) && v.payload.size() >= 3) seen = &v;
-    }
-    if (!g || !seen) continue;
-    const Pose2 x_map{g->payload[0], g->payload[1], g->payload[2]};
-    const Pose2 self = ComposePose(x_map, InversePose(Pose2{seen->payload[0], seen->payload[1],
-                                                            seen->payload[2]}));
-    return std::make_pair(ToFrame(self, destination), g->quality * seen->quality);
-  }
-  // The goal relative to a member X, F_R(goal, X) (X localises and knows the goal, e.g. a GPS
-  // robot with a goto task of its own), and this robot's sighting F_R(X, local): F_R(goal, local)
-  // by the relative + relative RPS of Table 3.1 (X in local composed with goal in X).
-  for (const auto& leaf : c->leaves) {
-    const std::string prefix = "CS: F_R(goal, ";
-    if (leaf.rfind(prefix, 0) != 0 || leaf.back() != ')') continue;
-    const std::string x = leaf.substr(prefix.size(), leaf.size() - prefix.size() - 1);
-    const ReceivedValue* g = nullptr;
-    for (const auto& r : p.received) {
-      if (r.source == x && r.info == Instance("F_R", {"goal", x}) && r.payload.size() >= 2) g = &r;
-    }
-    const agent::SensedValue* seen = nullptr;
-    for (const auto& v : p.sensed) {
-      if (v.info == Instance("F_R", {x, kLocal}) && v.payload.size() >= 3) seen = &v;
-    }
-    if (!g || !seen) continue;
-    const Pose2 x_local{seen->payload[0], seen->payload[1], seen->payload[2]};
-    const Pose2 goal_in_x{g->payload[0], g->payload[1], g->payload.size() >= 3 ? g->payload[2] : 0.0};
-    // goal_in_x carries the map's axes (F_G(goal) has heading 0), so the place is offset in them.
-    const Pose2 goal_local = ComposePose(ComposePose(x_local, goal_in_x), place);
-    return std::make_pair(Eigen::Vector2d(goal_local.x, goal_local.y), g->quality * seen->quality);
-  }
-  // A sighting of the goal itself.
-  for (const auto& v : p.sensed) {
-    if (v.info == Instance("F_R", {"goal", kLocal}) && v.payload.size() >= 2) {
-      const Pose2 marker{v.payload[0], v.payload[1], v.payload.size() >= 3 ? v.payload[2] : 0.0};
-      const Pose2 at = ComposePose(marker, place);  // the place in the marker's own axes
-      return std::make_pair(Eigen::Vector2d(at.x, at.y), v.quality);
-    }
-  }
-  return std::nullopt;
+  return out;
 }
 
-std::optional<Eigen::Vector2d> IqExecutor::GoalLocal(double, const Perception& p) const {
-  if (const auto g = GoalThroughLeaves(p)) return g->first;
-  return std::nullopt;
+double IqExecutor::RequiredQuality(const InformationInstance& r, const EvaluatedInputs& values) const {
+  const auto it = values.find(r);
+  return it == values.end() ? 0.0 : it->second.quality;
 }
 
-double IqExecutor::RequiredQuality(const InformationInstance& r, double now_s,
-                                   const Perception& p) const {
-  for (const auto& a : robot_.a_priori) {
-    if (a == r) return 1.0;
-  }
-  if (r == Instance("F_A", {kLocal})) {
-    for (const auto& v : p.sensed) {
-      if (v.info == r) return v.quality;
-    }
-    return 0.0;
-  }
-  if (behaviour_ != Behaviour::kMaintainFormation &&
-      (r == Instance("F_R", {"goal", kLocal}) || r == Instance("F_G", {kLocal}))) {
-    const auto g = GoalThroughLeaves(p);
-    return g ? g->second : 0.0;
-  }
-  for (const auto& v : p.sensed) {
-    if (v.info == r) return v.quality;
-  }
-  return OwnLeavesPresent(p) ? agent_.Quality(r, now_s) : 0.0;
-}
-
-std::optional<Pose2> IqExecutor::ReferenceLocal(double now_s, const Perception& p) const {
-  for (const auto& v : p.sensed) {
-    if (v.info == Instance("F_R", {task_.reference, kLocal}) && v.payload.size() >= 3) {
-      return Pose2{v.payload[0], v.payload[1], v.payload[2]};
-    }
-  }
-  if (!OwnLeavesPresent(p)) return std::nullopt;
-  const auto rel = agent_.Value(Instance("F_R", {task_.reference, kLocal}), now_s);
-  if (rel && rel->size() >= 3) return Pose2{(*rel)[0], (*rel)[1], (*rel)[2]};
-  return std::nullopt;
-}
-
-Command IqExecutor::MsCommand(double now_s, const Perception& p, double* goal_distance) {
-  if (behaviour_ == Behaviour::kMaintainFormation) {
-    auto ref = ReferenceLocal(now_s, p);
-    if (!ref) return Command{};
-    ref->theta = reference_heading_.Update(ref->theta, now_s, last_command_.omega);
-    return MaintainFormation(*ref, task_.offset, p.laser_points, params_.schemas);
-  }
-  const auto goal = GoalLocal(now_s, p);
-  if (!goal) return Command{};
-  *goal_distance = goal->norm();
-  if (*goal_distance <= task_.tolerance) {
+Command IqExecutor::MsCommand(double now_s, const Perception& p, const EvaluatedInputs& values,
+                              double* goal_distance) {
+  MsInputs in;
+  in.now_s = now_s;
+  in.values = &values;
+  in.laser_points = &p.laser_points;
+  in.last_command = last_command_;
+  const MsOutput o = controller_->Step(in);
+  *goal_distance = o.goal_distance;
+  last_goal_distance_ = o.goal_distance;
+  if (o.done) {
     done_ = true;
     return Command{};
   }
-  Command u = GotoRelative(*goal, p.laser_points, task_.tolerance, params_.schemas);
+  Command u = o.command;
   // Do not outrun a helper seen ahead that holds its place in this robot's frame (MS^Delta).
   for (const auto& v : p.sensed) {
     if (v.info.type != "F_R" || v.payload.size() < 2) continue;
@@ -442,7 +342,7 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
     out.action = Alg7Action::kDone;
     return out;
   }
-  if (behaviour_ == Behaviour::kMaintainFormation && reference_finished_) {
+  if (reference_finished_) {
     done_ = true;
     agent_.Stop(now_s);
     out.action = Alg7Action::kDone;
@@ -496,6 +396,10 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
                                           return false;
                                         });
 
+  // A sensor of this robot's own leaves that stopped yielding is a sensor failure (Alg. 7):
+  // nothing is evaluated through the coalition until it is back or the constraints are relaxed.
+  const bool leaves_present = OwnLeavesPresent(p);
+  const EvaluatedInputs values = leaves_present ? EvaluateRequired(now_s) : EvaluatedInputs{};
   // The IQ measure of every constrained instance: local sightings from this robot's EPSs,
   // the rest through the coalition (Def. 4.1.1 over what the helpers send).
   for (const auto& c : constraints) {
@@ -512,17 +416,14 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
       }
     } else {
       q.quality = 1.0;
-      for (const auto& r : required_) q.quality = std::min(q.quality, RequiredQuality(r, now_s, p));
+      for (const auto& r : required_) q.quality = std::min(q.quality, RequiredQuality(r, values));
     }
     out.qualities.push_back(q);
   }
-  // A sensor of this robot's own leaves that stopped yielding is a sensor failure (Alg. 7):
-  // nothing is evaluated through the coalition until it is back or the constraints are relaxed.
-  const bool leaves_present = OwnLeavesPresent(p);
   for (const auto& r : required_) {
     ConstraintQuality q;
     q.info = r;
-    q.quality = leaves_present ? RequiredQuality(r, now_s, p) : 0.0;
+    q.quality = leaves_present ? RequiredQuality(r, values) : 0.0;
     q.derived = true;
     out.qualities.push_back(q);
   }
@@ -573,12 +474,13 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
           KeepProvidedViews(choice.best, agent_, now_s, p, params_, commands_, rng_, &choice.qualities);
       out.kept_views = kept.v != out.command.v || kept.omega != out.command.omega;
       out.command = kept;
-      // Keep the goal distance up to date for reports.
-      double dist = -1.0;
-      if (behaviour_ != Behaviour::kMaintainFormation && leaves_present) {
-        if (const auto g = GoalLocal(now_s, p)) dist = g->norm();
+      // Keep the goal distance up to date for reports (the MS's command is not executed).
+      if (leaves_present) MsCommand(now_s, p, values, &out.goal_distance);
+      if (done_) {
+        agent_.Stop(now_s);
+        out.action = Alg7Action::kDone;
+        out.command = Command{};
       }
-      out.goal_distance = dist;
       break;
     }
     case Alg7Action::kExecuteMs:
@@ -586,7 +488,7 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
     case Alg7Action::kWaiting:
     case Alg7Action::kDone:
       if (!leaves_present) break;
-      out.command = MsCommand(now_s, p, &out.goal_distance);
+      out.command = MsCommand(now_s, p, values, &out.goal_distance);
       if (done_) {
         agent_.Stop(now_s);
         out.action = Alg7Action::kDone;

@@ -90,15 +90,4 @@ Command MaintainFormation(const Pose2& reference_local, const Eigen::Vector2d& o
   return u;
 }
 
-Pose2 InversePose(const Pose2& p) {
-  const double c = std::cos(p.theta), s = std::sin(p.theta);
-  return Pose2{-c * p.x - s * p.y, s * p.x - c * p.y, std::remainder(-p.theta, 2 * M_PI)};
-}
-
-Pose2 ComposePose(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.theta), s = std::sin(a.theta);
-  return Pose2{a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y,
-               std::remainder(a.theta + b.theta, 2 * M_PI)};
-}
-
 }  // namespace iq::exec

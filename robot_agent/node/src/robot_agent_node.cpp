@@ -90,6 +90,13 @@ class Tee : public agent::MessageSink {
   std::map<std::string, std::pair<double, agent::HeartbeatMessage>> heartbeats_;
 };
 
+/// The coalition's solution trees as one line each, for logs and report.json.
+std::vector<std::string> SolutionText(const agent::Coalition& c) {
+  std::vector<std::string> out;
+  for (const auto& t : c.solutions) out.push_back(t.ToString());
+  return out;
+}
+
 struct Options {
   std::string config;
   std::string id;
@@ -184,7 +191,7 @@ int main(int argc, char** argv) {
     if (o.offset.size() == 2) t.offset = Eigen::Vector2d(o.offset[0], o.offset[1]);
     t.tolerance = cfg.goal_tolerance;
     try {
-      exec::BehaviourOf(t.ms_class);
+      exec::CheckMsClass(t.ms_class);
     } catch (const std::exception& e) {
       std::cerr << "robot_agent: " << e.what() << "\n";
       return 2;
@@ -549,7 +556,8 @@ int main(int argc, char** argv) {
         const auto& st = ag.stats();
         nlohmann::json d{{"event", "coalition"}, {"ms_class", task->ms_class},
                          {"members", std::vector<std::string>(c->members.begin(), c->members.end())},
-                         {"cost", c->cost}, {"quality", c->quality}, {"leaves", c->leaves},
+                         {"cost", c->cost}, {"quality", c->quality}, {"leaves", c->LeafLabels()},
+                         {"solution", SolutionText(*c)},
                          {"formed_at", c->formed_at_s}, {"search_started", st.search_started_s},
                          {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
                          {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},

@@ -84,6 +84,8 @@ struct CoalitionAgent::Impl {
   AgentConfig config;
   Transport& transport;
   SolutionSpaceBuilder builder;
+  ValueKinds kinds;
+  const ConversionRegistry* conversions{config.conversions ? config.conversions : &ConversionRegistry::Default()};
 
   State state{State::kIdle};
   std::optional<Coalition> coalition;
@@ -477,12 +479,9 @@ struct CoalitionAgent::Impl {
       c.cost += p.best->cost;
       c.quality *= p.best->quality;
       c.members.insert(p.best->members.begin(), p.best->members.end());
-      ForEachLeaf(p, [&](const SchemaNode& n, const InformationInstance& inst) {
-        std::string label = SchemaKindName(n.kind);
-        if (n.kind == SchemaKind::kEsEps) label += "(" + n.name + ")";
-        c.leaves.push_back(label + ": " + inst.ToString());
-        if (n.kind == SchemaKind::kEsEps) c.constraints.push_back(SensorConstraint{n.name, inst});
-      });
+      c.solutions.push_back(TreeOf(p, p.best_pos, *p.best));
+      for (const auto& n : c.solutions.back().nodes)
+        if (n.kind == SchemaKind::kEsEps) c.constraints.push_back(SensorConstraint{n.schema, n.info});
     }
     c.members.insert(config.robot_id);
     for (auto& p : problems) p.locked = true;
@@ -561,8 +560,8 @@ struct CoalitionAgent::Impl {
           m.utime_us = Micros(now_s);
           m.source = config.robot_id;
           m.info = ToNetwork(BindVariables(v.asked, v.problem.best->binding), config.robot_id);
-          m.quality = v.problem.best->quality;
-          m.payload = *value;
+          m.quality = value->quality;
+          m.payload = Encode(value->value);
           m.request_id = v.request_id;
           double cost;
           std::set<std::string> members;
@@ -578,22 +577,42 @@ struct CoalitionAgent::Impl {
     }
   }
 
-  /// Evaluates instance `target` (root input) of PoS `pos_index` of `p` bound by `lcs`.
-  std::optional<std::vector<double>> Evaluate(const Problem& p, int pos_index,
-                                              const LocalCoalitionSolution& lcs,
-                                              const InformationInstance& target, double now_s) const {
+  /// A leaf's value and IQ measure now (Def. 4.1.1's inputs): the observation the solution was
+  /// built on, looked up afresh; nullopt when it is no longer available or does not decode as
+  /// its type's value kind.
+  std::optional<EvaluatedInfo> LeafNow(const Observation& o, double now_s) const {
+    const std::vector<double>* payload = PayloadOf(o, now_s);
+    if (!payload) return std::nullopt;
+    auto v = Decode(kinds.Of(o.info.type), *payload);
+    if (!v) return std::nullopt;
+    double q = 1.0;
+    if (o.source == Observation::Source::kSensor) {
+      for (const auto& s : sensed)
+        if (s.sensor == o.sensor && s.info == o.info) q = s.quality;
+    } else if (o.source == Observation::Source::kCommunicated) {
+      auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
+      q = it->second.msg.quality * config.communication_scale;
+    }
+    return EvaluatedInfo{std::move(*v), q};
+  }
+
+  /// The one RPS evaluator: instance `target` (a root input) of PoS `pos_index` of `p` bound by
+  /// `lcs`, evaluated bottom-up over the solution's tree whatever its shape (any chain of
+  /// conversions, any number of hops), each RPS by its registered conversion; its quality is the
+  /// product of its leaves' measures now (Def. 4.1.1).
+  std::optional<EvaluatedInfo> Evaluate(const Problem& p, int pos_index, const LocalCoalitionSolution& lcs,
+                                        const InformationInstance& target, double now_s) const {
     const auto& pos = p.pos[pos_index];
     const auto& nodes = p.space.nodes();
     const auto& needs = p.space.needs();
     std::set<int> chosen(pos.nodes.begin(), pos.nodes.end());
-    // Map each leaf node to its place in the solution's leaves.
-    std::map<int, int> leaf_obs;
+    std::map<int, int> leaf_obs;  // leaf node -> its place in the solution's leaves
     for (size_t k = 0; k < pos.leaves.size(); ++k) leaf_obs[pos.leaves[k]] = static_cast<int>(k);
-    std::function<std::optional<std::vector<double>>(int)> eval_node =
-        [&](int n) -> std::optional<std::vector<double>> {
+    std::function<std::optional<EvaluatedInfo>(int)> eval_node = [&](int n) -> std::optional<EvaluatedInfo> {
       const SchemaNode& node = nodes[n];
       if (node.kind == SchemaKind::kRps) {
-        std::vector<std::vector<double>> ins;
+        std::vector<InfoValue> ins;
+        double q = 1.0;
         for (int need : node.needs) {
           int option = -1;
           for (int o : needs[need].options)
@@ -601,17 +620,16 @@ struct CoalitionAgent::Impl {
           if (option < 0) return std::nullopt;
           auto v = eval_node(option);
           if (!v) return std::nullopt;
-          ins.push_back(std::move(*v));
+          q *= v->quality;
+          ins.push_back(std::move(v->value));
         }
-        return ComputeRps(robot.rules[node.rule_index], ins);
+        auto out = conversions->Apply(robot.rules[node.rule_index], ins);
+        if (!out) return std::nullopt;
+        return EvaluatedInfo{std::move(*out), q};
       }
       auto it = leaf_obs.find(n);
       if (it == leaf_obs.end()) return std::nullopt;
-      // The observation the solution was built on, looked up afresh (its value now, or nothing
-      // if it is no longer available).
-      const std::vector<double>* payload = PayloadOf(lcs.used[it->second], now_s);
-      if (!payload) return std::nullopt;
-      return *payload;
+      return LeafNow(lcs.used[it->second], now_s);
     };
     const SchemaNode& root = nodes[p.space.root()];
     for (int need : root.needs) {
@@ -620,6 +638,42 @@ struct CoalitionAgent::Impl {
         if (chosen.count(o)) return eval_node(o);
     }
     return std::nullopt;
+  }
+
+  /// PoS `pos_index` of `p` bound by `lcs` as a typed tree (this robot named "local").
+  SolutionTree TreeOf(const Problem& p, int pos_index, const LocalCoalitionSolution& lcs) const {
+    SolutionTree t;
+    const auto& pos = p.pos[pos_index];
+    const auto& nodes = p.space.nodes();
+    const auto& needs = p.space.needs();
+    std::set<int> chosen(pos.nodes.begin(), pos.nodes.end());
+    std::map<int, int> leaf_obs;
+    for (size_t k = 0; k < pos.leaves.size(); ++k) leaf_obs[pos.leaves[k]] = static_cast<int>(k);
+    std::function<int(int)> add = [&](int n) -> int {
+      const SchemaNode& node = nodes[n];
+      const int me = static_cast<int>(t.nodes.size());
+      SolutionNode out;
+      out.kind = node.kind;
+      out.schema = node.kind == SchemaKind::kRps ? robot.rules[node.rule_index].ToString() : node.name;
+      out.info = BindVariables(node.output, lcs.binding);
+      if (auto it = leaf_obs.find(n); it != leaf_obs.end()) {
+        const Observation& o = lcs.used[it->second];
+        out.info = o.info;
+        if (o.source == Observation::Source::kCommunicated) out.provider = o.robot;
+      }
+      t.nodes.push_back(std::move(out));
+      for (int need : node.needs) {
+        for (int o : needs[need].options) {
+          if (!chosen.count(o)) continue;
+          const int child = add(o);
+          t.nodes[me].children.push_back(child);
+          break;
+        }
+      }
+      return me;
+    };
+    add(p.space.root());
+    return t;
   }
 
   void HandleRequest(const RequestMessage& m, double now_s) {
@@ -923,8 +977,8 @@ std::optional<HeartbeatMessage> CoalitionAgent::LastHeartbeat(const std::string&
 CoalitionAgent::State CoalitionAgent::state() const { return impl_->state; }
 const std::optional<Coalition>& CoalitionAgent::coalition() const { return impl_->coalition; }
 
-std::optional<std::vector<double>> CoalitionAgent::Value(const InformationInstance& required,
-                                                         double now_s) const {
+std::optional<EvaluatedInfo> CoalitionAgent::Evaluate(const InformationInstance& required,
+                                                      double now_s) const {
   const Impl& d = *impl_;
   if (d.state != State::kExecuting) return std::nullopt;
   for (const auto& p : d.problems) {
@@ -935,14 +989,19 @@ std::optional<std::vector<double>> CoalitionAgent::Value(const InformationInstan
   return std::nullopt;
 }
 
-double CoalitionAgent::Quality(const InformationInstance& required, double now_s) const {
-  const Impl& d = *impl_;
-  if (!Value(required, now_s)) return 0.0;
-  for (const auto& p : d.problems)
-    if (std::find(p.required.begin(), p.required.end(), required) != p.required.end() && p.best)
-      return p.best->quality;
-  return 0.0;
+std::optional<std::vector<double>> CoalitionAgent::Value(const InformationInstance& required,
+                                                         double now_s) const {
+  const auto e = Evaluate(required, now_s);
+  if (!e) return std::nullopt;
+  return Encode(e->value);
 }
+
+double CoalitionAgent::Quality(const InformationInstance& required, double now_s) const {
+  const auto e = Evaluate(required, now_s);
+  return e ? e->quality : 0.0;
+}
+
+const ConversionRegistry& CoalitionAgent::conversions() const { return *impl_->conversions; }
 
 std::set<std::string> CoalitionAgent::Helping(double now_s) const {
   std::set<std::string> out;
@@ -970,5 +1029,44 @@ std::vector<SensorConstraint> CoalitionAgent::ProvidedSightings(double now_s) co
 const AgentStats& CoalitionAgent::stats() const { return impl_->stats; }
 AgentStats& CoalitionAgent::mutable_stats() { return impl_->stats; }
 const AgentConfig& CoalitionAgent::config() const { return impl_->config; }
+
+}  // namespace iq::agent
+
+namespace iq::agent {
+
+std::vector<std::string> SolutionTree::LeafLabels() const {
+  std::vector<std::string> out;
+  for (const auto& n : nodes) {
+    if (!n.children.empty() || n.kind == SchemaKind::kMs || n.kind == SchemaKind::kCsRoot) continue;
+    std::string label = SchemaKindName(n.kind);
+    if (n.kind == SchemaKind::kEsEps) label += "(" + n.schema + ")";
+    out.push_back(label + ": " + n.info.ToString());
+  }
+  return out;
+}
+
+std::string SolutionTree::ToString() const {
+  std::function<std::string(int)> text = [&](int i) {
+    const SolutionNode& n = nodes[i];
+    std::string s = n.kind == SchemaKind::kMs || n.kind == SchemaKind::kCsRoot
+                        ? std::string(SchemaKindName(n.kind)) + " " + n.schema
+                        : std::string(SchemaKindName(n.kind)) + ": " + n.info.ToString();
+    if (!n.provider.empty()) s += "@" + n.provider;
+    if (n.children.empty()) return s;
+    s += " <- [";
+    for (size_t k = 0; k < n.children.size(); ++k) s += (k ? ", " : "") + text(n.children[k]);
+    return s + "]";
+  };
+  return nodes.empty() ? std::string() : text(0);
+}
+
+std::vector<std::string> Coalition::LeafLabels() const {
+  std::vector<std::string> out;
+  for (const auto& t : solutions) {
+    const auto l = t.LeafLabels();
+    out.insert(out.end(), l.begin(), l.end());
+  }
+  return out;
+}
 
 }  // namespace iq::agent

@@ -1,4 +1,5 @@
 #include "iq/core/config.hpp"
+#include "iq/core/conversions.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -127,12 +128,15 @@ RobotCapabilities LoadRobot(const YAML::Node& node, const TypeRegistry& types,
   if (node["rules_file"]) {
     const auto path = Resolve(base_dir, As<std::string>(node["rules_file"], file, "rules_file"));
     r.rules = LoadRulesFile(path, types);
+    // Every RPS must have a conversion to evaluate it with (the one RPS evaluator).
+    ConversionRegistry::Default().Validate(r.rules, path);
   }
   if (node["rules"]) {
     for (const auto& line : node["rules"]) {
       const auto text = As<std::string>(line, file, "a rule");
       try {
         auto rules = ParseConversion(text, types, file, line.Mark().line + 1);
+        ConversionRegistry::Default().Validate(rules, file);
         r.rules.insert(r.rules.end(), rules.begin(), rules.end());
       } catch (const ParseError& e) {
         throw ConfigError(Where(line, file) + ": " + e.message());

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "iq/agent/messages.hpp"
+#include "iq/core/conversions.hpp"
+#include "iq/core/info_value.hpp"
 #include "iq/core/instantiation.hpp"
 #include "iq/core/schema.hpp"
 #include "iq/core/solution_space.hpp"
@@ -41,6 +43,8 @@ struct AgentConfig {
   /// long: a set-up for it is accepted and its sightings are kept in view (ProvidedSightings).
   double provision_hold_s{1.0};
   size_t max_potential_solutions{5000};
+  /// The conversions RPS nodes are evaluated with; nullptr: ConversionRegistry::Default().
+  const ConversionRegistry* conversions{nullptr};
 };
 
 /// A value this robot's own EPSs produce now, e.g. F_R(r2, local) from the fiducial.
@@ -59,6 +63,32 @@ struct SensorConstraint {
   InformationInstance info;  ///< instantiated, e.g. F_R(r2, local)
 };
 
+/// A value evaluated through a coalition solution now, with its IQ measure (Def. 4.1.1).
+struct EvaluatedInfo {
+  InfoValue value;
+  double quality{0.0};
+};
+
+/// One node of a coalition solution as a typed tree (Def. 3.2.7-3.2.9): the MS root, the RPSs
+/// and the information sources (EPS, CS, a priori) with their instances bound to entities.
+struct SolutionNode {
+  SchemaKind kind{SchemaKind::kMs};
+  std::string schema;          ///< MS name, sensor name (EPS) or rule text (RPS)
+  InformationInstance info;    ///< bound; this robot named "local" (unset for the MS root)
+  std::string provider;        ///< CS: the robot that provides it
+  std::vector<int> children;   ///< inputs, as indices into SolutionTree::nodes
+};
+
+/// A local coalition solution as a tree; nodes[0] is the root.
+struct SolutionTree {
+  std::vector<SolutionNode> nodes;
+  /// Display labels of the leaves, e.g. "CS: F_G(r2)", "EPS(fiducial): F_R(r2, local)". For
+  /// people (logs, report.json, DOT) only: no code path reads them back.
+  std::vector<std::string> LeafLabels() const;
+  /// One line, e.g. "MS goto-global <- [F_R(goal, local) <- RPS ... <- CS: F_G(r2)@r2 ...]".
+  std::string ToString() const;
+};
+
 /// The coalition an agent has set up for its MS.
 struct Coalition {
   std::string ms_name;
@@ -66,8 +96,11 @@ struct Coalition {
   std::set<std::string> members;      ///< including this robot
   double cost{0.0};                   ///< local coalition cost (PoS cost)
   double quality{0.0};                ///< at set-up
-  std::vector<std::string> leaves;    ///< instantiated leaf labels, e.g. "CS: F_G(r2)"
-  std::vector<SensorConstraint> constraints;
+  /// The coalition solution of each independent part of the requirement (Alg. 6).
+  std::vector<SolutionTree> solutions;
+  std::vector<SensorConstraint> constraints;  ///< the EPS leaves of `solutions`
+  /// Display labels of every leaf of `solutions` (rendering only).
+  std::vector<std::string> LeafLabels() const;
   double formed_at_s{0.0};
 };
 
@@ -136,11 +169,15 @@ class CoalitionAgent : public MessageSink {
 
   State state() const;
   const std::optional<Coalition>& coalition() const;
-  /// The current value of a required instance through the chosen coalition (evaluating the RPSs
-  /// on the freshest inputs), or nullopt when some input is missing or stale.
+  /// A required instance evaluated now through the chosen coalition's solution tree (the RPSs
+  /// by their registered conversions, on the freshest inputs), with its quality now (the
+  /// product of its leaves' measures, Def. 4.1.1); nullopt when an input is missing or stale.
+  std::optional<EvaluatedInfo> Evaluate(const InformationInstance& required, double now_s) const;
+  /// Evaluate's value as a wire payload.
   std::optional<std::vector<double>> Value(const InformationInstance& required, double now_s) const;
-  /// Its quality now (Def. 4.1.1), 0 when unavailable.
+  /// Evaluate's quality, 0 when unavailable.
   double Quality(const InformationInstance& required, double now_s) const;
+  const ConversionRegistry& conversions() const;
   /// Robots this one currently provides information to (helping).
   std::set<std::string> Helping(double now_s) const;
   /// The sightings of this robot's own sensors that its current provisions (temporarily
@@ -155,10 +192,5 @@ class CoalitionAgent : public MessageSink {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// Computes the value of an RPS output from its inputs' payloads, for the conversions of Table
-/// 3.1 (SE(2) composition and inversion). Returns nullopt for a rule it does not know.
-std::optional<std::vector<double>> ComputeRps(const Rps& rule,
-                                              const std::vector<std::vector<double>>& inputs);
 
 }  // namespace iq::agent

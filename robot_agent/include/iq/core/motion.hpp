@@ -8,15 +8,10 @@
 #include <vector>
 
 #include "iq/core/iq_measure.hpp"
+#include "iq/core/se2.hpp"
 
 namespace iq {
 
-/// A planar pose (x, y in metres, theta in radians), REP 103.
-struct Pose2 {
-  double x{0.0};
-  double y{0.0};
-  double theta{0.0};
-};
 
 /// A command vector: forward velocity (m/s) and angular velocity (rad/s).
 struct Command {

@@ -20,31 +20,12 @@
 #include "iq/core/schema.hpp"
 #include "iq/exec/formation_control.hpp"
 #include "iq/exec/motor_schemas.hpp"
+#include "iq/exec/ms_registry.hpp"
 
 namespace iq::exec {
 
-/// The behaviour an MS class implements (its command vector, Alg. 7 "Execute the command vector
-/// of the MS class").
-enum class Behaviour { kGotoGlobal, kGotoRelative, kMaintainFormation };
-
-/// "goto-global" | "goto-relative" | "maintain-formation"; throws std::invalid_argument otherwise.
-Behaviour BehaviourOf(const std::string& ms_class);
-
-/// An MS class assigned to this robot (for now by the scenario; later by the auctioneer).
-struct MsTask {
-  std::string task_id;
-  std::string ms_class;
-  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};  ///< goto-*: F_G(goal), map frame
-  /// goto-*: this robot's place at the goal, relative to it in the goal's frame (the map's axes
-  /// for the a-priori F_G(goal); a sighted goal marker's own axes). A team sent to one goal
-  /// (Fig. 7.11, 7.13) shares F_G(goal), and each member's destination is its formation place
-  /// there, goal + goal_offset; zero for a robot that goes to the goal point itself.
-  Eigen::Vector2d goal_offset{Eigen::Vector2d::Zero()};
-  std::string goal_entity{"goal"};                ///< the marker entity standing for `goal`
-  std::string reference;                          ///< maintain-formation: reference robot id
-  Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< maintain-formation: place in reference frame
-  double tolerance{0.35};                         ///< goal reached within this, metres
-};
+/// Throws std::invalid_argument unless `ms_class` has a registered controller (MsRegistry).
+void CheckMsClass(const std::string& ms_class);
 
 /// Alg. 5 then a kernel (Def. 4.1.7) for an MS class: the approximated MinIIS of its implemented
 /// MSs, reduced to a kernel that prefers what the robot's own sensors yield, with the placeholder
@@ -276,15 +257,10 @@ class IqExecutor {
   }
 
  private:
-  /// The goal in base_link through the coalition's leaves (own GPS; a member's F_G(X) composed
-  /// with this robot's sighting F_R(X, local), RPS of Table 3.1; a sighting of the goal), and its
-  /// quality (Def. 4.1.1: the product of the distinct inputs'). Evaluated here from the robot's
-  /// own sensing and the teammates' messages rather than through CoalitionAgent::Value.
-  std::optional<std::pair<Eigen::Vector2d, double>> GoalThroughLeaves(const Perception& p) const;
-  std::optional<Eigen::Vector2d> GoalLocal(double now_s, const Perception& p) const;
+  /// Every required instance evaluated now through the coalition's solution tree.
+  EvaluatedInputs EvaluateRequired(double now_s) const;
   /// The measure of a required instance now (0 when unavailable).
-  double RequiredQuality(const InformationInstance& r, double now_s, const Perception& p) const;
-  std::optional<Pose2> ReferenceLocal(double now_s, const Perception& p) const;
+  double RequiredQuality(const InformationInstance& r, const EvaluatedInputs& values) const;
   /// Alg. 7, a relaxation: coalitions of very low IQ measure are excluded from consideration
   /// (Sec. 7.2.1, Fig. 7.11). When this robot sees some robot now with a measure below rho2 while
   /// the sensor model alone (i(F), range and bearing) gives at least rho2, i.e. the environment
@@ -293,7 +269,8 @@ class IqExecutor {
   /// those robots, itself included. Empty (relax among the coalition's robots,
   /// CoalitionAgent::Relax) when it sees no such robot, or if no other robot is left.
   std::set<std::string> AlternativesTo(const agent::Coalition& coalition, const Perception& p) const;
-  Command MsCommand(double now_s, const Perception& p, double* goal_distance);
+  Command MsCommand(double now_s, const Perception& p, const EvaluatedInputs& values,
+                    double* goal_distance);
   ExecutionStep Decide(double now_s, const Perception& p);  ///< Step without the bookkeeping
 
   agent::CoalitionAgent& agent_;
@@ -302,7 +279,7 @@ class IqExecutor {
   EntityCatalog entities_;
   MsTask task_;
   ExecutionParams params_;
-  Behaviour behaviour_;
+  std::unique_ptr<MsController> controller_;
   Iis required_;
   std::mt19937_64 rng_;
   std::vector<Command> commands_;
@@ -310,7 +287,7 @@ class IqExecutor {
   double formed_at_s_{-1.0};
   std::map<std::string, double> formed_range_;  ///< helper -> its range when the coalition formed
   double last_relax_s_{-1e9};
-  HeadingFilter reference_heading_;  ///< maintain-formation: the reference's heading
+  double last_goal_distance_{-1.0};
   Command last_command_;
   double low_since_s_{-1.0};
   double idle_since_s_{-1.0};

@@ -58,9 +58,8 @@ Command MaintainFormation(const Pose2& reference_local, const Eigen::Vector2d& o
                           const std::vector<Eigen::Vector2d>& points_local,
                           const MotorSchemaParams& params);
 
-/// The inverse of a planar pose: where the origin of the base frame is in the pose's frame.
-Pose2 InversePose(const Pose2& p);
-/// Composition a * b (b expressed in a's frame, result in a's parent frame).
-Pose2 ComposePose(const Pose2& a, const Pose2& b);
+// The one SE(2) type's operations (iq/core/se2.hpp).
+using iq::ComposePose;
+using iq::InversePose;
 
 }  // namespace iq::exec

@@ -1,0 +1,98 @@
+#pragma once
+/// @file
+/// MS classes as plug-ins (Sec. 4.1.4): a registry maps an MS class name to a controller that
+/// consumes the class's required information as evaluated through the coalition (typed values,
+/// CoalitionAgent::Evaluate) and produces the command vector of Alg. 7 ("execute the command
+/// vector of the MS class"). The implementations an MS class has (their required IISs) come from
+/// the robot config; what the controller is comes from here. Registered by default: goto-global,
+/// goto-relative and maintain-formation. A new class (box pushing, tracking, find-entity) is one
+/// more Register call: the agent and the executor stay as they are.
+
+#include <Eigen/Core>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/core/conversions.hpp"
+#include "iq/core/motion.hpp"
+#include "iq/exec/motor_schemas.hpp"
+
+namespace iq::exec {
+
+/// An MS class assigned to this robot (by the scenario or by the auctioneer).
+struct MsTask {
+  std::string task_id;
+  std::string ms_class;
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};  ///< goto-*: F_G(goal), map frame
+  /// goto-*: this robot's place at the goal, relative to it in the goal's frame (the map's axes
+  /// for the a-priori F_G(goal); a sighted goal marker's own axes). A team sent to one goal
+  /// (Fig. 7.11, 7.13) shares F_G(goal), and each member's destination is its formation place
+  /// there, goal + goal_offset; zero for a robot that goes to the goal point itself.
+  Eigen::Vector2d goal_offset{Eigen::Vector2d::Zero()};
+  std::string goal_entity{"goal"};                ///< the marker entity standing for `goal`
+  std::string reference;                          ///< maintain-formation: reference robot id
+  Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< maintain-formation: place in reference frame
+  double tolerance{0.35};                         ///< goal reached within this, metres
+};
+
+/// The required instances evaluated now, by instance in local naming ("local" is this robot).
+using EvaluatedInputs = std::map<InformationInstance, agent::EvaluatedInfo>;
+
+/// What an MS controller consumes at each control step.
+struct MsInputs {
+  double now_s{0.0};
+  const EvaluatedInputs* values{nullptr};
+  const std::vector<Eigen::Vector2d>* laser_points{nullptr};  ///< F_A, base_link
+  Command last_command;                                        ///< what the robot executed last
+};
+
+/// What an MS controller produces.
+struct MsOutput {
+  Command command;
+  bool has_inputs{false};     ///< its inputs were all available (else the command is zero)
+  bool done{false};           ///< the MS reached its end (goal reached)
+  double goal_distance{-1.0}; ///< progress measure for reports (-1: none)
+};
+
+class MsController {
+ public:
+  virtual ~MsController() = default;
+  virtual MsOutput Step(const MsInputs& in) = 0;
+};
+
+using MsFactory = std::function<std::unique_ptr<MsController>(const MsTask&, const MotorSchemaParams&,
+                                                              const ConversionRegistry&)>;
+
+class MsRegistry {
+ public:
+  /// goto-global, goto-relative, maintain-formation.
+  static MsRegistry& Default();
+  void Register(const std::string& name, MsFactory factory, std::string description);
+  /// nullptr when no such class is registered.
+  const MsFactory* Find(const std::string& name) const;
+  /// Throws std::invalid_argument naming the registered classes when `name` is not one.
+  std::unique_ptr<MsController> Make(const MsTask& task, const MotorSchemaParams& params,
+                                     const ConversionRegistry& conversions) const;
+  std::vector<std::string> Names() const;
+
+ private:
+  struct Entry {
+    MsFactory factory;
+    std::string description;
+  };
+  std::map<std::string, Entry> entries_;
+};
+
+/// The pose of entity `a` in the frame of entity `b` from evaluated values, whichever form the
+/// requirement took: F_R(a, b) itself, F_R(b, a) (inverted), or F_G(a) and F_G(b) (global +
+/// global), each derived with the registered conversions of Table 3.1. Its quality is the
+/// product of the inputs' (Def. 4.1.1).
+std::optional<agent::EvaluatedInfo> RelativePose(const std::string& a, const std::string& b,
+                                                 const EvaluatedInputs& values,
+                                                 const ConversionRegistry& conversions);
+
+}  // namespace iq::exec

@@ -1,0 +1,162 @@
+#include "iq/exec/ms_registry.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "iq/exec/iq_execution.hpp"
+
+namespace iq::exec {
+
+namespace {
+
+InformationInstance Inst(const std::string& type, std::vector<std::string> names) {
+  InformationInstance i;
+  i.type = type;
+  for (auto& n : names) i.referents.push_back(Referent::Entity(std::move(n)));
+  return i;
+}
+
+/// The Table 3.1 rules as the RelativePose derivations name them, parsed once.
+const Rps& RuleOf(const std::string& text) {
+  static const TypeRegistry types = [] {
+    TypeRegistry t;
+    t.Add({"F_G", 1});
+    t.Add({"F_R", 2});
+    return t;
+  }();
+  static std::map<std::string, Rps> cache;
+  auto it = cache.find(text);
+  if (it == cache.end()) it = cache.emplace(text, ParseConversion(text, types).front()).first;
+  return it->second;
+}
+
+std::optional<Pose2> PoseOf(const std::optional<agent::EvaluatedInfo>& e) {
+  if (!e || e->value.kind != ValueKind::kPose) return std::nullopt;
+  return e->value.pose.pose;
+}
+
+/// goto-global and goto-relative: to this robot's place at the goal (goal_offset in the goal's
+/// frame), avoiding the obstacles of F_A, done within the tolerance.
+class GotoController : public MsController {
+ public:
+  GotoController(const MsTask& task, const MotorSchemaParams& params, const ConversionRegistry& conv)
+      : task_(task), params_(params), conv_(conv) {}
+  MsOutput Step(const MsInputs& in) override {
+    MsOutput out;
+    const auto goal = RelativePose("goal", kLocal, *in.values, conv_);
+    if (!PoseOf(goal)) return out;
+    out.has_inputs = true;
+    const Pose2 place = ComposePose(*PoseOf(goal), Pose2{task_.goal_offset.x(), task_.goal_offset.y(), 0.0});
+    const Eigen::Vector2d at(place.x, place.y);
+    out.goal_distance = at.norm();
+    if (out.goal_distance <= task_.tolerance) {
+      out.done = true;
+      return out;
+    }
+    out.command = GotoRelative(at, *in.laser_points, task_.tolerance, params_);
+    return out;
+  }
+
+ private:
+  MsTask task_;
+  MotorSchemaParams params_;
+  const ConversionRegistry& conv_;
+};
+
+/// maintain-formation: hold `offset` in the reference robot's frame; the reference's heading is
+/// filtered against AprilTag's mirrored pose flips (HeadingFilter).
+class FormationController : public MsController {
+ public:
+  FormationController(const MsTask& task, const MotorSchemaParams& params, const ConversionRegistry& conv)
+      : task_(task), params_(params), conv_(conv) {}
+  MsOutput Step(const MsInputs& in) override {
+    MsOutput out;
+    auto ref = PoseOf(RelativePose(task_.reference, kLocal, *in.values, conv_));
+    if (!ref) return out;
+    out.has_inputs = true;
+    ref->theta = heading_.Update(ref->theta, in.now_s, in.last_command.omega);
+    out.command = MaintainFormation(*ref, task_.offset, *in.laser_points, params_);
+    const Pose2 spot = ComposePose(*ref, Pose2{task_.offset.x(), task_.offset.y(), 0.0});
+    out.goal_distance = std::hypot(spot.x, spot.y);
+    return out;
+  }
+
+ private:
+  MsTask task_;
+  MotorSchemaParams params_;
+  const ConversionRegistry& conv_;
+  HeadingFilter heading_;
+};
+
+}  // namespace
+
+std::optional<agent::EvaluatedInfo> RelativePose(const std::string& a, const std::string& b,
+                                                 const EvaluatedInputs& values,
+                                                 const ConversionRegistry& conversions) {
+  const auto find = [&](const InformationInstance& i) -> const agent::EvaluatedInfo* {
+    const auto it = values.find(i);
+    return it == values.end() || it->second.value.kind != ValueKind::kPose ? nullptr : &it->second;
+  };
+  if (const auto* r = find(Inst("F_R", {a, b}))) return *r;
+  if (const auto* r = find(Inst("F_R", {b, a}))) {
+    if (auto v = conversions.Apply(RuleOf("F_R(Y, X) => F_R(X, Y)"), {r->value})) {
+      return agent::EvaluatedInfo{*v, r->quality};
+    }
+  }
+  const auto* ga = find(Inst("F_G", {a}));
+  const auto* gb = find(Inst("F_G", {b}));
+  if (ga && gb) {
+    // F_G(X) + F_G(Y) => F_R(Y, X) with X = b, Y = a.
+    if (auto v = conversions.Apply(RuleOf("F_G(X) + F_G(Y) => F_R(Y, X)"), {gb->value, ga->value})) {
+      return agent::EvaluatedInfo{*v, ga->quality * gb->quality};
+    }
+  }
+  return std::nullopt;
+}
+
+MsRegistry& MsRegistry::Default() {
+  static MsRegistry r = [] {
+    MsRegistry m;
+    const auto go = [](const MsTask& t, const MotorSchemaParams& p, const ConversionRegistry& c) {
+      return std::unique_ptr<MsController>(new GotoController(t, p, c));
+    };
+    m.Register("goto-global", go, "move to the goal: F_R(goal, local), or F_G(local) + F_G(goal)");
+    m.Register("goto-relative", go, "move to the goal: F_R(goal, local), or F_G(local) + F_G(goal)");
+    m.Register("maintain-formation",
+               [](const MsTask& t, const MotorSchemaParams& p, const ConversionRegistry& c) {
+                 return std::unique_ptr<MsController>(new FormationController(t, p, c));
+               },
+               "hold a place in the reference robot's frame: F_R(reference, local), or the F_G pair");
+    return m;
+  }();
+  return r;
+}
+
+void MsRegistry::Register(const std::string& name, MsFactory factory, std::string description) {
+  entries_[name] = Entry{std::move(factory), std::move(description)};
+}
+
+const MsFactory* MsRegistry::Find(const std::string& name) const {
+  const auto it = entries_.find(name);
+  return it == entries_.end() ? nullptr : &it->second.factory;
+}
+
+std::vector<std::string> MsRegistry::Names() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : entries_) out.push_back(k);
+  return out;
+}
+
+std::unique_ptr<MsController> MsRegistry::Make(const MsTask& task, const MotorSchemaParams& params,
+                                               const ConversionRegistry& conversions) const {
+  const MsFactory* f = Find(task.ms_class);
+  if (!f) {
+    std::string names;
+    for (const auto& n : Names()) names += (names.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("no controller is registered for the MS class '" + task.ms_class +
+                                "' (registered: " + names + ")");
+  }
+  return (*f)(task, params, conversions);
+}
+
+}  // namespace iq::exec
