@@ -36,7 +36,8 @@ std::optional<Pose2> PoseOf(const std::optional<agent::EvaluatedInfo>& e) {
 }
 
 /// goto-global and goto-relative: to this robot's place at the goal (goal_offset in the goal's
-/// frame), avoiding the obstacles of F_A, done within the tolerance.
+/// frame), avoiding the obstacles of F_A; done within half the tolerance, or within the
+/// tolerance once it stops getting closer for kStallS.
 class GotoController : public MsController {
  public:
   GotoController(const MsTask& task, const MotorSchemaParams& params, const ConversionRegistry& conv)
@@ -49,7 +50,15 @@ class GotoController : public MsController {
     const Pose2 place = ComposePose(*PoseOf(goal), Pose2{task_.goal_offset.x(), task_.goal_offset.y(), 0.0});
     const Eigen::Vector2d at(place.x, place.y);
     out.goal_distance = at.norm();
-    if (out.goal_distance <= task_.tolerance) {
+    // Arrived: well inside the tolerance (an estimate at its edge may be outside it in truth),
+    // or inside it and no longer getting closer (a teammate holds the spot ahead).
+    const double d = out.goal_distance;
+    if (d < best_ - 0.02) {
+      best_ = d;
+      best_at_s_ = in.now_s;
+    }
+    if (d <= kArriveFraction * task_.tolerance ||
+        (d <= task_.tolerance && in.now_s - best_at_s_ >= kStallS)) {
       out.done = true;
       return out;
     }
@@ -58,9 +67,12 @@ class GotoController : public MsController {
   }
 
  private:
+  static constexpr double kArriveFraction = 0.5;
+  static constexpr double kStallS = 2.0;
   MsTask task_;
   MotorSchemaParams params_;
   const ConversionRegistry& conv_;
+  double best_{1e9}, best_at_s_{0.0};
 };
 
 /// maintain-formation: hold `offset` in the reference robot's frame; the reference's heading is
