@@ -20,11 +20,13 @@ add_executable(core_bench tools/core_bench.cpp)
 target_link_libraries(core_bench PRIVATE iq_core benchmark::benchmark iq_warnings)
 target_compile_definitions(core_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The distributed layer (Alg. 2 over a Transport; LCM adapter).
+# The distributed layer (Alg. 2 over a Transport; LCM adapter; the in-memory bus of the tests).
 add_library(iq_agent STATIC
   src/agent/coalition_agent.cpp
   src/agent/rps_compute.cpp
   src/agent/lcm_transport.cpp
+  src/agent/wire_codec.cpp
+  src/agent/memory_bus.cpp
 )
 target_include_directories(iq_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_agent PUBLIC iq_core PRIVATE iq_lcmtypes iq_warnings)

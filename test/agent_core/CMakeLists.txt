@@ -1,20 +1,38 @@
-# Tests of the distributed layer (robot_agent/src/agent): real LCM multicast on loopback, one
-# port per test so tests can run in parallel.
-add_executable(agent_core_tests coalition_agent_test.cpp rps_compute_test.cpp)
+# Tests of the distributed layer (robot_agent/src/agent).
+#
+# Deterministic unit tests (label agent_unit): the agents on the in-memory bus (MemoryBus) in
+# simulated time, no sockets and no sleeps; `ctest -L agent_unit` runs them (with the auction
+# protocol tests of test/auction).
+add_executable(agent_core_tests coalition_agent_test.cpp memory_bus_test.cpp rps_compute_test.cpp)
 target_link_libraries(agent_core_tests PRIVATE iq_agent iq_lcmtypes GTest::gtest_main iq_warnings)
 target_compile_definitions(agent_core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(agent_core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core.")
+gtest_discover_tests(agent_core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core."
+                     PROPERTIES LABELS agent_unit)
 add_test(NAME agent_core.agent_bench_help COMMAND agent_bench --help)
 
-if(IQ_BUILD_ALLOCATION)
-  add_executable(task_bidder_tests task_bidder_test.cpp)
-  target_link_libraries(task_bidder_tests PRIVATE iq_bidder nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
-  target_compile_definitions(task_bidder_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                             IQ_AUCTIONEER="$<TARGET_FILE:auctioneer>")
-  add_dependencies(task_bidder_tests auctioneer)
-  gtest_discover_tests(task_bidder_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core.")
-endif()
+# The real LcmTransport: UDP multicast on loopback, its own port (label agent_lcm).
+add_executable(lcm_transport_tests lcm_transport_test.cpp)
+target_link_libraries(lcm_transport_tests PRIVATE iq_agent iq_lcmtypes iq::lcm GTest::gtest_main iq_warnings)
+target_compile_definitions(lcm_transport_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(lcm_transport_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core."
+                     PROPERTIES LABELS agent_lcm)
 
+if(IQ_BUILD_ALLOCATION)
+  # Alg. 11 + 12 on the bus: the Auctioneer class in-process and AuctionClients on the bus.
+  add_executable(task_bidder_tests task_bidder_test.cpp)
+  target_link_libraries(task_bidder_tests PRIVATE iq_bidder iq_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
+  target_compile_definitions(task_bidder_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(task_bidder_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core."
+                       PROPERTIES LABELS agent_unit)
+  # The same scenarios with the real `auctioneer` process over real LCM (ports 7721, 7722).
+  add_executable(task_bidder_process_tests task_bidder_process_test.cpp)
+  target_link_libraries(task_bidder_process_tests PRIVATE iq_bidder nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
+  target_compile_definitions(task_bidder_process_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             IQ_AUCTIONEER="$<TARGET_FILE:auctioneer>")
+  add_dependencies(task_bidder_process_tests auctioneer)
+  gtest_discover_tests(task_bidder_process_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core.process."
+                       PROPERTIES LABELS agent_lcm)
+endif()
 # Table 7.17: iq_feasible's capability-only count on a real configuration, and its bad-input error.
 add_test(NAME agent_core.iq_feasible_pairs
          COMMAND ${CMAKE_COMMAND} -DIQ_FEASIBLE=$<TARGET_FILE:iq_feasible>

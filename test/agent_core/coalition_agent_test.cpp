@@ -1,20 +1,20 @@
+// The coalition agent (Alg. 2, 6, 7) on the in-memory bus in simulated time: deterministic, no
+// ports, no sleeps. The messages go through the same WireCodec bytes as over LCM; the real
+// LcmTransport has its own test (lcm_transport_test.cpp).
 #include <gtest/gtest.h>
 
-#include <lcm/lcm-cpp.hpp>
-
-#include <chrono>
 #include <cmath>
-#include <thread>
+#include <functional>
 
 #include "iq/agent/coalition_agent.hpp"
-#include "iq/agent/lcm_transport.hpp"
+#include "iq/agent/memory_bus.hpp"
 #include "iq/core/config.hpp"
-#include "iq_lcm/info_instance_t.hpp"
+#include "sim_driver.hpp"
 
 namespace iq::agent {
 namespace {
 
-std::string Url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+using test::SimDriver;
 
 TypeRegistry NavTypes() {
   TypeRegistry t;
@@ -32,12 +32,24 @@ RobotCapabilities Robot(const std::string& id, bool gps) {
   return r;
 }
 
-/// One robot: a real LCM transport and an agent, stepped by the test's loop.
+/// The robots' network and their common simulated clock (5 ms ticks).
+struct Net {
+  MemoryBus bus;
+  SimDriver sim{bus};
+  double Now() const { return sim.now(); }
+  /// Ticks every live robot until `done` or `seconds` (simulated) pass. Returns whether `done` held.
+  bool RunUntil(double seconds, const std::function<bool()>& done) { return sim.RunUntil(seconds, done); }
+};
+
+/// One robot: a transport on the bus and an agent, stepped by the net's clock while alive.
 struct Node {
-  Node(const std::string& id, bool gps, int port)
-      : transport(Url(port), id, NavTypes()),
+  Node(Net& net, const std::string& id, bool gps)
+      : transport(net.bus, id, NavTypes()),
         agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport) {
     transport.SetSink(&agent);
+    net.sim.Add([this](double now) {
+      if (alive) agent.Step(now);
+    });
   }
   static AgentConfig Config(const std::string& id) {
     AgentConfig c;
@@ -46,29 +58,15 @@ struct Node {
     c.helper_timeout_s = 1.0;
     return c;
   }
-  LcmTransport transport;
+  /// The robot stops: no more steps (no heartbeats, no information), and it hears nothing.
+  void Die() {
+    alive = false;
+    transport.SetConnected(false);
+  }
+  BusTransport transport;
   CoalitionAgent agent;
   bool alive{true};
 };
-
-double Now() {
-  using namespace std::chrono;
-  return duration<double>(steady_clock::now().time_since_epoch()).count();
-}
-
-/// Runs every live node until `done` or `seconds` pass. Returns whether `done` held.
-bool RunUntil(std::vector<Node*> nodes, double seconds, const std::function<bool()>& done) {
-  const double end = Now() + seconds;
-  while (Now() < end) {
-    for (auto* n : nodes) {
-      if (!n->alive) continue;
-      n->transport.Handle(1, Now());
-      n->agent.Step(Now());
-    }
-    if (done()) return true;
-  }
-  return false;
-}
 
 SensedValue Sees(const std::string& other, double x, double y, double th) {
   return SensedValue{ParseInstance("F_R(" + other + ", local)"), "fiducial", {x, y, th}, 0.8};
@@ -77,30 +75,30 @@ SensedValue Gps(double x, double y, double th) {
   return SensedValue{ParseInstance("F_G(local)"), "gps", {x, y, th}, 1.0};
 }
 
-// Fig. 3.5 over real LCM: r1 (no GPS) sees r2 (GPS); r3 (GPS) is out of view. r1's coalition is
-// {r1, r2} and its computed global position is r2's position composed with what r1 sees.
+// Fig. 3.5: r1 (no GPS) sees r2 (GPS); r3 (GPS) is out of view. r1's coalition is {r1, r2} and
+// its computed global position is r2's position composed with what r1 sees.
 TEST(CoalitionAgent, FollowerFormsExecutableCoalitionWithTheLeaderInView) {
-  Node r1("r1", false, 7711), r2("r2", true, 7711), r3("r3", true, 7711);
-  ASSERT_TRUE(r1.transport.good());
-  const double t0 = Now();
+  Net net;
+  Node r1(net, "r1", false), r2(net, "r2", true), r3(net, "r3", true);
+  const double t0 = net.Now();
   r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, t0);      // r1 at (3, 0, 0), r2 at (5, 0, pi)
   r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, t0);
   r3.agent.UpdateSensed({Gps(-4, 7, 0)}, t0);
   r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
   auto keep_sensing = [&] {
-    r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, Now());
-    r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, Now());
-    r3.agent.UpdateSensed({Gps(-4, 7, 0)}, Now());
+    r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, net.Now());
+    r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, net.Now());
+    r3.agent.UpdateSensed({Gps(-4, 7, 0)}, net.Now());
     return r1.agent.state() == CoalitionAgent::State::kExecuting;
   };
-  ASSERT_TRUE(RunUntil({&r1, &r2, &r3}, 5.0, keep_sensing));
+  ASSERT_TRUE(net.RunUntil(5.0, keep_sensing));
   const auto& c = *r1.agent.coalition();
   EXPECT_EQ(c.members, (std::set<std::string>{"r1", "r2"}));
   // Table 7.2, solution 2 (8) plus r2's own solution for F_G(r2): CS 2 + EPS 1 (Def. 3.2.9).
   EXPECT_DOUBLE_EQ(c.cost, 8.0 + 3.0);
   ASSERT_EQ(c.constraints.size(), 1u);
   EXPECT_EQ(c.constraints[0].info.ToString(), "F_R(r2, local)");
-  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), Now());
+  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), net.Now());
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR((*g)[0], 3.0, 1e-9);
   EXPECT_NEAR((*g)[1], 0.0, 1e-9);
@@ -111,15 +109,16 @@ TEST(CoalitionAgent, FollowerFormsExecutableCoalitionWithTheLeaderInView) {
   // executable ones ({r1, r2}).
   EXPECT_EQ(r1.agent.stats().feasible_two_robot, 2);
   EXPECT_EQ(r1.agent.stats().executable_two_robot, 1);
-  RunUntil({&r1, &r2, &r3}, 0.3, [] { return false; });
-  EXPECT_TRUE(r2.agent.Helping(Now()).count("r1"));
+  net.RunUntil(0.3, [] { return false; });
+  EXPECT_TRUE(r2.agent.Helping(net.Now()).count("r1"));
 }
 
 // Fig. 3.6 / 7.3: a column; only the front robot localizes and each sees the one in front. The
 // last robot's coalition includes every robot (coalitions composed recursively, Def. 3.2.8).
 TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
-  Node a("c1", false, 7712), b("c2", false, 7712), f("c3", true, 7712);
-  const double t0 = Now();
+  Net net;
+  Node a(net, "c1", false), b(net, "c2", false), f(net, "c3", true);
+  const double t0 = net.Now();
   auto sense = [&](double now) {
     a.agent.UpdateSensed({Sees("c2", 1, 0, 0)}, now);  // c1 at x=0, c2 at 1, c3 at 2
     b.agent.UpdateSensed({Sees("c3", 1, 0, 0)}, now);
@@ -127,36 +126,37 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   };
   sense(t0);
   a.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
-  ASSERT_TRUE(RunUntil({&a, &b, &f}, 8.0, [&] {
-    sense(Now());
+  ASSERT_TRUE(net.RunUntil(8.0, [&] {
+    sense(net.Now());
     return a.agent.state() == CoalitionAgent::State::kExecuting;
   }));
   EXPECT_EQ(a.agent.coalition()->members, (std::set<std::string>{"c1", "c2", "c3"}));
-  const auto g = a.agent.Value(ParseInstance("F_G(local)"), Now());
+  const auto g = a.agent.Value(ParseInstance("F_G(local)"), net.Now());
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR((*g)[0], 0.0, 1e-9);
   // Coalition cost: c1's local coalition plus c2's for F_G(c2) (Def. 3.2.9).
   EXPECT_GT(a.agent.coalition()->cost, 8.0);
   // The set-up is nested: c2, committed to c1, commits c3's provision to itself in turn, so
   // that c3 keeps providing after the temporary activation of its schemas expires (5 s).
-  const double formed = Now();
-  RunUntil({&a, &b, &f}, 6.5, [&] {
-    sense(Now());
+  const double formed = net.Now();
+  net.RunUntil(6.5, [&] {
+    sense(net.Now());
     return false;
   });
-  EXPECT_TRUE(f.agent.Helping(Now()).count("c2")) << "c3 stopped providing to c2 " << Now() - formed << " s after the set-up";
+  EXPECT_TRUE(f.agent.Helping(net.Now()).count("c2"))
+      << "c3 stopped providing to c2 " << net.Now() - formed << " s after the set-up";
   // The sightings the helpers' provisions are built on, which their own motion must keep: c2's
   // sighting of c3 (for c1), c3's GPS (for c2); c1 helps nobody.
-  auto provided = [](const CoalitionAgent& ag) {
+  auto provided = [&](const CoalitionAgent& ag) {
     std::set<std::string> out;
-    for (const auto& c : ag.ProvidedSightings(Now())) out.insert(c.sensor + ": " + c.info.ToString());
+    for (const auto& c : ag.ProvidedSightings(net.Now())) out.insert(c.sensor + ": " + c.info.ToString());
     return out;
   };
   EXPECT_EQ(provided(b.agent), (std::set<std::string>{"fiducial: F_R(c3, local)"}));
   EXPECT_EQ(provided(f.agent), (std::set<std::string>{"gps: F_G(local)"}));
   EXPECT_TRUE(provided(a.agent).empty());
   EXPECT_EQ(a.agent.state(), CoalitionAgent::State::kExecuting);
-  EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+  EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
 }
 
 // Fig. 7.12: position 4's sighting of the faulted robot missed a few frames just when that robot's
@@ -164,111 +164,75 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
 // robot then did not build on it for refusal_s and ended far behind. A provision whose solution
 // lapsed less than provision_hold_s ago still accepts the set-up.
 TEST(CoalitionAgent, AHelperWhoseSightingMissedAFrameStillAcceptsTheSetup) {
-  Node r1("s1", false, 7716), r2("s2", true, 7716);
+  Net net;
+  Node r1(net, "s1", false), r2(net, "s2", true);
   bool gps = true;
   auto sense = [&](double now) {
     r1.agent.UpdateSensed({Sees("s2", 2, 0, M_PI)}, now);
     r2.agent.UpdateSensed(gps ? std::vector<SensedValue>{Gps(5, 0, M_PI)} : std::vector<SensedValue>{}, now);
   };
-  sense(Now());
-  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, Now());
-  // Until s1 has sent its set-up request (s2 has not handled it yet).
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
-    sense(Now());
+  sense(net.Now());
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+  // Until s1 has sent its set-up request. s2 has not handled it yet: it is delivered at the next
+  // tick at the earliest.
+  ASSERT_TRUE(net.RunUntil(5.0, [&] {
+    sense(net.Now());
     return r1.agent.state() == CoalitionAgent::State::kSettingUp;
   }));
+  ASSERT_GT(net.bus.pending(), 0u) << "the set-up request is on its way";
   // s2's GPS misses frames: its provision is evaluated without it and lapses.
   gps = false;
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
-  sense(Now());
-  r2.agent.Step(Now());
-  EXPECT_TRUE(r2.agent.ProvidedSightings(Now()).size() == 1u) << "the lapsed provision is held";
+  net.sim.Stall(0.15);
+  sense(net.Now());
+  r2.agent.Step(net.Now());
+  EXPECT_TRUE(r2.agent.ProvidedSightings(net.Now()).size() == 1u) << "the lapsed provision is held";
   // The set-up is handled while the GPS is still out; it comes back 0.3 s later.
-  const double back_at = Now() + 0.3;
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 3.0, [&] {
-    gps = Now() >= back_at;
-    sense(Now());
+  const double back_at = net.Now() + 0.3;
+  ASSERT_TRUE(net.RunUntil(3.0, [&] {
+    gps = net.Now() >= back_at;
+    sense(net.Now());
     return r1.agent.state() == CoalitionAgent::State::kExecuting;
   })) << "the set-up was rejected";
   EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"s1", "s2"}));
-  RunUntil({&r1, &r2}, 0.3, [&] {
-    sense(Now());
+  net.RunUntil(0.3, [&] {
+    sense(net.Now());
     return false;
   });
-  EXPECT_TRUE(r2.agent.Helping(Now()).count("s1"));
-  EXPECT_TRUE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+  EXPECT_TRUE(r2.agent.Helping(net.Now()).count("s1"));
+  EXPECT_TRUE(r1.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
 }
 
 // A helper that stops (no heartbeats, no information) is noticed and the coalition is dropped
 // for a relaxed search.
 TEST(CoalitionAgent, LostHelperIsNoticed) {
-  Node r1("h1", false, 7713), r2("h2", true, 7713);
-  const double t0 = Now();
+  Net net;
+  Node r1(net, "h1", false), r2(net, "h2", true);
+  const double t0 = net.Now();
   auto sense = [&](double now) {
     r1.agent.UpdateSensed({Sees("h2", 2, 0, M_PI)}, now);
     if (r2.alive) r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
   };
   sense(t0);
   r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
-    sense(Now());
+  ASSERT_TRUE(net.RunUntil(5.0, [&] {
+    sense(net.Now());
     return r1.agent.state() == CoalitionAgent::State::kExecuting;
   }));
-  r2.alive = false;  // the helper dies
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
-    sense(Now());
+  r2.Die();  // the helper dies
+  ASSERT_TRUE(net.RunUntil(5.0, [&] {
+    sense(net.Now());
     return r1.agent.state() != CoalitionAgent::State::kExecuting;
   }));
-  EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
+  EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
   EXPECT_EQ(r1.agent.stats().helper_lost_relaxations, 1);  // counted as a relaxation (Alg. 6)
 }
-
-// Malformed or unknown messages on the wire are dropped and counted, never a crash.
-TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
-  Node r1("m1", false, 7714);
-  lcm::LCM raw(Url(7714));
-  ASSERT_TRUE(raw.good());
-  const uint8_t garbage[] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
-  raw.publish(kInfoChannel, garbage, sizeof(garbage));
-  iq_lcm::info_instance_t bad;
-  bad.source_robot = "evil";
-  bad.type_label = "F_NOPE";
-  bad.num_referents = 0;
-  bad.payload_size = 0;
-  bad.num_members = 0;
-  raw.publish(kInfoChannel, &bad);
-  iq_lcm::info_instance_t nan = bad;
-  nan.type_label = "F_G";
-  iq_lcm::referent_t ref;
-  ref.instantiated = true;
-  ref.name = "r9";
-  nan.referents = {ref};
-  nan.num_referents = 1;
-  nan.quality = std::nan("");
-  raw.publish(kInfoChannel, &nan);
-  iq_lcm::info_instance_t arity = nan;
-  arity.quality = 0.5;
-  arity.type_label = "F_R";
-  raw.publish(kInfoChannel, &arity);
-  RunUntil({&r1}, 0.5, [&] { return r1.transport.dropped() >= 4; });
-  EXPECT_EQ(r1.transport.dropped(), 4);
-  EXPECT_EQ(r1.transport.dropped_by_reason().at("decode"), 1);
-  EXPECT_EQ(r1.transport.dropped_by_reason().at("unknown type"), 1);
-  EXPECT_EQ(r1.transport.dropped_by_reason().at("nan"), 1);
-  EXPECT_EQ(r1.transport.dropped_by_reason().at("arity"), 1);
-}
-
-}  // namespace
-}  // namespace iq::agent
-
-namespace iq::agent {
-namespace {
 
 // Values follow the observation a solution was built on, not its position in a list that changes
 // as sightings and messages come and go; a sensor that stops makes the value unavailable.
 TEST(CoalitionAgent, ValueFollowsItsOwnObservationsAsOthersComeAndGo) {
-  Node r1("v1", false, 7715), r2("v2", true, 7715);
-  const double t0 = Now();
+  Net net;
+  Node r1(net, "v1", false), r2(net, "v2", true);
+  const double t0 = net.Now();
   std::vector<SensedValue> r1_sees{Sees("v2", 2, 0, M_PI)};
   auto sense = [&](double now) {
     r1.agent.UpdateSensed(r1_sees, now);
@@ -276,36 +240,31 @@ TEST(CoalitionAgent, ValueFollowsItsOwnObservationsAsOthersComeAndGo) {
   };
   sense(t0);
   r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
-    sense(Now());
+  ASSERT_TRUE(net.RunUntil(5.0, [&] {
+    sense(net.Now());
     return r1.agent.state() == CoalitionAgent::State::kExecuting;
   }));
   // More sightings arrive in front of the one the solution uses.
   r1_sees = {Sees("x9", 1, 1, 0), Sees("x8", 3, -1, 0), Sees("v2", 2, 0, M_PI)};
-  RunUntil({&r1, &r2}, 0.3, [&] { sense(Now()); return false; });
-  auto g = r1.agent.Value(ParseInstance("F_G(local)"), Now());
+  net.RunUntil(0.3, [&] { sense(net.Now()); return false; });
+  auto g = r1.agent.Value(ParseInstance("F_G(local)"), net.Now());
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR((*g)[0], 3.0, 1e-9);
   EXPECT_NEAR((*g)[1], 0.0, 1e-9);
   // The sighting the solution needs disappears: no value (and no wrong one).
   r1_sees = {Sees("x9", 1, 1, 0)};
-  RunUntil({&r1, &r2}, 0.2, [&] { sense(Now()); return false; });
-  EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), Now()).has_value());
-  EXPECT_DOUBLE_EQ(r1.agent.Quality(ParseInstance("F_G(local)"), Now()), 0.0);
+  net.RunUntil(0.2, [&] { sense(net.Now()); return false; });
+  EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
+  EXPECT_DOUBLE_EQ(r1.agent.Quality(ParseInstance("F_G(local)"), net.Now()), 0.0);
 }
-
-}  // namespace
-}  // namespace iq::agent
-
-namespace iq::agent {
-namespace {
 
 // Constraint relaxation of a coalition of one (Fig. 7.12: r2's fiducial fails while its coalition
 // is {r2}): among this robot alone nothing is waited for; the search widens at once, and the
 // teammate that can supply the information is in the new coalition well before the relaxed
 // search's timeout (5 s) would have widened it.
 TEST(CoalitionAgent, RelaxingACoalitionOfOneWidensAtOnce) {
-  Node r1("s1", true, 7842), r2("s2", true, 7842);
+  Net net;
+  Node r1(net, "s1", true), r2(net, "s2", true);
   ASSERT_EQ(r1.agent.config().relax_timeout_s, 5.0);
   bool gps = true;
   auto sense = [&](double now) {
@@ -314,24 +273,24 @@ TEST(CoalitionAgent, RelaxingACoalitionOfOneWidensAtOnce) {
     r1.agent.UpdateSensed(own, now);
     r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
   };
-  const double t0 = Now();
+  const double t0 = net.Now();
   sense(t0);
   r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 5.0, [&] {
-    sense(Now());
+  ASSERT_TRUE(net.RunUntil(5.0, [&] {
+    sense(net.Now());
     return r1.agent.state() == CoalitionAgent::State::kExecuting;
   }));
   ASSERT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"s1"}));  // its own GPS
   gps = false;  // the sensor fails; Algorithm 7 relaxes
-  sense(Now());
-  const double relaxed = Now();
+  sense(net.Now());
+  const double relaxed = net.Now();
   r1.agent.Relax(relaxed);
-  ASSERT_TRUE(RunUntil({&r1, &r2}, 2.5, [&] {
-    sense(Now());
+  ASSERT_TRUE(net.RunUntil(2.5, [&] {
+    sense(net.Now());
     return r1.agent.state() == CoalitionAgent::State::kExecuting;
-  })) << "no coalition " << Now() - relaxed << " s after the relaxation";
+  })) << "no coalition " << net.Now() - relaxed << " s after the relaxation";
   EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"s1", "s2"}));
-  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), Now());
+  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), net.Now());
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR((*g)[0], 3.0, 1e-9);
 }

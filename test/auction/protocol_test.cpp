@@ -1,15 +1,16 @@
 /// Unit tests of the auction protocol pieces: F and the expected cost (Sec. 6.1.1), information
 /// task request entries, plan validation, the bids-to-ST-MR-IA adapter, the tasks file, and the
-/// client's validation of received messages over real LCM.
+/// client's validation of received messages. Deterministic: the client is given the bytes LCM
+/// would deliver (AuctionClient::Deliver) and sends through Options::publish; no sockets. The
+/// client over real LCM is covered by auctioneer_process_test.cpp.
 
 #include <gtest/gtest.h>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
-#include "auction_test_helpers.hpp"
 #include "iq/auction/auction_client.hpp"
 #include "iq/auction/bid_allocation.hpp"
 #include "iq/auction/protocol.hpp"
@@ -160,19 +161,38 @@ TEST(TaskFile, ExampleFilesLoad) {
   EXPECT_EQ(nav[3].line, 25);  // "  - id: track_box"
 }
 
+/// What the client sends, as (channel, bytes).
+struct Outbox {
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sent;
+  AuctionClient::Options Options(const std::string& id) {
+    AuctionClient::Options o;
+    o.robot_id = id;
+    o.publish = [this](const std::string& ch, const std::vector<std::uint8_t>& b) { sent.emplace_back(ch, b); };
+    o.clock_us = [] { return std::int64_t{42}; };
+    return o;
+  }
+};
+
+/// Stands in for an LCM publisher on the client's network: the bytes go straight to the client.
+struct Raw {
+  AuctionClient& client;
+  void publish(const char* channel, const void* data, std::size_t size) { client.Deliver(channel, data, size); }
+};
+
 template <typename T>
-void PublishRaw(lcm::LCM& lcm, const char* channel, const T& m) {
-  lcm.publish(channel, &m);
+void PublishRaw(Raw& raw, const char* channel, const T& m) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  raw.publish(channel, bytes.data(), bytes.size());
 }
 
 TEST(AuctionClient, DropsAndCountsMalformedMessages) {
-  const std::string url = UniqueUrl();
-  AuctionClient::Options o;
-  o.robot_id = "r1";
-  AuctionClient client(url, o);
+  Outbox out;
+  AuctionClient client("", out.Options("r1"));
   ASSERT_TRUE(client.good());
-  lcm::LCM raw(url);
-  ASSERT_TRUE(raw.good());
+  EXPECT_EQ(client.fileno(), -1);
+  EXPECT_EQ(client.Handle(10), 0);  // nothing comes through LCM
+  Raw raw{client};
 
   iq_lcm::task_announce_t a;
   a.utime = 0; a.auction_id = 3; a.task_id = "t0"; a.task_type = "goto"; a.ms_class = "goto-global";
@@ -205,12 +225,12 @@ TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   std::vector<Announcement> ann;
   std::vector<Assignment> asg;
   std::vector<ImsPlan> plans;
-  ASSERT_TRUE(PumpUntil({&client}, [&] {
-    for (auto& e : client.TakeAnnouncements()) ann.push_back(e);
-    for (auto& e : client.TakeAssignments()) asg.push_back(e);
-    for (auto& e : client.TakePlans()) plans.push_back(e);
-    return ann.size() + asg.size() + plans.size() == 3 && client.dropped().total() == 11;
-  }));
+  raw.publish("SOMEBODY_ELSES_CHANNEL", garbage, sizeof garbage);  // not subscribed: ignored
+  for (auto& e : client.TakeAnnouncements()) ann.push_back(e);
+  for (auto& e : client.TakeAssignments()) asg.push_back(e);
+  for (auto& e : client.TakePlans()) plans.push_back(e);
+  EXPECT_EQ(ann.size() + asg.size() + plans.size(), 3u);
+  EXPECT_EQ(client.dropped().total(), 11);
   EXPECT_EQ(client.dropped().count("decode"), 3);
   EXPECT_EQ(client.dropped().count("nan"), 1);
   EXPECT_EQ(client.dropped().count("empty id"), 1);
@@ -228,16 +248,17 @@ TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   EXPECT_TRUE(client.busy());  // helping r2
   st.status = iq_lcm::task_status_t::DONE;
   PublishRaw(raw, kStatusChannel, st);  // r2's DONE frees r1
-  ASSERT_TRUE(PumpUntil({&client}, [&] { return !client.busy(); }));
+  EXPECT_FALSE(client.busy());
+  EXPECT_TRUE(out.sent.empty());
   ASSERT_EQ(plans.size(), 1u);
   EXPECT_EQ(plans[0].steps[1].after, (std::vector<std::string>{"i1"}));
 }
 
 TEST(AuctionClient, RefusesBidsItCannotSendHonestly) {
-  AuctionClient::Options o;
-  o.robot_id = "r1";
+  Outbox out;
+  AuctionClient::Options o = out.Options("r1");
   o.success.Set("track", {0.0, 1.0});
-  AuctionClient client(UniqueUrl(), o);
+  AuctionClient client("", o);
   Announcement a;
   a.task_id = "t0";
   a.task_type = "track";
@@ -254,6 +275,18 @@ TEST(AuctionClient, RefusesBidsItCannotSendHonestly) {
   EXPECT_TRUE(client.RequestInformation(a, {{"find-entity", "F_G(r1)"}}));
   EXPECT_EQ(client.sent(), 2);
   EXPECT_DOUBLE_EQ(client.ExpectedCost(5.0, 0.5, "track"), 10.0);
+  // What went out: the LCM bytes of the bid (r1 added) and of the information task request.
+  ASSERT_EQ(out.sent.size(), 2u);
+  EXPECT_EQ(out.sent[0].first, kBidChannel);
+  iq_lcm::bid_t b;
+  ASSERT_GE(b.decode(out.sent[0].second.data(), 0, static_cast<int>(out.sent[0].second.size())), 0);
+  EXPECT_EQ(b.utime, 42);
+  EXPECT_EQ(b.robot, "r1");
+  EXPECT_EQ(b.members, (std::vector<std::string>{"r2", "r1"}));
+  EXPECT_DOUBLE_EQ(b.expected_cost, 10.0);
+  ASSERT_GE(b.decode(out.sent[1].second.data(), 0, static_cast<int>(out.sent[1].second.size())), 0);
+  EXPECT_EQ(b.missing, (std::vector<std::string>{"find-entity:F_G(r1)"}));
+  EXPECT_TRUE(b.members.empty());
 }
 
 }  // namespace

@@ -22,9 +22,11 @@ std::int64_t NowMicros() {
 }  // namespace
 
 struct AuctionClient::Impl {
-  Impl(const std::string& url, Options o) : lcm(url), options(std::move(o)) {}
+  Impl(const std::string& url, Options o) : options(std::move(o)) {
+    if (!options.publish) lcm = std::make_unique<lcm::LCM>(url);
+  }
 
-  lcm::LCM lcm;
+  std::unique_ptr<lcm::LCM> lcm;  ///< null with Options::publish
   Options options;
   std::function<void(const Announcement&)> on_announce;
   std::function<void(const Assignment&)> on_assign;
@@ -111,34 +113,48 @@ struct AuctionClient::Impl {
     else if (options.queue_when_no_callback) plans.push_back(std::move(p));
   }
 
+  std::int64_t Utime() const { return options.clock_us ? options.clock_us() : NowMicros(); }
+
+  template <typename T>
+  void Send(const char* channel, const T& m) {
+    if (options.publish) {
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+      m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      options.publish(channel, bytes);
+    } else {
+      lcm->publish(channel, &m);
+    }
+    ++sent;
+  }
+
   void Publish(iq_lcm::bid_t& b) {
     FixCounts(b);
-    lcm.publish(kBidChannel, &b);
-    ++sent;
+    Send(kBidChannel, b);
   }
 };
 
 AuctionClient::AuctionClient(const std::string& lcm_url, Options options) {
   if (options.robot_id.empty()) throw std::invalid_argument("AuctionClient: empty robot id");
   impl_ = std::make_unique<Impl>(lcm_url, std::move(options));
-  if (!impl_->lcm.good()) return;
-  impl_->lcm.subscribe(kAnnounceChannel, &Impl::OnAnnounceMsg, impl_.get());
-  impl_->lcm.subscribe(kAssignChannel, &Impl::OnAssignMsg, impl_.get());
-  impl_->lcm.subscribe(kStatusChannel, &Impl::OnStatusMsg, impl_.get());
-  impl_->lcm.subscribe(kImsPlanChannel, &Impl::OnPlanMsg, impl_.get());
+  if (!impl_->lcm || !impl_->lcm->good()) return;
+  impl_->lcm->subscribe(kAnnounceChannel, &Impl::OnAnnounceMsg, impl_.get());
+  impl_->lcm->subscribe(kAssignChannel, &Impl::OnAssignMsg, impl_.get());
+  impl_->lcm->subscribe(kStatusChannel, &Impl::OnStatusMsg, impl_.get());
+  impl_->lcm->subscribe(kImsPlanChannel, &Impl::OnPlanMsg, impl_.get());
 }
 
 AuctionClient::~AuctionClient() = default;
 
-bool AuctionClient::good() const { return impl_->lcm.good(); }
+bool AuctionClient::good() const { return !impl_->lcm || impl_->lcm->good(); }
 const std::string& AuctionClient::robot_id() const { return impl_->options.robot_id; }
 
 int AuctionClient::Handle(int timeout_ms) {
   if (!good()) return -1;
+  if (!impl_->lcm) return 0;  // Options::publish: messages come through Deliver()
   int n = 0;
   // handleTimeout dispatches one message; drain what is already there.
-  for (int r = impl_->lcm.handleTimeout(std::max(0, timeout_ms)); r > 0;
-       r = impl_->lcm.handleTimeout(0)) {
+  for (int r = impl_->lcm->handleTimeout(std::max(0, timeout_ms)); r > 0;
+       r = impl_->lcm->handleTimeout(0)) {
     ++n;
   }
   return n;
@@ -150,7 +166,18 @@ int AuctionClient::HandleAll(int timeout_ms) {
   return total;
 }
 
-int AuctionClient::fileno() const { return good() ? impl_->lcm.getFileno() : -1; }
+int AuctionClient::fileno() const { return impl_->lcm && good() ? impl_->lcm->getFileno() : -1; }
+
+void AuctionClient::Deliver(const std::string& channel, const void* data, std::size_t size) {
+  lcm::ReceiveBuffer rbuf{};
+  rbuf.data = const_cast<void*>(data);
+  rbuf.data_size = static_cast<std::uint32_t>(size);
+  rbuf.recv_utime = impl_->Utime();
+  if (channel == kAnnounceChannel) impl_->OnAnnounceMsg(&rbuf, channel);
+  else if (channel == kAssignChannel) impl_->OnAssignMsg(&rbuf, channel);
+  else if (channel == kStatusChannel) impl_->OnStatusMsg(&rbuf, channel);
+  else if (channel == kImsPlanChannel) impl_->OnPlanMsg(&rbuf, channel);
+}
 
 void AuctionClient::OnAnnounce(std::function<void(const Announcement&)> cb) { impl_->on_announce = std::move(cb); }
 void AuctionClient::OnAssign(std::function<void(const Assignment&)> cb) { impl_->on_assign = std::move(cb); }
@@ -169,7 +196,7 @@ bool AuctionClient::Bid(const Announcement& a, std::vector<std::string> members,
   const double expected = ExpectedCost(cost, quality, a.task_type);
   if (!std::isfinite(expected)) return false;
   iq_lcm::bid_t b;
-  b.utime = NowMicros();
+  b.utime = impl_->Utime();
   b.auction_id = a.auction_id;
   b.task_id = a.task_id;
   b.robot = self;
@@ -187,7 +214,7 @@ bool AuctionClient::Bid(const Announcement& a, std::vector<std::string> members,
 bool AuctionClient::RequestInformation(const Announcement& a, const std::vector<MissingInfo>& missing) {
   if (missing.empty() || static_cast<int>(missing.size()) > kMaxMissing) return false;
   iq_lcm::bid_t b;
-  b.utime = NowMicros();
+  b.utime = impl_->Utime();
   b.auction_id = a.auction_id;
   b.task_id = a.task_id;
   b.robot = impl_->options.robot_id;
@@ -208,14 +235,13 @@ bool AuctionClient::RequestInformation(const Announcement& a, const std::vector<
 void AuctionClient::ReportStatus(const std::string& task_id, int8_t status, double progress,
                                  const std::string& detail) {
   iq_lcm::task_status_t s;
-  s.utime = NowMicros();
+  s.utime = impl_->Utime();
   s.task_id = task_id;
   s.robot = impl_->options.robot_id;
   s.status = status;
   s.progress = progress;
   s.detail = detail;
-  impl_->lcm.publish(kStatusChannel, &s);
-  ++impl_->sent;
+  impl_->Send(kStatusChannel, s);
   if (status != iq_lcm::task_status_t::STARTED && impl_->current && impl_->current->task_id == task_id) {
     impl_->current.reset();
   }

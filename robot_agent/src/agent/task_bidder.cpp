@@ -6,6 +6,11 @@
 
 namespace iq::agent {
 
+double TaskBidder::AuctioneerNow() const {
+  if (config_.auctioneer_clock) return config_.auctioneer_clock();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 TaskBidder::TaskBidder(CoalitionAgent& agent, auction::AuctionClient& client, Config config)
     : agent_(agent), client_(client), config_(std::move(config)) {}
 
@@ -19,7 +24,7 @@ void TaskBidder::Step(double now_s) {
     if (req == config_.requirements.end()) continue;  // no MS of that class here
     agent_.SetAPrioriValue(ParseInstance("F_G(goal)"), {a.goal_x, a.goal_y, 0.0});
     agent_.Evaluate(a.ms_class, req->second, now_s, a.task_id);
-    pending_ = Pending{a, now_s, false, std::chrono::steady_clock::now()};
+    pending_ = Pending{a, now_s, false, AuctioneerNow()};
   }
   if (pending_ && !pending_->answered) {
     const auto& a = pending_->announcement;
@@ -28,7 +33,7 @@ void TaskBidder::Step(double now_s) {
     // The auctioneer closes its round by its own (wall) clock; the robot's clock may run slower
     // (a simulation behind real time), so the bid also goes out before 80 % of the round has
     // passed on the wall clock.
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - pending_->started_wall).count();
+    const double wall = AuctioneerNow() - pending_->started_wall_s;
     if (now_s - pending_->started_s >= limit || (a.bid_deadline_s > 0 && wall >= 0.8 * a.bid_deadline_s)) {
       pending_->answered = true;
       if (auto c = agent_.Candidate()) {

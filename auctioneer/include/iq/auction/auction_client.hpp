@@ -100,6 +100,12 @@ class AuctionClient {
     std::string robot_id;        ///< this robot; required
     SuccessModel success{};      ///< F(Q_c, Y_t) of Sec. 6.1.1
     bool queue_when_no_callback{true};  ///< poll API: keep events that have no callback
+    /// In-process use (deterministic tests on an in-memory bus): when set, the client opens no
+    /// LCM and the URL is ignored; what it sends goes to this function as (channel, the encoded
+    /// bytes LCM would carry), and what it receives is given to Deliver().
+    std::function<void(const std::string& channel, const std::vector<std::uint8_t>& bytes)> publish;
+    /// The clock of the utime of what it sends (microseconds); empty: the system clock.
+    std::function<std::int64_t()> clock_us;
   };
 
   /// Connects to `lcm_url` and subscribes to IQ_TASK_ANNOUNCE, IQ_TASK_ASSIGN, IQ_TASK_STATUS and
@@ -109,17 +115,20 @@ class AuctionClient {
   AuctionClient(const AuctionClient&) = delete;
   AuctionClient& operator=(const AuctionClient&) = delete;
 
-  /// False if LCM could not be initialised.
+  /// False if LCM could not be initialised (always true with Options::publish).
   bool good() const;
   const std::string& robot_id() const;
 
   /// Waits up to `timeout_ms` (0: do not wait) for messages and handles them. Returns the number
-  /// of LCM messages handled, or -1 on an LCM error.
+  /// of LCM messages handled, or -1 on an LCM error (0 at once with Options::publish).
   int Handle(int timeout_ms);
   /// Handles messages until none arrives within `timeout_ms`; returns how many were handled.
   int HandleAll(int timeout_ms = 0);
-  /// The LCM file descriptor, for poll/select loops.
+  /// The LCM file descriptor, for poll/select loops (-1 with Options::publish).
   int fileno() const;
+  /// Handles `size` bytes received on `channel` (one of the four above; others are ignored) as
+  /// if LCM had delivered them: decoded, validated, dispatched. For Options::publish clients.
+  void Deliver(const std::string& channel, const void* data, std::size_t size);
 
   void OnAnnounce(std::function<void(const Announcement&)> cb);
   void OnAssign(std::function<void(const Assignment&)> cb);

@@ -3,7 +3,8 @@
 /// The LCM adapter of the distributed layer: encodes the agent's messages as iq_lcm types on the
 /// channels of lcmtypes/README.md, and decodes, validates and dispatches what arrives. A message
 /// that fails validation (bad counts, unknown type, NaNs, wrong arity) is dropped and counted,
-/// never a crash. Messages a robot sent itself are ignored.
+/// never a crash. Messages a robot sent itself are ignored. The encoding and validation are
+/// WireCodec's (wire_codec.hpp), shared with the in-memory bus of the tests.
 
 #include <functional>
 #include <map>
@@ -11,15 +12,10 @@
 #include <string>
 
 #include "iq/agent/messages.hpp"
+#include "iq/agent/wire_codec.hpp"
 #include "iq/core/information.hpp"
 
 namespace iq::agent {
-
-/// Channel names, in one place.
-inline constexpr const char* kInfoChannel = "IQ_INFO";
-inline constexpr const char* kRequestChannel = "IQ_REQUEST";
-inline constexpr const char* kSetupChannel = "IQ_SETUP";
-inline constexpr const char* kHeartbeatChannel = "IQ_HEARTBEAT";
 
 /// Default LCM URL: UDP multicast kept on this host (ttl=0).
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";

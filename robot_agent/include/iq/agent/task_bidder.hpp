@@ -6,7 +6,7 @@
 /// cost is cost / F(quality, task type)), set it up if the robot wins, or answer the IMS auction
 /// with the information it is missing when no coalition is executable (Sec. 6.1.2).
 
-#include <chrono>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -26,6 +26,10 @@ class TaskBidder {
     double decide_after_s{0.6};
     /// The IMS class a missing instance asks for (Sec. 6.1.2), e.g. "find-entity".
     std::string ims_class{"find-entity"};
+    /// The clock the auctioneer closes its rounds by (seconds), for the guard that bids before
+    /// 80 % of a round has passed on it; empty: this host's steady clock. A simulation whose
+    /// auctioneer runs on the simulated clock passes that clock here.
+    std::function<double()> auctioneer_clock;
   };
 
   /// Uses `agent` for the search and `client` for the auction; both must outlive the bidder.
@@ -54,7 +58,7 @@ class TaskBidder {
     auction::Announcement announcement;
     double started_s{0.0};
     bool answered{false};
-    std::chrono::steady_clock::time_point started_wall{};
+    double started_wall_s{0.0};  ///< on the auctioneer's clock
   };
   CoalitionAgent& agent_;
   auction::AuctionClient& client_;
@@ -65,6 +69,7 @@ class TaskBidder {
   int bids_sent_{0};
   int info_requests_sent_{0};
   int releases_{0};
+  double AuctioneerNow() const;
 };
 
 }  // namespace iq::agent

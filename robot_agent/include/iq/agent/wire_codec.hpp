@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// The wire format of the distributed layer, shared by every transport: the agent's messages
+/// encoded as iq_lcm types (the bytes LCM carries on the channels of lcmtypes/README.md), and the
+/// decoding, validation and dispatch of received bytes. A message that fails validation (bad
+/// counts, unknown type, NaNs, wrong arity) is dropped and counted, never a crash; a message this
+/// robot sent itself is ignored. LcmTransport (lcm_transport.hpp) and the in-memory bus of the
+/// tests (memory_bus.hpp) both go through it, so the tests cover the codec.
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "iq/agent/messages.hpp"
+#include "iq/core/information.hpp"
+
+namespace iq::agent {
+
+/// Channel names, in one place.
+inline constexpr const char* kInfoChannel = "IQ_INFO";
+inline constexpr const char* kRequestChannel = "IQ_REQUEST";
+inline constexpr const char* kSetupChannel = "IQ_SETUP";
+inline constexpr const char* kHeartbeatChannel = "IQ_HEARTBEAT";
+
+/// An encoded message and the channel it goes on.
+struct WireMessage {
+  const char* channel{nullptr};
+  std::vector<uint8_t> bytes;
+};
+
+class WireCodec {
+ public:
+  /// `self_id`: messages from this robot are ignored. `types` validates type labels and arities.
+  WireCodec(std::string self_id, TypeRegistry types);
+
+  static WireMessage Encode(const InfoMessage& m);
+  static WireMessage Encode(const RequestMessage& m);
+  static WireMessage Encode(const SetupMessage& m);
+  static WireMessage Encode(const HeartbeatMessage& m);
+
+  void SetSink(MessageSink* sink) { sink_ = sink; }
+  /// Decodes and validates `size` bytes received on `channel` and hands the message to the sink
+  /// with `now_s`. Returns whether it reached the sink. Channels not of this layer are ignored
+  /// (not counted); everything else counts as received, and as dropped when it fails validation.
+  bool Dispatch(const std::string& channel, const void* data, std::size_t size, double now_s);
+
+  int64_t received() const { return received_; }
+  int64_t dropped() const { return dropped_; }
+  /// Dropped messages by reason ("decode", "arity", "unknown type", "nan", ...).
+  const std::map<std::string, int64_t>& dropped_by_reason() const { return dropped_by_reason_; }
+
+ private:
+  void Drop(const std::string& why);
+  bool OnInfo(const void* data, std::size_t size, double now_s);
+  bool OnRequest(const void* data, std::size_t size, double now_s);
+  bool OnSetup(const void* data, std::size_t size, double now_s);
+  bool OnHeartbeat(const void* data, std::size_t size, double now_s);
+
+  std::string self_id_;
+  TypeRegistry types_;
+  MessageSink* sink_{nullptr};
+  int64_t received_{0}, dropped_{0};
+  std::map<std::string, int64_t> dropped_by_reason_;
+};
+
+}  // namespace iq::agent

@@ -1,0 +1,257 @@
+#include "iq/agent/wire_codec.hpp"
+
+#include <cmath>
+#include <exception>
+
+#include "iq_lcm/coalition_setup_t.hpp"
+#include "iq_lcm/heartbeat_t.hpp"
+#include "iq_lcm/info_instance_t.hpp"
+#include "iq_lcm/info_request_t.hpp"
+
+namespace iq::agent {
+
+namespace {
+
+std::vector<iq_lcm::referent_t> ToWire(const InformationInstance& x) {
+  std::vector<iq_lcm::referent_t> out;
+  for (const auto& r : x.referents) {
+    iq_lcm::referent_t w;
+    w.instantiated = r.instantiated;
+    w.name = r.name;
+    out.push_back(w);
+  }
+  return out;
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+template <typename T>
+WireMessage Bytes(const char* channel, const T& w) {
+  WireMessage out;
+  out.channel = channel;
+  const int n = w.getEncodedSize();
+  out.bytes.resize(static_cast<size_t>(n));
+  w.encode(out.bytes.data(), 0, n);
+  return out;
+}
+
+/// Validates a wire instance against the type table: "" when good, else the drop reason.
+std::string FromWire(const TypeRegistry& types, const std::string& label, int16_t n,
+                     const std::vector<iq_lcm::referent_t>& refs, InformationInstance& out) {
+  auto t = types.Find(label);
+  if (!t) return "unknown type";
+  if (n != t->arity || static_cast<int>(refs.size()) != n) return "arity";
+  out.type = label;
+  out.referents.clear();
+  for (const auto& r : refs) {
+    if (r.name.empty() || r.name.size() > 64) return "referent";
+    const Referent parsed = ParseReferent(r.name);
+    if (parsed.instantiated != r.instantiated) return "referent";
+    out.referents.push_back(r.instantiated ? Referent::Entity(r.name) : Referent::Variable(r.name));
+  }
+  return "";
+}
+
+}  // namespace
+
+WireCodec::WireCodec(std::string self_id, TypeRegistry types)
+    : self_id_(std::move(self_id)), types_(std::move(types)) {}
+
+void WireCodec::Drop(const std::string& why) {
+  ++dropped_;
+  ++dropped_by_reason_[why];
+}
+
+bool WireCodec::Dispatch(const std::string& channel, const void* data, std::size_t size, double now_s) {
+  if (channel == kInfoChannel) return OnInfo(data, size, now_s);
+  if (channel == kRequestChannel) return OnRequest(data, size, now_s);
+  if (channel == kSetupChannel) return OnSetup(data, size, now_s);
+  if (channel == kHeartbeatChannel) return OnHeartbeat(data, size, now_s);
+  return false;
+}
+
+#define IQ_DECODE(w)                                                  \
+  ++received_;                                                        \
+  if ((w).decode(data, 0, static_cast<int>(size)) < 0) {              \
+    Drop("decode");                                                   \
+    return false;                                                     \
+  }
+
+bool WireCodec::OnInfo(const void* data, std::size_t size, double now_s) {
+  iq_lcm::info_instance_t w;
+  IQ_DECODE(w);
+  if (w.source_robot == self_id_) return false;
+  InfoMessage m;
+  if (auto why = FromWire(types_, w.type_label, w.num_referents, w.referents, m.info); !why.empty()) {
+    Drop(why);
+    return false;
+  }
+  if (!m.info.FullyInstantiated()) { Drop("not instantiated"); return false; }
+  if (!Finite(w.quality) || w.quality < 0 || w.quality > 1 || !Finite(w.cost) || w.cost < 0) {
+    Drop("nan");
+    return false;
+  }
+  for (double v : w.payload)
+    if (!Finite(v)) { Drop("nan"); return false; }
+  if (w.source_robot.empty()) { Drop("sender"); return false; }
+  m.utime_us = w.utime;
+  m.source = w.source_robot;
+  m.quality = w.quality;
+  m.payload = w.payload;
+  m.request_id = w.request_id;
+  m.cost = w.cost;
+  m.members = w.members;
+  if (!sink_) return false;
+  sink_->OnInfo(m, now_s);
+  return true;
+}
+
+bool WireCodec::OnRequest(const void* data, std::size_t size, double now_s) {
+  iq_lcm::info_request_t w;
+  IQ_DECODE(w);
+  if (w.requester == self_id_) return false;
+  RequestMessage m;
+  if (auto why = FromWire(types_, w.type_label, w.num_referents, w.referents, m.info); !why.empty()) {
+    Drop(why);
+    return false;
+  }
+  if (!Finite(w.expiry_s) || w.expiry_s <= 0 || w.expiry_s > 3600 || w.requester.empty()) {
+    Drop("request");
+    return false;
+  }
+  m.utime_us = w.utime;
+  m.requester = w.requester;
+  m.request_id = w.request_id;
+  m.targets = w.targets;
+  m.expiry_s = w.expiry_s;
+  m.hops = w.hops;
+  if (!sink_) return false;
+  sink_->OnRequest(m, now_s);
+  return true;
+}
+
+bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
+  iq_lcm::coalition_setup_t w;
+  IQ_DECODE(w);
+  if (w.sender == self_id_) return false;
+  if (w.kind < 0 || w.kind > 3 || w.sender.empty() || !Finite(w.quality)) {
+    Drop("setup");
+    return false;
+  }
+  SetupMessage m;
+  m.utime_us = w.utime;
+  m.sender = w.sender;
+  m.receiver = w.receiver;
+  m.setup_id = w.setup_id;
+  m.kind = static_cast<SetupMessage::Kind>(w.kind);
+  m.task_id = w.task_id;
+  m.ms_name = w.ms_name;
+  m.quality = w.quality;
+  for (const auto& item : w.items) {
+    try {
+      InformationInstance x = ParseInstance(item, &types_);
+      m.items.push_back(std::move(x));
+    } catch (const std::exception&) {
+      Drop("setup item");
+      return false;
+    }
+  }
+  if (!sink_) return false;
+  sink_->OnSetup(m, now_s);
+  return true;
+}
+
+bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
+  iq_lcm::heartbeat_t w;
+  IQ_DECODE(w);
+  if (w.robot == self_id_) return false;
+  if (w.robot.empty() || !Finite(w.x) || !Finite(w.y) || !Finite(w.yaw)) {
+    Drop("heartbeat");
+    return false;
+  }
+  HeartbeatMessage m;
+  m.utime_us = w.utime;
+  m.robot = w.robot;
+  m.state = w.state;
+  m.task_id = w.task_id;
+  m.members = w.members;
+  m.x = w.x;
+  m.y = w.y;
+  m.yaw = w.yaw;
+  m.localized = w.localized;
+  m.messages_sent = w.messages_sent;
+  m.messages_received = w.messages_received;
+  m.messages_dropped = w.messages_dropped;
+  if (!sink_) return false;
+  sink_->OnHeartbeat(m, now_s);
+  return true;
+}
+
+#undef IQ_DECODE
+
+WireMessage WireCodec::Encode(const InfoMessage& m) {
+  iq_lcm::info_instance_t w;
+  w.utime = m.utime_us;
+  w.source_robot = m.source;
+  w.type_label = m.info.type;
+  w.referents = ToWire(m.info);
+  w.num_referents = static_cast<int16_t>(w.referents.size());
+  w.quality = m.quality;
+  w.payload = m.payload;
+  w.payload_size = static_cast<int32_t>(w.payload.size());
+  w.request_id = m.request_id;
+  w.cost = m.cost;
+  w.members = m.members;
+  w.num_members = static_cast<int16_t>(w.members.size());
+  return Bytes(kInfoChannel, w);
+}
+
+WireMessage WireCodec::Encode(const RequestMessage& m) {
+  iq_lcm::info_request_t w;
+  w.utime = m.utime_us;
+  w.requester = m.requester;
+  w.request_id = m.request_id;
+  w.type_label = m.info.type;
+  w.referents = ToWire(m.info);
+  w.num_referents = static_cast<int16_t>(w.referents.size());
+  w.targets = m.targets;
+  w.num_targets = static_cast<int16_t>(w.targets.size());
+  w.expiry_s = m.expiry_s;
+  w.hops = static_cast<int16_t>(m.hops);
+  return Bytes(kRequestChannel, w);
+}
+
+WireMessage WireCodec::Encode(const SetupMessage& m) {
+  iq_lcm::coalition_setup_t w;
+  w.utime = m.utime_us;
+  w.sender = m.sender;
+  w.receiver = m.receiver;
+  w.setup_id = m.setup_id;
+  w.kind = static_cast<int8_t>(m.kind);
+  w.task_id = m.task_id;
+  w.ms_name = m.ms_name;
+  for (const auto& x : m.items) w.items.push_back(x.ToString());
+  w.num_items = static_cast<int16_t>(w.items.size());
+  w.quality = m.quality;
+  return Bytes(kSetupChannel, w);
+}
+
+WireMessage WireCodec::Encode(const HeartbeatMessage& m) {
+  iq_lcm::heartbeat_t w;
+  w.utime = m.utime_us;
+  w.robot = m.robot;
+  w.state = m.state;
+  w.task_id = m.task_id;
+  w.members = m.members;
+  w.num_members = static_cast<int16_t>(w.members.size());
+  w.x = m.x;
+  w.y = m.y;
+  w.yaw = m.yaw;
+  w.localized = m.localized;
+  w.messages_sent = m.messages_sent;
+  w.messages_received = m.messages_received;
+  w.messages_dropped = m.messages_dropped;
+  return Bytes(kHeartbeatChannel, w);
+}
+
+}  // namespace iq::agent

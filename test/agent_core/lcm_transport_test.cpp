@@ -1,0 +1,110 @@
+// The real LcmTransport over UDP multicast on loopback (its own port). The agent's behaviour is
+// tested on the in-memory bus (coalition_agent_test.cpp); this covers the LCM adapter itself.
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/agent/lcm_transport.hpp"
+#include "iq/core/config.hpp"
+#include "iq_lcm/info_instance_t.hpp"
+
+namespace iq::agent {
+namespace {
+
+std::string Url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+
+TypeRegistry NavTypes() {
+  TypeRegistry t;
+  t.Add({"F_G", 1});
+  t.Add({"F_R", 2});
+  return t;
+}
+
+RobotCapabilities Robot(const std::string& id, bool gps) {
+  RobotCapabilities r;
+  r.id = id;
+  r.sensors.push_back(SensorSpec{"fiducial", {ParseInstance("F_R(X, local)")}, std::nullopt});
+  if (gps) r.sensors.push_back(SensorSpec{"gps", {ParseInstance("F_G(local)")}, std::nullopt});
+  r.rules = LoadRulesFile(std::string(IQ_SOURCE_DIR) + "/config/rules/table3_1.rules", NavTypes());
+  return r;
+}
+
+/// One robot: a real LCM transport and an agent, stepped by the test's loop.
+struct Node {
+  Node(const std::string& id, bool gps, int port)
+      : transport(Url(port), id, NavTypes()),
+        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport) {
+    transport.SetSink(&agent);
+  }
+  static AgentConfig Config(const std::string& id) {
+    AgentConfig c;
+    c.robot_id = id;
+    c.search_time_s = 0.2;
+    c.helper_timeout_s = 1.0;
+    return c;
+  }
+  LcmTransport transport;
+  CoalitionAgent agent;
+};
+
+double Now() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+/// Runs every node until `done` or `seconds` pass (a guard, not a measurement).
+bool RunUntil(std::vector<Node*> nodes, double seconds, const std::function<bool()>& done) {
+  const double end = Now() + seconds;
+  while (Now() < end) {
+    for (auto* n : nodes) {
+      n->transport.Handle(1, Now());
+      n->agent.Step(Now());
+    }
+    if (done()) return true;
+  }
+  return false;
+}
+
+// Malformed or unknown messages on the wire are dropped and counted, never a crash.
+TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
+  Node r1("m1", false, 7714);
+  ASSERT_TRUE(r1.transport.good());
+  lcm::LCM raw(Url(7714));
+  ASSERT_TRUE(raw.good());
+  const uint8_t garbage[] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  raw.publish(kInfoChannel, garbage, sizeof(garbage));
+  iq_lcm::info_instance_t bad;
+  bad.source_robot = "evil";
+  bad.type_label = "F_NOPE";
+  bad.num_referents = 0;
+  bad.payload_size = 0;
+  bad.num_members = 0;
+  raw.publish(kInfoChannel, &bad);
+  iq_lcm::info_instance_t nan = bad;
+  nan.type_label = "F_G";
+  iq_lcm::referent_t ref;
+  ref.instantiated = true;
+  ref.name = "r9";
+  nan.referents = {ref};
+  nan.num_referents = 1;
+  nan.quality = std::nan("");
+  raw.publish(kInfoChannel, &nan);
+  iq_lcm::info_instance_t arity = nan;
+  arity.quality = 0.5;
+  arity.type_label = "F_R";
+  raw.publish(kInfoChannel, &arity);
+  RunUntil({&r1}, 5.0, [&] { return r1.transport.dropped() >= 4; });
+  EXPECT_EQ(r1.transport.dropped(), 4);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("decode"), 1);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("unknown type"), 1);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("nan"), 1);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("arity"), 1);
+}
+
+}  // namespace
+}  // namespace iq::agent

@@ -1,0 +1,245 @@
+// The in-memory bus of the deterministic tests, and the wire codec it shares with LcmTransport.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "iq/agent/memory_bus.hpp"
+#include "iq/agent/wire_codec.hpp"
+#include "iq_lcm/info_instance_t.hpp"
+
+namespace iq::agent {
+namespace {
+
+TypeRegistry NavTypes() {
+  TypeRegistry t;
+  t.Add({"F_G", 1});
+  t.Add({"F_R", 2});
+  return t;
+}
+
+/// Keeps what it receives.
+struct Recorder : MessageSink {
+  std::vector<std::pair<InfoMessage, double>> info;
+  std::vector<RequestMessage> requests;
+  std::vector<SetupMessage> setups;
+  std::vector<HeartbeatMessage> heartbeats;
+  void OnInfo(const InfoMessage& m, double now_s) override { info.emplace_back(m, now_s); }
+  void OnRequest(const RequestMessage& m, double) override { requests.push_back(m); }
+  void OnSetup(const SetupMessage& m, double) override { setups.push_back(m); }
+  void OnHeartbeat(const HeartbeatMessage& m, double) override { heartbeats.push_back(m); }
+};
+
+InfoMessage Info(const std::string& from, double x) {
+  InfoMessage m;
+  m.utime_us = 1234;
+  m.source = from;
+  m.info = ParseInstance("F_G(" + from + ")");
+  m.quality = 0.75;
+  m.payload = {x, 2.0, -0.5};
+  m.request_id = 7;
+  m.cost = 3.0;
+  m.members = {from, "zz"};
+  return m;
+}
+
+TEST(MemoryBus, EveryMessageTypeRoundTripsThroughTheWireCodec) {
+  MemoryBus bus;
+  BusTransport a(bus, "a", NavTypes()), b(bus, "b", NavTypes());
+  Recorder rb;
+  b.SetSink(&rb);
+  a.Send(Info("a", 1.5));
+  RequestMessage q;
+  q.utime_us = 5;
+  q.requester = "a";
+  q.request_id = 3;
+  q.info = ParseInstance("F_R(X, a)");
+  q.targets = {"b"};
+  q.expiry_s = 4.0;
+  q.hops = 2;
+  a.Send(q);
+  SetupMessage s;
+  s.sender = "a";
+  s.receiver = "b";
+  s.setup_id = 9;
+  s.kind = SetupMessage::Kind::kAccept;
+  s.task_id = "t1";
+  s.ms_name = "goto";
+  s.items = {ParseInstance("F_R(b, a)"), ParseInstance("F_G(b)")};
+  s.quality = 0.5;
+  a.Send(s);
+  HeartbeatMessage h;
+  h.robot = "a";
+  h.state = "executing";
+  h.task_id = "t1";
+  h.members = {"a", "b"};
+  h.x = 1;
+  h.y = 2;
+  h.yaw = 3;
+  h.localized = true;
+  h.messages_sent = 11;
+  h.messages_received = 12;
+  h.messages_dropped = 1;
+  a.Send(h);
+  EXPECT_EQ(a.sent(), 4);
+  EXPECT_EQ(bus.Deliver(10.0), 8);  // to b, and back to a (loopback)
+  ASSERT_EQ(rb.info.size(), 1u);
+  const InfoMessage& i = rb.info[0].first;
+  EXPECT_DOUBLE_EQ(rb.info[0].second, 10.0);
+  EXPECT_EQ(i.utime_us, 1234);
+  EXPECT_EQ(i.source, "a");
+  EXPECT_EQ(i.info.ToString(), "F_G(a)");
+  EXPECT_DOUBLE_EQ(i.quality, 0.75);
+  EXPECT_EQ(i.payload, (std::vector<double>{1.5, 2.0, -0.5}));
+  EXPECT_EQ(i.request_id, 7);
+  EXPECT_DOUBLE_EQ(i.cost, 3.0);
+  EXPECT_EQ(i.members, (std::vector<std::string>{"a", "zz"}));
+  ASSERT_EQ(rb.requests.size(), 1u);
+  EXPECT_EQ(rb.requests[0].info.ToString(), "F_R(X, a)");
+  EXPECT_FALSE(rb.requests[0].info.FullyInstantiated());
+  EXPECT_EQ(rb.requests[0].targets, (std::vector<std::string>{"b"}));
+  EXPECT_DOUBLE_EQ(rb.requests[0].expiry_s, 4.0);
+  EXPECT_EQ(rb.requests[0].hops, 2);
+  ASSERT_EQ(rb.setups.size(), 1u);
+  EXPECT_EQ(rb.setups[0].kind, SetupMessage::Kind::kAccept);
+  ASSERT_EQ(rb.setups[0].items.size(), 2u);
+  EXPECT_EQ(rb.setups[0].items[0].ToString(), "F_R(b, a)");
+  EXPECT_EQ(rb.setups[0].task_id, "t1");
+  ASSERT_EQ(rb.heartbeats.size(), 1u);
+  EXPECT_EQ(rb.heartbeats[0].state, "executing");
+  EXPECT_TRUE(rb.heartbeats[0].localized);
+  EXPECT_EQ(rb.heartbeats[0].messages_received, 12);
+  // The sender hears its own messages, as on LCM, and ignores them (counted, not dispatched).
+  EXPECT_EQ(a.received(), 4);
+  EXPECT_EQ(b.received(), 4);
+  EXPECT_EQ(a.dropped() + b.dropped(), 0);
+}
+
+TEST(MemoryBus, DeliversInOrderAfterTheLatencyAndNeverInTheSameInstantAsTheAnswer) {
+  MemoryBus::Options o;
+  o.latency_s = 0.25;  // binary-exact times below
+  MemoryBus bus(o);
+  std::vector<std::string> log;
+  int echo = -1;
+  echo = bus.Attach("echo", [&](const std::string& ch, const std::vector<uint8_t>& bytes, double now) {
+    log.push_back("echo@" + std::to_string(now).substr(0, 4) + ":" + ch);
+    if (ch == "ping") bus.Publish(echo, "pong", bytes);
+  });
+  bus.Attach("listener", [&](const std::string& ch, const std::vector<uint8_t>&, double) {
+    log.push_back("listener:" + ch);
+  });
+  bus.SetTime(1.0);
+  bus.Publish(-1, "ping", {1});
+  bus.Publish(-1, "other", {2});
+  EXPECT_EQ(bus.Deliver(1.125), 0);  // not due yet
+  EXPECT_EQ(bus.Deliver(1.25), 4);
+  EXPECT_EQ(log, (std::vector<std::string>{"echo@1.25:ping", "listener:ping", "echo@1.25:other", "listener:other"}));
+  log.clear();
+  EXPECT_EQ(bus.pending(), 1u);  // the pong, due 1.5
+  EXPECT_EQ(bus.Deliver(1.375), 0);
+  EXPECT_EQ(bus.Deliver(1.5), 2);
+  EXPECT_EQ(log, (std::vector<std::string>{"echo@1.50:pong", "listener:pong"}));
+  // Even without latency, an answer waits for the next delivery.
+  MemoryBus fast;
+  int n = 0, self = -1;
+  self = fast.Attach("x", [&](const std::string&, const std::vector<uint8_t>&, double) {
+    ++n;
+    fast.Publish(self, "again", {});
+  });
+  fast.Publish(self, "go", {});
+  EXPECT_EQ(fast.Deliver(0.0), 1);
+  EXPECT_EQ(fast.Deliver(0.0), 1);
+  EXPECT_EQ(n, 2);
+}
+
+TEST(MemoryBus, DisconnectedEndpointsHearNothingAndLoopbackCanBeOff) {
+  MemoryBus::Options o;
+  o.loopback = false;
+  MemoryBus bus(o);
+  int got_a = 0, got_b = 0;
+  const int a = bus.Attach("a", [&](const std::string&, const std::vector<uint8_t>&, double) { ++got_a; });
+  const int b = bus.Attach("b", [&](const std::string&, const std::vector<uint8_t>&, double) { ++got_b; });
+  bus.Publish(a, "x", {});
+  bus.Deliver(0.0);
+  EXPECT_EQ(got_a, 0);
+  EXPECT_EQ(got_b, 1);
+  bus.SetConnected(b, false);
+  bus.Publish(a, "x", {});
+  bus.Deliver(0.0);
+  EXPECT_EQ(got_b, 1);
+  bus.SetConnected(b, true);
+  bus.Publish(a, "x", {});
+  bus.Deliver(0.0);
+  EXPECT_EQ(got_b, 2);
+  EXPECT_EQ(bus.delivered(), 2);
+}
+
+TEST(MemoryBus, SeededLossIsReproducible) {
+  auto run = [](uint64_t seed) {
+    MemoryBus::Options o;
+    o.loss = 0.3;
+    o.seed = seed;
+    MemoryBus bus(o);
+    std::vector<int> got;
+    bus.Attach("r", [&](const std::string&, const std::vector<uint8_t>& bytes, double) { got.push_back(bytes[0]); });
+    for (int i = 0; i < 200; ++i) bus.Publish(-1, "x", {static_cast<uint8_t>(i)});
+    bus.Deliver(0.0);
+    EXPECT_EQ(bus.lost() + bus.delivered(), 200);
+    return got;
+  };
+  const auto a = run(5), b = run(5), c = run(6);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_GT(a.size(), 100u);
+  EXPECT_LT(a.size(), 180u);
+  EXPECT_THROW({ MemoryBus bad(MemoryBus::Options{0.0, 1.5, 1, true}); }, std::invalid_argument);
+}
+
+// The LcmTransport test's malformed messages, on the bus: the same codec drops and counts them.
+TEST(MemoryBus, MalformedMessagesAreDroppedAndCountedByTheCodec) {
+  MemoryBus bus;
+  BusTransport m1(bus, "m1", NavTypes());
+  Recorder sink;
+  m1.SetSink(&sink);
+  auto bytes = [](const iq_lcm::info_instance_t& w) {
+    std::vector<uint8_t> out(static_cast<size_t>(w.getEncodedSize()));
+    w.encode(out.data(), 0, static_cast<int>(out.size()));
+    return out;
+  };
+  bus.Publish(-1, kInfoChannel, {1, 2, 3, 4, 5, 6, 7, 8, 9});
+  iq_lcm::info_instance_t bad;
+  bad.source_robot = "evil";
+  bad.type_label = "F_NOPE";
+  bad.num_referents = 0;
+  bad.payload_size = 0;
+  bad.num_members = 0;
+  bus.Publish(-1, kInfoChannel, bytes(bad));
+  iq_lcm::info_instance_t nan = bad;
+  nan.type_label = "F_G";
+  iq_lcm::referent_t ref;
+  ref.instantiated = true;
+  ref.name = "r9";
+  nan.referents = {ref};
+  nan.num_referents = 1;
+  nan.quality = std::nan("");
+  bus.Publish(-1, kInfoChannel, bytes(nan));
+  iq_lcm::info_instance_t arity = nan;
+  arity.quality = 0.5;
+  arity.type_label = "F_R";
+  bus.Publish(-1, kInfoChannel, bytes(arity));
+  bus.Publish(-1, "SOMEBODY_ELSES_CHANNEL", {1, 2});
+  iq_lcm::info_instance_t good = arity;
+  good.type_label = "F_G";
+  bus.Publish(-1, kInfoChannel, bytes(good));
+  bus.Deliver(0.0);
+  EXPECT_EQ(m1.received(), 5);  // the foreign channel is not this layer's
+  EXPECT_EQ(m1.dropped(), 4);
+  EXPECT_EQ(m1.dropped_by_reason().at("decode"), 1);
+  EXPECT_EQ(m1.dropped_by_reason().at("unknown type"), 1);
+  EXPECT_EQ(m1.dropped_by_reason().at("nan"), 1);
+  EXPECT_EQ(m1.dropped_by_reason().at("arity"), 1);
+  ASSERT_EQ(sink.info.size(), 1u);
+  EXPECT_EQ(sink.info[0].first.info.ToString(), "F_G(r9)");
+}
+
+}  // namespace
+}  // namespace iq::agent
