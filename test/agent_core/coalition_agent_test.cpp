@@ -34,6 +34,8 @@ RobotCapabilities Robot(const std::string& id, bool gps) {
 
 /// The robots' network and their common simulated clock (5 ms ticks).
 struct Net {
+  Net() = default;
+  explicit Net(MemoryBus::Options o) : bus(o) {}
   MemoryBus bus;
   SimDriver sim{bus};
   double Now() const { return sim.now(); }
@@ -293,6 +295,49 @@ TEST(CoalitionAgent, RelaxingACoalitionOfOneWidensAtOnce) {
   const auto g = r1.agent.Value(ParseInstance("F_G(local)"), net.Now());
   ASSERT_TRUE(g.has_value());
   EXPECT_NEAR((*g)[0], 3.0, 1e-9);
+}
+
+// The point of the bus: the same scenario gives the same run, message for message, including on
+// a lossy network (seeded loss).
+TEST(CoalitionAgent, RunsAreReproducible) {
+  struct Trace {
+    double formed_s;
+    int64_t published, delivered, lost;
+    double cost;
+    bool operator==(const Trace& o) const {
+      return formed_s == o.formed_s && published == o.published && delivered == o.delivered && lost == o.lost &&
+             cost == o.cost;
+    }
+  };
+  auto run = [](double loss) {
+    MemoryBus::Options o;
+    o.latency_s = 0.003;
+    o.loss = loss;
+    o.seed = 17;
+    Net net(o);
+    Node r1(net, "r1", false), r2(net, "r2", true), r3(net, "r3", true);
+    auto sense = [&](double now) {
+      r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, now);
+      r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
+      r3.agent.UpdateSensed({Gps(-4, 7, 0)}, now);
+    };
+    sense(net.Now());
+    r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+    const bool formed = net.RunUntil(10.0, [&] {
+      sense(net.Now());
+      return r1.agent.state() == CoalitionAgent::State::kExecuting;
+    });
+    EXPECT_TRUE(formed) << "loss " << loss;
+    const double formed_s = net.Now();
+    net.sim.Run(1.0);
+    return Trace{formed_s, net.bus.published(), net.bus.delivered(), net.bus.lost(),
+                 formed ? r1.agent.coalition()->cost : -1.0};
+  };
+  EXPECT_TRUE(run(0.0) == run(0.0));
+  const Trace lossy = run(0.2);
+  EXPECT_TRUE(lossy == run(0.2));
+  EXPECT_GT(lossy.lost, 0);
+  EXPECT_DOUBLE_EQ(lossy.cost, 8.0 + 3.0);  // the same coalition, found through the re-sends
 }
 
 }  // namespace
