@@ -14,6 +14,7 @@
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/core/config.hpp"
 #include "iq/exec/formation_control.hpp"
+#include "iq/agent/memory_bus.hpp"
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/localization.hpp"
 #include "iq/exec/motor_schemas.hpp"
@@ -537,12 +538,152 @@ TEST(Algorithm7, GoalOffsetIsThisRobotsPlaceAtTheCommonGoal) {
   s = Tick(ag, ex, t, sensing());
   EXPECT_NEAR(s.goal_distance, std::hypot(2.0, 1.0), 1e-6);
   EXPECT_FALSE(ex.done());
-  // Within the tolerance of its place, the task is done.
-  pose = Pose2{3.2, 0.9, 0.0};
+  // Within half the tolerance of its place, the task is done.
+  pose = Pose2{3.1, 0.95, 0.0};
   s = Tick(ag, ex, t, sensing());
   EXPECT_TRUE(ex.done());
   EXPECT_EQ(s.action, Alg7Action::kDone);
 }
+
+// Within the tolerance but not within half of it, the goto is done only once it stops getting
+// closer (a teammate holding the spot ahead), not while it still approaches.
+TEST(Algorithm7, GotoInsideTheToleranceIsDoneOnceItStopsGettingCloser) {
+  OfflineRobot robot("leader", "r1");
+  agent::CoalitionAgent& ag = *robot.agent;
+  MsTask task = GotoFiveMetres(ag);
+  task.tolerance = 0.4;
+  IqExecutor ex(ag, robot.r, robot.e, task, ExecutionParams{});
+  double t = 0.0;
+  Pose2 pose{0.0, 0.0, 0.0};
+  auto sensing = [&] { return GpsSensing(true, pose); };
+  ExecutionStep s = StartUntilExecuting(ag, ex, t, sensing);
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  pose = Pose2{4.7, 0.0, 0.0};  // 0.3 m short: inside the tolerance, outside half of it
+  for (int i = 0; i < 20; ++i) {  // 1 s standing there
+    s = Tick(ag, ex, t, sensing());
+    ASSERT_FALSE(ex.done()) << "done after " << i << " steps";
+  }
+  for (int i = 0; i < 30 && !ex.done(); ++i) s = Tick(ag, ex, t, sensing());  // 1.5 s more
+  EXPECT_TRUE(ex.done());
+  EXPECT_EQ(s.action, Alg7Action::kDone);
+}
+
+
+// --- Any geometry: the same executor whoever localises and wherever it stands ------------------
+
+/// Two robots on the in-memory bus in simulated time: a follower (no localisation) with a
+/// goto-global task and a GPS localiser that only helps. Each robot's fiducial sees the other when
+/// it is within 4 m and the 60 degree field of view (true relative pose, quality 0.8).
+struct Pair {
+  explicit Pair(const Pose2& follower, const Pose2& localiser)
+      : f_pose(follower), l_pose(localiser),
+        f_net(bus, "r2", Types()), l_net(bus, "r1", Types()),
+        f_caps(Caps("follower", "r2")), l_caps(Caps("leader", "r1")),
+        f(f_caps, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config("r2"), f_net),
+        l(l_caps, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config("r1"), l_net) {
+    f_net.SetSink(&f);
+    l_net.SetSink(&l);
+  }
+  static TypeRegistry Types() {
+    TypeRegistry t;
+    t.Add({"F_G", 1});
+    t.Add({"F_R", 2});
+    t.Add({"F_A", 1});
+    t.Add({"F_M", 0});
+    return t;
+  }
+  static RobotCapabilities Caps(const std::string& kind, const std::string& id) {
+    RobotCapabilities r = LoadKind(kind);
+    r.id = id;
+    return r;
+  }
+  static agent::AgentConfig Config(const std::string& id) {
+    agent::AgentConfig c;
+    c.robot_id = id;
+    c.search_time_s = 0.2;
+    return c;
+  }
+  /// What `self` at `at` sees of `other` at `them`, if anything.
+  static std::vector<agent::SensedValue> Sees(const Pose2& at, const std::string& other, const Pose2& them) {
+    const Pose2 rel = ComposePose(InversePose(at), them);
+    const double range = std::hypot(rel.x, rel.y), bearing = std::atan2(rel.y, rel.x);
+    if (range > 4.0 || std::abs(bearing) > M_PI / 6) return {};
+    return {Sensed("F_R(" + other + ", local)", "fiducial", {rel.x, rel.y, rel.theta}, 0.8)};
+  }
+  Perception FollowerSensing() const {
+    Perception p;
+    p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
+    for (auto& v : Sees(f_pose, "r1", l_pose)) p.sensed.push_back(v);
+    return p;
+  }
+  std::vector<agent::SensedValue> LocaliserSensing() const {
+    auto v = Sees(l_pose, "r2", f_pose);
+    v.push_back(Sensed("F_A(local)", "laser", {}));
+    v.push_back(Sensed("F_G(local)", "gps", {l_pose.x, l_pose.y, l_pose.theta}));
+    return v;
+  }
+  /// One 50 ms step of both robots; the follower executes `u` (the localiser stands).
+  ExecutionStep Step(IqExecutor& ex) {
+    t += 0.05;
+    bus.Deliver(t);
+    l.UpdateSensed(LocaliserSensing(), t);
+    l.Step(t);
+    const Perception p = FollowerSensing();
+    f.UpdateSensed(p.sensed, t);
+    f.Step(t);
+    ExecutionStep s = ex.Step(t, p);
+    f_pose = PredictDiffDrive(f_pose, s.command, 0.05);
+    return s;
+  }
+  agent::MemoryBus bus;
+  Pose2 f_pose, l_pose;
+  agent::BusTransport f_net, l_net;
+  RobotCapabilities f_caps, l_caps;
+  agent::CoalitionAgent f, l;
+  double t{1000.0};
+};
+
+struct Geometry {
+  const char* name;
+  Pose2 localiser;  ///< the follower starts at the origin facing +x
+};
+
+class AnyGeometry : public ::testing::TestWithParam<Geometry> {};
+
+// The follower's coalition rests on whatever the geometry allows (its own sighting of the
+// localiser ahead; the localiser's sighting of it from behind or from the side), the executor
+// evaluates the goal through that solution's tree, and the follower drives to its goal.
+TEST_P(AnyGeometry, FollowerReachesItsGoalThroughTheCoalition) {
+  Pair pair(Pose2{0, 0, 0}, GetParam().localiser);
+  MsTask task;
+  task.task_id = "t_r2";
+  task.ms_class = "goto-global";
+  task.goal = {1.2, 0.0};
+  task.tolerance = 0.3;
+  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {1.2, 0.0, 0.0});
+  ExecutionParams params;
+  params.follow_min_range = 0.0;  // the localiser stands still: nothing to hold back for
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
+  ex.Start(pair.t);
+  ExecutionStep s;
+  for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) s = pair.Step(ex);
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs) << GetParam().name;
+  ASSERT_TRUE(pair.f.coalition());
+  EXPECT_EQ(pair.f.coalition()->members, (std::set<std::string>{"r1", "r2"}));
+  EXPECT_NEAR(s.goal_distance, 1.2, 1e-6);  // evaluated through the tree: the true distance
+  EXPECT_GT(s.command.v, 0.0);
+  for (int i = 0; i < 200 && !ex.done(); ++i) s = pair.Step(ex);
+  EXPECT_TRUE(ex.done()) << GetParam().name << ": stopped at " << pair.f_pose.x << ", " << pair.f_pose.y;
+  EXPECT_LT(std::hypot(pair.f_pose.x - 1.2, pair.f_pose.y), 0.3);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LocaliserPlaces, AnyGeometry,
+    ::testing::Values(Geometry{"in_front", Pose2{2.6, 0.0, 0.0}},         // the follower sees its back
+                      Geometry{"behind", Pose2{-1.5, 0.0, 0.0}},          // it sees the follower's back
+                      Geometry{"beside_90", Pose2{0.8, -1.5, M_PI / 2}},  // it sees the follower's side
+                      Geometry{"behind_left", Pose2{-1.2, 1.0, -0.6}}),
+    [](const ::testing::TestParamInfo<Geometry>& i) { return std::string(i.param.name); });
 
 }  // namespace
 }  // namespace iq::exec
