@@ -617,7 +617,7 @@ struct Pair {
     return p;
   }
   std::vector<agent::SensedValue> LocaliserSensing() const {
-    auto v = Sees(l_pose, "r2", f_pose);
+    auto v = localiser_sees ? Sees(l_pose, "r2", f_pose) : std::vector<agent::SensedValue>{};
     v.push_back(Sensed("F_A(local)", "laser", {}));
     v.push_back(Sensed("F_G(local)", "gps", {l_pose.x, l_pose.y, l_pose.theta}));
     return v;
@@ -632,9 +632,11 @@ struct Pair {
     f.UpdateSensed(p.sensed, t);
     f.Step(t);
     ExecutionStep s = ex.Step(t, p);
-    f_pose = PredictDiffDrive(f_pose, s.command, 0.05);
+    if (!stuck) f_pose = PredictDiffDrive(f_pose, s.command, 0.05);
     return s;
   }
+  bool localiser_sees{true};  ///< the localiser's fiducial sees the follower (when in view)
+  bool stuck{false};          ///< the follower's wheels do not move it
   agent::MemoryBus bus;
   Pose2 f_pose, l_pose;
   agent::BusTransport f_net, l_net;
@@ -684,6 +686,64 @@ INSTANTIATE_TEST_SUITE_P(
                       Geometry{"beside_90", Pose2{0.8, -1.5, M_PI / 2}},  // it sees the follower's side
                       Geometry{"behind_left", Pose2{-1.2, 1.0, -0.6}}),
     [](const ::testing::TestParamInfo<Geometry>& i) { return std::string(i.param.name); });
+
+// No livelock: a coalition that keeps breaking (the localiser's sighting comes and goes) while the
+// follower makes no progress (its wheels are stuck) is re-formed max_same_coalition times, then
+// the task fails with a reason, since no other robot is there to search among.
+TEST(Algorithm7, RelaxingToTheSameCoalitionWithoutProgressEndsInFailure) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{-1.5, 0.0, 0.0});
+  pair.stuck = true;
+  MsTask task;
+  task.task_id = "t_r2";
+  task.ms_class = "goto-global";
+  task.goal = {3.0, 0.0};
+  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {3.0, 0.0, 0.0});
+  ExecutionParams params;
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
+  ex.Start(pair.t);
+  int formations = 0;
+  double formed_at = -1;
+  ExecutionStep s;
+  for (int i = 0; i < 1600 && !ex.failed(); ++i) {  // 80 s
+    pair.localiser_sees = std::fmod(i * 0.05, 8.0) < 5.0;  // 5 s seen, 3 s not
+    s = pair.Step(ex);
+    if (pair.f.coalition() && pair.f.coalition()->formed_at_s != formed_at) {
+      formed_at = pair.f.coalition()->formed_at_s;
+      ++formations;
+    }
+  }
+  ASSERT_TRUE(ex.failed()) << formations << " formations, " << ex.relaxations() << " relaxations";
+  EXPECT_EQ(s.action, Alg7Action::kFailed);
+  EXPECT_NE(ex.failure().find("same coalition {r1, r2}"), std::string::npos) << ex.failure();
+  EXPECT_EQ(ex.livelocks(), 1);
+  // Formed once, re-formed max_same_coalition times; the last is given up as it forms.
+  EXPECT_EQ(formations, params.max_same_coalition);
+  EXPECT_GE(ex.relaxations(), params.max_same_coalition);
+}
+
+// The same coalition re-formed after relaxations that each brought progress is no livelock.
+TEST(Algorithm7, RelaxingToTheSameCoalitionWithProgressGoesOn) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{-1.0, 0.0, 0.0});
+  MsTask task;
+  task.task_id = "t_r2";
+  task.ms_class = "goto-global";
+  task.goal = {2.5, 0.0};
+  task.tolerance = 0.3;
+  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {2.5, 0.0, 0.0});
+  ExecutionParams params;
+  params.schemas.v_max = 0.1;  // slow enough to see several breaks on the way
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
+  ex.Start(pair.t);
+  ExecutionStep s;
+  for (int i = 0; i < 1600 && !ex.done() && !ex.failed(); ++i) {
+    pair.localiser_sees = std::fmod(i * 0.05, 8.0) < 5.0;
+    s = pair.Step(ex);
+  }
+  EXPECT_FALSE(ex.failed()) << ex.failure();
+  EXPECT_TRUE(ex.done()) << "at " << pair.f_pose.x;
+  EXPECT_GE(ex.relaxations(), 2);
+  EXPECT_EQ(ex.livelocks(), 0);
+}
 
 }  // namespace
 }  // namespace iq::exec

@@ -25,6 +25,7 @@ const char* Alg7ActionName(Alg7Action a) {
     case Alg7Action::kRequestImprove: return "request-improve";
     case Alg7Action::kRelax: return "relax";
     case Alg7Action::kDone: return "done";
+    case Alg7Action::kFailed: return "failed";
   }
   return "?";
 }
@@ -252,6 +253,10 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, const Evaluated
   const MsOutput o = controller_->Step(in);
   *goal_distance = o.goal_distance;
   last_goal_distance_ = o.goal_distance;
+  if (o.goal_distance >= 0) {
+    if (formed_distance_ < 0) formed_distance_ = o.goal_distance;
+    if (best_distance_ < 0 || o.goal_distance < best_distance_) best_distance_ = o.goal_distance;
+  }
   if (o.done) {
     done_ = true;
     return Command{};
@@ -342,6 +347,10 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
     out.action = Alg7Action::kDone;
     return out;
   }
+  if (!failure_.empty()) {
+    out.action = Alg7Action::kFailed;
+    return out;
+  }
   if (reference_finished_) {
     done_ = true;
     agent_.Stop(now_s);
@@ -369,6 +378,43 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
   idle_since_s_ = -1.0;
   const auto& coalition = *agent_.coalition();
   if (coalition.formed_at_s != formed_at_s_) {
+    // No livelock: the same robots again after a relaxation, and the last time brought no
+    // progress. After max_same_coalition of these in a row something must change.
+    const bool progressed = formed_distance_ < 0 || best_distance_ < 0 ||
+                            best_distance_ <= formed_distance_ - params_.progress_m;
+    if (formed_at_s_ >= 0) {
+      if (relaxed_since_formed_ && coalition.members == last_members_ && !progressed) {
+        ++same_reforms_;
+      } else {
+        same_reforms_ = 0;
+      }
+    }
+    last_members_ = coalition.members;
+    relaxed_since_formed_ = false;
+    formed_distance_ = best_distance_ = -1.0;
+    if (same_reforms_ >= params_.max_same_coalition) {
+      ++livelocks_;
+      same_reforms_ = 0;
+      std::set<std::string> others;
+      for (const auto& r : p.received) others.insert(r.source);
+      for (const auto& m : coalition.members) others.erase(m);
+      std::string members;
+      for (const auto& m : coalition.members) members += (members.empty() ? "" : ", ") + m;
+      if (others.empty()) {
+        failure_ = "relaxed to the same coalition {" + members + "} " +
+                   std::to_string(params_.max_same_coalition) +
+                   " times without progress, and no other robot to search among";
+        agent_.Stop(now_s);
+        out.action = Alg7Action::kFailed;
+        return out;
+      }
+      // Search among the robots not in that coalition (Alg. 6 with its helpers excluded).
+      others.insert(robot_.id);
+      agent_.StartMs(task_.ms_class, required_, now_s, task_.task_id, others);
+      formed_at_s_ = coalition.formed_at_s;
+      out.action = Alg7Action::kWaiting;
+      return out;
+    }
     // A new coalition: remember the range of every helper this robot sees (its place ahead).
     formed_at_s_ = coalition.formed_at_s;
     formed_range_.clear();
@@ -441,6 +487,7 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
         low_since_s_ = -1.0;
         ++relaxations_;
         out.relaxed = true;
+        relaxed_since_formed_ = true;
         const auto alternatives = AlternativesTo(coalition, p);
         if (alternatives.empty()) {
           agent_.Relax(now_s);

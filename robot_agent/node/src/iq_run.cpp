@@ -394,12 +394,24 @@ int main(int argc, char** argv) {
         "SIM_GROUND_TRUTH", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::ground_truth_t* g, double* t) {
           *t = static_cast<double>(g->utime) * 1e-6;
         }, &sim_t);
-    lcm.subscribeFunction<iq_lcm::task_status_t, std::set<std::string>*>(
+    // Tasks that ended: done, or failed (with the robot's reason); a failed task ends the wait
+    // for it, and the run exits non-zero.
+    struct Ended {
+      std::set<std::string>* done;
+      std::set<std::string> failed;
+    } ended{&done, {}};
+    lcm.subscribeFunction<iq_lcm::task_status_t, Ended*>(
         "IQ_TASK_STATUS", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
-                             std::set<std::string>* d) {
-          if (s->status == iq_lcm::task_status_t::DONE && d->insert(s->task_id).second)
+                             Ended* e) {
+          if (s->status == iq_lcm::task_status_t::DONE && e->done->insert(s->task_id).second)
             std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") done at t=" << s->utime * 1e-6 << " s\n";
-        }, &done);
+          if (s->status == iq_lcm::task_status_t::FAILED && e->done->insert(s->task_id).second) {
+            e->failed.insert(s->task_id);
+            const auto d = nlohmann::json::parse(s->detail, nullptr, false);
+            std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") FAILED at t=" << s->utime * 1e-6
+                      << " s: " << (d.is_object() ? d.value("reason", "") : "") << "\n";
+          }
+        }, &ended);
     // The last coalition each task's robot reported (for events aimed at a task's helper).
     struct LastCoalition {
       std::map<std::string, std::pair<std::string, std::vector<std::string>>> by_task;  // task -> (robot, members)
@@ -457,6 +469,7 @@ int main(int argc, char** argv) {
       if (!task_ids.empty() && expected_done == task_ids.size()) {
         // Let the logger catch the last heartbeats.
         for (int i = 0; i < 10; ++i) lcm.handleTimeout(100);
+        if (!ended.failed.empty()) rc = 1;
         break;
       }
       if (sim_t >= timeout) {

@@ -585,12 +585,28 @@ int main(int argc, char** argv) {
           }
         }
       }
+      if (s.action == exec::Alg7Action::kFailed && !done_reported) {
+        done_reported = true;  // nothing more is reported for this task
+        ag.SetStatus("failed");
+        std::cerr << "[" << self << "] task " << task->task_id << " FAILED at t=" << now << ": "
+                  << executor->failure() << "\n";
+        publish_status(iq_lcm::task_status_t::FAILED, s.goal_distance,
+                       {{"event", "failed"}, {"reason", executor->failure()},
+                        {"relaxations", executor->relaxations()}, {"livelocks", executor->livelocks()}},
+                       now);
+#ifdef IQ_HAVE_BIDDER
+        if (bidder && bidder->leading()) bidder->Release(now, "failed: " + executor->failure());
+        bid_done_reported = true;
+#endif
+      }
       if (s.action == exec::Alg7Action::kDone && !done_reported) {
         done_reported = true;
         ag.SetStatus("done");
         std::cerr << "[" << self << "] task " << task->task_id << " done at t=" << now << "\n";
         publish_status(iq_lcm::task_status_t::DONE, s.goal_distance,
-                       {{"event", "done"}, {"relaxations", executor->relaxations()}}, now);
+                       {{"event", "done"}, {"relaxations", executor->relaxations()},
+                        {"livelocks", executor->livelocks()}},
+                       now);
       }
 #ifdef IQ_HAVE_BIDDER
       if (bidder && done_reported && !bid_done_reported) {
@@ -623,9 +639,12 @@ int main(int argc, char** argv) {
           std::cerr << "\n";
         }
         const auto& st = ag.stats();
-        publish_status(done_reported ? iq_lcm::task_status_t::DONE : iq_lcm::task_status_t::STARTED,
+        publish_status(executor->failed() ? iq_lcm::task_status_t::FAILED
+                       : done_reported    ? iq_lcm::task_status_t::DONE
+                                          : iq_lcm::task_status_t::STARTED,
                        s.goal_distance,
                        {{"event", "progress"}, {"action", action}, {"relaxations", executor->relaxations()},
+                        {"livelocks", executor->livelocks()},
                         {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
                         {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
                         {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},

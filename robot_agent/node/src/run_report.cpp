@@ -82,13 +82,15 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         task["ms_class"] = d.value("ms_class", "");
       } else if (event == "coalition") {
         nlohmann::json c{{"members", d["members"]}, {"cost", d["cost"]}, {"quality", d["quality"]},
-                         {"formed_at_s", d["formed_at"]}, {"leaves", d["leaves"]}};
+                         {"formed_at_s", d["formed_at"]}, {"leaves", d["leaves"]},
+                         {"solution", d.value("solution", nlohmann::json::array())}};
         const double started = d.value("search_started", -1.0);
         c["time_to_coalition_s"] = started >= 0 ? d.value("formed_at", 0.0) - started : -1.0;
         task["coalitions"].push_back(c);
       } else if (event == "progress") {
         task["relaxations"] = d["relaxations"];
       }
+      if (d.contains("livelocks")) task["livelocks"] = d["livelocks"];
       if (event == "coalition" || event == "progress") {
         task["feasible_coalitions"] = d["feasible"];
         task["executable_coalitions"] = d["executable"];
@@ -101,6 +103,11 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         task["done_s"] = t;
         task["outcome"] = "done";
         if (d.contains("relaxations")) task["relaxations"] = d["relaxations"];
+      }
+      if (s.status == iq_lcm::task_status_t::FAILED && !task.contains("outcome")) {
+        task["failed_s"] = t;
+        task["outcome"] = "failed";
+        task["reason"] = d.value("reason", "");
       }
     } else if (ev->channel == "IQ_HEARTBEAT") {
       iq_lcm::heartbeat_t h;
@@ -157,6 +164,16 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       r["messages_dropped"] = h.messages_dropped;
     }
     report["robots"][robot] = r;
+  }
+  // Where each robot really stopped against where its task sent it (ground truth, not its own
+  // estimate as goal_distance_m is).
+  if (report.contains("tasks")) {
+    for (auto& t : report["tasks"]) {
+      const std::string robot = t.value("robot", "");
+      if (!t.contains("goal") || !traj.count(robot) || traj[robot].empty()) continue;
+      const auto& end = traj[robot].back();
+      t["end_distance_m"] = std::hypot(end.x - t["goal"][0].get<double>(), end.y - t["goal"][1].get<double>());
+    }
   }
   std::filesystem::create_directories(out_dir);
   std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";

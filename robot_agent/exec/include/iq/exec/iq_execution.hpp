@@ -43,6 +43,11 @@ struct ExecutionParams {
   double restart_after_s{4.0};     ///< an MS whose search ended without a coalition starts again
   double relax_persist_s{0.6};     ///< a measure must stay below rho2 this long before relaxing
   double grace_s{1.5};             ///< no relaxation this soon after a coalition was set up
+  /// No livelock: relaxing to a coalition of the same robots this many times in a row, each
+  /// without progress (the MS's goal distance fell by less than `progress_m` while it held),
+  /// excludes its helpers from the next search; with nobody else to search among, the task fails.
+  int max_same_coalition{3};
+  double progress_m{0.1};
   MotorSchemaParams schemas;
   SensorModel fiducial;            ///< the constrained sensor's model (Eq. 4.1/4.2)
   LineOfSightRisk risk;
@@ -89,6 +94,7 @@ enum class Alg7Action {
   kRequestImprove,  ///< a remote measure in [rho2, rho1): the sensor robot must improve it
   kRelax,           ///< a measure < rho2 or information gone: Alg. 6 among the coalition
   kDone,
+  kFailed,          ///< given up, with a reason (IqExecutor::failure())
 };
 const char* Alg7ActionName(Alg7Action a);
 
@@ -250,6 +256,11 @@ class IqExecutor {
   const Iis& required() const { return required_; }
   const MsTask& task() const { return task_; }
   bool done() const { return done_; }
+  bool failed() const { return !failure_.empty(); }
+  /// Why the task failed ("" while it has not).
+  const std::string& failure() const { return failure_; }
+  /// Times the same coalition was re-formed max_same_coalition times without progress.
+  int livelocks() const { return livelocks_; }
   /// Constraint relaxations: those of Alg. 7 here and those the agent started itself when a
   /// helper's heartbeat stopped (whichever notices a lost helper first relaxes).
   int relaxations() const {
@@ -288,6 +299,15 @@ class IqExecutor {
   std::map<std::string, double> formed_range_;  ///< helper -> its range when the coalition formed
   double last_relax_s_{-1e9};
   double last_goal_distance_{-1.0};
+  // No livelock (ExecutionParams::max_same_coalition).
+  std::set<std::string> last_members_;  ///< the members of the coalition before this one
+  bool relaxed_since_formed_{false};    ///< this coalition ended by a relaxation of Alg. 7
+  double formed_distance_{-1.0};        ///< goal distance when the current coalition formed
+  double best_distance_{-1.0};          ///< and the least since
+  bool last_progressed_{true};          ///< the previous coalition made progress
+  int same_reforms_{0};
+  int livelocks_{0};
+  std::string failure_;
   Command last_command_;
   double low_since_s_{-1.0};
   double idle_since_s_{-1.0};
