@@ -7,9 +7,14 @@ add_executable(robot_agent src/robot_agent_node.cpp)
 target_link_libraries(robot_agent PRIVATE iq_node_config iq_exec iq_agent iq_perception iq::ros iq::lcm
                                           iq_lcmtypes CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)
 
-add_library(iq_run_report STATIC src/run_report.cpp)
+# The report of a run (report.json, trajectories.png, timeline.png) from its LCM log, with the
+# world and the robots' cameras from the scenario (report_scene.cpp: the world and robot-config
+# parsers; run_report.hpp and report_scene.hpp include standard headers and nlohmann only).
+add_library(iq_run_report STATIC src/run_report.cpp src/report_scene.cpp)
 target_include_directories(iq_run_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json PRIVATE iq::lcm iq_lcmtypes iq::opencv iq_warnings)
+target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json
+                                    PRIVATE iq_sim iq_node_config iq_core iq::lcm iq_lcmtypes iq::opencv
+                                            yaml-cpp::yaml-cpp iq_warnings)
 
 add_executable(iq_run src/iq_run.cpp)
 target_link_libraries(iq_run PRIVATE iq_run_report iq_core iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11 iq_warnings)

@@ -10,6 +10,19 @@ if(IQ_BUILD_SIMULATION)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(robot_config_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(robot_config_tests DISCOVERY_MODE PRE_TEST)
+  # The run report's trajectories.png: walls grey, camera views where the cameras look; a
+  # scenario or world that does not parse is refused naming its file.
+  add_executable(report_tests report_test.cpp)
+  target_link_libraries(report_tests PRIVATE iq_run_report iq::lcm iq_lcmtypes iq::opencv GTest::gtest_main iq_warnings)
+  target_compile_definitions(report_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(report_tests DISCOVERY_MODE PRE_TEST)
+  # iq_replay answers --help, and refuses a scenario whose world does not parse, naming the file.
+  add_test(NAME iq_replay_help COMMAND iq_replay --help)
+  set_tests_properties(iq_replay_help PROPERTIES PASS_REGULAR_EXPRESSION "--scenario")
+  add_test(NAME iq_replay_rejects_bad_world
+           COMMAND sh -c "$<TARGET_FILE:iq_replay> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_report_scenario.yaml --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_report_scenario.yaml --out /tmp/iq_replay_rejects_bad_world 2>&1; echo exit=$?")
+  set_tests_properties(iq_replay_rejects_bad_world PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_report_world.yaml:[0-9]+: .*exit=2")
   # robot_agent --check refuses a rig with a gap, with its file and line and exit code 2.
   add_test(NAME robot_check_rejects_rig_gap
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_rig_gap.yaml --check 2>&1; echo exit=$?")

@@ -27,6 +27,7 @@
 #include "iq/core/config.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
+#include "report_scene.hpp"
 #include "run_report.hpp"
 
 namespace fs = std::filesystem;
@@ -484,7 +485,15 @@ int main(int argc, char** argv) {
   }
   StopAll();
   try {
-    auto report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+    // The scenario gives the picture its walls, obstacles and cameras; if it cannot be read
+    // (it was read above, so hardly), the report is still written, without them.
+    nlohmann::json report;
+    try {
+      report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected, scenario_path);
+    } catch (const iq::node::SceneError& e) {
+      std::cerr << "iq_run: report without the world: " << e.what() << "\n";
+      report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+    }
     bool rewrite = false;
     if (!fired_events.empty()) {
       report["events"] = fired_events;

@@ -1,10 +1,14 @@
 #include "run_report.hpp"
 
+#include "report_scene.hpp"
+
 #include <lcm/lcm-cpp.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -31,21 +35,403 @@ cv::Scalar Colour(size_t i) {
   return k[i % 10];
 }
 
+/// A coalition as formed: the robot whose task it serves, its members, when.
+struct Snapshot {
+  std::string task, robot;
+  std::vector<std::string> members;
+  double t{0};
+};
+
+/// Map (metres) to picture (pixels) for trajectories.png.
+struct Frame {
+  double x0{0}, y1{0}, scale{1};
+  int left{0}, top{0};
+  cv::Point Px(double x, double y) const {
+    return {left + static_cast<int>(std::lround((x - x0) * scale)), top + static_cast<int>(std::lround((y1 - y) * scale))};
+  }
+};
+
+cv::Scalar Bgr(const std::array<double, 3>& rgb) {
+  auto c = [](double v) { return std::clamp(v, 0.0, 1.0) * 255.0; };
+  return {c(rgb[2]), c(rgb[1]), c(rgb[0])};
+}
+
+/// Fills `polys` over `img` with colour `c` at opacity `alpha` (only inside their bounding box).
+void Blend(cv::Mat& img, const std::vector<std::vector<cv::Point>>& polys, const cv::Scalar& c, double alpha) {
+  std::vector<cv::Point> all;
+  for (const auto& p : polys) all.insert(all.end(), p.begin(), p.end());
+  if (all.empty()) return;
+  const cv::Rect box = cv::boundingRect(all) & cv::Rect(0, 0, img.cols, img.rows);
+  if (box.empty()) return;
+  cv::Mat mask = cv::Mat::zeros(box.size(), CV_8U);
+  std::vector<std::vector<cv::Point>> shifted = polys;
+  for (auto& p : shifted)
+    for (auto& q : p) q -= box.tl();
+  cv::fillPoly(mask, shifted, 255);
+  cv::Mat roi = img(box), mixed;
+  cv::addWeighted(roi, 1 - alpha, cv::Mat(box.size(), img.type(), c), alpha, 0, mixed);
+  mixed.copyTo(roi, mask);
+}
+
+/// The polygon of one camera's view: apex at the camera, arc at its range (a full circle for 360 degrees).
+std::vector<cv::Point> Wedge(const Frame& f, const Sample& s, const SceneCamera& cam) {
+  const double cx = s.x + std::cos(s.yaw) * cam.mount_x - std::sin(s.yaw) * cam.mount_y;
+  const double cy = s.y + std::sin(s.yaw) * cam.mount_x + std::cos(s.yaw) * cam.mount_y;
+  const double fov = std::min(cam.fov, 2 * M_PI);
+  const bool full = fov >= 2 * M_PI - 1e-6;
+  std::vector<cv::Point> p;
+  if (!full) p.push_back(f.Px(cx, cy));
+  const int n = std::max(8, static_cast<int>(fov / (2 * M_PI / 180)));
+  for (int k = 0; k <= n; ++k) {
+    const double a = s.yaw + cam.yaw - fov / 2 + fov * k / n;
+    p.push_back(f.Px(cx + cam.range * std::cos(a), cy + cam.range * std::sin(a)));
+  }
+  return p;
+}
+
+/// Corners of a box of `length` x `width` centred at (x, y) turned by yaw.
+std::vector<cv::Point> BoxCorners(const Frame& f, double x, double y, double yaw, double length, double width) {
+  std::vector<cv::Point> p;
+  for (const auto& [u, v] : std::vector<std::pair<double, double>>{{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
+    const double dx = u * length / 2, dy = v * width / 2;
+    p.push_back(f.Px(x + std::cos(yaw) * dx - std::sin(yaw) * dy, y + std::sin(yaw) * dx + std::cos(yaw) * dy));
+  }
+  return p;
+}
+
+std::string Fixed(double v, int digits) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+/// trajectories.png: top-down view of the run. Returns the picture's frame (for report.json).
+nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>& traj,
+                                const std::map<std::string, std::string>& kind_of,
+                                const std::map<std::string, Sample>& statics,
+                                const std::map<std::string, nlohmann::json>& tasks,
+                                const std::vector<Snapshot>& snaps, const ReportScene* scene,
+                                const std::string& log_path, const std::string& png,
+                                std::map<std::string, cv::Scalar>* colour_out) {
+  auto kind = [&](const std::string& n) {
+    const auto it = kind_of.find(n);
+    return it == kind_of.end() ? std::string() : it->second;
+  };
+  auto robot_of_scene = [&](const std::string& r) -> const SceneRobot* {
+    if (!scene) return nullptr;
+    const auto it = scene->robots.find(r);
+    return it == scene->robots.end() ? nullptr : &it->second;
+  };
+  // Colours: the world's, if every robot has its own; else a fixed palette.
+  std::map<std::string, cv::Scalar>& colour = *colour_out;
+  {
+    std::set<std::array<double, 3>> seen;
+    bool world_colours = scene != nullptr;
+    for (const auto& [r, v] : traj) {
+      const SceneRobot* sr = robot_of_scene(r);
+      if (!sr || sr->colour_rgb[0] < 0 || !seen.insert(sr->colour_rgb).second) world_colours = false;
+    }
+    size_t ci = 0;
+    for (const auto& [r, v] : traj) colour[r] = world_colours ? Bgr(robot_of_scene(r)->colour_rgb) : Colour(ci++);
+  }
+
+  // --- extent: trajectories, bodies, goals ---
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  };
+  for (const auto& [r, v] : traj)
+    for (const auto& s : v) grow(s.x, s.y);
+  if (scene) {
+    for (const auto& b : scene->bodies) {
+      for (const double u : {-0.5, 0.5})
+        for (const double v : {-0.5, 0.5})
+          grow(b.x + std::cos(b.yaw) * u * b.length - std::sin(b.yaw) * v * b.width,
+               b.y + std::sin(b.yaw) * u * b.length + std::cos(b.yaw) * v * b.width);
+    }
+  }
+  for (const auto& [n, p] : statics)
+    if (kind(n) != "wall") grow(p.x, p.y);
+  for (const auto& [id, t] : tasks)
+    if (t.contains("goal") && t["goal"].is_array() && t["goal"].size() == 2)
+      grow(t["goal"][0].get<double>(), t["goal"][1].get<double>());
+  if (x0 > x1) {
+    x0 = -1;
+    x1 = 1;
+    y0 = -1;
+    y1 = 1;
+  }
+  const double margin = 0.6;
+  x0 -= margin;
+  x1 += margin;
+  y0 -= margin;
+  y1 += margin;
+  const double scale = std::min(1400.0 / (x1 - x0), 1000.0 / (y1 - y0));
+  const int top = 44, legend_w = 360;
+  const int map_w = static_cast<int>((x1 - x0) * scale), map_h = static_cast<int>((y1 - y0) * scale);
+  const int w = map_w + legend_w, h = std::max(map_h + top + 24, 560);
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  const Frame f{x0, y1, scale, 0, top};
+  const cv::Rect map_rect(0, top, map_w, map_h);
+
+  // --- grid, one line a metre, numbered along the bottom and left ---
+  const int every = scale >= 40 ? 1 : (scale >= 15 ? 2 : 5);
+  for (double gx = std::ceil(x0); gx <= x1; gx += 1) {
+    cv::line(img, f.Px(gx, y0), f.Px(gx, y1), {235, 235, 235}, 1);
+    if (static_cast<long>(gx) % every == 0)
+      cv::putText(img, Fixed(gx, 0), f.Px(gx, y0) + cv::Point(2, 14), cv::FONT_HERSHEY_SIMPLEX, 0.38, {150, 150, 150}, 1);
+  }
+  for (double gy = std::ceil(y0); gy <= y1; gy += 1) {
+    cv::line(img, f.Px(x0, gy), f.Px(x1, gy), {235, 235, 235}, 1);
+    if (static_cast<long>(gy) % every == 0)
+      cv::putText(img, Fixed(gy, 0), f.Px(x0, gy) + cv::Point(3, -3), cv::FONT_HERSHEY_SIMPLEX, 0.38, {150, 150, 150}, 1);
+  }
+
+  auto pose_at = [&](const std::string& r, double t) -> std::optional<Sample> {
+    const auto it = traj.find(r);
+    if (it == traj.end() || it->second.empty()) return std::nullopt;
+    const auto& v = it->second;
+    auto best = v.front();
+    for (const auto& s : v)
+      if (std::abs(s.t - t) < std::abs(best.t - t)) best = s;
+    return best;
+  };
+  auto cameras_of = [&](const std::string& r) {
+    const SceneRobot* sr = robot_of_scene(r);
+    return sr ? sr->cameras : std::vector<SceneCamera>{};
+  };
+  auto view = [&](const std::string& r, const Sample& s, double alpha) {
+    std::vector<std::vector<cv::Point>> polys;
+    for (const auto& cam : cameras_of(r)) polys.push_back(Wedge(f, s, cam));
+    if (polys.empty()) return;
+    cv::Mat m = img(map_rect);  // keep the legend clear
+    for (auto& p : polys)
+      for (auto& q : p) q.y -= top;
+    Blend(m, polys, colour[r], alpha);
+    cv::polylines(m, polys, true, colour[r], 1, cv::LINE_AA);
+  };
+
+  // --- camera views: faint at the start, stronger when the robot's coalition forms ---
+  for (const auto& [r, v] : traj)
+    if (!v.empty()) view(r, v.front(), 0.10);
+  for (const auto& sn : snaps)
+    if (const auto p = pose_at(sn.robot, sn.t)) view(sn.robot, *p, 0.22);
+
+  // --- the world: walls and obstacles grey, markers, boxes, obstacles a fault adds ---
+  const cv::Scalar grey(150, 150, 150), dark(80, 80, 80);
+  auto body_poly = [&](const SceneBody& b, double x, double y, double yaw) {
+    if (!b.cylinder) return BoxCorners(f, x, y, yaw, b.length, b.width);
+    std::vector<cv::Point> p;
+    cv::ellipse2Poly(f.Px(x, y), cv::Size(std::max(1, static_cast<int>(b.length / 2 * scale)), std::max(1, static_cast<int>(b.width / 2 * scale))),
+                     0, 0, 360, 5, p);
+    return p;
+  };
+  if (scene) {
+    for (const auto& b : scene->bodies) {
+      if (b.kind == "box") {  // movable: outline at the start, filled where the log last saw it
+        const auto start = body_poly(b, b.x, b.y, b.yaw);
+        cv::polylines(img, std::vector<std::vector<cv::Point>>{start}, true, {150, 90, 150}, 1, cv::LINE_AA);
+        const auto it = statics.find(b.name);
+        const auto end = it == statics.end() ? start : body_poly(b, it->second.x, it->second.y, it->second.yaw);
+        cv::fillPoly(img, std::vector<std::vector<cv::Point>>{end}, {190, 140, 190});
+        cv::polylines(img, std::vector<std::vector<cv::Point>>{end}, true, {120, 60, 120}, 1, cv::LINE_AA);
+        cv::putText(img, b.name, end.front() + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4, {120, 60, 120}, 1);
+        continue;
+      }
+      const auto poly = body_poly(b, b.x, b.y, b.yaw);
+      if (b.kind == "appears") {  // not there from the start: hatched outline
+        cv::polylines(img, std::vector<std::vector<cv::Point>>{poly}, true, dark, 2, cv::LINE_AA);
+        const cv::Rect r = cv::boundingRect(poly);
+        for (int d = -r.height; d < r.width; d += 8)
+          cv::line(img, {r.x + d, r.y + r.height}, {r.x + d + r.height, r.y}, grey, 1, cv::LINE_AA);
+        cv::putText(img, b.name + " (from " + Fixed(b.appears_at_s, 0) + " s)", r.tl() + cv::Point(0, -4),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.4, dark, 1);
+        continue;
+      }
+      const bool marker = b.kind == "goal" || b.kind == "target";
+      cv::fillPoly(img, std::vector<std::vector<cv::Point>>{poly},
+                   b.kind == "goal" ? cv::Scalar(120, 200, 120) : (b.kind == "target" ? cv::Scalar(60, 60, 60) : grey));
+      cv::polylines(img, std::vector<std::vector<cv::Point>>{poly}, true, dark, 1, cv::LINE_AA);
+      if (marker || b.kind == "obstacle") {
+        const cv::Rect r = cv::boundingRect(poly);
+        cv::putText(img, b.name, {r.x + r.width + 3, r.y + 12}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {60, 60, 60}, 1);
+      }
+    }
+  } else {
+    for (const auto& [n, p] : statics) {  // no world file: a mark where the log has each body
+      if (kind(n) == "wall") continue;
+      const bool goal = kind(n) == "goal";
+      cv::rectangle(img, f.Px(p.x - 0.16, p.y + 0.16), f.Px(p.x + 0.16, p.y - 0.16),
+                    goal ? cv::Scalar(0, 140, 255) : cv::Scalar(90, 90, 90), cv::FILLED);
+      cv::putText(img, n, f.Px(p.x + 0.2, p.y + 0.2), cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1);
+    }
+  }
+
+  // Labels clear of a robot's body outline.
+  const int off = std::max(8, static_cast<int>(0.3 * scale));
+  // --- trajectories, start (open circle) and end (filled), ids at both ---
+  for (const auto& [r, v] : traj) {
+    if (v.empty()) continue;
+    std::vector<cv::Point> pts;
+    for (const auto& s : v) pts.push_back(f.Px(s.x, s.y));
+    cv::polylines(img, pts, false, colour[r], 2, cv::LINE_AA);
+    cv::circle(img, pts.front(), 6, colour[r], 2, cv::LINE_AA);
+    cv::circle(img, pts.back(), 6, colour[r], cv::FILLED, cv::LINE_AA);
+    cv::putText(img, r, pts.front() + cv::Point(-off - 22, -off), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour[r], 2, cv::LINE_AA);
+    if (cv::norm(pts.back() - pts.front()) > 20)
+      cv::putText(img, r, pts.back() + cv::Point(off, off + 14), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour[r], 2, cv::LINE_AA);
+  }
+  // --- a robot's pose: body outline and heading arrow ---
+  auto pose = [&](const std::string& r, const Sample& s) {
+    const SceneRobot* sr = robot_of_scene(r);
+    const std::array<double, 2> size = sr ? sr->size : std::array<double, 2>{{0.44, 0.38}};
+    cv::polylines(img, std::vector<std::vector<cv::Point>>{BoxCorners(f, s.x, s.y, s.yaw, size[0], size[1])}, true,
+                  colour[r], 1, cv::LINE_AA);
+    const double len = std::max(0.6, 28 / scale);
+    cv::arrowedLine(img, f.Px(s.x, s.y), f.Px(s.x + len * std::cos(s.yaw), s.y + len * std::sin(s.yaw)), colour[r], 2,
+                    cv::LINE_AA, 0, 0.3);
+  };
+  for (const auto& [r, v] : traj)
+    if (!v.empty()) pose(r, v.front());
+  // --- coalitions: a line from the robot to each member where they were when it formed ---
+  for (const auto& sn : snaps) {
+    const auto lp = pose_at(sn.robot, sn.t);
+    if (!lp) continue;
+    for (const auto& m : sn.members) {
+      if (m == sn.robot) continue;
+      const auto mp = pose_at(m, sn.t);
+      if (!mp) continue;
+      const cv::Point a = f.Px(lp->x, lp->y), b = f.Px(mp->x, mp->y);
+      const double d = cv::norm(b - a);
+      for (double u = 0; u < d; u += 12)  // dashed, so that it is not read as a path
+        cv::line(img, a + (b - a) * (u / d), a + (b - a) * (std::min(d, u + 7) / d), colour[sn.robot], 2, cv::LINE_AA);
+      pose(m, *mp);
+    }
+    pose(sn.robot, *lp);
+    cv::putText(img, Fixed(sn.t, 1) + " s", f.Px(lp->x, lp->y) + cv::Point(-off, off + 14), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                colour[sn.robot], 1, cv::LINE_AA);
+  }
+  // --- each task's goal (the goal plus the robot's place there, from the scenario) ---
+  for (const auto& [id, t] : tasks) {
+    if (!t.contains("goal") || !t["goal"].is_array() || t["goal"].size() != 2) continue;
+    const std::string robot = t.value("robot", "");
+    const cv::Scalar c = colour.count(robot) ? colour[robot] : cv::Scalar(0, 0, 0);
+    const cv::Point g = f.Px(t["goal"][0].get<double>(), t["goal"][1].get<double>());
+    cv::drawMarker(img, g, c, cv::MARKER_TILTED_CROSS, 16, 2, cv::LINE_AA);
+    cv::putText(img, "goal of " + robot, g + cv::Point(9, 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, c, 1, cv::LINE_AA);
+  }
+
+  // --- title and legend ---
+  const std::string world_name = scene ? scene->world_name : "";
+  cv::putText(img, "Trajectories, ground truth from " + std::filesystem::path(log_path).filename().string() +
+                       (world_name.empty() ? "" : ", world " + world_name),
+              {10, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
+  const int lx = map_w + 14;
+  int ly = top + 10;
+  cv::rectangle(img, {map_w + 4, top}, {w - 4, h - 8}, {200, 200, 200}, 1);
+  auto text = [&](const std::string& s, int x, const cv::Scalar& c = cv::Scalar(0, 0, 0), double size = 0.45) {
+    cv::putText(img, s, {x, ly + 5}, cv::FONT_HERSHEY_SIMPLEX, size, c, 1, cv::LINE_AA);
+  };
+  for (const auto& [r, v] : traj) {
+    ly += 22;
+    cv::circle(img, {lx + 8, ly}, 7, colour[r], cv::FILLED, cv::LINE_AA);
+    const auto cams = cameras_of(r);
+    std::string cam;
+    if (cams.size() == 1) {
+      cam = "camera " + Fixed(cams[0].fov * 180 / M_PI, 0) + " deg, " + Fixed(cams[0].range, 1) + " m";
+    } else if (cams.size() > 1) {
+      double lo = 1e9, hi = -1e9;
+      for (const auto& c : cams) {
+        lo = std::min(lo, c.yaw - c.fov / 2);
+        hi = std::max(hi, c.yaw + c.fov / 2);
+      }
+      cam = "rig of " + std::to_string(cams.size()) + " cameras, " + Fixed((hi - lo) * 180 / M_PI, 0) + " deg, " +
+            Fixed(cams[0].range, 1) + " m";
+    } else {
+      cam = scene ? "no fiducial camera" : "camera unknown";
+    }
+    size_t n = 0;
+    for (const auto& sn : snaps) n += sn.robot == r;
+    text(r + ": " + cam + (n ? ", " + std::to_string(n) + " coalition" + (n > 1 ? "s" : "") : ""), lx + 22, colour[r]);
+  }
+  ly += 34;
+  const cv::Scalar k(60, 60, 60);
+  const int sx = lx + 30;  // symbols centred here, text after
+  cv::circle(img, {sx - 12, ly}, 6, k, 2, cv::LINE_AA);
+  cv::circle(img, {sx + 8, ly}, 6, k, cv::FILLED, cv::LINE_AA);
+  text("start, end (robot id at both)", lx + 52);
+  ly += 26;
+  cv::arrowedLine(img, {sx - 22, ly}, {sx + 14, ly}, k, 2, cv::LINE_AA, 0, 0.3);
+  text("heading, robot body: at the start", lx + 52);
+  ly += 16;
+  text("and when the robot's coalition forms", lx + 52);
+  ly += 26;
+  {
+    std::vector<std::vector<cv::Point>> w1{{{sx - 22, ly + 8}, {sx + 14, ly - 6}, {sx + 14, ly + 22}}};
+    Blend(img, w1, k, 0.10);
+    cv::polylines(img, w1, true, k, 1, cv::LINE_AA);
+    text("camera view at the start", lx + 52);
+    ly += 32;
+    std::vector<std::vector<cv::Point>> w2{{{sx - 22, ly + 8}, {sx + 14, ly - 6}, {sx + 14, ly + 22}}};
+    Blend(img, w2, k, 0.22);
+    cv::polylines(img, w2, true, k, 1, cv::LINE_AA);
+    text("camera view when the robot's", lx + 52);
+    ly += 16;
+    text("coalition forms (time beside it)", lx + 52);
+  }
+  ly += 28;
+  for (int u = -22; u < 14; u += 12) cv::line(img, {sx + u, ly}, {sx + std::min(14, u + 7), ly}, k, 2, cv::LINE_AA);
+  text("coalition: robot to its members", lx + 52);
+  ly += 26;
+  cv::drawMarker(img, {sx - 4, ly}, k, cv::MARKER_TILTED_CROSS, 14, 2, cv::LINE_AA);
+  text("goal of a robot's task", lx + 52);
+  ly += 26;
+  cv::rectangle(img, {sx - 22, ly - 7}, {sx + 14, ly + 7}, grey, cv::FILLED);
+  cv::rectangle(img, {sx - 22, ly - 7}, {sx + 14, ly + 7}, dark, 1);
+  text(scene ? "walls and obstacles" : "walls not drawn (no world:", lx + 52);
+  if (!scene) {
+    ly += 16;
+    text("iq_replay --scenario FILE)", lx + 52);
+  }
+  ly += 30;
+  const int bar = static_cast<int>(std::lround(scale * every));
+  cv::line(img, {lx + 8, ly}, {lx + 8 + bar, ly}, {0, 0, 0}, 2);
+  cv::line(img, {lx + 8, ly - 5}, {lx + 8, ly + 5}, {0, 0, 0}, 2);
+  cv::line(img, {lx + 8 + bar, ly - 5}, {lx + 8 + bar, ly + 5}, {0, 0, 0}, 2);
+  text(std::to_string(every) + " m", lx + 16 + bar);
+  if (scene) {
+    ly += 26;
+    text("from " + std::filesystem::path(scene->source).filename().string(), lx + 8, {110, 110, 110}, 0.4);
+  }
+  if (!cv::imwrite(png, img)) throw std::runtime_error("cannot write " + png);
+  return {{"file", std::filesystem::path(png).filename().string()},
+          {"px_per_m", scale},
+          {"origin_px", {f.left - x0 * scale, f.top + y1 * scale}}};
+}
+
 }  // namespace
 
 nlohmann::json BuildReport(const std::string& log_path, const std::string& out_dir,
-                           const nlohmann::json* expected) {
+                           const nlohmann::json* expected, const std::string& scenario_path) {
+  // The scene first: a scenario or world that does not parse stops here, before anything is written.
+  std::optional<ReportScene> scene;
+  if (!scenario_path.empty()) scene = LoadReportScene(scenario_path);
+  if (!std::filesystem::exists(log_path)) throw std::runtime_error("no such LCM log " + log_path);
   lcm::LogFile log(log_path, "r");
   if (!log.good()) throw std::runtime_error("cannot read LCM log " + log_path);
   std::map<std::string, std::vector<Sample>> traj;
   std::map<std::string, std::string> kind_of;
-  std::map<std::string, std::pair<double, double>> statics;
+  std::map<std::string, Sample> statics;
   std::map<std::string, nlohmann::json> tasks;
   std::map<std::string, iq_lcm::heartbeat_t> last_hb;
   std::map<std::string, std::vector<std::pair<double, int>>> sent_series, recv_series;
   double t_first_hb = -1;
   double t_end = 0;
   int64_t undecodable = 0;
+  std::string world_in_log;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     if (ev->channel == "SIM_GROUND_TRUTH") {
       iq_lcm::ground_truth_t g;
@@ -55,13 +441,14 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
       const double t = static_cast<double>(g.utime) * 1e-6;
       t_end = std::max(t_end, t);
+      world_in_log = g.world;
       for (int i = 0; i < g.num_bodies; ++i) {
         kind_of[g.name[i]] = g.kind[i];
         if (g.kind[i] == "robot") {
           auto& v = traj[g.name[i]];
           if (v.empty() || t - v.back().t >= 0.2) v.push_back({t, g.x[i], g.y[i], g.yaw[i]});
         } else {
-          statics[g.name[i]] = {g.x[i], g.y[i]};
+          statics[g.name[i]] = {t, g.x[i], g.y[i], g.yaw[i]};
         }
       }
     } else if (ev->channel == "IQ_TASK_STATUS") {
@@ -120,6 +507,15 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   report["log"] = log_path;
   report["duration_s"] = t_end;
   report["undecodable_log_events"] = undecodable;
+  if (scene) {
+    report["scenario"] = std::filesystem::absolute(scene->source).lexically_normal().string();
+    report["world"] = std::filesystem::absolute(scene->world_path).lexically_normal().string();
+  }
+  if (!world_in_log.empty()) report["world_name"] = world_in_log;
+  if (scene && !world_in_log.empty() && scene->world_name != world_in_log) {
+    report["warnings"].push_back("the log's world is '" + world_in_log + "' but " + scene->source + " gives world '" +
+                                 scene->world_name + "': the walls drawn may not be the run's");
+  }
   if (expected) {
     for (const auto& e : *expected) {
       auto& t = tasks[e["task_id"].get<std::string>()];
@@ -161,98 +557,24 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   std::filesystem::create_directories(out_dir);
   std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
 
-  // --- trajectories.png: top-down, 1 px = 1 cm / scale ----------------------------------------
-  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-  auto grow = [&](double x, double y) {
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  };
-  for (const auto& [r, v] : traj)
-    for (const auto& s : v) grow(s.x, s.y);
-  for (const auto& [n, p] : statics)
-    if (kind_of[n] != "wall") grow(p.first, p.second);
-  for (const auto& [id, t] : tasks)
-    if (t.contains("goal") && t["goal"].is_array() && t["goal"].size() == 2)
-      grow(t["goal"][0].get<double>(), t["goal"][1].get<double>());
-  if (x0 > x1) {
-    x0 = -1;
-    x1 = 1;
-    y0 = -1;
-    y1 = 1;
-  }
-  x0 -= 1;
-  x1 += 1;
-  y0 -= 1;
-  y1 += 1;
-  const double scale = std::min(1400.0 / (x1 - x0), 1000.0 / (y1 - y0));
-  const int w = static_cast<int>((x1 - x0) * scale), h = static_cast<int>((y1 - y0) * scale) + 40;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto px = [&](double x, double y) {
-    return cv::Point(static_cast<int>((x - x0) * scale), static_cast<int>((y1 - y) * scale) + 40);
-  };
-  for (double gx = std::ceil(x0); gx <= x1; gx += 1) cv::line(img, px(gx, y0), px(gx, y1), {235, 235, 235}, 1);
-  for (double gy = std::ceil(y0); gy <= y1; gy += 1) cv::line(img, px(x0, gy), px(x1, gy), {235, 235, 235}, 1);
-  for (const auto& [n, p] : statics) {
-    if (kind_of[n] == "wall") continue;
-    const bool goal = kind_of[n] == "goal";
-    cv::rectangle(img, px(p.first - 0.16, p.second + 0.16), px(p.first + 0.16, p.second - 0.16),
-                  goal ? cv::Scalar(0, 140, 255) : cv::Scalar(90, 90, 90), cv::FILLED);
-    cv::putText(img, n, px(p.first + 0.2, p.second + 0.2), cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1);
-  }
-  size_t ci = 0;
-  std::map<std::string, cv::Scalar> colour;
-  for (const auto& [r, v] : traj) {
-    colour[r] = Colour(ci++);
-    std::vector<cv::Point> pts;
-    for (const auto& s : v) pts.push_back(px(s.x, s.y));
-    cv::polylines(img, pts, false, colour[r], 2, cv::LINE_AA);
-    cv::circle(img, pts.front(), 6, colour[r], 2, cv::LINE_AA);
-    cv::circle(img, pts.back(), 6, colour[r], cv::FILLED, cv::LINE_AA);
-    cv::putText(img, r, pts.front() + cv::Point(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.5, colour[r], 2);
-  }
-  // Each task's goal (goal + the robot's place there, from the scenario): a cross in the colour
-  // of the robot that has the task.
+  // --- trajectories.png ---------------------------------------------------------------------
+  std::vector<Snapshot> snaps;
   for (const auto& [id, t] : tasks) {
-    if (!t.contains("goal") || !t["goal"].is_array() || t["goal"].size() != 2) continue;
-    const std::string robot = t.value("robot", "");
-    const cv::Scalar c = colour.count(robot) ? colour[robot] : cv::Scalar(0, 0, 0);
-    const cv::Point g = px(t["goal"][0].get<double>(), t["goal"][1].get<double>());
-    cv::drawMarker(img, g, c, cv::MARKER_TILTED_CROSS, 16, 2, cv::LINE_AA);
-    cv::putText(img, "goal of " + robot, g + cv::Point(9, 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, c, 1);
-  }
-  // Coalitions: members joined to the robot running the MS at the moment it was formed.
-  auto at = [&](const std::string& r, double t) -> std::optional<Sample> {
-    const auto it = traj.find(r);
-    if (it == traj.end() || it->second.empty()) return std::nullopt;
-    const auto& v = it->second;
-    auto best = v.front();
-    for (const auto& s : v)
-      if (std::abs(s.t - t) < std::abs(best.t - t)) best = s;
-    return best;
-  };
-  for (const auto& [id, t] : tasks) {
-    const std::string leader = t.value("robot", "");
     for (const auto& c : t["coalitions"]) {
-      const double tf = c.value("formed_at_s", 0.0);
-      const auto lp = at(leader, tf);
-      if (!lp) continue;
-      for (const auto& m : c["members"]) {
-        const std::string mem = m.get<std::string>();
-        if (mem == leader) continue;
-        if (const auto mp = at(mem, tf)) {
-          cv::line(img, px(lp->x, lp->y), px(mp->x, mp->y), colour[leader], 1, cv::LINE_AA);
-          const cv::Point mid = (px(lp->x, lp->y) + px(mp->x, mp->y)) / 2;
-          cv::ellipse(img, mid, cv::Size(static_cast<int>(cv::norm(px(lp->x, lp->y) - px(mp->x, mp->y)) / 2 + 14), 18),
-                      -std::atan2(mp->y - lp->y, mp->x - lp->x) * 180 / M_PI, 0, 360, colour[leader], 1, cv::LINE_AA);
-        }
-      }
+      Snapshot sn;
+      sn.task = id;
+      sn.robot = t.value("robot", "");
+      sn.t = c.value("formed_at_s", 0.0);
+      if (c.contains("members") && c["members"].is_array())
+        for (const auto& m : c["members"])
+          if (m.is_string()) sn.members.push_back(m.get<std::string>());
+      snaps.push_back(sn);
     }
   }
-  cv::putText(img, "trajectories (ground truth from the log); ellipses: coalitions when formed; filled dot: end; x: a task's goal",
-              {10, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
-  cv::imwrite(out_dir + "/trajectories.png", img);
+  std::sort(snaps.begin(), snaps.end(), [](const Snapshot& a, const Snapshot& b) { return a.t < b.t; });
+  std::map<std::string, cv::Scalar> colour;
+  report["trajectories_png"] = DrawTrajectories(traj, kind_of, statics, tasks, snaps, scene ? &*scene : nullptr,
+                                                log_path, out_dir + "/trajectories.png", &colour);
 
   // --- timeline.png: messages sent and received per second per robot (Fig. 7.3, lower) --------
   const int tw = 1200, th = 640;

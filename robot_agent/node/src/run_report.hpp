@@ -11,8 +11,15 @@ namespace iq::node {
 
 /// Reads `log_path` and writes DIR/report.json, DIR/trajectories.png and DIR/timeline.png.
 /// `expected` (may be null) lists the scenario's tasks so that tasks that never reported count as
-/// failed. Returns the report. Throws std::runtime_error if the log cannot be read.
+/// failed. `scenario_path` (may be empty: the log does not carry the world's geometry) is the
+/// scenario YAML of the run, or its world YAML: trajectories.png then draws the walls and
+/// obstacles, each robot's body and its fiducial camera's view from the robot config (a world
+/// alone: from the world's camera). report["trajectories_png"] gives the picture's frame:
+/// pixel (u, v) of map point (x, y) is (origin_px[0] + x * px_per_m, origin_px[1] - y * px_per_m).
+/// Returns the report. Throws std::runtime_error if the log cannot be read, and SceneError
+/// (a std::runtime_error naming the file) if the scenario or its world or robot configs do not
+/// parse; then nothing is written.
 nlohmann::json BuildReport(const std::string& log_path, const std::string& out_dir,
-                           const nlohmann::json* expected = nullptr);
+                           const nlohmann::json* expected = nullptr, const std::string& scenario_path = "");
 
 }  // namespace iq::node
