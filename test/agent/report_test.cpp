@@ -155,6 +155,7 @@ TEST_F(ReportPicture, WallGreyAndCameraViewInFrontOfTheRobotOnly) {
   LoadPicture(report);
   ASSERT_GT(scale_, 50);  // the scene is about 7.5 m wide: well over 50 px a metre
   EXPECT_EQ(report["tasks"][0]["coalitions"].size(), 1u);
+  EXPECT_EQ(report["tasks"][0]["goal"], nlohmann::json({2.5, 1.0}));  // the scenario's task
   EXPECT_NE(report["scenario"].get<std::string>().find("scenario.yaml"), std::string::npos);
   // The wall, also where r1's view (x = 0.5, facing +y) passes under it.
   for (const double x : {-2.5, 0.5, 2.5}) EXPECT_TRUE(Grey(At(x, 2.0))) << x << ": " << Show(At(x, 2.0));

@@ -132,6 +132,26 @@ ReportScene LoadReportScene(const std::string& path) {
       sr.cameras.push_back(sc);
     }
     sr.camera_source = config;
+    if (const YAML::Node t = r["task"]) {
+      try {
+        SceneTask st;
+        st.task_id = t["id"].as<std::string>();
+        st.robot = id;
+        st.ms_class = t["ms_class"] ? t["ms_class"].as<std::string>() : std::string();
+        if (const YAML::Node g = t["goal"]) {
+          st.goal_x = g[0].as<double>();
+          st.goal_y = g[1].as<double>();
+          st.has_goal = true;
+          if (const YAML::Node o = t["goal_offset"]) {
+            st.goal_x += o[0].as<double>();
+            st.goal_y += o[1].as<double>();
+          }
+        }
+        scene.tasks.push_back(st);
+      } catch (const YAML::Exception&) {
+        throw SceneError(Where(t, path) + ": a task needs an id, and goal and goal_offset are [x, y]");
+      }
+    }
   }
   return scene;
 }

@@ -47,12 +47,20 @@ struct SceneRobot {
   std::string camera_source;                    ///< file the cameras come from
 };
 
+/// A task a scenario gives a robot (not an auction's tasks).
+struct SceneTask {
+  std::string task_id, robot, ms_class;
+  bool has_goal{false};
+  double goal_x{0}, goal_y{0};  ///< where the robot is to stop: goal + goal_offset, map frame
+};
+
 struct ReportScene {
   std::string source;      ///< the file given (scenario or world)
   std::string world_path;
   std::string world_name;
   std::vector<SceneBody> bodies;
   std::map<std::string, SceneRobot> robots;
+  std::vector<SceneTask> tasks;  ///< a scenario's robots' tasks (empty for a world file)
 };
 
 /// Reads a scenario (has a `world:` key) or a world file. Throws SceneError naming the file.

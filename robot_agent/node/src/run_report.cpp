@@ -214,11 +214,22 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
     cv::polylines(m, polys, true, colour[r], 1, cv::LINE_AA);
   };
 
-  // --- camera views: faint at the start, stronger when the robot's coalition forms ---
-  for (const auto& [r, v] : traj)
-    if (!v.empty()) view(r, v.front(), 0.10);
+  // --- camera views: faint at the start, stronger when the robot's coalition forms; a view
+  // at (nearly) the same pose as one drawn already is left out ---
+  std::map<std::string, std::vector<Sample>> viewed;
+  auto fresh = [&](const std::string& r, const Sample& s) {
+    for (const auto& q : viewed[r])
+      if (std::hypot(q.x - s.x, q.y - s.y) < 0.15 &&
+          std::abs(std::remainder(q.yaw - s.yaw, 2 * M_PI)) < 10 * M_PI / 180)
+        return false;
+    viewed[r].push_back(s);
+    return true;
+  };
   for (const auto& sn : snaps)
-    if (const auto p = pose_at(sn.robot, sn.t)) view(sn.robot, *p, 0.22);
+    if (const auto p = pose_at(sn.robot, sn.t))
+      if (fresh(sn.robot, *p)) view(sn.robot, *p, 0.22);
+  for (const auto& [r, v] : traj)
+    if (!v.empty() && fresh(r, v.front())) view(r, v.front(), 0.10);
 
   // --- the world: walls and obstacles grey, markers, boxes, obstacles a fault adds ---
   const cv::Scalar grey(150, 150, 150), dark(80, 80, 80);
@@ -515,6 +526,16 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   if (scene && !world_in_log.empty() && scene->world_name != world_in_log) {
     report["warnings"].push_back("the log's world is '" + world_in_log + "' but " + scene->source + " gives world '" +
                                  scene->world_name + "': the walls drawn may not be the run's");
+  }
+  // The tasks the run was to do: the caller's, else the scenario's (iq_replay --scenario).
+  nlohmann::json from_scene = nlohmann::json::array();
+  if (!expected && scene) {
+    for (const auto& st : scene->tasks) {
+      nlohmann::json e{{"task_id", st.task_id}, {"robot", st.robot}, {"ms_class", st.ms_class}};
+      if (st.has_goal) e["goal"] = {st.goal_x, st.goal_y};
+      from_scene.push_back(e);
+    }
+    if (!from_scene.empty()) expected = &from_scene;
   }
   if (expected) {
     for (const auto& e : *expected) {
