@@ -177,6 +177,7 @@ TEST_F(ReportPicture, RigOfThreeCamerasCoversTheSideNotTheBack) {
   LoadPicture(report);
   EXPECT_TRUE(Reddish(At(-1.8, 0.3))) << Show(At(-1.8, 0.3));   // 90 degrees left: in the rig's view
   EXPECT_TRUE(Reddish(At(-0.6, -0.6))) << Show(At(-0.6, -0.6));
+  EXPECT_TRUE(Reddish(At(-0.5, -0.25))) << Show(At(-0.5, -0.25));  // 30 degrees: where two cameras overlap
   EXPECT_TRUE(White(At(-3.3, -0.7))) << Show(At(-3.3, -0.7));   // behind: outside 190 degrees
 }
 

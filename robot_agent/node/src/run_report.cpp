@@ -56,7 +56,8 @@ cv::Scalar Bgr(const std::array<double, 3>& rgb) {
   return {c(rgb[2]), c(rgb[1]), c(rgb[0])};
 }
 
-/// Fills `polys` over `img` with colour `c` at opacity `alpha` (only inside their bounding box).
+/// Fills the union of `polys` over `img` with colour `c` at opacity `alpha` (only inside their
+/// bounding box), and draws the union's outline in `c`.
 void Blend(cv::Mat& img, const std::vector<std::vector<cv::Point>>& polys, const cv::Scalar& c, double alpha) {
   std::vector<cv::Point> all;
   for (const auto& p : polys) all.insert(all.end(), p.begin(), p.end());
@@ -67,10 +68,16 @@ void Blend(cv::Mat& img, const std::vector<std::vector<cv::Point>>& polys, const
   std::vector<std::vector<cv::Point>> shifted = polys;
   for (auto& p : shifted)
     for (auto& q : p) q -= box.tl();
-  cv::fillPoly(mask, shifted, 255);
+  for (const auto& p : shifted) cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{p}, 255);  // one by one: a
+                                                                        // single call would leave overlaps unfilled
   cv::Mat roi = img(box), mixed;
   cv::addWeighted(roi, 1 - alpha, cv::Mat(box.size(), img.type(), c), alpha, 0, mixed);
   mixed.copyTo(roi, mask);
+  std::vector<std::vector<cv::Point>> outline;
+  cv::findContours(mask, outline, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  for (auto& p : outline)
+    for (auto& q : p) q += box.tl();
+  cv::polylines(img, outline, true, c, 1, cv::LINE_AA);
 }
 
 /// The polygon of one camera's view: apex at the camera, arc at its range (a full circle for 360 degrees).
@@ -172,7 +179,8 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   const double scale = std::min(1400.0 / (x1 - x0), 1000.0 / (y1 - y0));
   const int top = 44, legend_w = 360;
   const int map_w = static_cast<int>((x1 - x0) * scale), map_h = static_cast<int>((y1 - y0) * scale);
-  const int w = map_w + legend_w, h = std::max(map_h + top + 24, 560);
+  const int legend_h = 40 * static_cast<int>(traj.size()) + 380;  // robots (up to two lines each), symbols
+  const int w = map_w + legend_w, h = std::max(map_h + top + 24, top + legend_h);
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
   const Frame f{x0, y1, scale, 0, top};
   const cv::Rect map_rect(0, top, map_w, map_h);
@@ -210,8 +218,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
     cv::Mat m = img(map_rect);  // keep the legend clear
     for (auto& p : polys)
       for (auto& q : p) q.y -= top;
-    Blend(m, polys, colour[r], alpha);
-    cv::polylines(m, polys, true, colour[r], 1, cv::LINE_AA);
+    Blend(m, polys, colour[r], alpha);  // a rig: one view, the union of its cameras
   };
 
   // --- camera views: faint at the start, stronger when the robot's coalition forms; a view
@@ -291,9 +298,13 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
     cv::polylines(img, pts, false, colour[r], 2, cv::LINE_AA);
     cv::circle(img, pts.front(), 6, colour[r], 2, cv::LINE_AA);
     cv::circle(img, pts.back(), 6, colour[r], cv::FILLED, cv::LINE_AA);
-    cv::putText(img, r, pts.front() + cv::Point(-off - 22, -off), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour[r], 2, cv::LINE_AA);
+    int base = 0;
+    const cv::Size ts = cv::getTextSize(r, cv::FONT_HERSHEY_SIMPLEX, 0.6, 2, &base);
+    // At the start left of the robot, at the end right of it (robots mostly drive away from the start).
+    cv::putText(img, r, pts.front() + cv::Point(-off - 4 - ts.width, ts.height / 2), cv::FONT_HERSHEY_SIMPLEX, 0.6,
+                colour[r], 2, cv::LINE_AA);
     if (cv::norm(pts.back() - pts.front()) > 20)
-      cv::putText(img, r, pts.back() + cv::Point(off, off + 14), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour[r], 2, cv::LINE_AA);
+      cv::putText(img, r, pts.back() + cv::Point(10, ts.height / 2), cv::FONT_HERSHEY_SIMPLEX, 0.6, colour[r], 2, cv::LINE_AA);
   }
   // --- a robot's pose: body outline and heading arrow ---
   auto pose = [&](const std::string& r, const Sample& s) {
@@ -366,7 +377,15 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
     }
     size_t n = 0;
     for (const auto& sn : snaps) n += sn.robot == r;
-    text(r + ": " + cam + (n ? ", " + std::to_string(n) + " coalition" + (n > 1 ? "s" : "") : ""), lx + 22, colour[r]);
+    const std::string line = r + ": " + cam, more = n ? std::to_string(n) + " coalition" + (n > 1 ? "s" : "") : "";
+    int base = 0;
+    if (more.empty() || cv::getTextSize(line + ", " + more, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base).width < legend_w - 40) {
+      text(line + (more.empty() ? "" : ", " + more), lx + 22, colour[r]);
+    } else {  // two lines
+      text(line + ",", lx + 22, colour[r]);
+      ly += 16;
+      text(more, lx + 34, colour[r]);
+    }
   }
   ly += 34;
   const cv::Scalar k(60, 60, 60);
@@ -383,12 +402,10 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   {
     std::vector<std::vector<cv::Point>> w1{{{sx - 22, ly + 8}, {sx + 14, ly - 6}, {sx + 14, ly + 22}}};
     Blend(img, w1, k, 0.10);
-    cv::polylines(img, w1, true, k, 1, cv::LINE_AA);
     text("camera view at the start", lx + 52);
     ly += 32;
     std::vector<std::vector<cv::Point>> w2{{{sx - 22, ly + 8}, {sx + 14, ly - 6}, {sx + 14, ly + 22}}};
     Blend(img, w2, k, 0.22);
-    cv::polylines(img, w2, true, k, 1, cv::LINE_AA);
     text("camera view when the robot's", lx + 52);
     ly += 16;
     text("coalition forms (time beside it)", lx + 52);
