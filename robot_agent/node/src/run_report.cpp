@@ -80,6 +80,19 @@ void Blend(cv::Mat& img, const std::vector<std::vector<cv::Point>>& polys, const
   cv::polylines(img, outline, true, c, 1, cv::LINE_AA);
 }
 
+/// Diagonal hatching inside `poly` only.
+void Hatch(cv::Mat& img, const std::vector<cv::Point>& poly, const cv::Scalar& c) {
+  const cv::Rect box = cv::boundingRect(poly) & cv::Rect(0, 0, img.cols, img.rows);
+  if (box.empty()) return;
+  cv::Mat roi = img(box), lines = roi.clone(), mask = cv::Mat::zeros(box.size(), CV_8U);
+  std::vector<cv::Point> shifted = poly;
+  for (auto& q : shifted) q -= box.tl();
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{shifted}, 255);
+  for (int d = -box.height; d < box.width; d += 8)
+    cv::line(lines, {d, box.height}, {d + box.height, 0}, c, 1, cv::LINE_AA);
+  lines.copyTo(roi, mask);
+}
+
 /// The polygon of one camera's view: apex at the camera, arc at its range (a full circle for 360 degrees).
 std::vector<cv::Point> Wedge(const Frame& f, const Sample& s, const SceneCamera& cam) {
   const double cx = s.x + std::cos(s.yaw) * cam.mount_x - std::sin(s.yaw) * cam.mount_y;
@@ -118,7 +131,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
                                 const std::map<std::string, Sample>& statics,
                                 const std::map<std::string, nlohmann::json>& tasks,
                                 const std::vector<Snapshot>& snaps, const ReportScene* scene,
-                                const std::string& log_path, const std::string& png,
+                                const std::string& log_path, const std::string& png, const std::string& warning,
                                 std::map<std::string, cv::Scalar>* colour_out) {
   auto kind = [&](const std::string& n) {
     const auto it = kind_of.find(n);
@@ -177,7 +190,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   y0 -= margin;
   y1 += margin;
   const double scale = std::min(1400.0 / (x1 - x0), 1000.0 / (y1 - y0));
-  const int top = 44, legend_w = 360;
+  const int top = 52, legend_w = 360;
   const int map_w = static_cast<int>((x1 - x0) * scale), map_h = static_cast<int>((y1 - y0) * scale);
   const int legend_h = 40 * static_cast<int>(traj.size()) + 380;  // robots (up to two lines each), symbols
   const int w = map_w + legend_w, h = std::max(map_h + top + 24, top + legend_h);
@@ -261,10 +274,9 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
       }
       const auto poly = body_poly(b, b.x, b.y, b.yaw);
       if (b.kind == "appears") {  // not there from the start: hatched outline
+        Hatch(img, poly, grey);
         cv::polylines(img, std::vector<std::vector<cv::Point>>{poly}, true, dark, 2, cv::LINE_AA);
         const cv::Rect r = cv::boundingRect(poly);
-        for (int d = -r.height; d < r.width; d += 8)
-          cv::line(img, {r.x + d, r.y + r.height}, {r.x + d + r.height, r.y}, grey, 1, cv::LINE_AA);
         cv::putText(img, b.name + " (from " + Fixed(b.appears_at_s, 0) + " s)", r.tl() + cv::Point(0, -4),
                     cv::FONT_HERSHEY_SIMPLEX, 0.4, dark, 1);
         continue;
@@ -351,6 +363,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   cv::putText(img, "Trajectories, ground truth from " + std::filesystem::path(log_path).filename().string() +
                        (world_name.empty() ? "" : ", world " + world_name),
               {10, 28}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
+  if (!warning.empty()) cv::putText(img, warning, {10, top - 6}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 220}, 1, cv::LINE_AA);
   const int lx = map_w + 14;
   int ly = top + 10;
   cv::rectangle(img, {map_w + 4, top}, {w - 4, h - 8}, {200, 200, 200}, 1);
@@ -423,6 +436,27 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   if (!scene) {
     ly += 16;
     text("iq_replay --scenario FILE)", lx + 52);
+  }
+  auto has = [&](const char* what) {
+    return scene && std::any_of(scene->bodies.begin(), scene->bodies.end(), [&](const SceneBody& b) { return b.kind == what; });
+  };
+  if (has("goal") || has("target")) {
+    ly += 24;
+    cv::rectangle(img, {sx - 12, ly - 7}, {sx + 2, ly + 7}, {120, 200, 120}, cv::FILLED);
+    cv::rectangle(img, {sx + 6, ly - 7}, {sx + 20, ly + 7}, {60, 60, 60}, cv::FILLED);
+    text("goal, target markers", lx + 52);
+  }
+  if (has("box")) {
+    ly += 24;
+    cv::rectangle(img, {sx - 22, ly - 7}, {sx - 6, ly + 7}, {150, 90, 150}, 1);
+    cv::rectangle(img, {sx - 2, ly - 7}, {sx + 14, ly + 7}, {190, 140, 190}, cv::FILLED);
+    text("movable box: start, end", lx + 52);
+  }
+  if (has("appears")) {
+    ly += 24;
+    Hatch(img, {{sx - 22, ly - 7}, {sx + 14, ly - 7}, {sx + 14, ly + 7}, {sx - 22, ly + 7}}, grey);
+    cv::rectangle(img, {sx - 22, ly - 7}, {sx + 14, ly + 7}, dark, 2);
+    text("obstacle a fault adds", lx + 52);
   }
   ly += 30;
   const int bar = static_cast<int>(std::lround(scale * every));
@@ -612,7 +646,11 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   std::sort(snaps.begin(), snaps.end(), [](const Snapshot& a, const Snapshot& b) { return a.t < b.t; });
   std::map<std::string, cv::Scalar> colour;
   report["trajectories_png"] = DrawTrajectories(traj, kind_of, statics, tasks, snaps, scene ? &*scene : nullptr,
-                                                log_path, out_dir + "/trajectories.png", &colour);
+                                                log_path, out_dir + "/trajectories.png",
+                                                scene && !world_in_log.empty() && scene->world_name != world_in_log
+                                                    ? "not the run's world: the log's is '" + world_in_log + "'"
+                                                    : "",
+                                                &colour);
 
   // --- timeline.png: messages sent and received per second per robot (Fig. 7.3, lower) --------
   const int tw = 1200, th = 640;
