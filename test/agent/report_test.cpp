@@ -157,6 +157,8 @@ TEST_F(ReportPicture, WallGreyAndCameraViewInFrontOfTheRobotOnly) {
   EXPECT_EQ(report["tasks"][0]["coalitions"].size(), 1u);
   EXPECT_EQ(report["tasks"][0]["goal"], nlohmann::json({2.5, 1.0}));  // the scenario's task
   EXPECT_NE(report["scenario"].get<std::string>().find("scenario.yaml"), std::string::npos);
+  std::ifstream written(dir_ / "out" / "report.json");  // what iq_replay finds beside the log
+  EXPECT_EQ(nlohmann::json::parse(written), report);
   // The wall, also where r1's view (x = 0.5, facing +y) passes under it.
   for (const double x : {-2.5, 0.5, 2.5}) EXPECT_TRUE(Grey(At(x, 2.0))) << x << ": " << Show(At(x, 2.0));
   EXPECT_TRUE(White(At(-2.5, 2.4))) << Show(At(-2.5, 2.4));  // just beyond the wall

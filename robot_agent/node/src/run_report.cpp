@@ -68,8 +68,8 @@ void Blend(cv::Mat& img, const std::vector<std::vector<cv::Point>>& polys, const
   std::vector<std::vector<cv::Point>> shifted = polys;
   for (auto& p : shifted)
     for (auto& q : p) q -= box.tl();
-  for (const auto& p : shifted) cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{p}, 255);  // one by one: a
-                                                                        // single call would leave overlaps unfilled
+  // One polygon at a time: one fillPoly call with all of them would leave their overlaps empty.
+  for (const auto& p : shifted) cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{p}, 255);
   cv::Mat roi = img(box), mixed;
   cv::addWeighted(roi, 1 - alpha, cv::Mat(box.size(), img.type(), c), alpha, 0, mixed);
   mixed.copyTo(roi, mask);
@@ -627,7 +627,6 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     report["robots"][robot] = r;
   }
   std::filesystem::create_directories(out_dir);
-  std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
 
   // --- trajectories.png ---------------------------------------------------------------------
   std::vector<Snapshot> snaps;
@@ -707,6 +706,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   panel(40, sr, "messages sent per second (grey lines: coalitions formed)");
   panel(360, rr, "messages received per second");
   cv::imwrite(out_dir + "/timeline.png", tl);
+  std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
   return report;
 }
 
