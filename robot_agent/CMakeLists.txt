@@ -12,6 +12,7 @@ add_library(iq_core STATIC
   src/core/se2.cpp
   src/core/info_value.cpp
   src/core/conversions.cpp
+  src/core/solution_tree.cpp
 )
 target_include_directories(iq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp PRIVATE iq_warnings)

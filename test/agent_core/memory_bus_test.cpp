@@ -5,6 +5,7 @@
 
 #include "iq/agent/memory_bus.hpp"
 #include "iq/agent/wire_codec.hpp"
+#include "iq_lcm/coalition_setup_t.hpp"
 #include "iq_lcm/info_instance_t.hpp"
 
 namespace iq::agent {
@@ -239,6 +240,74 @@ TEST(MemoryBus, MalformedMessagesAreDroppedAndCountedByTheCodec) {
   EXPECT_EQ(m1.dropped_by_reason().at("arity"), 1);
   ASSERT_EQ(sink.info.size(), 1u);
   EXPECT_EQ(sink.info[0].first.info.ToString(), "F_G(r9)");
+}
+
+}  // namespace
+}  // namespace iq::agent
+
+namespace iq::agent {
+namespace {
+
+SolutionTree FollowerTree() {
+  // MS goto <- [RPS: F_G(r2) <- [CS: F_G(r1)@r1, CS: F_R(r2, r1)@r1]]
+  SolutionTree t;
+  SolutionNode ms{SchemaKind::kMs, "goto-global", {}, "", {1}};
+  SolutionNode rps{SchemaKind::kRps, "F_G(X) + F_R(Y, X) => F_G(Y)", ParseInstance("F_G(r2)"), "", {2, 3}};
+  SolutionNode g{SchemaKind::kCs, "", ParseInstance("F_G(r1)"), "r1", {}};
+  SolutionNode r{SchemaKind::kCs, "", ParseInstance("F_R(r2, r1)"), "r1", {}};
+  t.nodes = {ms, rps, g, r};
+  return t;
+}
+
+// A set-up request carries the coalition solution as typed trees (no text to parse), and a
+// message whose tree is not a tree is dropped and counted, never handed on.
+TEST(WireCodec, SetupCarriesTheSolutionTreeAndMalformedTreesAreDropped) {
+  SetupMessage s;
+  s.sender = "r2";
+  s.receiver = "r1";
+  s.setup_id = 3;
+  s.items = {ParseInstance("F_G(r1)"), ParseInstance("F_R(r2, r1)")};
+  s.solution = {FollowerTree(), FollowerTree()};
+  const WireMessage w = WireCodec::Encode(s);
+  Recorder rec;
+  WireCodec codec("r1", NavTypes());
+  codec.SetSink(&rec);
+  ASSERT_TRUE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  ASSERT_EQ(rec.setups.size(), 1u);
+  const auto& got = rec.setups[0];
+  ASSERT_EQ(got.solution.size(), 2u);
+  for (const auto& t : got.solution) {
+    ASSERT_EQ(t.nodes.size(), 4u);
+    EXPECT_EQ(t.nodes[0].kind, SchemaKind::kMs);
+    EXPECT_EQ(t.nodes[1].kind, SchemaKind::kRps);
+    EXPECT_EQ(t.nodes[1].children, (std::vector<int>{2, 3}));
+    EXPECT_EQ(t.nodes[3].info, ParseInstance("F_R(r2, r1)"));
+    EXPECT_EQ(t.nodes[3].provider, "r1");
+    EXPECT_EQ(t.LeafLabels(), (std::vector<std::string>{"CS: F_G(r1)", "CS: F_R(r2, r1)"}));
+  }
+  EXPECT_EQ(got.items[1], ParseInstance("F_R(r2, r1)"));
+
+  // A child that points back at its parent (a cycle), one used twice, and an instance with the
+  // wrong arity: each dropped with its reason.
+  const auto corrupt = [&](auto edit) {
+    iq_lcm::coalition_setup_t m;
+    m.decode(w.bytes.data(), 0, static_cast<int>(w.bytes.size()));
+    edit(m);
+    std::vector<uint8_t> b(static_cast<size_t>(m.getEncodedSize()));
+    m.encode(b.data(), 0, static_cast<int>(b.size()));
+    return codec.Dispatch(w.channel, b.data(), b.size(), 1.0);
+  };
+  EXPECT_FALSE(corrupt([](iq_lcm::coalition_setup_t& m) { m.solution[1].children[0] = 0; }));
+  EXPECT_FALSE(corrupt([](iq_lcm::coalition_setup_t& m) { m.solution[1].children[1] = 2; }));
+  EXPECT_FALSE(corrupt([](iq_lcm::coalition_setup_t& m) {
+    m.solution[2].info.referents.pop_back();
+    m.solution[2].info.num_referents = 0;
+  }));
+  EXPECT_FALSE(corrupt([](iq_lcm::coalition_setup_t& m) { m.solution[0].kind = 4; }));  // no root first
+  EXPECT_EQ(rec.setups.size(), 1u);
+  EXPECT_EQ(codec.dropped(), 4);
+  EXPECT_EQ(codec.dropped_by_reason().at("solution shape"), 3);
+  EXPECT_EQ(codec.dropped_by_reason().at("solution arity"), 1);
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ class GotoController : public MsController {
       out.done = true;
       return out;
     }
-    out.command = GotoRelative(at, *in.laser_points, task_.tolerance, params_);
+    out.command = GotoRelative(at, *in.laser_points, kArriveFraction * task_.tolerance, params_);
     return out;
   }
 

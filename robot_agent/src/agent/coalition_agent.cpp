@@ -425,9 +425,14 @@ struct CoalitionAgent::Impl {
     setup_out.clear();
     std::map<std::string, std::vector<InformationInstance>> items;
     for (const auto& p : problems) AddProviders(p, "", items);
+    // What the coalition rests on, as typed trees in network naming, for every member.
+    std::vector<SolutionTree> solution;
+    for (const auto& p : problems)
+      if (p.best) solution.push_back(RenameEntities(TreeOf(p, p.best_pos, *p.best), kLocal, config.robot_id));
     for (const auto& [member, list] : items) {
       SetupMessage m = MakeSetup(SetupMessage::Kind::kRequest, member, pending_setup, task_id, ms_name, now_s);
       m.items = list;
+      m.solution = solution;
       Send(m);
       setup_out.push_back(m);
       awaiting.insert(member);
@@ -1033,32 +1038,6 @@ const AgentConfig& CoalitionAgent::config() const { return impl_->config; }
 }  // namespace iq::agent
 
 namespace iq::agent {
-
-std::vector<std::string> SolutionTree::LeafLabels() const {
-  std::vector<std::string> out;
-  for (const auto& n : nodes) {
-    if (!n.children.empty() || n.kind == SchemaKind::kMs || n.kind == SchemaKind::kCsRoot) continue;
-    std::string label = SchemaKindName(n.kind);
-    if (n.kind == SchemaKind::kEsEps) label += "(" + n.schema + ")";
-    out.push_back(label + ": " + n.info.ToString());
-  }
-  return out;
-}
-
-std::string SolutionTree::ToString() const {
-  std::function<std::string(int)> text = [&](int i) {
-    const SolutionNode& n = nodes[i];
-    std::string s = n.kind == SchemaKind::kMs || n.kind == SchemaKind::kCsRoot
-                        ? std::string(SchemaKindName(n.kind)) + " " + n.schema
-                        : std::string(SchemaKindName(n.kind)) + ": " + n.info.ToString();
-    if (!n.provider.empty()) s += "@" + n.provider;
-    if (n.children.empty()) return s;
-    s += " <- [";
-    for (size_t k = 0; k < n.children.size(); ++k) s += (k ? ", " : "") + text(n.children[k]);
-    return s + "]";
-  };
-  return nodes.empty() ? std::string() : text(0);
-}
 
 std::vector<std::string> Coalition::LeafLabels() const {
   std::vector<std::string> out;

@@ -52,6 +52,72 @@ std::string FromWire(const TypeRegistry& types, const std::string& label, int16_
   return "";
 }
 
+iq_lcm::info_key_t KeyToWire(const InformationInstance& x) {
+  iq_lcm::info_key_t k;
+  k.type_label = x.type;
+  k.referents = ToWire(x);
+  k.num_referents = static_cast<int16_t>(k.referents.size());
+  return k;
+}
+
+/// The set-up's solution trees, concatenated root first (children after their parents).
+std::vector<iq_lcm::solution_node_t> SolutionToWire(const std::vector<SolutionTree>& trees) {
+  std::vector<iq_lcm::solution_node_t> out;
+  for (const auto& t : trees) {
+    const int16_t base = static_cast<int16_t>(out.size());
+    for (const auto& n : t.nodes) {
+      iq_lcm::solution_node_t w;
+      w.kind = static_cast<int8_t>(n.kind);
+      w.schema = n.schema;
+      w.has_info = !n.info.type.empty();
+      w.info = KeyToWire(n.info);
+      w.provider = n.provider;
+      for (int c : n.children) w.children.push_back(static_cast<int16_t>(base + c));
+      w.num_children = static_cast<int16_t>(w.children.size());
+      out.push_back(std::move(w));
+    }
+  }
+  return out;
+}
+
+/// The trees of a set-up message, validated: node kinds, instances against the type table, and
+/// a shape that is a forest (every child after its parent, within its tree, and used once). ""
+/// when good, else the drop reason.
+std::string SolutionFromWire(const TypeRegistry& types, const std::vector<iq_lcm::solution_node_t>& w,
+                             std::vector<SolutionTree>& out) {
+  const auto is_root = [](int8_t k) { return k == iq_lcm::solution_node_t::MS || k == iq_lcm::solution_node_t::CS_ROOT; };
+  std::vector<int> parents(w.size(), 0);
+  size_t begin = 0;
+  while (begin < w.size()) {
+    if (!is_root(w[begin].kind)) return "solution shape";
+    size_t end = begin + 1;
+    while (end < w.size() && !is_root(w[end].kind)) ++end;
+    SolutionTree t;
+    for (size_t i = begin; i < end; ++i) {
+      const auto& n = w[i];
+      if (n.kind < 0 || n.kind > iq_lcm::solution_node_t::A_PRIORI) return "solution node";
+      if (n.num_children != static_cast<int16_t>(n.children.size())) return "solution node";
+      SolutionNode node;
+      node.kind = static_cast<SchemaKind>(n.kind);
+      node.schema = n.schema;
+      node.provider = n.provider;
+      if (n.has_info) {
+        if (auto why = FromWire(types, n.info.type_label, n.info.num_referents, n.info.referents, node.info);
+            !why.empty())
+          return "solution " + why;
+      }
+      for (int16_t c : n.children) {
+        if (c <= static_cast<int16_t>(i) || static_cast<size_t>(c) >= end || parents[c]++ > 0) return "solution shape";
+        node.children.push_back(c - static_cast<int>(begin));
+      }
+      t.nodes.push_back(std::move(node));
+    }
+    out.push_back(std::move(t));
+    begin = end;
+  }
+  return "";
+}
+
 }  // namespace
 
 WireCodec::WireCodec(std::string self_id, TypeRegistry types)
@@ -147,14 +213,21 @@ bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
   m.task_id = w.task_id;
   m.ms_name = w.ms_name;
   m.quality = w.quality;
+  if (w.num_items != static_cast<int16_t>(w.items.size()) || w.num_nodes != static_cast<int16_t>(w.solution.size())) {
+    Drop("setup");
+    return false;
+  }
   for (const auto& item : w.items) {
-    try {
-      InformationInstance x = ParseInstance(item, &types_);
-      m.items.push_back(std::move(x));
-    } catch (const std::exception&) {
+    InformationInstance x;
+    if (!FromWire(types_, item.type_label, item.num_referents, item.referents, x).empty()) {
       Drop("setup item");
       return false;
     }
+    m.items.push_back(std::move(x));
+  }
+  if (auto why = SolutionFromWire(types_, w.solution, m.solution); !why.empty()) {
+    Drop(why);
+    return false;
   }
   if (!sink_) return false;
   sink_->OnSetup(m, now_s);
@@ -230,9 +303,11 @@ WireMessage WireCodec::Encode(const SetupMessage& m) {
   w.kind = static_cast<int8_t>(m.kind);
   w.task_id = m.task_id;
   w.ms_name = m.ms_name;
-  for (const auto& x : m.items) w.items.push_back(x.ToString());
+  for (const auto& x : m.items) w.items.push_back(KeyToWire(x));
   w.num_items = static_cast<int16_t>(w.items.size());
   w.quality = m.quality;
+  w.solution = SolutionToWire(m.solution);
+  w.num_nodes = static_cast<int16_t>(w.solution.size());
   return Bytes(kSetupChannel, w);
 }
 

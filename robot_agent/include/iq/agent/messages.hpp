@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "iq/core/information.hpp"
+#include "iq/core/solution_tree.hpp"
 
 namespace iq::agent {
 
@@ -52,6 +53,9 @@ struct SetupMessage {
   std::string ms_name;
   std::vector<InformationInstance> items;  ///< what the receiver keeps providing
   double quality{1.0};
+  /// kRequest: the coalition solution being set up, one tree per independent part, referents
+  /// named by robot id (for the members' logs and checks; not needed to accept).
+  std::vector<SolutionTree> solution;
 };
 
 /// Liveness and state (channel IQ_HEARTBEAT).
