@@ -19,4 +19,6 @@ add_custom_target(iq_lcmtypes_gen DEPENDS ${IQ_LCM_HEADERS})
 add_library(iq_lcmtypes INTERFACE)
 add_dependencies(iq_lcmtypes iq_lcmtypes_gen)
 target_include_directories(iq_lcmtypes SYSTEM INTERFACE ${IQ_LCM_OUT})
+# channels.hpp: every channel name of the stack.
+target_include_directories(iq_lcmtypes INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_lcmtypes INTERFACE iq::lcm)

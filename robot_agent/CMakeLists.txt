@@ -32,7 +32,7 @@ add_library(iq_agent STATIC
   src/agent/memory_bus.cpp
 )
 target_include_directories(iq_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_agent PUBLIC iq_core PRIVATE iq_lcmtypes iq_warnings)
+target_link_libraries(iq_agent PUBLIC iq_core iq_lcmtypes PRIVATE iq_warnings)
 
 # Execution layer and the ROS node need the simulator's perception library and ROS.
 if(IQ_BUILD_SIMULATION)

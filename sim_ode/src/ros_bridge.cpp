@@ -29,6 +29,7 @@
 #include <iostream>
 #include <thread>
 
+#include "iq_lcm/channels.hpp"
 #include "ground_truth_lcm.h"
 #include "iq/sim/simulator.h"
 
@@ -206,7 +207,7 @@ int Main(int argc, char** argv) {
   double rate_factor = 1.0, duration = 0.0, gt_rate = 20.0;
   const char* env_url = std::getenv("LCM_DEFAULT_URL");
   std::string lcm_url = env_url ? env_url : "udpm://239.255.76.67:7667?ttl=0";
-  std::string lcm_channel = "SIM_GROUND_TRUTH";
+  std::string lcm_channel = iq::kGroundTruthChannel;
   bool no_lcm = false, check_only = false;
   app.add_option("--world", world_path, "world YAML file")->required();
   app.add_flag("--check", check_only, "load and validate the world, print a summary and exit (no ROS)");

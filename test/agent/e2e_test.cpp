@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -273,6 +274,32 @@ TEST(EndToEnd, AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid) {
     const auto& g = goals.at(robot);
     EXPECT_LT(Distance(run.report["robots"][robot]["end"], g.first, g.second), 0.65) << robot;
   }
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
+}  // namespace
+
+namespace {
+
+// Execution is not tied to the tuned coalition shapes: the localiser beside the follower at 90
+// degrees on its left (a mirror of the shipped localiser_beside scenario) sees it, the follower
+// sees nobody. Its goal is evaluated through r1's F_G and r1's sighting of it, and r1 moves with it.
+TEST(EndToEnd, FollowerLocalisedByARobotBesideItReachesItsGoal) {
+  const ScenarioRun run = RunScenario("localiser_left_e2e", TestLcmPort(6));
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_EQ(run.report["tasks"].size(), 1u);
+  const auto& task = run.report["tasks"][0];
+  EXPECT_EQ(task["outcome"], "done");
+  ASSERT_GE(task["coalitions"].size(), 1u);
+  const auto& c = task["coalitions"][0];
+  EXPECT_EQ(c["members"].get<std::set<std::string>>(), (std::set<std::string>{"r1", "r2"}));
+  // The coalition rests on r1's sighting of r2, not on one of r2's own (it sees nobody).
+  const auto leaves = c["leaves"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(leaves.begin(), leaves.end(), "CS: F_R(local, r1)"), leaves.end()) << c.dump();
+  EXPECT_LT(task["end_distance_m"].get<double>(), 0.4) << "ground truth";
+  EXPECT_GT(run.report["robots"]["r2"]["path_length_m"].get<double>(), 2.5);
+  EXPECT_GT(run.report["robots"]["r1"]["path_length_m"].get<double>(), 1.0) << "MS^Delta did not move r1";
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 

@@ -78,7 +78,7 @@ TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
   ASSERT_TRUE(raw.good());
   const uint8_t garbage[] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
   raw.publish(kInfoChannel, garbage, sizeof(garbage));
-  iq_lcm::info_instance_t bad;
+  iq_lcm::info_instance_t bad{};  // every number zero: the generated type leaves them unset
   bad.source_robot = "evil";
   bad.type_label = "F_NOPE";
   bad.num_referents = 0;

@@ -207,7 +207,7 @@ TEST(MemoryBus, MalformedMessagesAreDroppedAndCountedByTheCodec) {
     return out;
   };
   bus.Publish(-1, kInfoChannel, {1, 2, 3, 4, 5, 6, 7, 8, 9});
-  iq_lcm::info_instance_t bad;
+  iq_lcm::info_instance_t bad{};  // every number zero: the generated type leaves them unset
   bad.source_robot = "evil";
   bad.type_label = "F_NOPE";
   bad.num_referents = 0;

@@ -21,6 +21,7 @@
 #include <regex>
 #include <sstream>
 
+#include "iq_lcm/channels.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "plot.hpp"
 
@@ -47,7 +48,7 @@ std::map<double, std::map<std::string, Pose>> ReadTruth(const std::string& path,
   std::map<double, std::map<std::string, Pose>> out;
   double last = -1e9;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel != "SIM_GROUND_TRUTH") continue;
+    if (ev->channel != iq::kGroundTruthChannel) continue;
     iq_lcm::ground_truth_t g;
     if (g.decode(ev->data, 0, ev->datalen) < 0) continue;
     const double t = static_cast<double>(g.utime) * 1e-6;

@@ -24,6 +24,7 @@
 #include <set>
 #include <thread>
 
+#include "iq_lcm/channels.hpp"
 #include "iq/core/config.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
@@ -392,7 +393,7 @@ int main(int argc, char** argv) {
     double sim_t = 0;
     std::set<std::string> done;
     lcm.subscribeFunction<iq_lcm::ground_truth_t, double*>(
-        "SIM_GROUND_TRUTH", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::ground_truth_t* g, double* t) {
+        iq::kGroundTruthChannel, [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::ground_truth_t* g, double* t) {
           *t = static_cast<double>(g->utime) * 1e-6;
         }, &sim_t);
     // Tasks that ended: done, or failed (with the robot's reason); a failed task ends the wait
@@ -402,7 +403,7 @@ int main(int argc, char** argv) {
       std::set<std::string> failed;
     } ended{&done, {}};
     lcm.subscribeFunction<iq_lcm::task_status_t, Ended*>(
-        "IQ_TASK_STATUS", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
+        iq::kStatusChannel, [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
                              Ended* e) {
           if (s->status == iq_lcm::task_status_t::DONE && e->done->insert(s->task_id).second)
             std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") done at t=" << s->utime * 1e-6 << " s\n";
@@ -418,7 +419,7 @@ int main(int argc, char** argv) {
       std::map<std::string, std::pair<std::string, std::vector<std::string>>> by_task;  // task -> (robot, members)
     } last;
     lcm.subscribeFunction<iq_lcm::task_status_t, LastCoalition*>(
-        "IQ_TASK_STATUS", [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
+        iq::kStatusChannel, [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
                              LastCoalition* l) {
           const auto d = nlohmann::json::parse(s->detail, nullptr, false);
           if (d.is_object() && d.value("event", "") == "coalition" && d.contains("members") && d["members"].is_array())

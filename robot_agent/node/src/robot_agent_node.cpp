@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 
+#include "iq_lcm/channels.hpp"
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/lcm_transport.hpp"
 #ifdef IQ_HAVE_BIDDER
@@ -429,7 +430,7 @@ int main(int argc, char** argv) {
     s.status = status;
     s.progress = progress;
     s.detail = detail.dump();
-    status_lcm.publish("IQ_TASK_STATUS", &s);
+    status_lcm.publish(iq::kStatusChannel, &s);
   };
 
   // Wait for the clock.

@@ -179,7 +179,8 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   if (const auto& x = root["execution"]) {
     CheckKeys(x, {"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples",
                   "seed", "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s",
-                  "relax_persist_s", "restart_after_s", "formation_gain", "keep_view_quality", "follow_min_range"},
+                  "relax_persist_s", "restart_after_s", "formation_gain", "keep_view_quality", "follow_min_range",
+                  "max_same_coalition", "progress_m"},
               path, "execution");
     if (x["rho1"]) e.rho1 = Num(x["rho1"], path, "rho1");
     if (x["rho2"]) e.rho2 = Num(x["rho2"], path, "rho2");
@@ -208,6 +209,15 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     }
     if (e.uncertainty_samples < 1 || e.uncertainty_samples > 1000)
       throw ConfigError(Where(x, path) + ": uncertainty_samples must be in [1, 1000]");
+    if (x["max_same_coalition"]) {
+      e.max_same_coalition = x["max_same_coalition"].as<int>();
+      if (e.max_same_coalition < 1 || e.max_same_coalition > 100)
+        throw ConfigError(Where(x["max_same_coalition"], path) + ": max_same_coalition must be in [1, 100]");
+    }
+    if (x["progress_m"]) {
+      e.progress_m = Num(x["progress_m"], path, "progress_m");
+      if (!(e.progress_m >= 0)) throw ConfigError(Where(x["progress_m"], path) + ": progress_m must be >= 0");
+    }
     if (x["relax_cooldown_s"]) e.relax_cooldown_s = Num(x["relax_cooldown_s"], path, "relax_cooldown_s");
   }
   e.fiducial.max_range = c.fiducial_range;

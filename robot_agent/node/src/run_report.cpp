@@ -17,6 +17,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "iq_lcm/channels.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/heartbeat_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
@@ -495,7 +496,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   int64_t undecodable = 0;
   std::string world_in_log;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel == "SIM_GROUND_TRUTH") {
+    if (ev->channel == iq::kGroundTruthChannel) {
       iq_lcm::ground_truth_t g;
       if (g.decode(ev->data, 0, ev->datalen) < 0) {
         ++undecodable;
@@ -513,7 +514,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
           statics[g.name[i]] = {t, g.x[i], g.y[i], g.yaw[i]};
         }
       }
-    } else if (ev->channel == "IQ_TASK_STATUS") {
+    } else if (ev->channel == iq::kStatusChannel) {
       iq_lcm::task_status_t s;
       if (s.decode(ev->data, 0, ev->datalen) < 0) {
         ++undecodable;
@@ -558,7 +559,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         task["outcome"] = "failed";
         task["reason"] = d.value("reason", "");
       }
-    } else if (ev->channel == "IQ_HEARTBEAT") {
+    } else if (ev->channel == iq::kHeartbeatChannel) {
       iq_lcm::heartbeat_t h;
       if (h.decode(ev->data, 0, ev->datalen) < 0) {
         ++undecodable;

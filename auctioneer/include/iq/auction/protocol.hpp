@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "iq_lcm/bid_t.hpp"
+#include "iq_lcm/channels.hpp"
 #include "iq_lcm/ims_plan_t.hpp"
 #include "iq_lcm/task_announce_t.hpp"
 #include "iq_lcm/task_assign_t.hpp"
@@ -40,11 +41,11 @@
 namespace iq::auction {
 
 /// Channel names, in one place (lcmtypes/README.md).
-inline constexpr const char* kAnnounceChannel = "IQ_TASK_ANNOUNCE";
-inline constexpr const char* kBidChannel = "IQ_BID";
-inline constexpr const char* kAssignChannel = "IQ_TASK_ASSIGN";
-inline constexpr const char* kStatusChannel = "IQ_TASK_STATUS";
-inline constexpr const char* kImsPlanChannel = "IQ_IMS_PLAN";
+using iq::kAnnounceChannel;  // channel names: iq_lcm/channels.hpp
+using iq::kAssignChannel;
+using iq::kBidChannel;
+using iq::kImsPlanChannel;
+using iq::kStatusChannel;
 
 /// Default LCM URL: UDP multicast kept on this host (ttl=0), as the agents use.
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";

@@ -15,14 +15,15 @@
 
 #include "iq/agent/messages.hpp"
 #include "iq/core/information.hpp"
+#include "iq_lcm/channels.hpp"
 
 namespace iq::agent {
 
 /// Channel names, in one place.
-inline constexpr const char* kInfoChannel = "IQ_INFO";
-inline constexpr const char* kRequestChannel = "IQ_REQUEST";
-inline constexpr const char* kSetupChannel = "IQ_SETUP";
-inline constexpr const char* kHeartbeatChannel = "IQ_HEARTBEAT";
+using iq::kHeartbeatChannel;  // channel names: iq_lcm/channels.hpp
+using iq::kInfoChannel;
+using iq::kRequestChannel;
+using iq::kSetupChannel;
 
 /// An encoded message and the channel it goes on.
 struct WireMessage {
