@@ -6,6 +6,7 @@ add_library(iq_exec STATIC
   src/formation_control.cpp
   src/iq_execution.cpp
   src/ms_registry.cpp
+  src/robot_io.cpp
   src/localization.cpp)
 target_include_directories(iq_exec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_exec PUBLIC iq_agent iq_core Eigen3::Eigen PRIVATE yaml-cpp::yaml-cpp iq_warnings)

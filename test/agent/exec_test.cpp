@@ -16,6 +16,7 @@
 #include "iq/exec/formation_control.hpp"
 #include "iq/agent/memory_bus.hpp"
 #include "iq/exec/iq_execution.hpp"
+#include "iq/exec/robot_io.hpp"
 #include "iq/exec/localization.hpp"
 #include "iq/exec/motor_schemas.hpp"
 
@@ -580,9 +581,17 @@ struct Pair {
         f_net(bus, "r2", Types()), l_net(bus, "r1", Types()),
         f_caps(Caps("follower", "r2")), l_caps(Caps("leader", "r1")),
         f(f_caps, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config("r2"), f_net),
-        l(l_caps, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config("r1"), l_net) {
+        l(l_caps, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config("r1"), l_net),
+        l_relay(l, "r1"), ms_delta(Params(), 0.55, 5) {
     f_net.SetSink(&f);
-    l_net.SetSink(&l);
+    l_net.SetSink(&l_relay);
+  }
+  /// The execution parameters with the sensor model of the simulated camera (60 degrees, 4 m).
+  static ExecutionParams Params() {
+    ExecutionParams p;
+    p.fiducial.max_angle = M_PI / 6;
+    p.fiducial.max_range = 4.0;
+    return p;
   }
   static TypeRegistry Types() {
     TypeRegistry t;
@@ -626,8 +635,15 @@ struct Pair {
   ExecutionStep Step(IqExecutor& ex) {
     t += 0.05;
     bus.Deliver(t);
-    l.UpdateSensed(LocaliserSensing(), t);
+    Perception lp;
+    lp.sensed = LocaliserSensing();
+    l.UpdateSensed(lp.sensed, t);
     l.Step(t);
+    if (localiser_moves) {
+      const Command u = ms_delta.Run(l, l_relay, lp, "r1", t).command;
+      l_pose = PredictDiffDrive(l_pose, u, 0.05);
+      l_path += std::hypot(u.v * 0.05, 0.0);
+    }
     const Perception p = FollowerSensing();
     f.UpdateSensed(p.sensed, t);
     f.Step(t);
@@ -636,12 +652,16 @@ struct Pair {
     return s;
   }
   bool localiser_sees{true};  ///< the localiser's fiducial sees the follower (when in view)
+  bool localiser_moves{false};  ///< the localiser runs MS^Delta (MsDeltaDriver)
+  double l_path{0.0};           ///< how far it drove
   bool stuck{false};          ///< the follower's wheels do not move it
   agent::MemoryBus bus;
   Pose2 f_pose, l_pose;
   agent::BusTransport f_net, l_net;
   RobotCapabilities f_caps, l_caps;
   agent::CoalitionAgent f, l;
+  TeammateRelay l_relay;
+  MsDeltaDriver ms_delta;
   double t{1000.0};
 };
 
@@ -686,6 +706,114 @@ INSTANTIATE_TEST_SUITE_P(
                       Geometry{"beside_90", Pose2{0.8, -1.5, M_PI / 2}},  // it sees the follower's side
                       Geometry{"behind_left", Pose2{-1.2, 1.0, -0.6}}),
     [](const ::testing::TestParamInfo<Geometry>& i) { return std::string(i.param.name); });
+
+// MS^Delta in any geometry: the localiser helps without a task of its own, the follower's goal is
+// 3 m ahead, beyond where a localiser standing still would keep it in its 60 degree, 4 m view.
+// It holds its place in the follower's frame and keeps the follower in view, so the follower
+// arrives.
+TEST_P(AnyGeometry, HelperWithoutATaskFollowsAndKeepsTheFollowerInView) {
+  if (std::string(GetParam().name) == "in_front") GTEST_SKIP() << "the follower sees it: nothing to keep";
+  Pair pair(Pose2{0, 0, 0}, GetParam().localiser);
+  pair.localiser_moves = true;
+  MsTask task;
+  task.task_id = "t_r2";
+  task.ms_class = "goto-global";
+  task.goal = {3.0, 0.0};
+  task.tolerance = 0.3;
+  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {3.0, 0.0, 0.0});
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, Pair::Params());
+  ex.Start(pair.t);
+  ExecutionStep s;
+  int lost = 0;
+  for (int i = 0; i < 1200 && !ex.done(); ++i) {
+    s = pair.Step(ex);
+    if (pair.f.coalition() && pair.Sees(pair.l_pose, "r2", pair.f_pose).empty()) ++lost;
+    if (std::getenv("IQ_TEST_TRACE") && i % 10 == 0)
+      std::printf("t=%.1f f=(%.2f %.2f %.2f) l=(%.2f %.2f %.2f) seen=%d %s\n", i * 0.05, pair.f_pose.x, pair.f_pose.y,
+                  pair.f_pose.theta, pair.l_pose.x, pair.l_pose.y, pair.l_pose.theta,
+                  !pair.Sees(pair.l_pose, "r2", pair.f_pose).empty(), Alg7ActionName(s.action));
+  }
+  EXPECT_TRUE(ex.done()) << GetParam().name << ": follower at " << pair.f_pose.x << ", " << pair.f_pose.y
+                         << ", localiser at " << pair.l_pose.x << ", " << pair.l_pose.y;
+  EXPECT_GT(pair.l_path, 1.0) << "MS^Delta did not move the localiser";
+  EXPECT_LT(lost, 20) << "steps with the follower out of the localiser's view";
+  EXPECT_EQ(ex.relaxations(), 0);
+}
+
+// The fiducial EPS as information: the best tag per entity, the body pose from the tag's mount,
+// this robot's own tags and unknown tags ignored, the goal marker named "goal", sightings held
+// across missed frames and none once the sensor is stale.
+TEST(FiducialSightings, OneSightingPerEntityHeldAcrossMissedFrames) {
+  MarkerCatalog markers;
+  markers.Add(0, TagMount{"r1", 0.0, 0.22});     // r1's front
+  markers.Add(1, TagMount{"r1", M_PI, 0.22});    // r1's back
+  markers.Add(4, TagMount{"r2", 0.0, 0.22});     // this robot's own
+  markers.Add(20, TagMount{"goal_r", 0.0, 0.0});
+  FiducialSightings eps(markers, "r2", ExecutionParams{}, 0.4, 3);
+  const std::vector<TagDetection> frame{
+      {1, {1.5, 0.0}, M_PI, 80.0},    // r1's back, facing us: r1's centre 0.22 m further, heading 0
+      {0, {1.4, 0.3}, 0.5, 20.0},     // a worse view of r1 (lower margin): not used
+      {4, {0.5, 0.0}, M_PI, 90.0},    // own tag (a mirror): ignored
+      {99, {2.0, 0.0}, M_PI, 90.0},   // not in the catalogue: ignored
+      {20, {3.0, 1.0}, M_PI, 60.0}};  // the task's goal marker
+  eps.AddFrame(10.0, frame, {}, "goal_r");
+  auto now = eps.Current(10.0);
+  ASSERT_EQ(now.size(), 2u);
+  std::map<std::string, agent::SensedValue> by;
+  for (const auto& v : now) by[v.info.ToString()] = v;
+  ASSERT_TRUE(by.count("F_R(r1, local)"));
+  ASSERT_TRUE(by.count("F_R(goal, local)"));
+  const auto& r1 = by["F_R(r1, local)"];
+  EXPECT_EQ(r1.sensor, "fiducial");
+  EXPECT_NEAR(r1.payload[0], 1.72, 1e-9);
+  EXPECT_NEAR(r1.payload[1], 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(r1.payload[2], 2 * M_PI), 0.0, 1e-9);
+  EXPECT_GT(r1.quality, 0.0);
+  EXPECT_LE(r1.quality, 1.0);
+  // A frame without r1: it is held 0.4 s, then gone; without any frame for 0.5 s, nothing.
+  eps.AddFrame(10.3, {{20, {3.0, 1.0}, M_PI, 60.0}}, {}, "goal_r");
+  EXPECT_EQ(eps.Current(10.35).size(), 2u);
+  eps.AddFrame(10.45, {{20, {3.0, 1.0}, M_PI, 60.0}}, {}, "goal_r");
+  EXPECT_EQ(eps.Current(10.45).size(), 1u);
+  EXPECT_EQ(eps.Current(10.96).size(), 0u);
+  // Without a task, the marker keeps its own name.
+  eps.AddFrame(11.0, {{20, {3.0, 1.0}, M_PI, 60.0}}, {}, "");
+  ASSERT_EQ(eps.Current(11.0).size(), 1u);
+  EXPECT_EQ(eps.Current(11.0)[0].info.ToString(), "F_R(goal_r, local)");
+}
+
+// What a teammate sees of this robot is kept for MS^Delta (F_R(self, X) sent by X), with the
+// information teammates sent; this robot's own messages are not among them.
+TEST(TeammateRelay, KeepsWhatTeammatesSeeOfThisRobot) {
+  OfflineRobot robot("leader", "r1");
+  TeammateRelay relay(*robot.agent, "r1");
+  agent::InfoMessage m;
+  m.source = "r2";
+  m.info = ParseInstance("F_R(r1, r2)");
+  m.payload = {1.0, 0.5, 0.2};
+  m.quality = 0.7;
+  relay.OnInfo(m, 5.0);
+  agent::InfoMessage own = m;
+  own.source = "r1";
+  own.info = ParseInstance("F_G(r1)");
+  relay.OnInfo(own, 5.0);
+  const auto seen = relay.SeenBy("r2", 5.5, 1.0);
+  ASSERT_TRUE(seen);
+  EXPECT_DOUBLE_EQ(seen->x, 1.0);
+  EXPECT_DOUBLE_EQ(seen->theta, 0.2);
+  EXPECT_FALSE(relay.SeenBy("r2", 6.5, 1.0));  // too old
+  EXPECT_FALSE(relay.SeenBy("r3", 5.5, 1.0));
+  const auto got = relay.Received(5.5, 1.0);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].source, "r2");
+  agent::HeartbeatMessage hb;
+  hb.robot = "r2";
+  hb.state = "executing";
+  relay.OnHeartbeat(hb, 5.0);
+  ASSERT_TRUE(relay.Heartbeat("r2"));
+  EXPECT_EQ(relay.Heartbeat("r2")->state, "executing");
+  EXPECT_EQ(relay.Heartbeat("r3"), nullptr);
+}
 
 // No livelock: a coalition that keeps breaking (the localiser's sighting comes and goes) while the
 // follower makes no progress (its wheels are stuck) is re-formed max_same_coalition times, then

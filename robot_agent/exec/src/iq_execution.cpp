@@ -124,6 +124,31 @@ Command KeepViews(const Command& u, const std::vector<Command>& grid,
                   const LineOfSightRisk& risk, double keep_quality, double v_max, double omega_max,
                   const std::vector<double>* own) {
   if (views.empty()) return u;
+  return CentreViews(ChooseKeepingViews(u, grid, views, model, dt, risk, keep_quality, v_max, omega_max, own),
+                     views, model, omega_max);
+}
+
+Command CentreViews(const Command& u, const std::vector<TargetView>& views, const SensorModel& model,
+                    double omega_max, double edge_fraction) {
+  // The view nearest its edge decides: past edge_fraction of the half field of view, turn
+  // towards it, the faster the closer to the edge.
+  const double edge = edge_fraction * model.max_angle;
+  double need = 0.0, worst = 0.0;
+  for (const auto& v : views) {
+    const double b = std::atan2(v.target.y(), v.target.x());
+    const double excess = std::abs(b) - edge;
+    if (excess <= worst) continue;
+    worst = excess;
+    need = std::copysign(omega_max * std::min(1.0, excess / std::max(1e-6, model.max_angle - edge)), b);
+  }
+  if (worst <= 0.0 || u.omega * need >= need * need) return u;  // already turning towards it enough
+  return Command{u.v, need};
+}
+
+Command ChooseKeepingViews(const Command& u, const std::vector<Command>& grid,
+                           const std::vector<TargetView>& views, const SensorModel& model, double dt,
+                           const LineOfSightRisk& risk, double keep_quality, double v_max,
+                           double omega_max, const std::vector<double>* own) {
   // Candidates: u, the grid (Alg. 4's commands, with `own` measures), turns on the spot, still.
   std::vector<Command> candidates{u};
   candidates.insert(candidates.end(), grid.begin(), grid.end());

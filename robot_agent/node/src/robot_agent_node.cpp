@@ -30,6 +30,7 @@
 #endif
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/localization.hpp"
+#include "iq/exec/robot_io.hpp"
 #include "iq/perception/fiducial_rig.h"
 #include "iq/perception/laser_eps.h"
 #include "iq_lcm/task_status_t.hpp"
@@ -42,54 +43,6 @@ using iq::ParseInstance;
 using iq::Pose2;
 namespace agent = iq::agent;
 namespace exec = iq::exec;
-
-/// Passes every decoded message to the agent and keeps what the execution layer needs besides:
-/// teammates' heartbeats (a reference robot that finished) and F_R(self, X) sent by X (Alg. 3).
-class Tee : public agent::MessageSink {
- public:
-  Tee(agent::CoalitionAgent& a, std::string self) : agent_(a), self_(std::move(self)) {}
-  void OnInfo(const agent::InfoMessage& m, double now_s) override {
-    agent_.OnInfo(m, now_s);
-    if (m.source != self_) {
-      received_[m.info.ToString() + "@" + m.source] = exec::ReceivedValue{m.source, m.info, m.payload, m.quality, now_s};
-    }
-    if (m.info.type == "F_R" && m.info.referents.size() == 2 && m.info.referents[0].name == self_ &&
-        m.info.referents[1].name == m.source && m.payload.size() >= 3) {
-      seen_by_[m.source] = {now_s, Pose2{m.payload[0], m.payload[1], m.payload[2]}};
-    }
-  }
-  void OnRequest(const agent::RequestMessage& m, double now_s) override { agent_.OnRequest(m, now_s); }
-  void OnSetup(const agent::SetupMessage& m, double now_s) override { agent_.OnSetup(m, now_s); }
-  void OnHeartbeat(const agent::HeartbeatMessage& m, double now_s) override {
-    agent_.OnHeartbeat(m, now_s);
-    heartbeats_[m.robot] = {now_s, m};
-  }
-  /// This robot's pose in `other`'s frame as `other` saw it, if fresh.
-  std::optional<Pose2> SeenBy(const std::string& other, double now_s, double ttl) const {
-    const auto it = seen_by_.find(other);
-    if (it == seen_by_.end() || now_s - it->second.first > ttl) return std::nullopt;
-    return it->second.second;
-  }
-  /// Information teammates sent within `ttl` seconds.
-  std::vector<exec::ReceivedValue> Received(double now_s, double ttl) const {
-    std::vector<exec::ReceivedValue> out;
-    for (const auto& [k, r] : received_) {
-      if (now_s - r.at_s <= ttl) out.push_back(r);
-    }
-    return out;
-  }
-  const agent::HeartbeatMessage* Heartbeat(const std::string& robot) const {
-    const auto it = heartbeats_.find(robot);
-    return it == heartbeats_.end() ? nullptr : &it->second.second;
-  }
-
- private:
-  agent::CoalitionAgent& agent_;
-  std::string self_;
-  std::map<std::string, std::pair<double, Pose2>> seen_by_;
-  std::map<std::string, exec::ReceivedValue> received_;
-  std::map<std::string, std::pair<double, agent::HeartbeatMessage>> heartbeats_;
-};
 
 /// The coalition's solution trees as one line each, for logs and report.json.
 std::vector<std::string> SolutionText(const agent::Coalition& c) {
@@ -235,7 +188,7 @@ int main(int argc, char** argv) {
   }
   lcm::LCM status_lcm(o.lcm_url);
   agent::CoalitionAgent ag(cfg.robot, cfg.costs, cfg.entities, cfg.options, cfg.agent, transport);
-  Tee tee(ag, self);
+  exec::TeammateRelay tee(ag, self);
   transport.SetSink(&tee);
 
 #ifdef IQ_HAVE_BIDDER
@@ -281,17 +234,9 @@ int main(int argc, char** argv) {
     std::cerr << "[" << self << "] " << task->ms_class << " requires " << iq::ToString(executor->required())
               << " (kernel of the approximated MinIIS, Alg. 5)\n";
   }
-  exec::MotorSchemaParams helper_params = cfg.execution.schemas;
-  helper_params.v_max = cfg.helper_v_max;
-  exec::FormationHelper helper(helper_params);
+  // MS^Delta when this robot helps without an MS of its own (Alg. 3).
+  exec::MsDeltaDriver ms_delta(cfg.execution, cfg.helper_v_max, cfg.execution.seed + 29);
   int64_t kept_view_steps = 0;  // control steps whose command KeepProvidedViews changed
-  // KeepProvidedViews for MS^Delta: the helper's speed and command grid.
-  exec::ExecutionParams helper_keep = cfg.execution;
-  helper_keep.schemas.v_max = cfg.helper_v_max;
-  const std::vector<iq::Command> helper_grid =
-      iq::SampleCommands(cfg.helper_v_max, helper_params.omega_max, cfg.execution.command_speeds,
-                         cfg.execution.command_turns);
-  exec::QualityFilter quality_filter(cfg.quality_filter_s, 0.5);
   if (task && task->ms_class != "maintain-formation") {
     // F_G(goal) is a-priori information of the task (Sec. 7.1.1, Table 7.2).
     ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {task->goal.x(), task->goal.y(), 0.0});
@@ -308,52 +253,25 @@ int main(int argc, char** argv) {
   iq::perception::LaserEpsConfig lc;
   lc.seed = static_cast<unsigned>(cfg.execution.seed);
   iq::perception::LaserEps laser(lc);
-  std::mt19937_64 iq_rng(cfg.execution.seed + 17);
+  exec::FiducialSightings sightings(cfg.markers, self, cfg.execution, cfg.quality_filter_s, cfg.execution.seed + 17);
 
   std::vector<std::optional<iq::perception::CameraIntrinsics>> intrinsics(cfg.fiducial_cameras.size());
-  // Last sighting per entity; a sighting is held for kFiducialHold seconds across missed frames.
-  constexpr double kFiducialHold = 0.4;
-  std::map<std::string, std::pair<double, agent::SensedValue>> fiducial_values;
-  double fiducial_at = -1e9, laser_at = -1e9;
+  double laser_at = -1e9;
   std::vector<Eigen::Vector2d> laser_points, env_samples;
   bool has_gps = false;
   for (const auto& s : cfg.robot.sensors) has_gps |= s.name == "gps";
   exec::GpsOdomLocalizer localizer(o.start_yaw_deg * M_PI / 180.0, 0.5);
   bool have_odom = false;
 
-  // One merged frame of the fiducial sensor: the F_R(entity, local) sightings it yields.
+  // One merged frame of the fiducial sensor: its tags in base_link, to F_R(entity, local).
   auto on_fiducial_frame = [&](const iq::perception::RigFrame& frame) {
-    std::map<std::string, std::pair<double, Pose2>> best;  // entity -> (margin, pose)
+    std::vector<exec::TagDetection> tags;
     for (const auto& d : frame.detections) {
-      const auto* mount = cfg.markers.Find(d.tag_id);
-      if (!mount || mount->entity == self) continue;
       const Eigen::Vector3d nx = d.tag_in_base.rotation().col(0);
-      const Pose2 body = exec::BodyPoseFromTag(*mount, d.tag_in_base.translation().head<2>(),
-                                               std::atan2(nx.y(), nx.x()));
-      std::string entity = mount->entity;
-      if (task && entity == task->goal_entity) entity = "goal";
-      auto& b = best[entity];
-      if (d.decision_margin > b.first) b = {d.decision_margin, body};
+      tags.push_back(exec::TagDetection{d.tag_id, d.tag_in_base.translation().head<2>(), std::atan2(nx.y(), nx.x()),
+                                        d.decision_margin});
     }
-    const double stamp = frame.stamp;
-    for (auto it = fiducial_values.begin(); it != fiducial_values.end();) {
-      it = stamp - it->second.first > kFiducialHold ? fiducial_values.erase(it) : std::next(it);
-    }
-    for (const auto& [entity, mp] : best) {
-      const Pose2& p = mp.second;
-      agent::SensedValue v;
-      v.info = ParseInstance("F_R(" + entity + ", local)");
-      v.sensor = "fiducial";
-      v.payload = {p.x, p.y, p.theta};
-      // Env samples of the target's own body carry little risk: PrepareTargetSamples gives
-      // them a likelihood ~1 of being the target (Sec. 4.1.2).
-      const double q = exec::MeasureRelativeIq(cfg.execution.fiducial, Eigen::Vector2d(p.x, p.y), env_samples,
-                                               cfg.execution.risk, cfg.execution.uncertainty_samples, iq_rng,
-                                               cfg.execution.target_radius);
-      v.quality = quality_filter.Update(entity, q, stamp);
-      fiducial_values[entity] = {stamp, v};
-    }
-    fiducial_at = stamp;
+    sightings.AddFrame(frame.stamp, tags, env_samples, task ? task->goal_entity : "");
   };
 
   std::vector<ros::Subscriber> camera_subs;
@@ -471,11 +389,7 @@ int main(int argc, char** argv) {
       p.self_in_map = g;
       p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(local)"), "gps", {g.x, g.y, g.theta}, 1.0});
     }
-    if (now - fiducial_at <= 0.5) {
-      for (const auto& [entity, tv] : fiducial_values) {
-        if (now - tv.first <= kFiducialHold) p.sensed.push_back(tv.second);
-      }
-    }
+    for (auto& v : sightings.Current(now)) p.sensed.push_back(std::move(v));
     p.received = tee.Received(now, cfg.agent.info_ttl_s);
     ag.UpdateSensed(p.sensed, now);
     if (p.self_in_map) {
@@ -656,56 +570,15 @@ int main(int argc, char** argv) {
       }
     } else {
       // MS^Delta on a helper without an MS of its own (Alg. 3).
-      // Only a committed helper moves: the helped robot's heartbeat names this robot among the
-      // members of the coalition it executes (a provision that is only temporarily activated
-      // during someone's search does not move the robot).
-      // The place is held relative to the nearest robot whose pose relative to this one is
-      // known: this robot sees it, or it sends what it sees of this robot (Alg. 3). In a column
-      // every robot behind names the front robot among its members, and the first of them in
-      // name order ("r10" before "r2") sends F_R(r1, r10) composed over nine hops of sightings;
-      // the robot right behind sees the front robot itself.
-      auto pose_of = [&](const std::string& r) -> std::optional<Pose2> {
-        for (const auto& v : p.sensed) {
-          if (v.info.type == "F_R" && v.info.referents[0].name == r && v.payload.size() >= 3) {
-            return Pose2{v.payload[0], v.payload[1], v.payload[2]};
-          }
-        }
-        if (const auto seen = tee.SeenBy(r, now, 1.0)) return exec::InversePose(*seen);
-        return std::nullopt;
-      };
-      std::string h;
-      std::optional<Pose2> h_local;
-      for (const auto& r : ag.Helping(now)) {
-        const auto hb = ag.LastHeartbeat(r);
-        if (!hb || hb->state != "executing" ||
-            std::find(hb->members.begin(), hb->members.end(), self) == hb->members.end())
-          continue;
-        const auto pose = pose_of(r);
-        const auto range = [](const std::optional<Pose2>& q) {
-          return q ? std::hypot(q->x, q->y) : std::numeric_limits<double>::infinity();
-        };
-        if (h.empty() || range(pose) < range(h_local)) {
-          h = r;
-          h_local = pose;
-        }
-      }
-      if (!h.empty()) {
-        u = helper.Step(h, h_local, p.laser_points, now);
-        // MS^Delta holds the helped robot's frame; every sighting this robot provides (to it
-        // or to others) stays in view while it does.
-        const iq::Command kept = exec::KeepProvidedViews(u, ag, now, p, helper_keep, helper_grid, iq_rng);
-        if (kept.v != u.v || kept.omega != u.omega) ++kept_view_steps;
-        u = kept;
-        helper.Executed(u);
-      } else {
-        helper.Reset();
-      }
+      const exec::MsDeltaDriver::Step h = ms_delta.Run(ag, tee, p, self, now);
+      u = h.command;
+      if (h.kept_views) ++kept_view_steps;
       if (std::getenv("IQ_AGENT_DEBUG") && now - last_status >= 1.0) {
         last_status = now;
         std::cerr << "[" << self << "] t=" << now << " helping";
         for (const auto& r : ag.Helping(now)) std::cerr << " " << r;
-        std::cerr << "; MS-delta for '" << h << "'";
-        if (h_local) std::cerr << " at " << h_local->x << "," << h_local->y << "," << h_local->theta;
+        std::cerr << "; MS-delta for '" << h.helped << "'";
+        if (h.helped_pose) std::cerr << " at " << h.helped_pose->x << "," << h.helped_pose->y << "," << h.helped_pose->theta;
         std::cerr << " cmd " << u.v << "," << u.omega << "\n";
       }
     }

@@ -138,10 +138,22 @@ std::vector<bool> KeepsViews(const SensorModel& model, const std::vector<Command
 /// command that keeps every view and is nearest to `u` (speeds scaled by v_max and omega_max), or,
 /// when `own` is given (one predicted measure per command of `grid`, Alg. 4 for this robot's own
 /// constraint), the one that keeps every view with the best own measure.
+/// The result is then centred (CentreViews): Alg. 4's prediction takes the world as static, so a
+/// teammate driving across the view would leave it although every prediction kept it.
 Command KeepViews(const Command& u, const std::vector<Command>& grid,
                   const std::vector<TargetView>& views, const SensorModel& model, double dt,
                   const LineOfSightRisk& risk, double keep_quality, double v_max, double omega_max,
                   const std::vector<double>* own = nullptr);
+/// KeepViews without the centring.
+Command ChooseKeepingViews(const Command& u, const std::vector<Command>& grid,
+                           const std::vector<TargetView>& views, const SensorModel& model, double dt,
+                           const LineOfSightRisk& risk, double keep_quality, double v_max,
+                           double omega_max, const std::vector<double>* own = nullptr);
+/// `u` with its turn rate raised towards the view nearest the edge of the field of view once it
+/// is past `edge_fraction` of the half field of view (up to omega_max at the edge); `u` when
+/// every view is inside that or `u` already turns towards it at least as fast.
+Command CentreViews(const Command& u, const std::vector<TargetView>& views, const SensorModel& model,
+                    double omega_max, double edge_fraction = 0.6);
 
 /// The IQ measure of F_R(target, local) retrieved by the local sensor, from real laser
 /// environment samples (base_link): Qual = i(F) w(F | P_Env) (Sec. 4.1.2), with the samples of
