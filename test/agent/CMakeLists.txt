@@ -78,4 +78,13 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_keep_view.yaml --check 2>&1; echo exit=$?")
   set_tests_properties(robot_check_rejects_bad_keep_view_quality PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_robot_keep_view.yaml:45:.*keep_view_quality must be in \\[0, 1\\].*exit=2")
+  # An MS class with no registered controller, in a robot config and as a scenario's task.
+  add_test(NAME robot_check_rejects_unknown_ms_class
+           COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_unknown_ms.yaml --check 2>&1; echo exit=$?")
+  set_tests_properties(robot_check_rejects_unknown_ms_class PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_robot_unknown_ms.yaml:18:.*MS class 'push-box-to-nowhere' has no registered controller.*exit=2")
+  add_test(NAME scenario_check_rejects_unknown_ms_class
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_ms.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_unknown_ms_class PROPERTIES
+                       PASS_REGULAR_EXPRESSION "unknown MS class 'fly-to-the-moon'.*bad_scenario_unknown_ms.yaml:9: robot r2.*exit=2")
 endif()

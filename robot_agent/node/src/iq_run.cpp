@@ -161,6 +161,7 @@ int main(int argc, char** argv) {
   struct RobotEntry {
     std::string id, config;
     std::vector<std::string> extra;
+    std::string where;  ///< "SCENARIO:LINE" of its entry
   };
   std::vector<RobotEntry> robots;
   /// A scripted event: at simulated time `at_s`, kill a robot's agent process (a crashed robot;
@@ -229,6 +230,7 @@ int main(int argc, char** argv) {
       iq::CheckKeys(r, {"id", "config", "start_yaw_deg", "task", "v_max"}, scenario_path, "robot");
       if (!r["id"] || !r["config"]) throw iq::ConfigError(iq::Where(r, scenario_path) + ": a robot needs id and config");
       RobotEntry e{r["id"].as<std::string>(), (base / r["config"].as<std::string>()).lexically_normal().string(), {}};
+      e.where = iq::Where(r, scenario_path);
       if (!fs::exists(e.config)) throw iq::ConfigError(iq::Where(r["config"], scenario_path) + ": no such config " + e.config);
       if (r["start_yaw_deg"]) e.extra = {"--start-yaw-deg", Num(r["start_yaw_deg"].as<double>())};
       if (r["v_max"]) {
@@ -320,15 +322,19 @@ int main(int argc, char** argv) {
   }
   if (check_only) {
     const fs::path bin_dir = fs::canonical("/proc/self/exe").parent_path();
-    std::vector<std::vector<std::string>> checks{{(bin_dir / "sim_ode").string(), "--world", world, "--check"}};
+    // Each check with where the scenario names what it checks, for the error.
+    std::vector<std::pair<std::vector<std::string>, std::string>> checks{
+        {{(bin_dir / "sim_ode").string(), "--world", world, "--check"}, scenario_path + ": world " + world}};
     for (const auto& r : robots) {
       std::vector<std::string> args{(bin_dir / "robot_agent").string(), "--config", r.config, "--id", r.id, "--check"};
       args.insert(args.end(), r.extra.begin(), r.extra.end());
-      checks.push_back(args);
+      checks.emplace_back(args, r.where + ": robot " + r.id + " (its config and task)");
     }
-    if (!auction_tasks.empty()) checks.push_back({(bin_dir / "auctioneer").string(), "--tasks", auction_tasks, "--check"});
+    if (!auction_tasks.empty())
+      checks.emplace_back(std::vector<std::string>{(bin_dir / "auctioneer").string(), "--tasks", auction_tasks, "--check"},
+                          scenario_path + ": auction tasks " + auction_tasks);
     int bad = 0;
-    for (const auto& args : checks) {
+    for (const auto& [args, what] : checks) {
       const pid_t pid = fork();
       if (pid == 0) {
         std::vector<char*> argv_c;
@@ -339,7 +345,10 @@ int main(int argc, char** argv) {
       }
       int status = 0;
       waitpid(pid, &status, 0);
-      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++bad;
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        ++bad;
+        std::cerr << what << ": invalid (the error above)\n";
+      }
     }
     std::cout << scenario_path << ": " << (bad ? "INVALID (" + std::to_string(bad) + " checks failed)" : "ok") << "\n";
     return bad ? 2 : 0;

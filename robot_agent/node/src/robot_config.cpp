@@ -1,5 +1,7 @@
 #include "robot_config.hpp"
 
+#include "iq/exec/ms_registry.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -119,6 +121,17 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   }
   c.markers = exec::LoadMarkers(Resolve(base, root["markers"].as<std::string>()));
   c.robot = LoadRobot(root["robot"], c.types, path, base);
+  // Every MS class the robot has must have a controller to execute it with (MsRegistry).
+  if (const auto& classes = root["robot"]["ms_classes"]) {
+    for (const auto& cls : classes) {
+      const std::string name = cls["name"] ? cls["name"].as<std::string>() : "";
+      if (exec::MsRegistry::Default().Find(name)) continue;
+      std::string names;
+      for (const auto& n : exec::MsRegistry::Default().Names()) names += (names.empty() ? "" : ", ") + n;
+      throw ConfigError(Where(cls, path) + ": MS class '" + name + "' has no registered controller (registered: " +
+                        names + ")");
+    }
+  }
   if (!id.empty()) c.robot.id = id;
   bool has_fiducial = false;
   for (const auto& s : c.robot.sensors) has_fiducial |= s.name == "fiducial";
