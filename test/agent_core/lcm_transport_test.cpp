@@ -98,9 +98,15 @@ TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
   arity.quality = 0.5;
   arity.type_label = "F_R";
   raw.publish(kInfoChannel, &arity);
-  RunUntil({&r1}, 5.0, [&] { return r1.transport.dropped() >= 4; });
-  EXPECT_EQ(r1.transport.dropped(), 4);
-  EXPECT_EQ(r1.transport.dropped_by_reason().at("decode"), 1);
+  // A valid header and type fingerprint with a corrupt body (a string length of -1): the
+  // generated decoder throws on it, which must not end the process.
+  std::vector<uint8_t> corrupt(static_cast<size_t>(arity.getEncodedSize()));
+  arity.encode(corrupt.data(), 0, static_cast<int>(corrupt.size()));
+  for (int i = 16; i < 20; ++i) corrupt[static_cast<size_t>(i)] = 0xff;
+  raw.publish(kInfoChannel, corrupt.data(), static_cast<unsigned>(corrupt.size()));
+  RunUntil({&r1}, 5.0, [&] { return r1.transport.dropped() >= 5; });
+  EXPECT_EQ(r1.transport.dropped(), 5);
+  EXPECT_EQ(r1.transport.dropped_by_reason().at("decode"), 2);
   EXPECT_EQ(r1.transport.dropped_by_reason().at("unknown type"), 1);
   EXPECT_EQ(r1.transport.dropped_by_reason().at("nan"), 1);
   EXPECT_EQ(r1.transport.dropped_by_reason().at("arity"), 1);

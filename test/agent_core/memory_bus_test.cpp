@@ -312,3 +312,30 @@ TEST(WireCodec, SetupCarriesTheSolutionTreeAndMalformedTreesAreDropped) {
 
 }  // namespace
 }  // namespace iq::agent
+
+namespace iq::agent {
+namespace {
+
+// A datagram with the right header and type fingerprint but a corrupt body (a string length of
+// -1, which makes the generated decoder throw std::length_error) is dropped and counted: the
+// robot does not die of it.
+TEST(WireCodec, CorruptBodyBehindAValidHeaderIsDroppedNotThrown) {
+  InfoMessage m;
+  m.source = "r7";
+  m.info = ParseInstance("F_G(r7)");
+  m.payload = {1, 2, 3};
+  WireMessage w = WireCodec::Encode(m);
+  ASSERT_GT(w.bytes.size(), 20u);
+  for (int i = 16; i < 20; ++i) w.bytes[static_cast<size_t>(i)] = 0xff;  // source_robot's length: -1
+  Recorder rec;
+  WireCodec codec("r1", NavTypes());
+  codec.SetSink(&rec);
+  EXPECT_NO_THROW(EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0)));
+  for (int i = 16; i < 20; ++i) w.bytes[static_cast<size_t>(i)] = 0x7f;  // absurdly long instead
+  EXPECT_NO_THROW(EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0)));
+  EXPECT_EQ(codec.dropped_by_reason().at("decode"), 2);
+  EXPECT_TRUE(rec.info.empty());
+}
+
+}  // namespace
+}  // namespace iq::agent

@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "iq_lcm/channels.hpp"
+#include "iq_lcm/safe_decode.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "plot.hpp"
 
@@ -50,7 +51,7 @@ std::map<double, std::map<std::string, Pose>> ReadTruth(const std::string& path,
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     if (ev->channel != iq::kGroundTruthChannel) continue;
     iq_lcm::ground_truth_t g;
-    if (g.decode(ev->data, 0, ev->datalen) < 0) continue;
+    if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) continue;
     const double t = static_cast<double>(g.utime) * 1e-6;
     if (t - last < dt) continue;
     last = t;

@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "iq_lcm/channels.hpp"
+#include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
@@ -401,9 +402,12 @@ int main(int argc, char** argv) {
     if (!lcm.good()) throw std::runtime_error("cannot open LCM " + lcm_url);
     double sim_t = 0;
     std::set<std::string> done;
-    lcm.subscribeFunction<iq_lcm::ground_truth_t, double*>(
-        iq::kGroundTruthChannel, [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::ground_truth_t* g, double* t) {
-          *t = static_cast<double>(g->utime) * 1e-6;
+    // Raw handlers with SafeDecode: a corrupt datagram on the scenario's port is ignored, never
+    // thrown out of the generated decoder.
+    lcm.subscribeFunction(
+        iq::kGroundTruthChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, double* t) {
+          iq_lcm::ground_truth_t g;
+          if (iq_lcm::SafeDecode(rb->data, rb->data_size, g)) *t = static_cast<double>(g.utime) * 1e-6;
         }, &sim_t);
     // Tasks that ended: done, or failed (with the robot's reason); a failed task ends the wait
     // for it, and the run exits non-zero.
@@ -411,28 +415,36 @@ int main(int argc, char** argv) {
       std::set<std::string>* done;
       std::set<std::string> failed;
     } ended{&done, {}};
-    lcm.subscribeFunction<iq_lcm::task_status_t, Ended*>(
-        iq::kStatusChannel, [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
-                             Ended* e) {
+    lcm.subscribeFunction(
+        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, Ended* e) {
+          iq_lcm::task_status_t msg;
+          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, msg)) return;
+          const iq_lcm::task_status_t* s = &msg;
           if (s->status == iq_lcm::task_status_t::DONE && e->done->insert(s->task_id).second)
             std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") done at t=" << s->utime * 1e-6 << " s\n";
           if (s->status == iq_lcm::task_status_t::FAILED && e->done->insert(s->task_id).second) {
             e->failed.insert(s->task_id);
             const auto d = nlohmann::json::parse(s->detail, nullptr, false);
             std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") FAILED at t=" << s->utime * 1e-6
-                      << " s: " << (d.is_object() ? d.value("reason", "") : "") << "\n";
+                      << " s: " << (d.is_object() && d.contains("reason") && d["reason"].is_string() ? d["reason"].get<std::string>() : "")
+                      << "\n";
           }
         }, &ended);
     // The last coalition each task's robot reported (for events aimed at a task's helper).
     struct LastCoalition {
       std::map<std::string, std::pair<std::string, std::vector<std::string>>> by_task;  // task -> (robot, members)
     } last;
-    lcm.subscribeFunction<iq_lcm::task_status_t, LastCoalition*>(
-        iq::kStatusChannel, [](const lcm::ReceiveBuffer*, const std::string&, const iq_lcm::task_status_t* s,
-                             LastCoalition* l) {
-          const auto d = nlohmann::json::parse(s->detail, nullptr, false);
-          if (d.is_object() && d.value("event", "") == "coalition" && d.contains("members") && d["members"].is_array())
-            l->by_task[s->task_id] = {s->robot, d["members"].get<std::vector<std::string>>()};
+    lcm.subscribeFunction(
+        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, LastCoalition* l) {
+          iq_lcm::task_status_t s;
+          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, s)) return;
+          const auto d = nlohmann::json::parse(s.detail, nullptr, false);
+          if (!d.is_object() || d.value("event", "") != "coalition" || !d.contains("members") || !d["members"].is_array())
+            return;
+          std::vector<std::string> members;
+          for (const auto& m : d["members"])
+            if (m.is_string()) members.push_back(m.get<std::string>());
+          l->by_task[s.task_id] = {s.robot, members};
         }, &last);
     const auto wall0 = std::chrono::steady_clock::now();
     double last_progress = -10;

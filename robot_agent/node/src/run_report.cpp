@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "iq_lcm/channels.hpp"
+#include "iq_lcm/safe_decode.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/heartbeat_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
@@ -498,7 +499,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     if (ev->channel == iq::kGroundTruthChannel) {
       iq_lcm::ground_truth_t g;
-      if (g.decode(ev->data, 0, ev->datalen) < 0) {
+      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) {
         ++undecodable;
         continue;
       }
@@ -516,16 +517,18 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
     } else if (ev->channel == iq::kStatusChannel) {
       iq_lcm::task_status_t s;
-      if (s.decode(ev->data, 0, ev->datalen) < 0) {
+      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), s)) {
         ++undecodable;
         continue;
       }
+      // The detail is a robot's JSON: a field of the wrong type counts the event as undecodable.
+      try {
       const double t = static_cast<double>(s.utime) * 1e-6;
       auto& task = tasks[s.task_id];
       task["task_id"] = s.task_id;
       task["robot"] = s.robot;
       nlohmann::json d = nlohmann::json::parse(s.detail, nullptr, false);
-      if (d.is_discarded()) d = nlohmann::json::object();
+      if (!d.is_object()) d = nlohmann::json::object();
       const std::string event = d.value("event", "");
       if (event == "search") {
         task["started_s"] = t;
@@ -559,9 +562,12 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         task["outcome"] = "failed";
         task["reason"] = d.value("reason", "");
       }
+      } catch (const nlohmann::json::exception&) {
+        ++undecodable;
+      }
     } else if (ev->channel == iq::kHeartbeatChannel) {
       iq_lcm::heartbeat_t h;
-      if (h.decode(ev->data, 0, ev->datalen) < 0) {
+      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), h)) {
         ++undecodable;
         continue;
       }

@@ -7,6 +7,7 @@
 #include "iq_lcm/heartbeat_t.hpp"
 #include "iq_lcm/info_instance_t.hpp"
 #include "iq_lcm/info_request_t.hpp"
+#include "iq_lcm/safe_decode.hpp"
 
 namespace iq::agent {
 
@@ -138,7 +139,7 @@ bool WireCodec::Dispatch(const std::string& channel, const void* data, std::size
 
 #define IQ_DECODE(w)                                                  \
   ++received_;                                                        \
-  if ((w).decode(data, 0, static_cast<int>(size)) < 0) {              \
+  if (!iq_lcm::SafeDecode(data, size, (w))) {                         \
     Drop("decode");                                                   \
     return false;                                                     \
   }

@@ -33,6 +33,7 @@
 
 #include "iq_lcm/bid_t.hpp"
 #include "iq_lcm/channels.hpp"
+#include "iq_lcm/safe_decode.hpp"
 #include "iq_lcm/ims_plan_t.hpp"
 #include "iq_lcm/task_announce_t.hpp"
 #include "iq_lcm/task_assign_t.hpp"
@@ -126,17 +127,7 @@ std::string ValidateStatus(const iq_lcm::task_status_t& m);
 /// Unique non-empty step ids, `after` naming other steps of the plan, no cycle.
 std::string ValidatePlan(const iq_lcm::ims_plan_t& m);
 
-/// Decodes an LCM payload into `msg`. False on a short, corrupt or hash-mismatched buffer; never
-/// throws (a negative or absurd count makes the generated decoder throw, which is caught).
-template <typename T>
-bool SafeDecode(const void* data, std::size_t size, T& msg) {
-  if (size > static_cast<std::size_t>(INT32_MAX)) return false;
-  try {
-    return msg.decode(data, 0, static_cast<int>(size)) >= 0;
-  } catch (...) {
-    return false;
-  }
-}
+using iq_lcm::SafeDecode;  // iq_lcm/safe_decode.hpp: never throws on a corrupt buffer
 
 /// Sets the num_* counts of outgoing messages from their vectors (a count that disagrees with
 /// its vector would make the generated encoder read out of bounds).
