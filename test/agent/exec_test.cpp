@@ -665,6 +665,17 @@ struct Pair {
   double t{1000.0};
 };
 
+/// The follower's goto-global task to (x, 0), its goal given a priori.
+MsTask FollowerGoto(Pair& pair, double x, double tolerance = 0.35) {
+  MsTask task;
+  task.task_id = "t_r2";
+  task.ms_class = "goto-global";
+  task.goal = {x, 0.0};
+  task.tolerance = tolerance;
+  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {x, 0.0, 0.0});
+  return task;
+}
+
 struct Geometry {
   const char* name;
   Pose2 localiser;  ///< the follower starts at the origin facing +x
@@ -677,12 +688,7 @@ class AnyGeometry : public ::testing::TestWithParam<Geometry> {};
 // evaluates the goal through that solution's tree, and the follower drives to its goal.
 TEST_P(AnyGeometry, FollowerReachesItsGoalThroughTheCoalition) {
   Pair pair(Pose2{0, 0, 0}, GetParam().localiser);
-  MsTask task;
-  task.task_id = "t_r2";
-  task.ms_class = "goto-global";
-  task.goal = {1.2, 0.0};
-  task.tolerance = 0.3;
-  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {1.2, 0.0, 0.0});
+  const MsTask task = FollowerGoto(pair, 1.2, 0.3);
   ExecutionParams params;
   params.follow_min_range = 0.0;  // the localiser stands still: nothing to hold back for
   IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
@@ -711,16 +717,12 @@ INSTANTIATE_TEST_SUITE_P(
 // 3 m ahead, beyond where a localiser standing still would keep it in its 60 degree, 4 m view.
 // It holds its place in the follower's frame and keeps the follower in view, so the follower
 // arrives.
-TEST_P(AnyGeometry, HelperWithoutATaskFollowsAndKeepsTheFollowerInView) {
-  if (std::string(GetParam().name) == "in_front") GTEST_SKIP() << "the follower sees it: nothing to keep";
+class HelperGeometry : public ::testing::TestWithParam<Geometry> {};
+
+TEST_P(HelperGeometry, HelperWithoutATaskFollowsAndKeepsTheFollowerInView) {
   Pair pair(Pose2{0, 0, 0}, GetParam().localiser);
   pair.localiser_moves = true;
-  MsTask task;
-  task.task_id = "t_r2";
-  task.ms_class = "goto-global";
-  task.goal = {3.0, 0.0};
-  task.tolerance = 0.3;
-  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {3.0, 0.0, 0.0});
+  const MsTask task = FollowerGoto(pair, 3.0, 0.3);
   IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, Pair::Params());
   ex.Start(pair.t);
   ExecutionStep s;
@@ -739,6 +741,13 @@ TEST_P(AnyGeometry, HelperWithoutATaskFollowsAndKeepsTheFollowerInView) {
   EXPECT_LT(lost, 20) << "steps with the follower out of the localiser's view";
   EXPECT_EQ(ex.relaxations(), 0);
 }
+
+// (In front, the follower sees the localiser: the localiser has no view to keep.)
+INSTANTIATE_TEST_SUITE_P(
+    LocaliserSeesTheFollower, HelperGeometry,
+    ::testing::Values(Geometry{"behind", Pose2{-1.5, 0.0, 0.0}}, Geometry{"beside_90", Pose2{0.8, -1.5, M_PI / 2}},
+                      Geometry{"behind_left", Pose2{-1.2, 1.0, -0.6}}),
+    [](const ::testing::TestParamInfo<Geometry>& i) { return std::string(i.param.name); });
 
 // The fiducial EPS as information: the best tag per entity, the body pose from the tag's mount,
 // this robot's own tags and unknown tags ignored, the goal marker named "goal", sightings held
@@ -821,11 +830,7 @@ TEST(TeammateRelay, KeepsWhatTeammatesSeeOfThisRobot) {
 TEST(Algorithm7, RelaxingToTheSameCoalitionWithoutProgressEndsInFailure) {
   Pair pair(Pose2{0, 0, 0}, Pose2{-1.5, 0.0, 0.0});
   pair.stuck = true;
-  MsTask task;
-  task.task_id = "t_r2";
-  task.ms_class = "goto-global";
-  task.goal = {3.0, 0.0};
-  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {3.0, 0.0, 0.0});
+  const MsTask task = FollowerGoto(pair, 3.0);
   ExecutionParams params;
   IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
   ex.Start(pair.t);
@@ -852,12 +857,7 @@ TEST(Algorithm7, RelaxingToTheSameCoalitionWithoutProgressEndsInFailure) {
 // The same coalition re-formed after relaxations that each brought progress is no livelock.
 TEST(Algorithm7, RelaxingToTheSameCoalitionWithProgressGoesOn) {
   Pair pair(Pose2{0, 0, 0}, Pose2{-1.0, 0.0, 0.0});
-  MsTask task;
-  task.task_id = "t_r2";
-  task.ms_class = "goto-global";
-  task.goal = {2.5, 0.0};
-  task.tolerance = 0.3;
-  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {2.5, 0.0, 0.0});
+  const MsTask task = FollowerGoto(pair, 2.5, 0.3);
   ExecutionParams params;
   params.schemas.v_max = 0.1;  // slow enough to see several breaks on the way
   IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
