@@ -8,29 +8,17 @@
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/memory_bus.hpp"
+#include "agent_test_support.hpp"
 #include "iq/core/config.hpp"
 #include "sim_driver.hpp"
 
 namespace iq::agent {
 namespace {
 
+using test::NavTypes;
+using test::Robot;
+
 using test::SimDriver;
-
-TypeRegistry NavTypes() {
-  TypeRegistry t;
-  t.Add({"F_G", 1});
-  t.Add({"F_R", 2});
-  return t;
-}
-
-RobotCapabilities Robot(const std::string& id, bool gps) {
-  RobotCapabilities r;
-  r.id = id;
-  r.sensors.push_back(SensorSpec{"fiducial", {ParseInstance("F_R(X, local)")}, std::nullopt});
-  if (gps) r.sensors.push_back(SensorSpec{"gps", {ParseInstance("F_G(local)")}, std::nullopt});
-  r.rules = LoadRulesFile(std::string(IQ_SOURCE_DIR) + "/config/rules/table3_1.rules", NavTypes());
-  return r;
-}
 
 /// The robots' network and their common simulated clock (5 ms ticks).
 struct Net {

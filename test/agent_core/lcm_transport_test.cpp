@@ -10,29 +10,17 @@
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/lcm_transport.hpp"
+#include "agent_test_support.hpp"
 #include "iq/core/config.hpp"
 #include "iq_lcm/info_instance_t.hpp"
 
 namespace iq::agent {
 namespace {
 
+using test::NavTypes;
+using test::Robot;
+
 std::string Url(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
-
-TypeRegistry NavTypes() {
-  TypeRegistry t;
-  t.Add({"F_G", 1});
-  t.Add({"F_R", 2});
-  return t;
-}
-
-RobotCapabilities Robot(const std::string& id, bool gps) {
-  RobotCapabilities r;
-  r.id = id;
-  r.sensors.push_back(SensorSpec{"fiducial", {ParseInstance("F_R(X, local)")}, std::nullopt});
-  if (gps) r.sensors.push_back(SensorSpec{"gps", {ParseInstance("F_G(local)")}, std::nullopt});
-  r.rules = LoadRulesFile(std::string(IQ_SOURCE_DIR) + "/config/rules/table3_1.rules", NavTypes());
-  return r;
-}
 
 /// One robot: a real LCM transport and an agent, stepped by the test's loop.
 struct Node {
@@ -78,28 +66,11 @@ TEST(LcmTransport, MalformedMessagesAreDroppedAndCounted) {
   ASSERT_TRUE(raw.good());
   const uint8_t garbage[] = {1, 2, 3, 4, 5, 6, 7, 8, 9};
   raw.publish(kInfoChannel, garbage, sizeof(garbage));
-  iq_lcm::info_instance_t bad{};  // every number zero: the generated type leaves them unset
-  bad.source_robot = "evil";
-  bad.type_label = "F_NOPE";
-  bad.num_referents = 0;
-  bad.payload_size = 0;
-  bad.num_members = 0;
-  raw.publish(kInfoChannel, &bad);
-  iq_lcm::info_instance_t nan = bad;
-  nan.type_label = "F_G";
-  iq_lcm::referent_t ref;
-  ref.instantiated = true;
-  ref.name = "r9";
-  nan.referents = {ref};
-  nan.num_referents = 1;
-  nan.quality = std::nan("");
-  raw.publish(kInfoChannel, &nan);
-  iq_lcm::info_instance_t arity = nan;
-  arity.quality = 0.5;
-  arity.type_label = "F_R";
-  raw.publish(kInfoChannel, &arity);
+  const auto invalid = test::InvalidInfoMessages();  // unknown type, NaN, arity
+  for (const auto& w : invalid) raw.publish(kInfoChannel, &w);
   // A valid header and type fingerprint with a corrupt body (a string length of -1): the
   // generated decoder throws on it, which must not end the process.
+  const auto& arity = invalid[2];
   std::vector<uint8_t> corrupt(static_cast<size_t>(arity.getEncodedSize()));
   arity.encode(corrupt.data(), 0, static_cast<int>(corrupt.size()));
   for (int i = 16; i < 20; ++i) corrupt[static_cast<size_t>(i)] = 0xff;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "iq/agent/memory_bus.hpp"
+#include "agent_test_support.hpp"
 #include "iq/agent/wire_codec.hpp"
 #include "iq_lcm/coalition_setup_t.hpp"
 #include "iq_lcm/info_instance_t.hpp"
@@ -11,12 +12,7 @@
 namespace iq::agent {
 namespace {
 
-TypeRegistry NavTypes() {
-  TypeRegistry t;
-  t.Add({"F_G", 1});
-  t.Add({"F_R", 2});
-  return t;
-}
+using test::NavTypes;
 
 /// Keeps what it receives.
 struct Recorder : MessageSink {
@@ -207,28 +203,10 @@ TEST(MemoryBus, MalformedMessagesAreDroppedAndCountedByTheCodec) {
     return out;
   };
   bus.Publish(-1, kInfoChannel, {1, 2, 3, 4, 5, 6, 7, 8, 9});
-  iq_lcm::info_instance_t bad{};  // every number zero: the generated type leaves them unset
-  bad.source_robot = "evil";
-  bad.type_label = "F_NOPE";
-  bad.num_referents = 0;
-  bad.payload_size = 0;
-  bad.num_members = 0;
-  bus.Publish(-1, kInfoChannel, bytes(bad));
-  iq_lcm::info_instance_t nan = bad;
-  nan.type_label = "F_G";
-  iq_lcm::referent_t ref;
-  ref.instantiated = true;
-  ref.name = "r9";
-  nan.referents = {ref};
-  nan.num_referents = 1;
-  nan.quality = std::nan("");
-  bus.Publish(-1, kInfoChannel, bytes(nan));
-  iq_lcm::info_instance_t arity = nan;
-  arity.quality = 0.5;
-  arity.type_label = "F_R";
-  bus.Publish(-1, kInfoChannel, bytes(arity));
+  const auto invalid = test::InvalidInfoMessages();  // unknown type, NaN, arity
+  for (const auto& w : invalid) bus.Publish(-1, kInfoChannel, bytes(w));
   bus.Publish(-1, "SOMEBODY_ELSES_CHANNEL", {1, 2});
-  iq_lcm::info_instance_t good = arity;
+  iq_lcm::info_instance_t good = invalid[2];
   good.type_label = "F_G";
   bus.Publish(-1, kInfoChannel, bytes(good));
   bus.Deliver(0.0);

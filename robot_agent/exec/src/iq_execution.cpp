@@ -277,7 +277,6 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, const Evaluated
   in.last_command = last_command_;
   const MsOutput o = controller_->Step(in);
   *goal_distance = o.goal_distance;
-  last_goal_distance_ = o.goal_distance;
   if (o.goal_distance >= 0) {
     if (formed_distance_ < 0) formed_distance_ = o.goal_distance;
     if (best_distance_ < 0 || o.goal_distance < best_distance_) best_distance_ = o.goal_distance;
@@ -555,6 +554,8 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
       }
       break;
     }
+    case Alg7Action::kFailed:  // not a decision of DecideAlg7: the livelock check above gives it
+      break;
     case Alg7Action::kExecuteMs:
     case Alg7Action::kRequestImprove:
     case Alg7Action::kWaiting:

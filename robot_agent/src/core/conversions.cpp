@@ -77,12 +77,6 @@ void ConversionRegistry::Validate(const std::vector<Rps>& rules, const std::stri
   }
 }
 
-std::vector<std::pair<std::string, std::string>> ConversionRegistry::List() const {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& e : entries_) out.emplace_back(e.canonical, e.description);
-  return out;
-}
-
 double QuasiStaticTorque(const std::vector<Pose2>& pushers, const std::vector<bool>& touching) {
   if (pushers.empty()) return 0.0;
   // The box spans the pushers: its centre is taken as their midpoint; only those in contact push.

@@ -15,14 +15,6 @@ const char* ValueKindName(ValueKind k) {
   return "?";
 }
 
-std::optional<ValueKind> ParseValueKind(const std::string& name) {
-  for (ValueKind k : {ValueKind::kNone, ValueKind::kPose, ValueKind::kContact, ValueKind::kTorque,
-                      ValueKind::kGeometry}) {
-    if (name == ValueKindName(k)) return k;
-  }
-  return std::nullopt;
-}
-
 InfoValue InfoValue::Pose(const Pose2& p, const Eigen::Matrix3d& cov) {
   InfoValue v;
   v.kind = ValueKind::kPose;

@@ -47,9 +47,6 @@ class ConversionRegistry {
   /// Throws ParseError(file, line) naming the first rule with no conversion.
   void Validate(const std::vector<Rps>& rules, const std::string& file) const;
 
-  /// Registered canonical rules with their descriptions (for --help and docs).
-  std::vector<std::pair<std::string, std::string>> List() const;
-
  private:
   struct Entry {
     std::string canonical;

@@ -43,8 +43,9 @@ struct InfoValue {
   double BoundingRadius() const;
 };
 
-/// Which value kind each information type label has. The defaults are the dissertation's
-/// types (Table 7.1, Table 7.6); a types file may add or override (`F_X: {arity: 1, value: pose}`).
+/// Which value kind each information type label has: the dissertation's types (F_G, F_R: pose;
+/// F_B: contact; F_T, F_I: torque; F_O: geometry; F_A, F_M: none). A type not listed has no value
+/// kind (its payload is passed on as it is); a later MS's types are added with Set.
 class ValueKinds {
  public:
   ValueKinds();
@@ -54,8 +55,6 @@ class ValueKinds {
  private:
   std::map<std::string, ValueKind> kinds_;
 };
-/// "pose" | "contact" | "torque" | "geometry" | "none"; nullopt otherwise.
-std::optional<ValueKind> ParseValueKind(const std::string& name);
 
 /// Payload layouts:
 ///   pose: x, y, theta [, cxx, cxy, cxt, cyy, cyt, ctt]  (x, y alone: theta 0)

@@ -310,7 +310,6 @@ class IqExecutor {
   double formed_at_s_{-1.0};
   std::map<std::string, double> formed_range_;  ///< helper -> its range when the coalition formed
   double last_relax_s_{-1e9};
-  double last_goal_distance_{-1.0};
   // No livelock (ExecutionParams::max_same_coalition).
   std::set<std::string> last_members_;  ///< the members of the coalition before this one
   bool relaxed_since_formed_{false};    ///< this coalition ended by a relaxation of Alg. 7
