@@ -1,11 +1,14 @@
-# Fig. 7.3 with T_G = T_C = 0.2 s: column of 8; each follower r2..r8 gets goto-global 2 m ahead; what is measured is
+# Fig. 7.3 with T_G = T_C = 0.2 s: column of 8; every robot gets goto-global 2 m ahead (the column advances, as in Fig. 3.6(a); the leader moves too, or r2's goal would lie beyond it); what is measured is
 # the time until the last robot has its coalition (report.json: time_to_coalition_s).
 name: fig7_3_column_8_tg02
 world: ../worlds/column_8.yaml
 lcm_port: 7828
 timeout_s: 45
 robots:
-  - {id: r1, config: ../robots/leader_tg02.yaml, start_yaw_deg: 0}
+  - id: r1
+    config: ../robots/leader_tg02.yaml
+    start_yaw_deg: 0
+    task: {id: t_r1, ms_class: goto-global, goal: [5.00, 0.0]}
   - id: r2
     config: ../robots/follower_tg02.yaml
     task: {id: t_r2, ms_class: goto-global, goal: [3.70, 0.0]}

@@ -45,7 +45,14 @@ int main(int argc, char** argv) {
     }
     Row row{static_cast<int>(r["robots"].size()), 0.0, 0.0, 0, 0, std::nan(""), 0};
     double start = std::numeric_limits<double>::infinity(), last = -1.0, sum = 0.0;
+    int self_sufficient = 0;  // the front robot's own task: a coalition of one, not a follower's
     for (const auto& t : r["tasks"]) {
+      const bool alone = t.contains("coalitions") && !t["coalitions"].empty() &&
+                         t["coalitions"][0]["members"].size() <= 1;
+      if (alone) {
+        ++self_sufficient;
+        continue;
+      }
       if (t.contains("started_s")) start = std::min(start, t["started_s"].get<double>());
       if (!t.contains("coalitions") || t["coalitions"].empty()) continue;
       const auto& c = t["coalitions"][0];
@@ -59,7 +66,7 @@ int main(int argc, char** argv) {
       ++row.formed;
     }
     for (const auto& [id, robot] : r["robots"].items()) row.messages += robot.value("messages_sent", 0L);
-    const int followers = static_cast<int>(r["tasks"].size());
+    const int followers = static_cast<int>(r["tasks"].size()) - self_sufficient;
     row.last = row.formed == followers && std::isfinite(start) ? last - start : std::nan("");
     row.mean = row.formed > 0 ? sum / row.formed : std::nan("");
     rows.push_back(row);

@@ -240,6 +240,7 @@ int main(int argc, char** argv) {
   if (task && task->ms_class != "maintain-formation") {
     // F_G(goal) is a-priori information of the task (Sec. 7.1.1, Table 7.2).
     ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {task->goal.x(), task->goal.y(), 0.0});
+    if (task->goal_entity != iq::kGoal) ag.SetGoalName(task->goal_entity);  // a marker: one name for all
   }
 
   // --- perception --------------------------------------------------------------------------
@@ -492,7 +493,7 @@ int main(int argc, char** argv) {
               agent::InfoMessage m;
               m.utime_us = static_cast<int64_t>(now * 1e6);
               m.source = self;
-              m.info = exec::Globalize(v.info, self);
+              m.info = ag.ToNetwork(v.info);
               m.quality = v.quality;
               m.payload = v.payload;
               transport.Send(m);

@@ -16,14 +16,6 @@ namespace {
 
 constexpr double kNever = std::numeric_limits<double>::infinity();
 
-/// Network naming (robot ids) to local naming ("local" for this robot), and back.
-InformationInstance ToLocal(const InformationInstance& x, const std::string& self) {
-  return RenameEntity(x, self, kLocal);
-}
-InformationInstance ToNetwork(const InformationInstance& x, const std::string& self) {
-  return RenameEntity(x, kLocal, self);
-}
-
 int64_t Micros(double s) { return static_cast<int64_t>(std::llround(s * 1e6)); }
 
 }  // namespace
@@ -86,6 +78,18 @@ struct CoalitionAgent::Impl {
   SolutionSpaceBuilder builder;
   ValueKinds kinds;
   const ConversionRegistry* conversions{config.conversions ? config.conversions : &ConversionRegistry::Default()};
+  /// What this robot's own task goal ("goal" locally) is called on the network (SetGoalName).
+  std::string goal_name{kGoalPrefix + config.robot_id};
+
+  /// Network naming (robot ids, goals named by their owner) to local naming ("local" for this
+  /// robot, "goal" for its own task's goal), and back. Every robot has a task goal of its own:
+  /// a teammate's "goal" is not this robot's.
+  InformationInstance ToLocal(const InformationInstance& info) const {
+    return RenameEntity(RenameEntity(info, config.robot_id, kLocal), goal_name, kGoal);
+  }
+  InformationInstance ToNetwork(const InformationInstance& info) const {
+    return RenameEntity(RenameEntity(info, kLocal, config.robot_id), kGoal, goal_name);
+  }
 
   State state{State::kIdle};
   std::optional<Coalition> coalition;
@@ -154,7 +158,7 @@ struct CoalitionAgent::Impl {
     for (const auto& [key, r] : received) {
       if (now_s - r.at_s > config.info_ttl_s) continue;
       if (!restrict_to.empty() && !restrict_to.count(r.msg.source)) continue;
-      out.push_back(Observation{ToLocal(r.msg.info, config.robot_id),
+      out.push_back(Observation{ToLocal(r.msg.info),
                                 Observation::Source::kCommunicated, "", r.msg.source, r.msg.quality});
     }
     for (const auto& a : robot.a_priori)
@@ -171,7 +175,7 @@ struct CoalitionAgent::Impl {
       return nullptr;
     }
     if (o.source == Observation::Source::kCommunicated) {
-      auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
+      auto it = received.find(ToNetwork(o.info).ToString() + "@" + o.robot);
       if (it == received.end() || now_s - it->second.at_s > config.info_ttl_s) return nullptr;
       return &it->second.msg.payload;
     }
@@ -193,7 +197,7 @@ struct CoalitionAgent::Impl {
     (void)obs;
     for (const Observation& o : lcs.used) {
       if (o.source != Observation::Source::kCommunicated) continue;
-      auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
+      auto it = received.find(ToNetwork(o.info).ToString() + "@" + o.robot);
       if (it == received.end()) continue;
       if (counted.insert(it->first).second) cost += it->second.msg.cost;
       for (const auto& m : it->second.msg.members) {
@@ -223,7 +227,7 @@ struct CoalitionAgent::Impl {
     for (int leaf : p.pos[i].leaves) {
       const SchemaNode& n = p.space.nodes()[leaf];
       if (n.kind != SchemaKind::kCs) continue;
-      const InformationInstance net = ToNetwork(n.output, config.robot_id);
+      const InformationInstance net = ToNetwork(n.output);
       if (!distinct.MaySend(net, now_s)) continue;
       distinct.Record(net, now_s, config.request_expiry_s);
       RequestMessage m;
@@ -415,7 +419,7 @@ struct CoalitionAgent::Impl {
     for (size_t k = 0; k < leaves.size() && k < p.best->used.size(); ++k) {
       const Observation& o = p.best->used[k];
       if (o.source == Observation::Source::kCommunicated && o.robot != config.robot_id && o.robot != skip)
-        items[o.robot].push_back(ToNetwork(o.info, config.robot_id));
+        items[o.robot].push_back(ToNetwork(o.info));
     }
   }
 
@@ -428,7 +432,7 @@ struct CoalitionAgent::Impl {
     // What the coalition rests on, as typed trees in network naming, for every member.
     std::vector<SolutionTree> solution;
     for (const auto& p : problems)
-      if (p.best) solution.push_back(RenameEntities(TreeOf(p, p.best_pos, *p.best), kLocal, config.robot_id));
+      if (p.best) solution.push_back(RenameEntities(RenameEntities(TreeOf(p, p.best_pos, *p.best), kLocal, config.robot_id), kGoal, goal_name));
     for (const auto& [member, list] : items) {
       SetupMessage m = MakeSetup(SetupMessage::Kind::kRequest, member, pending_setup, task_id, ms_name, now_s);
       m.items = list;
@@ -564,7 +568,7 @@ struct CoalitionAgent::Impl {
           InfoMessage m;
           m.utime_us = Micros(now_s);
           m.source = config.robot_id;
-          m.info = ToNetwork(BindVariables(v.asked, v.problem.best->binding), config.robot_id);
+          m.info = ToNetwork(BindVariables(v.asked, v.problem.best->binding));
           m.quality = value->quality;
           m.payload = Encode(value->value);
           m.request_id = v.request_id;
@@ -595,7 +599,7 @@ struct CoalitionAgent::Impl {
       for (const auto& s : sensed)
         if (s.sensor == o.sensor && s.info == o.info) q = s.quality;
     } else if (o.source == Observation::Source::kCommunicated) {
-      auto it = received.find(ToNetwork(o.info, config.robot_id).ToString() + "@" + o.robot);
+      auto it = received.find(ToNetwork(o.info).ToString() + "@" + o.robot);
       q = it->second.msg.quality * config.communication_scale;
     }
     return EvaluatedInfo{std::move(*v), q};
@@ -687,7 +691,7 @@ struct CoalitionAgent::Impl {
         std::find(m.targets.begin(), m.targets.end(), config.robot_id) == m.targets.end())
       return;
     // The answer to our own outstanding request can not come from the requester's own need.
-    for (const auto& asked : LocalizeRequest(m.info, config.robot_id)) {
+    for (const auto& asked : LocalizeRequest(RenameEntity(m.info, goal_name, kGoal), config.robot_id)) {
       if (!asked.MentionsLocal()) continue;  // Localness: only what involves this robot
       const std::string key = m.requester + "|" + asked.ToString();
       auto it = provisions.find(key);
@@ -757,7 +761,7 @@ struct CoalitionAgent::Impl {
       std::string missing;  // for the log
       std::vector<std::string> keys;
       for (const auto& item : m.items) {
-        const std::string key = m.sender + "|" + ToLocal(item, config.robot_id).ToString();
+        const std::string key = m.sender + "|" + ToLocal(item).ToString();
         // (provisions are keyed by requester and the instance asked, in local naming)
         // The item was provided under its localised form; find the provision that produced it.
         // Any provision that yields the item now will do (the requester may have used an answer
@@ -767,7 +771,7 @@ struct CoalitionAgent::Impl {
         for (auto& [k, v] : provisions) {
           const auto h = HeldBest(v, now_s);
           if (!h.first) continue;
-          if (BindVariables(v.asked, h.first->binding) == ToLocal(item, config.robot_id)) {
+          if (BindVariables(v.asked, h.first->binding) == ToLocal(item)) {
             source = &v;
             held = h;
           }
@@ -966,6 +970,10 @@ void CoalitionAgent::OnHeartbeat(const HeartbeatMessage& m, double now_s) {
   impl_->last_heartbeat[m.robot] = now_s;
   impl_->heartbeats[m.robot] = m;
 }
+
+void CoalitionAgent::SetGoalName(const std::string& network_name) { impl_->goal_name = network_name; }
+
+InformationInstance CoalitionAgent::ToNetwork(const InformationInstance& info) const { return impl_->ToNetwork(info); }
 
 void CoalitionAgent::SetAPrioriValue(const InformationInstance& info, std::vector<double> payload) {
   impl_->a_priori_values[info.ToString()] = std::move(payload);

@@ -113,6 +113,13 @@ class CoalitionAgent : public MessageSink {
   void UpdateSensed(std::vector<SensedValue> values, double now_s);
   /// Sets this robot's global pose for heartbeats, when it has one.
   void SetPose(double x, double y, double yaw, bool localized);
+  /// What this robot's own task goal, "goal" in its local naming, is called in messages: by
+  /// default "goal-<robot id>", or the marker entity that stands for it (the same physical goal
+  /// then has one name for every robot). A teammate's request about another robot's goal is never
+  /// answered with this robot's own goal.
+  void SetGoalName(const std::string& network_name);
+  /// `info` (local naming) as it is named in messages.
+  InformationInstance ToNetwork(const InformationInstance& info) const;
   /// Gives the value of information the robot has a priori (e.g. F_G(goal) of its task).
   void SetAPrioriValue(const InformationInstance& info, std::vector<double> payload);
   /// Overrides the state the heartbeats announce (e.g. "done" when the task is finished);

@@ -12,6 +12,10 @@ namespace iq {
 
 /// The entity name that refers to the robot doing the reasoning ("local", Fig. 3.3).
 inline constexpr const char* kLocal = "local";
+/// A robot's own task goal in its local naming; on the network it is `kGoalPrefix` + the robot's
+/// id (or the marker entity standing for it), so that two robots' goals are never confused.
+inline constexpr const char* kGoal = "goal";
+inline const std::string kGoalPrefix = "goal-";
 
 /// An information type (Def. 3.2.1): a semantic label and the number of referents it takes.
 struct InformationType {
