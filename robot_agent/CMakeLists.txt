@@ -57,6 +57,9 @@ endif()
 # Table 7.17: feasible coalitions from capabilities (and by geometry with --world).
 add_executable(iq_feasible tools/iq_feasible.cpp)
 target_link_libraries(iq_feasible PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp iq_warnings)
+# Table 7.4: possible and executable two-robot coalitions and their costs, by geometry.
+add_executable(iq_table7_4 tools/iq_table7_4.cpp)
+target_link_libraries(iq_table7_4 PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp iq_warnings)
 # Table 7.17: the table, CSV and bar chart from iq_run reports and iq_feasible outputs.
 add_executable(iq_table7_17_summary tools/iq_table7_17_summary.cpp)
 target_link_libraries(iq_table7_17_summary PRIVATE iq::opencv CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)

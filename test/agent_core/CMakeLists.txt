@@ -41,4 +41,11 @@ add_test(NAME agent_core.iq_feasible_pairs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/iq_feasible_check.cmake)
 set_tests_properties(agent_core.iq_feasible_pairs PROPERTIES TIMEOUT 300)
 add_test(NAME agent_core.iq_feasible_help COMMAND iq_feasible --help)
+# Table 7.4 (Fig. 7.1): possible / executable two-robot coalitions and their costs, by geometry.
+add_test(NAME agent_core.iq_table7_4_counts
+         COMMAND ${CMAKE_COMMAND} -DIQ_TABLE74=$<TARGET_FILE:iq_table7_4>
+                 -DSCENARIO=${PROJECT_SOURCE_DIR}/config/scenarios/table7_4.yaml
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/iq_table7_4.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/iq_table7_4_check.cmake)
+add_test(NAME agent_core.iq_table7_4_help COMMAND iq_table7_4 --help)
 add_test(NAME agent_core.iq_table7_17_summary_help COMMAND iq_table7_17_summary --help)

@@ -1,0 +1,41 @@
+# CTest script for iq_table7_4 (Table 7.4, Fig. 7.1): run with -DIQ_TABLE74=<exe> -DSCENARIO=<yaml>
+# -DOUT=<json>. Pins, for config/scenarios/table7_4.yaml, what the dissertation's Table 7.4 reports:
+# 6 possible two-robot coalitions per follower; executable: r1 ('R') 2 with costs 16 and 17.5,
+# r2 ('G') 1 with cost 16, r3 ('Y') 2 both with cost 16; and the tree costs without the helper's MS
+# (10, 11.5) and the project's accounting (20.5, 24). Also: a missing scenario exits 2 naming it.
+execute_process(COMMAND ${IQ_TABLE74} ${SCENARIO} --json --out ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "iq_table7_4 failed (${rc}): ${err}")
+endif()
+file(READ ${OUT} json)
+function(expect follower possible partners table tree project)
+  string(JSON p GET "${json}" followers ${follower} possible_two_robot)
+  string(JSON e GET "${json}" followers ${follower} executable_two_robot)
+  list(LENGTH partners n)
+  if(NOT p EQUAL ${possible} OR NOT e EQUAL n)
+    message(FATAL_ERROR "${follower}: expected ${possible} possible / ${n} executable, got ${p} / ${e}")
+  endif()
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE ${last})
+    list(GET partners ${i} want_partner)
+    list(GET table ${i} want_table)
+    list(GET tree ${i} want_tree)
+    list(GET project ${i} want_project)
+    string(JSON got_partner GET "${json}" followers ${follower} executable ${i} partner)
+    string(JSON got_table GET "${json}" followers ${follower} executable ${i} cost_table7_4)
+    string(JSON got_tree GET "${json}" followers ${follower} executable ${i} cost_tree)
+    string(JSON got_project GET "${json}" followers ${follower} executable ${i} cost_project)
+    if(NOT got_partner STREQUAL want_partner OR NOT got_table EQUAL want_table OR NOT got_tree EQUAL want_tree
+       OR NOT got_project EQUAL want_project)
+      message(FATAL_ERROR "${follower} #${i}: expected {${want_partner}} ${want_table} / ${want_tree} / ${want_project}, "
+                          "got {${got_partner}} ${got_table} / ${got_tree} / ${got_project}")
+    endif()
+  endforeach()
+endfunction()
+expect(r1 6 "r4;r5" "16;17.5" "10;11.5" "20.5;24")
+expect(r2 6 "r6" "16" "10" "20.5")
+expect(r3 6 "r8;r9" "16;16" "10;10" "20.5;20.5")
+execute_process(COMMAND ${IQ_TABLE74} /nonexistent/table7_4_x.yaml RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "/nonexistent/table7_4_x.yaml")
+  message(FATAL_ERROR "bad input: expected exit 2 naming the file, got ${rc}: ${err}")
+endif()
