@@ -3,6 +3,11 @@
 // steady state. The robots' sensing is fixed (robot i sees robot i+1 ahead, only the front robot
 // has a GPS): this measures the search and the network layer alone; the end-to-end run with the
 // simulator and perception is `iq_run config/scenarios/column_*.yaml`.
+// Each sighting's quality is the sensor quality model of Sec. 4.1.2 at the column's spacing, dead
+// ahead (bearing 0; --quality-form, --a, --range, --fov-deg); the front robot's GPS has quality 1.
+// The defaults are Fig. 7.30/7.31's setting (Sec. 7.5.1): Eq. 4.1 with a = 0.5, l_max = 4 m,
+// theta_max = 90 degrees (the 180 degree, 4 m fiducial of Sec. 7.5) and 2 m between robots give
+// 0.75 per sighting, so the back robot's coalition quality is 0.75^(N-1) for N robots.
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -22,6 +27,7 @@
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/lcm_transport.hpp"
 #include "iq/core/config.hpp"
+#include "iq/core/iq_measure.hpp"
 #ifdef IQ_HAVE_PLOT
 #include "plot.hpp"
 #endif
@@ -56,11 +62,19 @@ struct Result {
   double cpu_fraction{0};
   long max_rss_kb{0};
   long messages_sent{0}, messages_received{0};
+  double quality{-1};  ///< the back robot's coalition quality at set-up
+};
+
+/// The column's geometry and sensor model.
+struct Column {
+  double spacing{2.0};
+  iq::SensorModel model;
+  double SightingQuality() const { return iq::SensorQuality(model, iq::Polar{spacing, 0.0}); }
 };
 
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
 void RunRobot(int index, int n, const std::string& url, double tg, double tc, double steady_s,
-              double settle_s, double timeout_s, int out_fd) {
+              double settle_s, double timeout_s, const Column& column, int out_fd) {
   const std::string id = "c" + std::to_string(index);
   iq::RobotCapabilities r;
   r.id = id;
@@ -81,8 +95,9 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
     std::vector<iq::agent::SensedValue> v;
     if (index + 1 < n)
       v.push_back({iq::ParseInstance("F_R(c" + std::to_string(index + 1) + ", local)"), "fiducial",
-                   {1.0, 0.0, 0.0}, 0.9});
-    if (index == n - 1) v.push_back({iq::ParseInstance("F_G(local)"), "gps", {double(index), 0, 0}, 1.0});
+                   {column.spacing, 0.0, 0.0}, column.SightingQuality()});
+    if (index == n - 1)
+      v.push_back({iq::ParseInstance("F_G(local)"), "gps", {index * column.spacing, 0, 0}, 1.0});
     agent.UpdateSensed(std::move(v), now);
   };
   // Let every process join the multicast group before the search starts.
@@ -102,6 +117,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
         agent.state() == iq::agent::CoalitionAgent::State::kExecuting) {
       res.time_to_coalition_s = now - start;
       res.members = static_cast<int>(agent.coalition()->members.size());
+      res.quality = agent.coalition()->quality;
     }
     // Steady state: after the coalition formed and the temporary activations expired.
     if (steady_from < 0 && (index != 0 || res.time_to_coalition_s >= 0) && now - start > settle_s) {
@@ -127,7 +143,9 @@ int main(int argc, char** argv) {
                "process per robot on real LCM multicast, and agent CPU / memory at steady state."};
   int n_min = 2, n_max = 10, runs = 3, port = 7790;
   double tg = 0.0, tc = 0.0, steady = 3.0, settle = 6.0, timeout = 60.0;
-  std::string csv, png;
+  std::string csv, png, quality_form = "weighted_sum";
+  Column column;
+  double fov_deg = 180.0;
   app.add_option("--min", n_min, "smallest column")->check(CLI::Range(2, 30));
   app.add_option("--max", n_max, "largest column")->check(CLI::Range(2, 30));
   app.add_option("--runs", runs, "runs per column size")->check(CLI::PositiveNumber);
@@ -138,20 +156,39 @@ int main(int argc, char** argv) {
                                      "(requests expire after 5 s)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
   app.add_option("--port", port, "LCM multicast port (each run uses port + run index)");
+  app.add_option("--spacing", column.spacing, "metres between adjacent robots (centre to centre)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--quality-form", quality_form,
+                 "sensor quality model: weighted_sum (Eq. 4.1) or product (Sec. 7.2)")
+      ->check(CLI::IsMember({"weighted_sum", "product"}));
+  app.add_option("--a", column.model.a, "weighting factor a of Eq. 4.1")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--range", column.model.max_range, "l_max, the fiducial's range (m)")->check(CLI::PositiveNumber);
+  app.add_option("--fov-deg", fov_deg, "the fiducial's field of view (theta_max is half of it)")
+      ->check(CLI::Range(1.0, 360.0));
   app.add_option("--csv", csv, "also write the rows as CSV to this file");
-  app.add_option("--png", png, "also plot mean time to coalition against N (Fig. 7.3, top) as PNG");
+  app.add_option("--png", png,
+                 "also plot mean time to coalition and the back robot's coalition quality against the "
+                 "number of followers N - 1 (Fig. 7.31; Fig. 7.3 is the time against N) as PNG");
   CLI11_PARSE(app, argc, argv);
+  column.model.form = quality_form == "product" ? iq::SensorModel::QualityForm::kProduct
+                                                : iq::SensorModel::QualityForm::kWeightedSum;
+  column.model.max_angle = fov_deg / 2 * M_PI / 180.0;
+  std::printf("sighting quality %.4f (spacing %.2f m, %s, a %.2f, l_max %.2f m, theta_max %.1f deg)\n",
+              column.SightingQuality(), column.spacing, quality_form.c_str(), column.model.a,
+              column.model.max_range, fov_deg / 2);
 
   std::ofstream csv_out;
   if (!csv.empty()) {
     csv_out.open(csv);
-    csv_out << "n,run,time_to_coalition_s,members,back_cpu_fraction,max_cpu_fraction,max_rss_kb,messages_sent_back\n";
+    csv_out << "n,followers,run,time_to_coalition_s,members,quality,quality_0_75_pow,back_cpu_fraction,"
+               "max_cpu_fraction,max_rss_kb,messages_sent_back\n";
   }
-  std::printf("%3s %4s %10s %8s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "cpu_back", "cpu_max", "rss_kB");
+  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality", "cpu_back",
+              "cpu_max", "rss_kB");
   int run_index = 0;
-  std::vector<double> ns, means, sds;
+  std::vector<double> ns, means, sds, qn, qmean, qref;
   for (int n = n_min; n <= n_max; ++n) {
-    std::vector<double> times;
+    std::vector<double> times, qualities;
     for (int run = 0; run < runs; ++run, ++run_index) {
       const std::string url = "udpm://239.255.76.67:" + std::to_string(port + run_index % 50) + "?ttl=0";
       std::vector<pid_t> pids;
@@ -162,7 +199,7 @@ int main(int argc, char** argv) {
         const pid_t pid = fork();
         if (pid == 0) {
           close(p[0]);
-          RunRobot(i, n, url, tg, tc, steady, settle, timeout, p[1]);
+          RunRobot(i, n, url, tg, tc, steady, settle, timeout, column, p[1]);
         }
         close(p[1]);
         pids.push_back(pid);
@@ -182,12 +219,16 @@ int main(int argc, char** argv) {
         cpu_max = std::max(cpu_max, r.cpu_fraction);
         rss = std::max(rss, r.max_rss_kb);
       }
-      std::printf("%3d %4d %10.3f %8d %9.2f%% %9.2f%% %10ld\n", n, run, results[0].time_to_coalition_s,
-                  results[0].members, 100 * results[0].cpu_fraction, 100 * cpu_max, rss);
+      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld\n", n, run, results[0].time_to_coalition_s,
+                  results[0].members, results[0].quality, 100 * results[0].cpu_fraction, 100 * cpu_max, rss);
       std::fflush(stdout);
       std::fprintf(stderr, "agent_bench: N=%d run %d/%d done\n", n, run + 1, runs);
-      if (results[0].time_to_coalition_s >= 0) times.push_back(results[0].time_to_coalition_s);
-      if (csv_out) csv_out << n << "," << run << "," << results[0].time_to_coalition_s << "," << results[0].members
+      if (results[0].time_to_coalition_s >= 0) {
+        times.push_back(results[0].time_to_coalition_s);
+        qualities.push_back(results[0].quality);
+      }
+      if (csv_out) csv_out << n << "," << n - 1 << "," << run << "," << results[0].time_to_coalition_s << ","
+                           << results[0].members << "," << results[0].quality << "," << std::pow(0.75, n - 1)
                            << "," << results[0].cpu_fraction << "," << cpu_max << "," << rss << ","
                            << results[0].messages_sent << "\n";
     }
@@ -198,19 +239,33 @@ int main(int argc, char** argv) {
       ns.push_back(n);
       means.push_back(mean);
       sds.push_back(times.size() > 1 ? std::sqrt(var / (times.size() - 1)) : 0.0);
+      qn.push_back(n - 1);
+      qmean.push_back(std::accumulate(qualities.begin(), qualities.end(), 0.0) / qualities.size());
+      qref.push_back(std::pow(0.75, n - 1));
     }
   }
   if (!png.empty()) {
 #ifdef IQ_HAVE_PLOT
     namespace plot = iq::alloc::plot;
-    cv::Mat fig = plot::NewFigure(900, 560, "Time to the last robot's coalition, column of N robots");
+    cv::Mat fig = plot::NewFigure(1400, 560, "Fig. 7.31: a line of followers behind one leader");
+    std::vector<double> followers;
+    for (double x : ns) followers.push_back(x - 1);
     plot::Panel panel;
-    panel.title = "T_G = " + std::to_string(tg).substr(0, 4) + " s, T_C = " + std::to_string(tc).substr(0, 4) + " s";
-    panel.x_label = "robots in the column (N)";
+    panel.title = "time to the grand coalition, T_G = " + std::to_string(tg).substr(0, 4) +
+                  " s, T_C = " + std::to_string(tc).substr(0, 4) + " s";
+    panel.x_label = "followers (N)";
     panel.y_label = "seconds (mean +/- sd)";
     panel.y_min = 0.0;
-    panel.series.push_back(plot::Series{"back robot", plot::MethodColor(0), ns, means, sds, true, 0});
-    plot::DrawPanel(fig, cv::Rect(0, 50, 900, 500), panel);
+    panel.series.push_back(plot::Series{"last follower", plot::MethodColor(0), followers, means, sds, true, 0});
+    plot::DrawPanel(fig, cv::Rect(0, 50, 700, 500), panel);
+    plot::Panel qp;
+    qp.title = "coalition quality";
+    qp.x_label = "followers (N)";
+    qp.y_label = "quality";
+    qp.y_min = 0.0;
+    qp.series.push_back(plot::Series{"measured (mean)", plot::MethodColor(1), qn, qmean, {}, true, 0});
+    qp.series.push_back(plot::Series{"dissertation 0.75^N", plot::MethodColor(2), qn, qref, {}, false, 1});
+    plot::DrawPanel(fig, cv::Rect(700, 50, 700, 500), qp);
     plot::Save(fig, png);
 #else
     std::fprintf(stderr, "agent_bench: built without the plotting code (IQ_BUILD_ALLOCATION=OFF)\n");

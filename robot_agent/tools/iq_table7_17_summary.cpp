@@ -4,7 +4,12 @@
 //
 // Per configuration:
 //  - Foll. Enab.: followers whose task got a coalition (report.json tasks[].coalitions non-empty);
-//  - Exec. / Exec. n.s.a.: the followers' AgentStats executable_coalitions / executable_upto3 at
+//  - Exec. / Exec. n.s.a. (as Table 7.17 defines them: coalitions of the team, each counted once):
+//    the union over the followers of the member sets of at least two robots (at most three for
+//    n.s.a.) each follower's agent counted executable, from the "executable_sets" of its first
+//    "coalition" event in RUN/logs/<robot>.log, else of report.json followers.<id> (a follower that
+//    formed none); "n/a" for runs of agents that did not report their sets;
+//  - Exec. sum / Exec. sum n.s.a.: the followers' AgentStats executable_coalitions / executable_upto3 at
 //    the end of the first search (the counts of the first "coalition" event the agent printed to
 //    RUN/logs/<robot>.log; for a follower that formed none, the last counts in report.json: its
 //    search ran to the end), summed over the followers, less the singleton {follower} each count includes
@@ -13,7 +18,7 @@
 //  - Feas. / Feas. n.s.a.: the team's count of the capability-only iq_feasible output (`team`);
 //  - Sighted / Sighted n.s.a. (optional, --sighted): iq_feasible --sightings (or --world) of the
 //    configuration: every coalition executable with the sightings of the first camera frame, all
-//    alternatives, summed over the followers like Exec.;
+//    alternatives, as the union over the followers (iq_feasible's `team`); Sighted sum: summed;
 //  - Agent feas.: the agents' own "feasible" count (referents unchecked, limited to information
 //    received), summed like Exec.
 #include <CLI/CLI.hpp>
@@ -21,8 +26,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <iostream>
 #include <sstream>
 
@@ -59,8 +66,12 @@ struct Row {
   int enabled{0}, followers{0};
   long exec{0}, exec3{0}, agent_feas{0}, agent_feas3{0};
   long feas{0}, feas3{0}, feas_sum{0}, feas3_sum{0};
-  long geom{-1}, geom3{-1};
+  long geom{-1}, geom3{-1}, geom_sum{-1}, geom3_sum{-1};
+  long exec_union{-1}, exec3_union{-1};  // -1: the agents reported no member sets
 };
+
+/// Members in a set key "a,b,c,".
+size_t SetSize(const std::string& key) { return static_cast<size_t>(std::count(key.begin(), key.end(), ',')); }
 
 void Text(cv::Mat& img, const std::string& s, cv::Point p, double scale = 0.5, int thick = 1,
           cv::Scalar c = {0, 0, 0}) {
@@ -85,7 +96,7 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
     Text(img, std::to_string(static_cast<long>(std::llround(std::pow(10.0, e)))), {left - 55, y + 5}, 0.45);
   }
   Text(img, "count + 1", {5, top - 10}, 0.45);
-  Text(img, "all bars: sums over the 4 followers (Feas. as a union over the team: see the table)",
+  Text(img, "Exec., Sighted: unions over the followers (Exec.: sums for runs without member sets); Feas.: sums",
        {left + 100, top - 10}, 0.42, 1, {90, 90, 90});
   struct Bar {
     const char* name;
@@ -100,7 +111,8 @@ void Plot(const std::vector<Row>& rows, const std::string& path, bool with_geom)
   const double bw = gw * 0.8 / bars.size();
   for (int g = 0; g < groups; ++g) {
     const Row& r = rows[g];
-    std::vector<long> v{r.exec, r.exec3};
+    // Exec. as unions over the followers when the agents reported their sets, else the sums.
+    std::vector<long> v{r.exec_union >= 0 ? r.exec_union : r.exec, r.exec3_union >= 0 ? r.exec3_union : r.exec3};
     if (with_geom) v.push_back(r.geom);
     v.push_back(r.feas_sum);
     v.push_back(r.feas3_sum);
@@ -160,9 +172,22 @@ int main(int argc, char** argv) {
         ++row.followers;
         if (t.contains("coalitions") && !t["coalitions"].empty()) ++row.enabled;
       }
+      std::set<std::string> exec_sets;
+      bool have_sets = true;
       for (const auto& [id, f] : r["followers"].items()) {
         // At the first coalition if there was one; less the singleton {follower} (see the header).
         const auto first = FirstCoalition(runs[i] + "/logs/" + id + ".log");
+        const nlohmann::json* sets = nullptr;
+        if (first.is_object() && first.contains("executable_sets")) sets = &first["executable_sets"];
+        else if (f.contains("executable_sets")) sets = &f["executable_sets"];
+        if (!sets || !sets->is_array()) {
+          // A follower that counted nothing reports no sets and adds nothing to the union.
+          if (Num(first.is_object() ? first : f, first.is_object() ? "executable" : "executable_coalitions") > 0)
+            have_sets = false;
+        } else {
+          for (const auto& k : *sets)
+            if (k.is_string() && SetSize(k.get<std::string>()) >= 2) exec_sets.insert(k.get<std::string>());
+        }
         if (first.is_object()) {
           row.exec += std::max(0L, Num(first, "executable") - 1);
           row.exec3 += std::max(0L, Num(first, "executable_upto3") - 1);
@@ -175,6 +200,11 @@ int main(int argc, char** argv) {
           row.agent_feas3 += std::max(0L, Num(f, "feasible_upto3_coalitions") - 1);
         }
       }
+      if (have_sets) {
+        row.exec_union = static_cast<long>(exec_sets.size());
+        row.exec3_union = static_cast<long>(
+            std::count_if(exec_sets.begin(), exec_sets.end(), [](const std::string& k) { return SetSize(k) <= 3; }));
+      }
       row.feas = Num(feas["team"], "feasible_coalitions");
       row.feas3 = Num(feas["team"], "feasible_upto3_coalitions");
       row.feas_sum = Num(feas["team"], "sum_over_followers");
@@ -182,27 +212,33 @@ int main(int argc, char** argv) {
       if (!geometric.empty()) {
         const auto g = ReadJson(geometric[i], "iq_feasible --sightings output");
         if (!g.contains("team")) throw std::runtime_error(geometric[i] + ": no 'team' object");
-        row.geom = Num(g["team"], "sum_over_followers");
-        row.geom3 = Num(g["team"], "sum_over_followers_upto3");
+        row.geom = Num(g["team"], "feasible_coalitions");
+        row.geom3 = Num(g["team"], "feasible_upto3_coalitions");
+        row.geom_sum = Num(g["team"], "sum_over_followers");
+        row.geom3_sum = Num(g["team"], "sum_over_followers_upto3");
       }
       rows.push_back(row);
     }
     const bool with_geom = !geometric.empty();
     std::ofstream csv(out + "/table7_17.csv");
     if (!csv) throw std::runtime_error(out + "/table7_17.csv: cannot write");
-    csv << "conf,followers_enabled,followers,exec,feas,exec_nsa,feas_nsa,sighted,sighted_nsa,agent_feas,agent_feas_nsa,"
-           "feas_sum,feas_nsa_sum\n";
+    csv << "conf,followers_enabled,followers,exec,feas,exec_nsa,feas_nsa,exec_sum,exec_nsa_sum,sighted,sighted_nsa,"
+           "sighted_sum,sighted_nsa_sum,agent_feas,agent_feas_nsa,feas_sum,feas_nsa_sum\n";
+    auto na = [](long v) { return v < 0 ? std::string("n/a") : std::to_string(v); };
     std::ostringstream md;
-    md << "| Conf. | Foll. Enab. | Exec. | Feas. | Exec. n.s.a. | Feas. n.s.a. |"
-       << (with_geom ? " Sighted | Sighted n.s.a. |" : "") << " Feas. sum | Feas. n.s.a. sum | agent feas. | agent feas. n.s.a. |\n";
-    md << "| --- | --- | --- | --- | --- | --- |" << (with_geom ? " --- | --- |" : "") << " --- | --- | --- | --- |\n";
+    md << "| Conf. | Foll. Enab. | Exec. | Feas. | Exec. n.s.a. | Feas. n.s.a. | Exec. sum | Exec. n.s.a. sum |"
+       << (with_geom ? " Sighted | Sighted n.s.a. | Sighted sum | Sighted n.s.a. sum |" : "")
+       << " Feas. sum | Feas. n.s.a. sum | agent feas. | agent feas. n.s.a. |\n";
+    md << "| --- | --- | --- | --- | --- | --- | --- | --- |" << (with_geom ? " --- | --- | --- | --- |" : "")
+       << " --- | --- | --- | --- |\n";
     for (const auto& r : rows) {
-      csv << r.name << "," << r.enabled << "," << r.followers << "," << r.exec << "," << r.feas << "," << r.exec3
-          << "," << r.feas3 << "," << r.geom << "," << r.geom3 << "," << r.agent_feas << "," << r.agent_feas3 << ","
+      csv << r.name << "," << r.enabled << "," << r.followers << "," << r.exec_union << "," << r.feas << ","
+          << r.exec3_union << "," << r.feas3 << "," << r.exec << "," << r.exec3 << "," << r.geom << "," << r.geom3
+          << "," << r.geom_sum << "," << r.geom3_sum << "," << r.agent_feas << "," << r.agent_feas3 << ","
           << r.feas_sum << "," << r.feas3_sum << "\n";
-      md << "| " << r.name << " | " << r.enabled << "/" << r.followers << " | " << r.exec << " | " << r.feas << " | "
-         << r.exec3 << " | " << r.feas3 << " |";
-      if (with_geom) md << " " << r.geom << " | " << r.geom3 << " |";
+      md << "| " << r.name << " | " << r.enabled << "/" << r.followers << " | " << na(r.exec_union) << " | " << r.feas
+         << " | " << na(r.exec3_union) << " | " << r.feas3 << " | " << r.exec << " | " << r.exec3 << " |";
+      if (with_geom) md << " " << r.geom << " | " << r.geom3 << " | " << r.geom_sum << " | " << r.geom3_sum << " |";
       md << " " << r.feas_sum << " | " << r.feas3_sum << " | " << r.agent_feas << " | " << r.agent_feas3 << " |\n";
     }
     std::ofstream mdf(out + "/table7_17_table.md");

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/agent/memory_bus.hpp"
 #include "agent_test_support.hpp"
 #include "iq/core/config.hpp"
+#include "iq/core/iq_measure.hpp"
 #include "sim_driver.hpp"
 
 namespace iq::agent {
@@ -147,6 +149,44 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   EXPECT_TRUE(provided(a.agent).empty());
   EXPECT_EQ(a.agent.state(), CoalitionAgent::State::kExecuting);
   EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
+}
+
+// Fig. 7.30 / 7.31 (Sec. 7.5.1): a line of N followers behind one leader, a fixed 2 m between
+// neighbours, each sighting dead ahead with the sensor quality model of Sec. 4.1.2 (Eq. 4.1,
+// a = 0.5, l_max = 4 m, theta_max = 90 degrees: the 180 degree, 4 m fiducial of Sec. 7.5), the
+// leader's GPS quality 1, nothing scaled down when communicated: the last follower's grand
+// coalition has quality 0.75^N (the dissertation: 0.75 for one follower, "the same value" per
+// relative position). agent_bench measures the same for N = 1..9 over LCM.
+TEST(CoalitionAgent, LineOfFollowersHasQualityThreeQuartersToTheN) {
+  SensorModel model;
+  model.form = SensorModel::QualityForm::kWeightedSum;
+  model.a = 0.5;
+  model.max_range = 4.0;
+  model.max_angle = M_PI / 2;
+  const double sighting = SensorQuality(model, Polar{2.0, 0.0});
+  ASSERT_NEAR(sighting, 0.75, 1e-12);
+  for (int followers = 1; followers <= 4; ++followers) {
+    Net net;
+    std::vector<std::unique_ptr<Node>> line;  // line[0] the last follower, line.back() the leader
+    for (int i = 0; i <= followers; ++i)
+      line.push_back(std::make_unique<Node>(net, "c" + std::to_string(i), i == followers));
+    auto sense = [&](double now) {
+      for (int i = 0; i < followers; ++i) {
+        SensedValue v = Sees("c" + std::to_string(i + 1), 2.0, 0, 0);
+        v.quality = sighting;
+        line[i]->agent.UpdateSensed({v}, now);
+      }
+      line.back()->agent.UpdateSensed({Gps(2.0 * followers, 0, 0)}, now);
+    };
+    sense(net.Now());
+    line[0]->agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+    ASSERT_TRUE(net.RunUntil(10.0, [&] {
+      sense(net.Now());
+      return line[0]->agent.state() == CoalitionAgent::State::kExecuting;
+    })) << followers << " followers";
+    EXPECT_EQ(line[0]->agent.coalition()->members.size(), static_cast<size_t>(followers + 1));
+    EXPECT_NEAR(line[0]->agent.coalition()->quality, std::pow(0.75, followers), 1e-9) << followers << " followers";
+  }
 }
 
 // Fig. 7.12: position 4's sighting of the faulted robot missed a few frames just when that robot's

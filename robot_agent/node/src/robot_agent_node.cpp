@@ -477,6 +477,7 @@ int main(int argc, char** argv) {
                          {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
                          {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
                          {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
+                         {"executable_sets", st.executable_sets},
                          {"relaxations", executor->relaxations()}};
         std::cerr << "[" << self << "] coalition " << d.dump() << "\n";
         publish_status(iq_lcm::task_status_t::STARTED, s.goal_distance, d, now);
@@ -554,19 +555,22 @@ int main(int argc, char** argv) {
           std::cerr << "\n";
         }
         const auto& st = ag.stats();
-        publish_status(executor->failed() ? iq_lcm::task_status_t::FAILED
-                       : done_reported    ? iq_lcm::task_status_t::DONE
-                                          : iq_lcm::task_status_t::STARTED,
-                       s.goal_distance,
-                       {{"event", "progress"}, {"action", action}, {"relaxations", executor->relaxations()},
+        nlohmann::json pd = {{"event", "progress"}, {"action", action}, {"relaxations", executor->relaxations()},
                         {"livelocks", executor->livelocks()},
                         {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
                         {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
                         {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
                         {"sent", st.messages_sent}, {"received", st.messages_received},
                         {"kept_views", kept_view_steps},
-                        {"dropped", transport.dropped()}},
-                       now);
+                        {"dropped", transport.dropped()}};
+        // A follower that has not formed a coalition yet reports the member sets it counted
+        // (Table 7.17 takes their union over the followers).
+        if (last_formed < 0) pd["executable_sets"] = st.executable_sets;
+        publish_status(executor->failed() ? iq_lcm::task_status_t::FAILED
+                       : done_reported    ? iq_lcm::task_status_t::DONE
+                                          : iq_lcm::task_status_t::STARTED,
+                       s.goal_distance,
+                       pd, now);
       }
     } else {
       // MS^Delta on a helper without an MS of its own (Alg. 3).

@@ -550,6 +550,11 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         for (const char* k : {"feasible_two", "executable_two", "feasible_upto3", "executable_upto3"}) {
           if (d.contains(k)) task[std::string(k) + "_coalitions"] = d[k];
         }
+        // The member sets behind "executable": at the first coalition, else the last reported.
+        if (d.contains("executable_sets") && (event == "coalition" || !task.contains("first_coalition_sets")))
+          task["executable_sets"] = d["executable_sets"];
+        if (event == "coalition" && !task.contains("first_coalition_sets") && d.contains("executable_sets"))
+          task["first_coalition_sets"] = d["executable_sets"];
       }
       if (s.progress >= 0) task["goal_distance_m"] = s.progress;
       if (s.status == iq_lcm::task_status_t::DONE && !task.contains("done_s")) {
@@ -624,6 +629,8 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
                           "executable_upto3_coalitions"}) {
       if (t.contains(k)) f[k] = t[k];
     }
+    if (t.contains("first_coalition_sets")) f["executable_sets"] = t["first_coalition_sets"];
+    else if (t.contains("executable_sets")) f["executable_sets"] = t["executable_sets"];
     report["followers"][t.value("robot", id)] = f;
   }
   for (const auto& [robot, v] : traj) {

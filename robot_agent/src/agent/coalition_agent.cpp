@@ -331,6 +331,8 @@ struct CoalitionAgent::Impl {
     stats.executable_two_robot = static_cast<int64_t>(executable_two.size());
     stats.feasible_upto3 = static_cast<int64_t>(feasible_upto3.size());
     stats.executable_upto3 = static_cast<int64_t>(executable_upto3.size());
+    if (stats.executable_sets.size() != executable_sets.size())
+      stats.executable_sets.assign(executable_sets.begin(), executable_sets.end());
     if (state == State::kSearching) {
       // A relaxed search (among the coalition's robots only) that finds nothing in time widens
       // to every robot, as a re-allocation would. Among this robot alone (a coalition of one)

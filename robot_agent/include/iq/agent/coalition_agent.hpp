@@ -96,6 +96,9 @@ struct AgentStats {
   int64_t executable_two_robot{0};
   int64_t feasible_upto3{0};         ///< restricted to coalitions of at most three robots (Table 7.17)
   int64_t executable_upto3{0};
+  /// The member sets counted in executable_coalitions, each as "a,b,c," (sorted ids), so that
+  /// tables over several followers can take their union (Table 7.17), not the sum of counts.
+  std::vector<std::string> executable_sets;
   int64_t helper_lost_relaxations{0};  ///< relaxed searches started because a helper's heartbeat stopped
   double search_started_s{-1.0};
   double coalition_formed_s{-1.0};
