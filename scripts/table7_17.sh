@@ -7,6 +7,8 @@
 #     executable with those sightings, and iq_run runs the scenario with real processes (9 s);
 #  4. iq_table7_17_summary writes docs/results/execution/table7_17{.csv,_table.md,.png}.
 # Usage: scripts/table7_17.sh [BUILD_DIR] [OUT_DIR]   (defaults: build, /tmp/t717)
+# With SIGHTINGS=docs/results/execution/table7_17_sightings.json step 3 reuses those first-frame
+# sightings instead of rendering them again with perception_probe (the long part).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
@@ -20,10 +22,14 @@ python3 robot_agent/tools/table7_17_configs.py
 runs=(); sights=()
 for n in $(seq 1 10); do
   world=config/worlds/table7_17_$n.yaml
-  for k in $(seq 1 12); do
-    "$BUILD/bin/perception_probe" --world "$world" --robot r$k --json > "$OUT/probe_${n}_r$k.json"
-  done
-  python3 - "$OUT" "$n" > "$OUT/sightings_$n.json" <<'PY'
+  if [ -n "${SIGHTINGS:-}" ]; then
+    python3 -c 'import json,sys; print(json.dumps(json.load(open(sys.argv[1]))[sys.argv[2]]))' \
+        "$SIGHTINGS" "$n" > "$OUT/sightings_$n.json"
+  else
+    for k in $(seq 1 12); do
+      "$BUILD/bin/perception_probe" --world "$world" --robot r$k --json > "$OUT/probe_${n}_r$k.json"
+    done
+    python3 - "$OUT" "$n" > "$OUT/sightings_$n.json" <<'PY'
 import json, sys
 out, n = sys.argv[1], sys.argv[2]
 s = {}
@@ -32,6 +38,7 @@ for k in range(1, 13):
     s["r%d" % k] = sorted({d["entity"] for d in j["fiducials"]})
 print(json.dumps(s))
 PY
+  fi
   "$BUILD/bin/iq_feasible" config/scenarios/table7_17_$n.yaml --sightings "$OUT/sightings_$n.json" \
       --out "$OUT/sighted_$n.json"
   # iq_run exits 1 when not every task is done (expected: 9 s runs); anything else is an error.

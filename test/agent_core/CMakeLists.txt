@@ -49,3 +49,7 @@ add_test(NAME agent_core.iq_table7_4_counts
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/iq_table7_4_check.cmake)
 add_test(NAME agent_core.iq_table7_4_help COMMAND iq_table7_4 --help)
 add_test(NAME agent_core.iq_table7_17_summary_help COMMAND iq_table7_17_summary --help)
+# Table 7.17: Exec. as the union of the followers' executable member sets, not the sum of counts.
+add_test(NAME agent_core.iq_table7_17_union
+         COMMAND ${CMAKE_COMMAND} -DSUMMARY=$<TARGET_FILE:iq_table7_17_summary>
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/t717_union -P ${CMAKE_CURRENT_SOURCE_DIR}/iq_table7_17_union_check.cmake)
