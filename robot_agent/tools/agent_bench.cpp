@@ -141,7 +141,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
 int main(int argc, char** argv) {
   CLI::App app{"agent_bench: time to coalition for a column of N robots (Zhang 2012, Fig. 7.3), one\n"
                "process per robot on real LCM multicast, and agent CPU / memory at steady state."};
-  int n_min = 2, n_max = 10, runs = 3, port = 7790;
+  int n_min = 2, n_max = 10, runs = 3, port = 7790, port_span = 50;
   double tg = 0.0, tc = 0.0, steady = 3.0, settle = 6.0, timeout = 60.0;
   std::string csv, png, quality_form = "weighted_sum";
   Column column;
@@ -155,7 +155,8 @@ int main(int argc, char** argv) {
   app.add_option("--settle", settle, "seconds after the start before steady state is measured "
                                      "(requests expire after 5 s)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
-  app.add_option("--port", port, "LCM multicast port (each run uses port + run index)");
+  app.add_option("--port", port, "LCM multicast port (run i uses port + i modulo --port-span)");
+  app.add_option("--port-span", port_span, "number of ports the runs cycle through")->check(CLI::PositiveNumber);
   app.add_option("--spacing", column.spacing, "metres between adjacent robots (centre to centre)")
       ->check(CLI::PositiveNumber);
   app.add_option("--quality-form", quality_form,
@@ -190,7 +191,7 @@ int main(int argc, char** argv) {
   for (int n = n_min; n <= n_max; ++n) {
     std::vector<double> times, qualities;
     for (int run = 0; run < runs; ++run, ++run_index) {
-      const std::string url = "udpm://239.255.76.67:" + std::to_string(port + run_index % 50) + "?ttl=0";
+      const std::string url = "udpm://239.255.76.67:" + std::to_string(port + run_index % port_span) + "?ttl=0";
       std::vector<pid_t> pids;
       std::vector<int> fds;
       for (int i = 0; i < n; ++i) {
