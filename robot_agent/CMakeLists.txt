@@ -52,6 +52,9 @@ endif()
 if(IQ_BUILD_ALLOCATION)
   add_library(iq_bidder STATIC src/agent/task_bidder.cpp)
   target_link_libraries(iq_bidder PUBLIC iq_agent iq_auction PRIVATE iq_lcmtypes iq_warnings)
+  # Alg. 12 around Alg. 7: a won task executed and its end reported (the node's auction session).
+  add_library(iq_exec_auction STATIC exec/src/auction_session.cpp)
+  target_link_libraries(iq_exec_auction PUBLIC iq_exec iq_bidder PRIVATE iq_warnings)
 endif()
 
 # Table 7.17: feasible coalitions from capabilities (and by geometry with --world).

@@ -7,6 +7,7 @@ add_library(iq_exec STATIC
   src/iq_execution.cpp
   src/ms_registry.cpp
   src/robot_io.cpp
+  src/task_session.cpp
   src/localization.cpp)
 target_include_directories(iq_exec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_exec PUBLIC iq_agent iq_core Eigen3::Eigen PRIVATE yaml-cpp::yaml-cpp iq_warnings)
+target_link_libraries(iq_exec PUBLIC iq_agent iq_core Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE yaml-cpp::yaml-cpp iq_warnings)

@@ -33,7 +33,7 @@ endif()
 
 # Alg. 12 (robot_agent --auction) needs the allocation library's auction client.
 if(IQ_BUILD_ALLOCATION)
-  target_link_libraries(robot_agent PRIVATE iq_bidder)
+  target_link_libraries(robot_agent PRIVATE iq_exec_auction)
   target_compile_definitions(robot_agent PRIVATE IQ_HAVE_BIDDER=1)
 endif()
 if(IQ_BUILD_ALLOCATION)

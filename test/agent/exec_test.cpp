@@ -17,6 +17,7 @@
 #include "iq/agent/memory_bus.hpp"
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/robot_io.hpp"
+#include "iq/exec/task_session.hpp"
 #include "iq/exec/localization.hpp"
 #include "iq/exec/motor_schemas.hpp"
 
@@ -871,6 +872,109 @@ TEST(Algorithm7, RelaxingToTheSameCoalitionWithProgressGoesOn) {
   EXPECT_TRUE(ex.done()) << "at " << pair.f_pose.x;
   EXPECT_GE(ex.relaxations(), 2);
   EXPECT_EQ(ex.livelocks(), 0);
+}
+
+// --- Whose goal: a helper with a task of its own never lends its own goal ---------------------
+
+// The localiser has a goto task of its own, to a different goal. Before goals had their owner's
+// name on the network, it answered the follower's request for F_R(goal, r1) with its own goal
+// (the column of 10 stopped with every follower sure it was 1.2 m short). Now the follower's goal
+// is evaluated through F_G(r1): the true distance, and the follower arrives.
+TEST(GoalNaming, ALocaliserWithAGoalOfItsOwnDoesNotLendIt) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 0.0, 0.0});
+  pair.l.SetAPrioriValue(ParseInstance("F_G(goal)"), {2.6, 0.0, 0.0});  // it stands at its own goal
+  const MsTask task = FollowerGoto(pair, 1.2, 0.3);
+  ExecutionParams params;
+  params.follow_min_range = 0.0;
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
+  ex.Start(pair.t);
+  ExecutionStep s;
+  for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) s = pair.Step(ex);
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  EXPECT_NEAR(s.goal_distance, 1.2, 1e-6);
+  for (const auto& tree : pair.f.coalition()->solutions)
+    EXPECT_EQ(tree.ToString().find("F_R(goal, r1)"), std::string::npos) << tree.ToString();
+  for (int i = 0; i < 200 && !ex.done(); ++i) s = pair.Step(ex);
+  EXPECT_TRUE(ex.done()) << "stopped at " << pair.f_pose.x;
+  EXPECT_LT(std::hypot(pair.f_pose.x - 1.2, pair.f_pose.y), 0.3);
+}
+
+// The network name of a robot's goal is its own: "goal-<id>", or the marker entity that stands
+// for it; "local" is the robot's id.
+TEST(GoalNaming, NetworkNames) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 0.0, 0.0});
+  EXPECT_EQ(pair.f.ToNetwork(ParseInstance("F_R(goal, local)")).ToString(), "F_R(goal-r2, r2)");
+  pair.f.SetGoalName("goal_r");
+  EXPECT_EQ(pair.f.ToNetwork(ParseInstance("F_R(goal, local)")).ToString(), "F_R(goal_r, r2)");
+  EXPECT_EQ(pair.f.ToNetwork(ParseInstance("F_G(r1)")).ToString(), "F_G(r1)");
+}
+
+// --- TaskSession: one task from assignment to its end, with its reports ------------------------
+
+TEST(TaskSession, ReportsTheSearchTheCoalitionAndDoneOnce) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 0.0, 0.0});
+  std::vector<StatusReport> reports;
+  ExecutionParams params;
+  params.follow_min_range = 0.0;
+  TaskSession session(pair.f, pair.f_net, pair.f_caps, EntityCatalog{}, params,
+                      [&](const StatusReport& r) { reports.push_back(r); }, nullptr);
+  MsTask task;
+  task.task_id = "t_r2";
+  task.ms_class = "goto-global";
+  task.goal = {1.2, 0.0};
+  task.tolerance = 0.3;
+  session.Assign(task);  // gives the agent F_G(goal) a priori
+  EXPECT_TRUE(session.assigned());
+  EXPECT_FALSE(session.started());
+  session.Start(pair.t);
+  ASSERT_FALSE(reports.empty());
+  EXPECT_EQ(reports[0].detail["event"], "search");
+  EXPECT_EQ(reports[0].task_id, "t_r2");
+  for (int i = 0; i < 300 && !session.finished(); ++i) {
+    pair.t += 0.05;
+    pair.bus.Deliver(pair.t);
+    agent::SensedValue gps = Sensed("F_G(local)", "gps", {pair.l_pose.x, pair.l_pose.y, pair.l_pose.theta});
+    pair.l.UpdateSensed({gps, Sensed("F_A(local)", "laser", {})}, pair.t);
+    pair.l.Step(pair.t);
+    const Perception p = pair.FollowerSensing();
+    pair.f.UpdateSensed(p.sensed, pair.t);
+    pair.f.Step(pair.t);
+    const ExecutionStep s = session.Step(pair.t, p);
+    pair.f_pose = PredictDiffDrive(pair.f_pose, s.command, 0.05);
+  }
+  ASSERT_TRUE(session.finished());
+  int coalitions = 0, dones = 0, progress = 0;
+  for (const auto& r : reports) {
+    const std::string e = r.detail.value("event", "");
+    if (e == "coalition") {
+      ++coalitions;
+      EXPECT_EQ(r.detail["members"], nlohmann::json(std::vector<std::string>{"r1", "r2"}));
+    }
+    if (e == "done") {
+      ++dones;
+      EXPECT_EQ(r.status, TaskReport::kDone);
+    }
+    if (e == "progress") ++progress;
+  }
+  EXPECT_EQ(coalitions, 1);
+  EXPECT_EQ(dones, 1);
+  EXPECT_GE(progress, 1);
+  // Stepping on after the end reports no second DONE.
+  for (int i = 0; i < 40; ++i) session.Step(pair.t += 0.05, pair.FollowerSensing());
+  dones = 0;
+  for (const auto& r : reports) dones += r.detail.value("event", "") == "done";
+  EXPECT_EQ(dones, 1);
+}
+
+TEST(TaskSession, AnMsClassTheRobotLacksCannotBeAssigned) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 0.0, 0.0});
+  TaskSession session(pair.f, pair.f_net, pair.f_caps, EntityCatalog{}, ExecutionParams{}, nullptr, nullptr);
+  MsTask task;
+  task.task_id = "t";
+  task.ms_class = "push-box-in-line";  // not a class of the follower kind
+  task.goal = {1.0, 0.0};
+  EXPECT_THROW(session.Assign(task), std::exception);
+  EXPECT_FALSE(session.assigned());
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ gtest_discover_tests(lcm_transport_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "ag
 if(IQ_BUILD_ALLOCATION)
   # Alg. 11 + 12 on the bus: the Auctioneer class in-process and AuctionClients on the bus.
   add_executable(task_bidder_tests task_bidder_test.cpp)
-  target_link_libraries(task_bidder_tests PRIVATE iq_bidder iq_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
+  target_link_libraries(task_bidder_tests PRIVATE iq_bidder iq_exec_auction iq_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
   target_compile_definitions(task_bidder_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(task_bidder_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core."
                        PROPERTIES LABELS agent_unit)

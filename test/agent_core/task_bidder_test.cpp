@@ -14,6 +14,7 @@
 #include "iq/auction/auctioneer.hpp"
 #include "iq/auction/task_file.hpp"
 #include "iq/core/rule_parser.hpp"
+#include "iq/exec/auction_session.hpp"
 #include "sim_driver.hpp"
 
 namespace iq::agent {
@@ -112,8 +113,11 @@ struct Robot {
   void Step(double now) {
     agent.UpdateSensed(sensed, now);
     agent.Step(now);
-    bidder.Step(now);
+    if (step) step(now);
+    else bidder.Step(now);
   }
+  /// Replaces the bidder's step (e.g. with the node's AuctionSession around a TaskSession).
+  std::function<void(double)> step;
   BusTransport transport;
   CoalitionAgent agent;
   int client_endpoint{-1};
@@ -232,6 +236,50 @@ TEST(TaskAllocationWithExecutableCoalitions, AReleasedTaskIsAnnouncedAgainAndWon
     EXPECT_EQ(t["outcome"], "done") << t.dump(2);
   }
   EXPECT_TRUE(found);
+}
+
+}  // namespace
+}  // namespace iq::agent
+
+namespace iq::agent {
+namespace {
+
+// The node's auction session (exec::AuctionSession around exec::TaskSession): a robot that wins
+// a task it cannot execute (here: it bids goto-global but has no implementation of the class, so
+// no executor can be built) reports FAILED with the reason. Before, it reported DONE, which
+// would satisfy the preconditions of tasks waiting on it.
+TEST(AuctionSession, ATaskTheRobotCannotExecuteEndsFailedWithTheReasonNeverDone) {
+  MemoryBus bus;
+  SimDriver sim(bus, 0.01);
+  BusAuctioneer auctioneer(bus, sim, kFig734, Options(1.0, 50.0, 0.0));  // no re-announcement in the test
+  Robot f1(bus, sim, "f1", false, {Sees("l1", 1, 0)});
+  Robot l1(bus, sim, "l1", true, {Gps(1, 4)});
+  std::vector<exec::StatusReport> reports;
+  exec::TaskSession session(f1.agent, f1.transport, Robot::Capabilities("f1", false), EntityCatalog{}, exec::ExecutionParams{},
+                            [&](const exec::StatusReport& r) { reports.push_back(r); }, nullptr);
+  exec::AuctionSession::Options o;
+  o.start_delay_s = 0.0;
+  exec::AuctionSession auction(f1.bidder, session, o, nullptr);
+  const double t0 = sim.now();
+  f1.step = [&](double now) {
+    auction.BeforeStep(now, t0);
+    if (session.started()) auction.AfterStep(now, session.Step(now, exec::Perception{}));
+  };
+  sim.RunUntil(10.0, [&] { return f1.bidder.failures_reported() > 0; });
+  EXPECT_EQ(f1.bidder.failures_reported(), 1);
+  EXPECT_FALSE(session.assigned());
+  EXPECT_TRUE(reports.empty()) << "nothing was executed, so the session reported nothing";
+  sim.Run(0.5);  // the status reaches the auctioneer
+  const auto j = auctioneer.auctioneer.Summary(sim.now());
+  std::map<std::string, nlohmann::json> tasks;
+  for (const auto& t : j["tasks"]) tasks[t["id"].get<std::string>()] = t;
+  ASSERT_TRUE(tasks.count("nav_f1")) << j.dump(2);
+  EXPECT_NE(tasks["nav_f1"]["outcome"], "done") << tasks["nav_f1"].dump(2);
+  EXPECT_GE(tasks["nav_f1"]["failures"].get<int>(), 1) << tasks["nav_f1"].dump(2);
+  bool failed_with_reason = false;
+  for (const auto& e : tasks["nav_f1"]["history"])
+    if (e.value("event", "") == "failed" && e.dump().find("cannot execute") != std::string::npos) failed_with_reason = true;
+  EXPECT_TRUE(failed_with_reason) << tasks["nav_f1"].dump(2);
 }
 
 }  // namespace

@@ -31,6 +31,10 @@
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/localization.hpp"
 #include "iq/exec/robot_io.hpp"
+#include "iq/exec/task_session.hpp"
+#ifdef IQ_HAVE_BIDDER
+#include "iq/exec/auction_session.hpp"
+#endif
 #include "iq/perception/fiducial_rig.h"
 #include "iq/perception/laser_eps.h"
 #include "iq_lcm/task_status_t.hpp"
@@ -43,13 +47,6 @@ using iq::ParseInstance;
 using iq::Pose2;
 namespace agent = iq::agent;
 namespace exec = iq::exec;
-
-/// The coalition's solution trees as one line each, for logs and report.json.
-std::vector<std::string> SolutionText(const agent::Coalition& c) {
-  std::vector<std::string> out;
-  for (const auto& t : c.solutions) out.push_back(t.ToString());
-  return out;
-}
 
 struct Options {
   std::string config;
@@ -196,9 +193,6 @@ int main(int argc, char** argv) {
   // that lead a task on their own (goto-*; maintain-formation needs a reference robot).
   std::unique_ptr<iq::auction::AuctionClient> auction_client;
   std::unique_ptr<agent::TaskBidder> bidder;
-  bool bid_done_reported = false;
-  double waiting_since = -1.0;  // --auction: since when the won task has had no coalition
-  bool release_now = false;
   if (o.auction) {
     iq::auction::AuctionClient::Options ao;
     ao.robot_id = self;
@@ -223,25 +217,8 @@ int main(int argc, char** argv) {
   }
 #endif
 
-  std::unique_ptr<exec::IqExecutor> executor;
-  if (task) {
-    try {
-      executor = std::make_unique<exec::IqExecutor>(ag, cfg.robot, cfg.entities, *task, cfg.execution);
-    } catch (const std::exception& e) {
-      std::cerr << "robot_agent: " << e.what() << "\n";
-      return 2;
-    }
-    std::cerr << "[" << self << "] " << task->ms_class << " requires " << iq::ToString(executor->required())
-              << " (kernel of the approximated MinIIS, Alg. 5)\n";
-  }
   // MS^Delta when this robot helps without an MS of its own (Alg. 3).
   exec::MsDeltaDriver ms_delta(cfg.execution, cfg.helper_v_max, cfg.execution.seed + 29);
-  int64_t kept_view_steps = 0;  // control steps whose command KeepProvidedViews changed
-  if (task && task->ms_class != "maintain-formation") {
-    // F_G(goal) is a-priori information of the task (Sec. 7.1.1, Table 7.2).
-    ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {task->goal.x(), task->goal.y(), 0.0});
-    if (task->goal_entity != iq::kGoal) ag.SetGoalName(task->goal_entity);  // a marker: one name for all
-  }
 
   // --- perception --------------------------------------------------------------------------
   // The fiducial sensor: one camera, or a rig of several (hardware.camera.rig) whose images
@@ -264,6 +241,8 @@ int main(int argc, char** argv) {
   exec::GpsOdomLocalizer localizer(o.start_yaw_deg * M_PI / 180.0, 0.5);
   bool have_odom = false;
 
+  // The marker entity this robot's sightings name "goal" (its task's, or its auction tasks').
+  const std::string sighting_goal_entity = task ? task->goal_entity : (o.auction ? o.goal_entity : "");
   // One merged frame of the fiducial sensor: its tags in base_link, to F_R(entity, local).
   auto on_fiducial_frame = [&](const iq::perception::RigFrame& frame) {
     std::vector<exec::TagDetection> tags;
@@ -272,7 +251,7 @@ int main(int argc, char** argv) {
       tags.push_back(exec::TagDetection{d.tag_id, d.tag_in_base.translation().head<2>(), std::atan2(nx.y(), nx.x()),
                                         d.decision_margin});
     }
-    sightings.AddFrame(frame.stamp, tags, env_samples, task ? task->goal_entity : "");
+    sightings.AddFrame(frame.stamp, tags, env_samples, sighting_goal_entity);
   };
 
   std::vector<ros::Subscriber> camera_subs;
@@ -341,16 +320,48 @@ int main(int argc, char** argv) {
   }
   ros::Publisher cmd_pub = nh.advertise<geometry_msgs::Twist>("cmd_vel", 2);
 
-  auto publish_status = [&](int8_t status, double progress, const nlohmann::json& detail, double now) {
+  auto publish_status = [&](const std::string& task_id, int8_t status, double progress, const nlohmann::json& detail,
+                            double now) {
     iq_lcm::task_status_t s;
     s.utime = static_cast<int64_t>(now * 1e6);
-    s.task_id = task ? task->task_id : "";
+    s.task_id = task_id;
     s.robot = self;
     s.status = status;
     s.progress = progress;
     s.detail = detail.dump();
     status_lcm.publish(iq::kStatusChannel, &s);
   };
+  // The task this robot executes, from assignment to its end (Alg. 7, its status reports).
+  const bool debug = std::getenv("IQ_AGENT_DEBUG") != nullptr;
+  exec::TaskSession session(
+      ag, transport, cfg.robot, cfg.entities, cfg.execution,
+      [&](const exec::StatusReport& r) {
+        static constexpr int8_t kCode[] = {iq_lcm::task_status_t::STARTED, iq_lcm::task_status_t::DONE,
+                                           iq_lcm::task_status_t::FAILED, iq_lcm::task_status_t::RELEASED};
+        nlohmann::json d = r.detail;
+        if (d.value("event", "") == "progress") d["dropped"] = transport.dropped();
+        publish_status(r.task_id, kCode[static_cast<int>(r.status)], r.progress, d, r.now_s);
+      },
+      &std::cerr, debug);
+  if (task) {
+    try {
+      session.Assign(*task);
+    } catch (const std::exception& e) {
+      std::cerr << "robot_agent: " << e.what() << "\n";
+      return 2;
+    }
+  }
+#ifdef IQ_HAVE_BIDDER
+  std::unique_ptr<exec::AuctionSession> auction;
+  if (bidder) {
+    exec::AuctionSession::Options ao;
+    ao.start_delay_s = o.start_delay;
+    ao.release_after_s = o.release_after;
+    ao.goal_entity = o.goal_entity;
+    ao.goal_tolerance = cfg.goal_tolerance;
+    auction = std::make_unique<exec::AuctionSession>(*bidder, session, ao, &std::cerr);
+  }
+#endif
 
   // Wait for the clock.
   while (ros::ok() && ros::Time::now().toSec() <= 0.0) {
@@ -358,10 +369,7 @@ int main(int argc, char** argv) {
     ros::WallDuration(0.01).sleep();
   }
   const double t0 = ros::Time::now().toSec();
-  bool started = false;
-  double last_formed = -1.0, last_status = -1e9, last_alg3_send = -1e9;
-  bool done_reported = false;
-  std::string last_action;
+  double last_helper_debug = -1e9;
   const double period = 1.0 / o.rate;
   double next_tick = t0;
 
@@ -395,191 +403,36 @@ int main(int argc, char** argv) {
     ag.UpdateSensed(p.sensed, now);
     if (p.self_in_map) {
       ag.SetPose(p.self_in_map->x, p.self_in_map->y, p.self_in_map->theta, true);
-    } else if (executor && executor->OwnLeavesPresent(p)) {
+    } else if (session.executor() && session.executor()->OwnLeavesPresent(p)) {
       if (const auto v = ag.Value(ParseInstance("F_G(local)"), now); v && v->size() >= 3) {
         ag.SetPose((*v)[0], (*v)[1], (*v)[2], true);
       }
     }
-    if (executor && !started && now - t0 >= o.start_delay) {
-      executor->Start(now);
-      started = true;
-      publish_status(iq_lcm::task_status_t::STARTED, -1.0, {{"event", "search"}, {"ms_class", task->ms_class}}, now);
-    }
+    if (session.assigned() && !session.started() && !o.auction && now - t0 >= o.start_delay) session.Start(now);
     ag.Step(now);
 #ifdef IQ_HAVE_BIDDER
-    if (bidder) {
+    if (auction) {
       while (auction_client->Handle(0) > 0) {
       }
-      if (now - t0 < o.start_delay) {
-        auction_client->TakeAnnouncements();  // still warming up its sensing: the task comes again
-      } else {
-        bidder->Step(now);
-      }
-      const auto& lead = bidder->leading();
-      if (lead && bidder->leading_announcement() && (!executor || executor->task().task_id != lead->task_id)) {
-        // Won a task: execute it with the coalition it bid (Alg. 12, then Alg. 7).
-        const auto& a = *bidder->leading_announcement();
-        exec::MsTask t;
-        t.task_id = a.task_id;
-        t.ms_class = a.ms_class;
-        t.goal = Eigen::Vector2d(a.goal_x, a.goal_y);
-        t.goal_entity = o.goal_entity;
-        t.tolerance = cfg.goal_tolerance;
-        task = t;
-        try {
-          executor = std::make_unique<exec::IqExecutor>(ag, cfg.robot, cfg.entities, *task, cfg.execution);
-        } catch (const std::exception& e) {
-          std::cerr << "[" << self << "] cannot execute " << t.task_id << ": " << e.what() << "\n";
-          bidder->ReportDone(now, std::string("cannot execute: ") + e.what());
-          executor.reset();
-          task.reset();
-        }
-        if (executor) {
-          executor->StartWithCoalition(now);
-          started = true;
-          done_reported = false;
-          bid_done_reported = false;
-          last_action.clear();
-          std::cerr << "[" << self << "] won " << t.task_id << " (" << t.ms_class << ") with";
-          for (const auto& m : lead->members) std::cerr << " " << m;
-          std::cerr << "\n";
-          publish_status(iq_lcm::task_status_t::STARTED, -1.0,
-                         {{"event", "search"}, {"ms_class", t.ms_class}, {"auction_id", lead->auction_id}}, now);
-        }
-      }
+      auction->BeforeStep(now, t0);
     }
 #endif
 
     iq::Command u;
-    if (executor && started) {
-      if (const auto* hb = tee.Heartbeat(task->reference); hb && task->ms_class == "maintain-formation" &&
-                                                        hb->state == "done") {
-        executor->ReferenceFinished();
-      }
-      const exec::ExecutionStep s = executor->Step(now, p);
+    if (session.started()) {
+      const auto* ref = session.task()->reference.empty() ? nullptr : tee.Heartbeat(session.task()->reference);
+      const exec::ExecutionStep s = session.Step(now, p, ref && ref->state == "done");
       u = s.command;
-      if (s.kept_views) ++kept_view_steps;
-      const std::string action = exec::Alg7ActionName(s.action);
-      if (action != last_action) {
-        std::cerr << "[" << self << "] t=" << now << " Alg. 7: " << action << " goal " << s.goal_distance;
-        for (const auto& q : s.qualities) std::cerr << " " << q.info.ToString() << "=" << q.quality;
-        std::cerr << "\n";
-        last_action = action;
-      }
-      const auto& c = ag.coalition();
-      if (c && c->formed_at_s != last_formed) {
-        last_formed = c->formed_at_s;
-        const auto& st = ag.stats();
-        nlohmann::json d{{"event", "coalition"}, {"ms_class", task->ms_class},
-                         {"members", std::vector<std::string>(c->members.begin(), c->members.end())},
-                         {"cost", c->cost}, {"quality", c->quality}, {"leaves", c->LeafLabels()},
-                         {"solution", SolutionText(*c)},
-                         {"formed_at", c->formed_at_s}, {"search_started", st.search_started_s},
-                         {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
-                         {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
-                         {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
-                         {"executable_sets", st.executable_sets},
-                         {"relaxations", executor->relaxations()}};
-        std::cerr << "[" << self << "] coalition " << d.dump() << "\n";
-        publish_status(iq_lcm::task_status_t::STARTED, s.goal_distance, d, now);
-      }
-      // Alg. 3: the sensor robot sends its constrained information to robots that cannot
-      // retrieve it (here: the robot it sees, so that it can hold its place).
-      if (c && now - last_alg3_send >= 0.1) {
-        last_alg3_send = now;
-        for (const auto& a : s.activations) {
-          if (a.info_from != self) continue;
-          for (const auto& v : p.sensed) {
-            if (v.info.type == "F_R" && v.info.referents[0].name == a.robot) {
-              agent::InfoMessage m;
-              m.utime_us = static_cast<int64_t>(now * 1e6);
-              m.source = self;
-              m.info = ag.ToNetwork(v.info);
-              m.quality = v.quality;
-              m.payload = v.payload;
-              transport.Send(m);
-            }
-          }
-        }
-      }
-      if (s.action == exec::Alg7Action::kFailed && !done_reported) {
-        done_reported = true;  // nothing more is reported for this task
-        ag.SetStatus("failed");
-        std::cerr << "[" << self << "] task " << task->task_id << " FAILED at t=" << now << ": "
-                  << executor->failure() << "\n";
-        publish_status(iq_lcm::task_status_t::FAILED, s.goal_distance,
-                       {{"event", "failed"}, {"reason", executor->failure()},
-                        {"relaxations", executor->relaxations()}, {"livelocks", executor->livelocks()}},
-                       now);
 #ifdef IQ_HAVE_BIDDER
-        if (bidder && bidder->leading()) bidder->Release(now, "failed: " + executor->failure());
-        bid_done_reported = true;
+      if (auction) auction->AfterStep(now, s);
 #endif
-      }
-      if (s.action == exec::Alg7Action::kDone && !done_reported) {
-        done_reported = true;
-        ag.SetStatus("done");
-        std::cerr << "[" << self << "] task " << task->task_id << " done at t=" << now << "\n";
-        publish_status(iq_lcm::task_status_t::DONE, s.goal_distance,
-                       {{"event", "done"}, {"relaxations", executor->relaxations()},
-                        {"livelocks", executor->livelocks()}},
-                       now);
-      }
-#ifdef IQ_HAVE_BIDDER
-      if (bidder && done_reported && !bid_done_reported) {
-        bid_done_reported = true;
-        bidder->ReportDone(now, "at goal");  // frees the robot and its helpers for the next task
-      }
-      if (bidder && !done_reported) {
-        if (s.action != exec::Alg7Action::kWaiting) {
-          waiting_since = -1.0;
-        } else if (waiting_since < 0) {
-          waiting_since = now;
-        } else if (now - waiting_since >= o.release_after && bidder->leading()) {
-          // The coalition broke and neither relaxation nor a new search found another: give the
-          // task back so that the auctioneer announces it again (Sec. 4.2, Alg. 11).
-          std::cerr << "[" << self << "] t=" << now << " gives " << task->task_id << " back after "
-                    << now - waiting_since << " s without a coalition\n";
-          publish_status(iq_lcm::task_status_t::RELEASED, s.goal_distance,
-                         {{"event", "released"}, {"relaxations", executor->relaxations()}}, now);
-          bidder->Release(now, "no coalition");
-          release_now = true;  // the executor goes at the end of this pass
-        }
-      }
-#endif
-      if (now - last_status >= 1.0) {
-        last_status = now;
-        if (std::getenv("IQ_AGENT_DEBUG")) {
-          std::cerr << "[" << self << "] t=" << now << " " << action << " goal " << s.goal_distance
-                    << " cmd " << u.v << "," << u.omega << " kept-views " << kept_view_steps;
-          for (const auto& q : s.qualities) std::cerr << " " << q.info.ToString() << "=" << q.quality;
-          std::cerr << "\n";
-        }
-        const auto& st = ag.stats();
-        nlohmann::json pd = {{"event", "progress"}, {"action", action}, {"relaxations", executor->relaxations()},
-                        {"livelocks", executor->livelocks()},
-                        {"feasible", st.feasible_coalitions}, {"executable", st.executable_coalitions},
-                        {"feasible_two", st.feasible_two_robot}, {"executable_two", st.executable_two_robot},
-                        {"feasible_upto3", st.feasible_upto3}, {"executable_upto3", st.executable_upto3},
-                        {"sent", st.messages_sent}, {"received", st.messages_received},
-                        {"kept_views", kept_view_steps},
-                        {"dropped", transport.dropped()}};
-        // A follower that has not formed a coalition yet reports the member sets it counted
-        // (Table 7.17 takes their union over the followers).
-        if (last_formed < 0) pd["executable_sets"] = st.executable_sets;
-        publish_status(executor->failed() ? iq_lcm::task_status_t::FAILED
-                       : done_reported    ? iq_lcm::task_status_t::DONE
-                                          : iq_lcm::task_status_t::STARTED,
-                       s.goal_distance,
-                       pd, now);
-      }
     } else {
       // MS^Delta on a helper without an MS of its own (Alg. 3).
       const exec::MsDeltaDriver::Step h = ms_delta.Run(ag, tee, p, self, now);
       u = h.command;
-      if (h.kept_views) ++kept_view_steps;
-      if (std::getenv("IQ_AGENT_DEBUG") && now - last_status >= 1.0) {
-        last_status = now;
+      if (h.kept_views) session.CountKeptView();
+      if (debug && now - last_helper_debug >= 1.0) {
+        last_helper_debug = now;
         std::cerr << "[" << self << "] t=" << now << " helping";
         for (const auto& r : ag.Helping(now)) std::cerr << " " << r;
         std::cerr << "; MS-delta for '" << h.helped << "'";
@@ -591,15 +444,6 @@ int main(int argc, char** argv) {
     tw.linear.x = u.v;
     tw.angular.z = u.omega;
     cmd_pub.publish(tw);
-#ifdef IQ_HAVE_BIDDER
-    if (release_now) {
-      release_now = false;
-      executor.reset();
-      started = false;
-      waiting_since = -1.0;
-      last_action.clear();
-    }
-#endif
   }
   geometry_msgs::Twist stop;
   cmd_pub.publish(stop);

@@ -76,6 +76,18 @@ void TaskBidder::ReportDone(double now_s, const std::string& detail) {
   leading_announcement_.reset();
 }
 
+void TaskBidder::Discard() { client_.TakeAnnouncements(); }
+
+void TaskBidder::ReportFailed(double now_s, const std::string& reason) {
+  if (!leading_) return;
+  client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::FAILED, 0.0, reason);
+  agent_.Stop(now_s);
+  agent_.SetStatus("");
+  leading_.reset();
+  leading_announcement_.reset();
+  ++failures_;
+}
+
 void TaskBidder::Release(double now_s, const std::string& detail) {
   if (!leading_) return;
   client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::RELEASED, 0.0, detail);

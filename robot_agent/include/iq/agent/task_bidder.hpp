@@ -39,8 +39,14 @@ class TaskBidder {
   /// progress. Call it in the robot's loop after client.Handle() and agent.Step().
   void Step(double now_s);
 
+  /// Drops the announcements received so far unanswered (the robot is not ready to bid: they
+  /// are announced again).
+  void Discard();
   /// Reports the task this robot leads as finished (DONE) and stops its MS.
   void ReportDone(double now_s, const std::string& detail = "");
+  /// Reports the task this robot leads as FAILED with the reason (it cannot execute it, or Alg. 7
+  /// gave up) and stops its MS. The auctioneer counts the failure; the task is not done.
+  void ReportFailed(double now_s, const std::string& reason);
   /// Gives the task this robot leads back (RELEASED): its coalition broke and no relaxation
   /// found another (Sec. 4.2); the auctioneer announces it again. Stops the MS.
   void Release(double now_s, const std::string& detail = "");
@@ -51,6 +57,8 @@ class TaskBidder {
   /// The announcement of the task in leading() (its MS class, goal, type, reward), if any.
   const std::optional<auction::Announcement>& leading_announcement() const { return leading_announcement_; }
   int bids_sent() const { return bids_sent_; }
+  int failures_reported() const { return failures_; }
+  const std::string& robot_id() const { return agent_.config().robot_id; }
   int information_requests_sent() const { return info_requests_sent_; }
 
  private:
@@ -69,6 +77,7 @@ class TaskBidder {
   int bids_sent_{0};
   int info_requests_sent_{0};
   int releases_{0};
+  int failures_{0};
   double AuctioneerNow() const;
 };
 
