@@ -39,6 +39,7 @@ include(GoogleTest)
 option(IQ_BUILD_ALLOCATION "Build auctioneer/ (task allocation)" ON)
 option(IQ_BUILD_SIMULATION "Build perception/ and sim_ode/" ON)
 
+add_subdirectory(common)
 add_subdirectory(lcmtypes)
 add_subdirectory(robot_agent)
 if(IQ_BUILD_ALLOCATION)

@@ -1,4 +1,5 @@
 # Test suites, one folder per layer. Every suite registers with CTest; `ctest` runs them all.
+add_subdirectory(yaml)
 add_subdirectory(core)
 if(IQ_BUILD_ALLOCATION)
   add_subdirectory(alloc)
