@@ -8,5 +8,5 @@ add_library(iq_perception STATIC
   src/laser_eps_pcl.cpp)
 target_include_directories(iq_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_perception
-  PUBLIC Eigen3::Eigen iq_core
+  PUBLIC Eigen3::Eigen iq_core iq_yaml
   PRIVATE yaml-cpp::yaml-cpp iq::apriltag iq::pcl iq_warnings)

@@ -15,7 +15,7 @@ add_library(iq_core STATIC
   src/core/solution_tree.cpp
 )
 target_include_directories(iq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_core PUBLIC Eigen3::Eigen yaml-cpp::yaml-cpp PRIVATE iq_warnings)
+target_link_libraries(iq_core PUBLIC Eigen3::Eigen iq_yaml yaml-cpp::yaml-cpp PRIVATE iq_warnings)
 
 add_executable(iq_reason tools/iq_reason.cpp)
 target_link_libraries(iq_reason PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)

@@ -8,7 +8,7 @@ add_library(iq_sim STATIC
   src/simulator.cpp)
 target_include_directories(iq_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_sim
-  PUBLIC iq_perception Eigen3::Eigen
+  PUBLIC iq_perception iq_yaml Eigen3::Eigen
   PRIVATE yaml-cpp::yaml-cpp iq::ode iq::osmesa iq::apriltag iq::opencv iq_warnings)
 
 add_executable(perception_probe src/perception_probe.cpp)

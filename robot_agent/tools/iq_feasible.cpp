@@ -21,7 +21,6 @@
 // any size, of at most 3 robots, and of exactly 2; with --list the sets themselves.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -154,51 +153,34 @@ std::string Canonical(const InformationInstance& x) {
   return c.ToString();
 }
 
-Robot LoadRobotEntry(const YAML::Node& r, const std::string& scenario, const fs::path& base) {
-  CheckKeys(r, {"id", "config", "start_yaw_deg", "task"}, scenario, "robot");
-  if (!r["id"] || !r["config"]) throw ConfigError(Where(r, scenario) + ": a robot needs id and config");
+Robot LoadRobotEntry(const yaml::Node& r, const fs::path& base) {
+  r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
   Robot out;
-  out.id = r["id"].as<std::string>();
-  out.config = (base / r["config"].as<std::string>()).lexically_normal().string();
-  if (!fs::exists(out.config))
-    throw ConfigError(Where(r["config"], scenario) + ": no such robot config " + out.config);
-  if (const auto& t = r["task"]) {
-    if (!t["ms_class"]) throw ConfigError(Where(t, scenario) + ": a task needs ms_class");
-    out.ms_class = t["ms_class"].as<std::string>();
-  }
+  out.id = r.Get<std::string>("id");
+  out.config = (base / r.Get<std::string>("config")).lexically_normal().string();
+  if (!fs::exists(out.config)) r["config"].Fail("no such robot config " + out.config);
+  if (const auto t = r["task"]) out.ms_class = t.Get<std::string>("ms_class");
   const std::string& path = out.config;
-  const fs::path cbase = fs::path(path).parent_path();
-  const YAML::Node root = ReadYamlFile(path);
-  if (!root.IsMap()) throw ConfigError(path + ": a robot config must be a map");
-  if (root["reasoning"])
-    throw ConfigError(Where(root["reasoning"], path) + ": 'reasoning' options are not supported by iq_feasible");
-  for (const char* k : {"types", "robot"})
-    if (!root[k]) throw ConfigError(path + ": missing '" + k + "'");
-  const std::string types_path = (cbase / root["types"].as<std::string>()).lexically_normal().string();
-  out.types = LoadTypes(ReadYamlFile(types_path), types_path);
-  out.costs = LoadCosts(root["costs"], path);
-  if (root["objects"]) {
-    out.entities.objects.clear();
-    for (const auto& o : root["objects"]) out.entities.objects.insert(o.as<std::string>());
-  }
-  out.caps = LoadRobot(root["robot"], out.types, path, cbase.string());
+  const std::string cbase = fs::path(path).parent_path().string();
+  const yaml::Node root = yaml::LoadFile(path);
+  if (!root.IsMap()) root.Fail("a robot config must be a map");
+  if (root.Has("reasoning")) root["reasoning"].Fail("'reasoning' options are not supported by iq_feasible");
+  for (const char* k : {"types", "robot"}) root.Required(k);
+  out.types = LoadTypes(yaml::LoadFile(ResolvePath(cbase, root.Get<std::string>("types"))));
+  out.costs = LoadCosts(root["costs"]);
+  LoadObjects(root["objects"], &out.entities);
+  out.caps = LoadRobot(root["robot"], out.types, cbase);
   out.caps.id = out.id;
-  if (const auto& cam = root["hardware"]["camera"]) {
-    try {
-      if (cam["range"]) out.cam_range = cam["range"].as<double>();
-      if (cam["fov_deg"]) out.cam_fov = cam["fov_deg"].as<double>() * M_PI / 180.0;
-      if (cam["mount"] && cam["mount"].IsSequence() && cam["mount"].size() >= 1)
-        out.cam_mount_x = cam["mount"][0].as<double>();
-    } catch (const YAML::Exception&) {
-      throw ConfigError(Where(cam, path) + ": hardware.camera range/fov_deg/mount must be numbers");
-    }
+  // The camera model only; robot_agent --check validates the whole hardware block.
+  if (const auto cam = root["hardware"]["camera"]) {
+    cam.Read("range", &out.cam_range, yaml::Range::Positive());
+    if (const auto fov = cam.Opt<double>("fov_deg", yaml::Range::LeftOpen(0, 360))) out.cam_fov = *fov * M_PI / 180.0;
+    if (cam.Has("mount")) out.cam_mount_x = cam["mount"].Numbers<3>("[x, y, z]")[0];
   }
   if (!out.ms_class.empty()) {
     bool found = false;
     for (const auto& c : out.caps.ms_classes) found |= c.name == out.ms_class;
-    if (!found)
-      throw ConfigError(Where(r["task"], scenario) + ": robot " + out.id + " (" + path +
-                        ") has no MS class " + out.ms_class);
+    if (!found) r["task"].Fail("robot " + out.id + " (" + path + ") has no MS class " + out.ms_class);
   }
   return out;
 }
@@ -256,37 +238,33 @@ int main(int argc, char** argv) {
 
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const YAML::Node s = ReadYamlFile(scenario);
-    if (!s.IsMap() || !s["robots"] || !s["robots"].IsSequence())
-      throw ConfigError(scenario + ": expected a scenario with a 'robots' list");
+    const yaml::Node s = yaml::LoadFile(scenario);
+    if (!s.IsMap() || !s["robots"].IsSequence()) s.Fail("expected a scenario with a 'robots' list");
     const fs::path base = fs::absolute(scenario).parent_path();
     std::vector<Robot> robots;
     std::map<std::string, int> index;
-    for (const auto& r : s["robots"]) {
-      robots.push_back(LoadRobotEntry(r, scenario, base));
+    for (const auto& r : s["robots"].Items()) {
+      robots.push_back(LoadRobotEntry(r, base));
       if (!index.emplace(robots.back().id, static_cast<int>(robots.size()) - 1).second)
-        throw ConfigError(Where(r["id"], scenario) + ": robot id " + robots.back().id + " used twice");
+        r["id"].Fail("robot id " + robots.back().id + " used twice");
     }
     const int n = static_cast<int>(robots.size());
-    if (n < 1 || n > 16) throw ConfigError(scenario + ": need 1..16 robots (member sets are bitmaps)");
+    if (n < 1 || n > 16) s["robots"].Fail("need 1..16 robots (member sets are bitmaps)");
     if (max_size <= 0) max_size = n;
 
     if (!world.empty()) {
-      const YAML::Node w = ReadYamlFile(world);
-      if (!w["robots"] || !w["robots"].IsSequence()) throw ConfigError(world + ": no 'robots' list");
-      for (const auto& wr : w["robots"]) {
-        if (!wr["id"] || !wr["pose"]) throw ConfigError(Where(wr, world) + ": a robot needs id and pose");
-        auto it = index.find(wr["id"].as<std::string>());
+      // The robots' poses only; sim_ode --check validates the whole world.
+      const yaml::Node w = yaml::LoadFile(world);
+      if (!w["robots"].IsSequence()) w.Fail("no 'robots' list");
+      for (const auto& wr : w["robots"].Items()) {
+        auto it = index.find(wr.Get<std::string>("id"));
+        const auto pose = wr.Required("pose");
         if (it == index.end()) continue;
-        try {
-          Pose p;
-          p.x = wr["pose"]["x"].as<double>();
-          p.y = wr["pose"]["y"].as<double>();
-          p.yaw = (wr["pose"]["yaw_deg"] ? wr["pose"]["yaw_deg"].as<double>() : 0.0) * M_PI / 180.0;
-          robots[it->second].pose = p;
-        } catch (const YAML::Exception&) {
-          throw ConfigError(Where(wr["pose"], world) + ": pose needs numbers x, y (and yaw_deg)");
-        }
+        Pose p;
+        p.x = pose.Get<double>("x");
+        p.y = pose.Get<double>("y");
+        p.yaw = pose.Get<double>("yaw_deg", 0.0) * M_PI / 180.0;
+        robots[it->second].pose = p;
       }
       for (const auto& r : robots)
         if (!r.pose) throw ConfigError(world + ": no pose for robot " + r.id + " of " + scenario);

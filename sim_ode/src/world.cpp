@@ -1,7 +1,5 @@
 #include "iq/sim/world.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -40,138 +38,15 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr size_t kMaxRigCameras = 8;
 
-/// Parsing context: the file name for messages.
+using yaml::Node;
+using yaml::Range;
+
+/// Parsing context: the file name for the messages that name a line, not a key.
 class Parser {
  public:
   explicit Parser(std::string path) : path_(std::move(path)) {}
 
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& what) const {
-    Fail(node.Mark().line + 1, what);
-  }
-  [[noreturn]] void Fail(int line, const std::string& what) const {
-    std::ostringstream os;
-    os << path_ << ":" << line << ": " << what;
-    throw WorldError(os.str());
-  }
-
-  static int Line(const YAML::Node& node) { return node.Mark().line + 1; }
-
-  void CheckKeys(const YAML::Node& map, const std::set<std::string>& allowed,
-                 const std::string& where) const {
-    if (!map.IsMap()) Fail(map, where + " must be a mapping");
-    for (const auto& kv : map) {
-      const auto key = kv.first.as<std::string>();
-      if (!allowed.count(key)) Fail(kv.first, "unknown key '" + key + "' in " + where);
-    }
-  }
-
-  template <typename T>
-  T Get(const YAML::Node& map, const std::string& key, const std::string& where) const {
-    const YAML::Node n = map[key];
-    if (!n) Fail(map, where + " is missing '" + key + "'");
-    return As<T>(n, where + "." + key);
-  }
-
-  template <typename T>
-  T GetOr(const YAML::Node& map, const std::string& key, T fallback,
-          const std::string& where) const {
-    const YAML::Node n = map[key];
-    if (!n) return fallback;
-    return As<T>(n, where + "." + key);
-  }
-
-  template <typename T>
-  T As(const YAML::Node& n, const std::string& what) const {
-    try {
-      return n.as<T>();
-    } catch (const YAML::Exception&) {
-      Fail(n, "bad value for " + what);
-    }
-  }
-
-  double Positive(const YAML::Node& map, const std::string& key, const std::string& where) const {
-    const double v = Get<double>(map, key, where);
-    if (!(v > 0.0) || !std::isfinite(v)) Fail(map[key], where + "." + key + " must be positive");
-    return v;
-  }
-
-  double PositiveOr(const YAML::Node& map, const std::string& key, double fallback,
-                    const std::string& where) const {
-    if (!map[key]) return fallback;
-    return Positive(map, key, where);
-  }
-
-  double NonNegativeOr(const YAML::Node& map, const std::string& key, double fallback,
-                       const std::string& where) const {
-    const double v = GetOr<double>(map, key, fallback, where);
-    if (!(v >= 0.0) || !std::isfinite(v)) Fail(map[key], where + "." + key + " must be >= 0");
-    return v;
-  }
-
-  std::array<double, 3> Size3(const YAML::Node& map, const std::string& where) const {
-    const YAML::Node n = map["size"];
-    if (!n) Fail(map, where + " is missing 'size'");
-    if (!n.IsSequence() || n.size() != 3) Fail(n, where + ".size must be [length, width, height]");
-    std::array<double, 3> s{};
-    for (int i = 0; i < 3; ++i) {
-      s[i] = As<double>(n[i], where + ".size");
-      if (!(s[i] > 0.0)) Fail(n, where + ".size entries must be positive");
-    }
-    return s;
-  }
-
-  Color ColorOr(const YAML::Node& map, Color fallback, const std::string& where) const {
-    const YAML::Node n = map["color"];
-    if (!n) return fallback;
-    if (!n.IsSequence() || n.size() != 3) Fail(n, where + ".color must be [r, g, b]");
-    Color c{};
-    for (int i = 0; i < 3; ++i) {
-      c[i] = As<double>(n[i], where + ".color");
-      if (c[i] < 0.0 || c[i] > 1.0) Fail(n, where + ".color components must be in [0, 1]");
-    }
-    return c;
-  }
-
-  Pose2 Pose(const YAML::Node& map, const std::string& where) const {
-    const YAML::Node n = map["pose"];
-    if (!n) Fail(map, where + " is missing 'pose'");
-    CheckKeys(n, {"x", "y", "yaw_deg"}, where + ".pose");
-    Pose2 p;
-    p.x = Get<double>(n, "x", where + ".pose");
-    p.y = Get<double>(n, "y", where + ".pose");
-    p.yaw = GetOr<double>(n, "yaw_deg", 0.0, where + ".pose") * kDeg;
-    return p;
-  }
-
-  Mount MountOr(const YAML::Node& map, Mount fallback, const std::string& where) const {
-    const YAML::Node n = map["mount"];
-    if (!n) return fallback;
-    CheckKeys(n, {"x", "y", "z", "yaw_deg"}, where + ".mount");
-    Mount m;
-    m.x = GetOr<double>(n, "x", 0.0, where + ".mount");
-    m.y = GetOr<double>(n, "y", 0.0, where + ".mount");
-    m.z = GetOr<double>(n, "z", 0.0, where + ".mount");
-    m.yaw = GetOr<double>(n, "yaw_deg", 0.0, where + ".mount") * kDeg;
-    return m;
-  }
-
-  std::vector<TagPlacement> Tags(const YAML::Node& map, const std::string& where) const {
-    std::vector<TagPlacement> tags;
-    const YAML::Node n = map["tags"];
-    if (!n) return tags;
-    CheckKeys(n, {"front", "back", "left", "right"}, where + ".tags");
-    for (const auto& kv : n) {
-      TagPlacement t;
-      const auto face = kv.first.as<std::string>();
-      t.face = face == "front" ? Face::kFront
-               : face == "back" ? Face::kBack
-               : face == "left" ? Face::kLeft
-                                : Face::kRight;
-      t.id = As<int>(kv.second, where + ".tags." + face);
-      tags.push_back(t);
-    }
-    return tags;
-  }
+  [[noreturn]] void Fail(int line, const std::string& what) const { throw WorldError(path_, line, what); }
 
   const std::string& path() const { return path_; }
 
@@ -179,128 +54,162 @@ class Parser {
   std::string path_;
 };
 
-StaticSpec ParseStatic(const Parser& p, const YAML::Node& n, const std::string& kind,
-                       const std::string& where) {
+/// `size: [length, width, height]`, each > 0.
+std::array<double, 3> Size3(const Node& map) {
+  return map.Required("size").Numbers<3>("[length, width, height]", Range::Positive());
+}
+
+Color ColorOr(const Node& map, Color fallback) {
+  const Node n = map["color"];
+  if (!n) return fallback;
+  return n.Numbers<3>("[r, g, b]", Range::Closed(0, 1));
+}
+
+Pose2 Pose(const Node& map) {
+  const Node n = map.Required("pose");
+  n.CheckKeys({"x", "y", "yaw_deg"});
+  Pose2 p;
+  p.x = n.Get<double>("x");
+  p.y = n.Get<double>("y");
+  p.yaw = n.Get<double>("yaw_deg", 0.0) * kDeg;
+  return p;
+}
+
+Mount MountOr(const Node& map, Mount fallback) {
+  const Node n = map["mount"];
+  if (!n) return fallback;
+  n.CheckKeys({"x", "y", "z", "yaw_deg"});
+  Mount m;
+  m.x = n.Get<double>("x", 0.0);
+  m.y = n.Get<double>("y", 0.0);
+  m.z = n.Get<double>("z", 0.0);
+  m.yaw = n.Get<double>("yaw_deg", 0.0) * kDeg;
+  return m;
+}
+
+std::vector<TagPlacement> Tags(const Node& map) {
+  std::vector<TagPlacement> tags;
+  const Node n = map["tags"];
+  if (!n) return tags;
+  n.CheckKeys({"front", "back", "left", "right"});
+  for (const auto& [face, id] : n.Entries()) {
+    TagPlacement t;
+    t.face = face == "front" ? Face::kFront
+             : face == "back" ? Face::kBack
+             : face == "left" ? Face::kLeft
+                              : Face::kRight;
+    t.id = id.As<int>(Range::AtLeast(0));
+    tags.push_back(t);
+  }
+  return tags;
+}
+
+/// An obstacle, marker or fault obstacle; `where` ("obstacle") names it with its name in messages.
+StaticSpec ParseStatic(const Node& node, const std::string& kind, const std::string& where) {
   StaticSpec s;
   s.kind = kind;
-  s.line = Parser::Line(n);
-  s.name = p.Get<std::string>(n, "name", where);
+  s.line = node.line();
+  s.name = node.Get<std::string>("name");
   const std::string w = where + " '" + s.name + "'";
-  const auto shape = p.GetOr<std::string>(n, "shape", "box", w);
+  const Node n = node.Named(w);
+  const auto shape = n.Has("shape") ? n["shape"].OneOf({"box", "cylinder"}) : std::string("box");
   if (shape == "box") {
     s.shape = Shape::kBox;
-    s.size = p.Size3(n, w);
-    if (n["radius"]) p.Fail(n["radius"], w + ": 'radius' is only for cylinders");
-  } else if (shape == "cylinder") {
-    s.shape = Shape::kCylinder;
-    const double r = p.Positive(n, "radius", w);
-    const double h = p.Positive(n, "height", w);
-    s.size = {2 * r, 2 * r, h};
-    if (n["size"]) p.Fail(n["size"], w + ": cylinders take 'radius' and 'height', not 'size'");
+    s.size = Size3(n);
+    if (n.Has("radius")) n["radius"].Fail(w + ": 'radius' is only for cylinders");
   } else {
-    p.Fail(n["shape"], w + ": shape must be 'box' or 'cylinder'");
+    s.shape = Shape::kCylinder;
+    const double r = n.Get<double>("radius", Range::Positive());
+    const double h = n.Get<double>("height", Range::Positive());
+    s.size = {2 * r, 2 * r, h};
+    if (n.Has("size")) n["size"].Fail(w + ": cylinders take 'radius' and 'height', not 'size'");
   }
-  s.pose = p.Pose(n, w);
-  s.color = p.ColorOr(n, kind == "goal"     ? Color{0.2, 0.7, 0.2}
-                         : kind == "target" ? Color{0.15, 0.15, 0.15}
-                                            : Color{0.5, 0.5, 0.55},
-                      w);
-  s.tags = p.Tags(n, w);
-  if (!s.tags.empty() && s.shape != Shape::kBox) p.Fail(n["tags"], w + ": tags need a box shape");
+  s.pose = Pose(n);
+  s.color = ColorOr(n, kind == "goal"     ? Color{0.2, 0.7, 0.2}
+                       : kind == "target" ? Color{0.15, 0.15, 0.15}
+                                          : Color{0.5, 0.5, 0.55});
+  s.tags = Tags(n);
+  if (!s.tags.empty() && s.shape != Shape::kBox) n["tags"].Fail(w + ": tags need a box shape");
   return s;
 }
 
-CameraSpec ParseCamera(const Parser& p, const YAML::Node& n, const std::string& w) {
-  p.CheckKeys(n, {"width", "height", "hfov_deg", "rate", "mount", "noise", "fiducial_range",
-                  "fiducial_fov_deg"},
-              w);
+CameraSpec ParseCamera(const Node& n) {
+  n.CheckKeys({"width", "height", "hfov_deg", "rate", "mount", "noise", "fiducial_range", "fiducial_fov_deg"});
   CameraSpec c;
-  c.width = p.Get<int>(n, "width", w);
-  c.height = p.Get<int>(n, "height", w);
-  if (c.width < 16 || c.height < 16 || c.width > 4096 || c.height > 4096) {
-    p.Fail(n, w + ": width and height must be in 16..4096");
-  }
-  c.hfov = p.Positive(n, "hfov_deg", w) * kDeg;
-  if (c.hfov >= M_PI * 0.95) p.Fail(n["hfov_deg"], w + ".hfov_deg must be below 171");
-  c.rate = p.Positive(n, "rate", w);
-  c.mount = p.MountOr(n, Mount{}, w);
-  c.noise_stddev = p.NonNegativeOr(n, "noise", 0.0, w);
-  c.fiducial_range = p.PositiveOr(n, "fiducial_range", 4.0, w);
-  c.fiducial_fov = p.PositiveOr(n, "fiducial_fov_deg", c.hfov / kDeg, w) * kDeg;
+  c.width = n.Get<int>("width", Range::Closed(16, 4096));
+  c.height = n.Get<int>("height", Range::Closed(16, 4096));
+  c.hfov = n.Get<double>("hfov_deg", Range::Open(0, 171)) * kDeg;
+  c.rate = n.Get<double>("rate", Range::Positive());
+  c.mount = MountOr(n, Mount{});
+  c.noise_stddev = n.Get<double>("noise", 0.0, Range::NonNegative());
+  c.fiducial_range = n.Get<double>("fiducial_range", 4.0, Range::Positive());
+  c.fiducial_fov = n.Get<double>("fiducial_fov_deg", c.hfov / kDeg, Range::Positive()) * kDeg;
   return c;
 }
 
-LaserSpec ParseLaser(const Parser& p, const YAML::Node& n, const std::string& w) {
-  p.CheckKeys(n, {"fov_deg", "beams", "range", "range_min", "rate", "noise", "mount"}, w);
+LaserSpec ParseLaser(const Node& n) {
+  n.CheckKeys({"fov_deg", "beams", "range", "range_min", "rate", "noise", "mount"});
   LaserSpec l;
-  l.fov = p.Positive(n, "fov_deg", w) * kDeg;
-  if (l.fov > 2 * M_PI + 1e-9) p.Fail(n["fov_deg"], w + ".fov_deg must be at most 360");
-  l.beams = p.Get<int>(n, "beams", w);
-  if (l.beams < 2 || l.beams > 10000) p.Fail(n["beams"], w + ".beams must be in 2..10000");
-  l.range_max = p.Positive(n, "range", w);
-  l.range_min = p.PositiveOr(n, "range_min", 0.05, w);
-  if (l.range_min >= l.range_max) p.Fail(n, w + ": range_min must be below range");
-  l.rate = p.Positive(n, "rate", w);
-  l.noise_stddev = p.NonNegativeOr(n, "noise", 0.0, w);
-  l.mount = p.MountOr(n, Mount{}, w);
+  l.fov = n.Get<double>("fov_deg", Range::LeftOpen(0, 360)) * kDeg;
+  l.beams = n.Get<int>("beams", Range::Closed(2, 10000));
+  l.range_max = n.Get<double>("range", Range::Positive());
+  l.range_min = n.Get<double>("range_min", 0.05, Range::Positive());
+  if (l.range_min >= l.range_max) n.Fail(n.name() + ": range_min must be below range");
+  l.rate = n.Get<double>("rate", Range::Positive());
+  l.noise_stddev = n.Get<double>("noise", 0.0, Range::NonNegative());
+  l.mount = MountOr(n, Mount{});
   return l;
 }
 
-RobotSpec ParseRobot(const Parser& p, const YAML::Node& n) {
-  p.CheckKeys(n, {"id", "pose", "size", "mass", "color", "tags", "drive", "sensors", "odom_rate"},
-              "robot");
+RobotSpec ParseRobot(const Node& node) {
+  node.CheckKeys({"id", "pose", "size", "mass", "color", "tags", "drive", "sensors", "odom_rate"}, "robot");
   RobotSpec r;
-  r.line = Parser::Line(n);
-  r.id = p.Get<std::string>(n, "id", "robot");
+  r.line = node.line();
+  r.id = node.Get<std::string>("id");
   const std::string w = "robot '" + r.id + "'";
-  r.pose = p.Pose(n, w);
-  if (n["size"]) r.size = p.Size3(n, w);
-  r.mass = p.PositiveOr(n, "mass", r.mass, w);
-  r.color = p.ColorOr(n, r.color, w);
-  r.tags = p.Tags(n, w);
-  r.odom_rate = p.PositiveOr(n, "odom_rate", r.odom_rate, w);
-  if (const YAML::Node d = n["drive"]) {
-    p.CheckKeys(d, {"max_linear", "max_angular", "max_force"}, w + ".drive");
-    r.drive.max_linear = p.PositiveOr(d, "max_linear", r.drive.max_linear, w + ".drive");
-    r.drive.max_angular = p.PositiveOr(d, "max_angular", r.drive.max_angular, w + ".drive");
-    r.drive.max_force = p.PositiveOr(d, "max_force", r.drive.max_force, w + ".drive");
+  const Node n = node.Named(w);
+  r.pose = Pose(n);
+  if (n.Has("size")) r.size = Size3(n);
+  r.mass = n.Get<double>("mass", r.mass, Range::Positive());
+  r.color = ColorOr(n, r.color);
+  r.tags = Tags(n);
+  r.odom_rate = n.Get<double>("odom_rate", r.odom_rate, Range::Positive());
+  if (const Node d = n["drive"]) {
+    d.CheckKeys({"max_linear", "max_angular", "max_force"});
+    r.drive.max_linear = d.Get<double>("max_linear", r.drive.max_linear, Range::Positive());
+    r.drive.max_angular = d.Get<double>("max_angular", r.drive.max_angular, Range::Positive());
+    r.drive.max_force = d.Get<double>("max_force", r.drive.max_force, Range::Positive());
   }
-  if (const YAML::Node s = n["sensors"]) {
-    p.CheckKeys(s, {"camera", "cameras", "laser", "gps", "bumper"}, w + ".sensors");
-    if (s["camera"]) r.camera = ParseCamera(p, s["camera"], w + ".sensors.camera");
-    if (const YAML::Node cs = s["cameras"]) {
-      const std::string cw = w + ".sensors.cameras";
-      if (s["camera"]) {
-        p.Fail(cs, w + ".sensors: 'camera' (one camera) and 'cameras' (a rig) exclude each other");
-      }
+  if (const Node s = n["sensors"]) {
+    s.CheckKeys({"camera", "cameras", "laser", "gps", "bumper"});
+    if (s.Has("camera")) r.camera = ParseCamera(s["camera"]);
+    if (const Node cs = s["cameras"]) {
+      if (s.Has("camera")) cs.Fail(w + ".sensors: 'camera' (one camera) and 'cameras' (a rig) exclude each other");
       if (!cs.IsSequence() || cs.size() == 0 || cs.size() > kMaxRigCameras) {
-        p.Fail(cs, cw + " must be a list of 1.." + std::to_string(kMaxRigCameras) + " cameras");
+        cs.Fail(cs.name() + " must be a list of 1.." + std::to_string(kMaxRigCameras) + " cameras");
       }
       for (size_t i = 0; i < cs.size(); ++i) {
-        r.cameras.push_back(ParseCamera(p, cs[i], cw + "[" + std::to_string(i) + "]"));
+        r.cameras.push_back(ParseCamera(cs[i]));
         if (r.cameras[i].rate != r.cameras[0].rate) {
-          p.Fail(cs[i]["rate"], cw + "[" + std::to_string(i) +
-                                    "].rate differs from the rig's first camera: the cameras of a "
-                                    "rig are one sensor and share one rate");
+          cs[i]["rate"].Fail(cs[i].name() +
+                             ".rate differs from the rig's first camera: the cameras of a rig are one sensor "
+                             "and share one rate");
         }
       }
     }
-    if (s["laser"]) r.laser = ParseLaser(p, s["laser"], w + ".sensors.laser");
-    if (const YAML::Node g = s["gps"]) {
-      const std::string gw = w + ".sensors.gps";
-      p.CheckKeys(g, {"noise", "rate"}, gw);
+    if (s.Has("laser")) r.laser = ParseLaser(s["laser"]);
+    if (const Node g = s["gps"]) {
+      g.CheckKeys({"noise", "rate"});
       GpsSpec gps;
-      gps.noise_stddev = p.Get<double>(g, "noise", gw);
-      if (gps.noise_stddev < 0) p.Fail(g["noise"], gw + ".noise must be >= 0");
-      gps.rate = p.PositiveOr(g, "rate", gps.rate, gw);
+      gps.noise_stddev = g.Get<double>("noise", Range::NonNegative());
+      gps.rate = g.Get<double>("rate", gps.rate, Range::Positive());
       r.gps = gps;
     }
-    if (const YAML::Node b = s["bumper"]) {
-      const std::string bw = w + ".sensors.bumper";
+    if (const Node b = s["bumper"]) {
       BumperSpec bumper;
       if (!b.IsNull()) {
-        p.CheckKeys(b, {"rate"}, bw);
-        bumper.rate = p.PositiveOr(b, "rate", bumper.rate, bw);
+        b.CheckKeys({"rate"});
+        bumper.rate = b.Get<double>("rate", bumper.rate, Range::Positive());
       }
       r.bumper = bumper;
     }
@@ -308,47 +217,40 @@ RobotSpec ParseRobot(const Parser& p, const YAML::Node& n) {
   return r;
 }
 
-FaultSpec ParseFaultNode(const Parser& p, const YAML::Node& n, const World& world,
-                         bool need_time) {
-  p.CheckKeys(n, {"time", "robot", "sensor", "mode", "obstacle"}, "fault");
+FaultSpec ParseFaultNode(const Node& node, const World& world, bool need_time) {
+  const Node n = node.Named("fault");
+  n.CheckKeys({"time", "robot", "sensor", "mode", "obstacle"});
   FaultSpec f;
-  f.line = Parser::Line(n);
-  f.time = need_time ? p.Get<double>(n, "time", "fault") : p.GetOr<double>(n, "time", 0.0, "fault");
-  if (f.time < 0) p.Fail(n["time"], "fault.time must be >= 0");
-  if (n["obstacle"]) {
+  f.line = n.line();
+  f.time = need_time ? n.Get<double>("time", Range::NonNegative())
+                     : n.Get<double>("time", 0.0, Range::NonNegative());
+  if (n.Has("obstacle")) {
     f.kind = FaultSpec::Kind::kObstacleAppears;
-    if (n["robot"] || n["sensor"] || n["mode"]) {
-      p.Fail(n, "an obstacle fault takes only 'time' and 'obstacle'");
+    if (n.Has("robot") || n.Has("sensor") || n.Has("mode")) {
+      n.Fail("an obstacle fault takes only 'time' and 'obstacle'");
     }
-    const YAML::Node o = n["obstacle"];
-    p.CheckKeys(o, {"name", "shape", "size", "radius", "height", "pose", "color"},
-                "fault.obstacle");
-    f.obstacle = ParseStatic(p, o, "obstacle", "fault.obstacle");
+    const Node o = n["obstacle"];
+    o.CheckKeys({"name", "shape", "size", "radius", "height", "pose", "color"});
+    f.obstacle = ParseStatic(o, "obstacle", "fault.obstacle");
     return f;
   }
-  f.robot = p.Get<std::string>(n, "robot", "fault");
+  f.robot = n.Get<std::string>("robot");
   const RobotSpec* robot = world.FindRobot(f.robot);
-  if (!robot) p.Fail(n["robot"], "fault names unknown robot '" + f.robot + "'");
-  const auto mode = p.Get<std::string>(n, "mode", "fault");
+  if (!robot) n["robot"].Fail("fault names unknown robot '" + f.robot + "'");
+  const auto mode = n.Required("mode").OneOf({"stop", "garbage", "die"});
   if (mode == "die") {
     f.kind = FaultSpec::Kind::kRobotDies;
-    if (n["sensor"]) p.Fail(n["sensor"], "mode 'die' takes no sensor");
+    if (n.Has("sensor")) n["sensor"].Fail("mode 'die' takes no sensor");
     return f;
   }
-  if (mode == "stop") {
-    f.kind = FaultSpec::Kind::kSensorStops;
-  } else if (mode == "garbage") {
-    f.kind = FaultSpec::Kind::kSensorGarbage;
-  } else {
-    p.Fail(n["mode"], "fault.mode must be 'stop', 'garbage' or 'die'");
-  }
-  f.sensor = p.Get<std::string>(n, "sensor", "fault");
+  f.kind = mode == "stop" ? FaultSpec::Kind::kSensorStops : FaultSpec::Kind::kSensorGarbage;
+  f.sensor = n.Get<std::string>("sensor");
   bool has = (f.sensor == "camera" && !robot->Cameras().empty()) || (f.sensor == "laser" && robot->laser) ||
              (f.sensor == "gps" && robot->gps) || (f.sensor == "bumper" && robot->bumper) ||
              f.sensor == "odom";
   // One camera of a rig by its name, camera_<i>.
   for (size_t i = 0; i < robot->cameras.size(); ++i) has = has || f.sensor == robot->CameraName(static_cast<int>(i));
-  if (!has) p.Fail(n["sensor"], "robot '" + f.robot + "' has no sensor '" + f.sensor + "'");
+  if (!has) n["sensor"].Fail("robot '" + f.robot + "' has no sensor '" + f.sensor + "'");
   return f;
 }
 
@@ -445,103 +347,78 @@ void CheckTags(const Parser& p, const World& w, const std::string& entity,
 
 World LoadWorld(const std::string& path) {
   Parser p(path);
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw WorldError(path + ":0: cannot open world file");
-  } catch (const YAML::Exception& e) {
-    throw WorldError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) p.Fail(root, "a world file must be a mapping");
-  p.CheckKeys(root, {"name", "tag_map", "seed", "physics", "floor", "walls", "obstacles",
-                     "markers", "boxes", "robots", "faults"},
-              "world");
+  const Node root = yaml::LoadFile(path);
+  root.CheckKeys({"name", "tag_map", "seed", "physics", "floor", "walls", "obstacles", "markers", "boxes",
+                  "robots", "faults"},
+                 "world");
   World w;
   w.path = path;
-  w.name = p.Get<std::string>(root, "name", "world");
-  w.seed = p.GetOr<unsigned>(root, "seed", 1u, "world");
+  w.name = root.Get<std::string>("name");
+  w.seed = root.Get<unsigned>("seed", 1u);
 
   // Tag map, relative to the world file.
-  const auto tag_rel = p.Get<std::string>(root, "tag_map", "world");
+  const auto tag_rel = root.Get<std::string>("tag_map");
   w.tag_map_path = (std::filesystem::path(path).parent_path() / tag_rel).lexically_normal().string();
   try {
     w.tag_map = perception::LoadTagMap(w.tag_map_path);
   } catch (const perception::TagMapError& e) {
-    p.Fail(root["tag_map"], std::string("bad tag map: ") + e.what());
+    root["tag_map"].Fail(std::string("bad tag map: ") + e.what());
   }
 
-  if (const YAML::Node ph = root["physics"]) {
-    p.CheckKeys(ph, {"step", "gravity"}, "physics");
-    w.physics.step = p.PositiveOr(ph, "step", w.physics.step, "physics");
-    if (w.physics.step > 0.05) p.Fail(ph["step"], "physics.step must be at most 0.05 s");
-    w.physics.gravity = p.PositiveOr(ph, "gravity", w.physics.gravity, "physics");
+  if (const Node ph = root["physics"]) {
+    ph.CheckKeys({"step", "gravity"});
+    w.physics.step = ph.Get<double>("step", w.physics.step, Range::LeftOpen(0, 0.05));
+    w.physics.gravity = ph.Get<double>("gravity", w.physics.gravity, Range::Positive());
   }
-  if (const YAML::Node f = root["floor"]) {
-    p.CheckKeys(f, {"size", "color"}, "floor");
-    const YAML::Node s = f["size"];
-    if (!s || !s.IsSequence() || s.size() != 2) p.Fail(f, "floor.size must be [x, y]");
-    w.floor_size = {p.As<double>(s[0], "floor.size"), p.As<double>(s[1], "floor.size")};
-    w.floor_color = p.ColorOr(f, w.floor_color, "floor");
+  if (const Node f = root["floor"]) {
+    f.CheckKeys({"size", "color"});
+    const auto size = f.Required("size").Numbers<2>("[x, y]", Range::Positive());
+    w.floor_size = {size[0], size[1]};
+    w.floor_color = ColorOr(f, w.floor_color);
   }
-  if (const YAML::Node walls = root["walls"]) {
-    int k = 0;
-    for (const auto& n : walls) {
-      p.CheckKeys(n, {"name", "from", "to", "thickness", "height", "color"}, "wall");
-      StaticSpec s;
-      s.kind = "wall";
-      s.line = Parser::Line(n);
-      s.name = p.GetOr<std::string>(n, "name", "wall" + std::to_string(k++), "wall");
-      const auto from = p.Get<std::vector<double>>(n, "from", "wall");
-      const auto to = p.Get<std::vector<double>>(n, "to", "wall");
-      if (from.size() != 2 || to.size() != 2) p.Fail(n, "wall 'from' and 'to' must be [x, y]");
-      const double len = std::hypot(to[0] - from[0], to[1] - from[1]);
-      if (len <= 0) p.Fail(n, "wall '" + s.name + "' has zero length");
-      const double thick = p.PositiveOr(n, "thickness", 0.1, "wall");
-      const double height = p.PositiveOr(n, "height", 0.5, "wall");
-      s.size = {len + thick, thick, height};
-      s.pose = {(from[0] + to[0]) / 2, (from[1] + to[1]) / 2,
-                std::atan2(to[1] - from[1], to[0] - from[0])};
-      s.color = p.ColorOr(n, {0.75, 0.72, 0.65}, "wall");
-      w.statics.push_back(s);
-    }
+  int k = 0;
+  for (const Node& n : root["walls"].Items()) {
+    n.CheckKeys({"name", "from", "to", "thickness", "height", "color"});
+    StaticSpec s;
+    s.kind = "wall";
+    s.line = n.line();
+    s.name = n.Get<std::string>("name", "wall" + std::to_string(k++));
+    const auto from = n.Required("from").Numbers<2>("[x, y]");
+    const auto to = n.Required("to").Numbers<2>("[x, y]");
+    const double len = std::hypot(to[0] - from[0], to[1] - from[1]);
+    if (len <= 0) n.Fail("wall '" + s.name + "' has zero length");
+    const double thick = n.Get<double>("thickness", 0.1, Range::Positive());
+    const double height = n.Get<double>("height", 0.5, Range::Positive());
+    s.size = {len + thick, thick, height};
+    s.pose = {(from[0] + to[0]) / 2, (from[1] + to[1]) / 2, std::atan2(to[1] - from[1], to[0] - from[0])};
+    s.color = ColorOr(n, {0.75, 0.72, 0.65});
+    w.statics.push_back(s);
   }
-  if (const YAML::Node obs = root["obstacles"]) {
-    for (const auto& n : obs) {
-      p.CheckKeys(n, {"name", "shape", "size", "radius", "height", "pose", "color", "tags"},
-                  "obstacle");
-      w.statics.push_back(ParseStatic(p, n, "obstacle", "obstacle"));
-    }
+  for (const Node& n : root["obstacles"].Items()) {
+    n.CheckKeys({"name", "shape", "size", "radius", "height", "pose", "color", "tags"}, "obstacle");
+    w.statics.push_back(ParseStatic(n, "obstacle", "obstacle"));
   }
-  if (const YAML::Node markers = root["markers"]) {
-    for (const auto& n : markers) {
-      p.CheckKeys(n, {"name", "kind", "shape", "size", "radius", "height", "pose", "color", "tags"},
-                  "marker");
-      const auto kind = p.Get<std::string>(n, "kind", "marker");
-      if (kind != "goal" && kind != "target") p.Fail(n["kind"], "marker kind must be goal or target");
-      w.statics.push_back(ParseStatic(p, n, kind, "marker"));
-    }
+  for (const Node& n : root["markers"].Items()) {
+    n.CheckKeys({"name", "kind", "shape", "size", "radius", "height", "pose", "color", "tags"}, "marker");
+    const auto kind = n.Required("kind").OneOf({"goal", "target"});
+    w.statics.push_back(ParseStatic(n, kind, "marker"));
   }
-  if (const YAML::Node boxes = root["boxes"]) {
-    for (const auto& n : boxes) {
-      p.CheckKeys(n, {"name", "size", "mass", "friction", "pose", "color", "tags"}, "box");
-      BoxSpec b;
-      b.line = Parser::Line(n);
-      b.name = p.Get<std::string>(n, "name", "box");
-      const std::string bw = "box '" + b.name + "'";
-      b.size = p.Size3(n, bw);
-      b.mass = p.Positive(n, "mass", bw);
-      b.friction = p.NonNegativeOr(n, "friction", b.friction, bw);
-      b.pose = p.Pose(n, bw);
-      b.color = p.ColorOr(n, b.color, bw);
-      b.tags = p.Tags(n, bw);
-      w.boxes.push_back(b);
-    }
+  for (const Node& node : root["boxes"].Items()) {
+    node.CheckKeys({"name", "size", "mass", "friction", "pose", "color", "tags"}, "box");
+    BoxSpec b;
+    b.line = node.line();
+    b.name = node.Get<std::string>("name");
+    const Node n = node.Named("box '" + b.name + "'");
+    b.size = Size3(n);
+    b.mass = n.Get<double>("mass", Range::Positive());
+    b.friction = n.Get<double>("friction", b.friction, Range::NonNegative());
+    b.pose = Pose(n);
+    b.color = ColorOr(n, b.color);
+    b.tags = Tags(n);
+    w.boxes.push_back(b);
   }
-  if (const YAML::Node robots = root["robots"]) {
-    for (const auto& n : robots) w.robots.push_back(ParseRobot(p, n));
-  }
-  if (w.robots.empty()) p.Fail(root, "a world needs at least one robot");
+  for (const Node& n : root["robots"].Items()) w.robots.push_back(ParseRobot(n));
+  if (w.robots.empty()) root.Fail("a world needs at least one robot");
 
   // Names are unique across all entities.
   {
@@ -589,22 +466,14 @@ World LoadWorld(const std::string& path) {
       }
     }
   }
-  if (const YAML::Node faults = root["faults"]) {
-    for (const auto& n : faults) w.faults.push_back(ParseFaultNode(p, n, w, true));
-  }
+  for (const Node& n : root["faults"].Items()) w.faults.push_back(ParseFaultNode(n, w, true));
   return w;
 }
 
 FaultSpec ParseFault(const std::string& yaml_text, const World& world, const std::string& source) {
-  Parser p(source);
-  YAML::Node n;
-  try {
-    n = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw WorldError(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!n.IsMap()) p.Fail(n, "a fault must be a mapping");
-  return ParseFaultNode(p, n, world, false);
+  const Node n = yaml::LoadString(yaml_text, source);
+  if (!n.IsMap()) n.Fail("a fault must be a mapping");
+  return ParseFaultNode(n, world, false);
 }
 
 }  // namespace iq::sim

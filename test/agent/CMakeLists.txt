@@ -72,12 +72,12 @@ if(IQ_BUILD_SIMULATION)
   add_test(NAME scenario_check_rejects_bad_goal_offset
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_offset.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_bad_goal_offset PROPERTIES
-                       PASS_REGULAR_EXPRESSION "bad_scenario_goal_offset.yaml:9: goal_offset must be \\[x, y\\].*exit=2")
+                       PASS_REGULAR_EXPRESSION "bad_scenario_goal_offset.yaml:9: key 'robots\\[[0-9]+\\].task.goal_offset': must be \\[x, y\\].*exit=2")
   # A robot config with a value out of range is refused with its file and line and exit code 2.
   add_test(NAME robot_check_rejects_bad_keep_view_quality
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_keep_view.yaml --check 2>&1; echo exit=$?")
   set_tests_properties(robot_check_rejects_bad_keep_view_quality PROPERTIES
-                       PASS_REGULAR_EXPRESSION "bad_robot_keep_view.yaml:45:.*keep_view_quality must be in \\[0, 1\\].*exit=2")
+                       PASS_REGULAR_EXPRESSION "bad_robot_keep_view.yaml:45: key 'execution.keep_view_quality': must be in \\[0, 1\\].*exit=2")
   # An MS class with no registered controller, in a robot config and as a scenario's task.
   add_test(NAME robot_check_rejects_unknown_ms_class
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_unknown_ms.yaml --check 2>&1; echo exit=$?")

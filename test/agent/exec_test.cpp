@@ -322,9 +322,9 @@ TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {
 
 RobotCapabilities LoadKind(const std::string& kind) {
   const std::string path = kConfig + "/robots/" + kind + ".yaml";
-  const YAML::Node root = ReadYamlFile(path);
-  const TypeRegistry types = LoadTypes(ReadYamlFile(kConfig + "/types/navigation.yaml"), "types");
-  return LoadRobot(root["robot"], types, path, kConfig + "/robots");
+  const yaml::Node root = yaml::LoadFile(path);
+  const TypeRegistry types = LoadTypes(yaml::LoadFile(kConfig + "/types/navigation.yaml"));
+  return LoadRobot(root["robot"], types, kConfig + "/robots");
 }
 
 TEST(MinIis, KernelsOfTheConfiguredMsClasses) {

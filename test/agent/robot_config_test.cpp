@@ -122,12 +122,12 @@ TEST(RobotConfigRig, BadRigsAreRejectedWithFileLineAndProblem) {
       {"rig_not_list.yaml", "  camera:\n    rig: {yaw_deg: 0, fov_deg: 60}\n", "rig_not_list.yaml:15: ",
        "hardware.camera.rig must be a non-empty list of cameras"},
       {"rig_fov_zero.yaml", "  camera:\n    rig:\n      - {yaw_deg: 0, fov_deg: 0}\n",
-       "rig_fov_zero.yaml:16: ", "hardware.camera.rig[0].fov_deg must be in (0, 171)"},
+       "rig_fov_zero.yaml:16: ", "key 'hardware.camera.rig[0].fov_deg': must be in (0, 171) (got '0')"},
       {"rig_fov_wide.yaml",
        "  camera:\n    rig:\n      - {yaw_deg: -90, fov_deg: 60}\n      - {yaw_deg: 0, fov_deg: 175}\n",
-       "rig_fov_wide.yaml:17: ", "hardware.camera.rig[1].fov_deg must be in (0, 171)"},
+       "rig_fov_wide.yaml:17: ", "key 'hardware.camera.rig[1].fov_deg': must be in (0, 171) (got '175')"},
       {"rig_no_fov.yaml", "  camera:\n    rig:\n      - {yaw_deg: 0}\n", "rig_no_fov.yaml:16: ",
-       "hardware.camera.rig[0] is missing 'fov_deg'"},
+       "key 'hardware.camera.rig[0].fov_deg': missing"},
       {"rig_unknown_key.yaml",
        "  camera:\n    rig:\n      - {yaw_deg: 0, fov_deg: 60}\n      - {yaw: 60, fov_deg: 60}\n",
        "rig_unknown_key.yaml:17: ", "unknown key 'yaw' in hardware.camera.rig[1]"},
@@ -140,7 +140,7 @@ TEST(RobotConfigRig, BadRigsAreRejectedWithFileLineAndProblem) {
       {"rig_and_mount.yaml", "  camera:\n    mount: [0.2, 0, 0.3]\n    rig:\n      - {yaw_deg: 0, fov_deg: 60}\n",
        "rig_and_mount.yaml:15: ", "each camera of it has its own 'mount'"},
       {"rig_bad_mount.yaml", "  camera:\n    rig:\n      - {mount: [0.2, 0], yaw_deg: 0, fov_deg: 60}\n",
-       "rig_bad_mount.yaml:16: ", "hardware.camera.rig[0].mount must be [x, y, z]"},
+       "rig_bad_mount.yaml:16: ", "key 'hardware.camera.rig[0].mount': must be [x, y, z]"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

@@ -472,9 +472,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadFile{"syntax", "tasks:\n  - id: t0\n    goal: [1, 2\n", ":4:", "YAML syntax"},
         BadFile{"no_reward", "tasks:\n  - id: t0\n    type: goto\n    ms_class: goto-global\n", ":2:",
-                "without 'reward'"},
+                "key 'tasks[0].reward': missing"},
         BadFile{"negative", "tasks:\n  - id: t0\n    type: goto\n    ms_class: g\n    reward: -3\n", ":5:",
-                "'reward' must be positive"},
+                "key 'tasks[0].reward': must be > 0 (got '-3')"},
         BadFile{"nan", "tasks:\n  - {id: t0, type: goto, ms_class: g, reward: .nan}\n", ":2:", "finite"},
         BadFile{"duplicate",
                 "tasks:\n  - {id: t0, type: goto, ms_class: g, reward: 1}\n  - {id: t0, type: goto, ms_class: g, reward: 1}\n",
@@ -486,7 +486,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "  - {id: b, type: goto, ms_class: g, reward: 1, dependencies: [a]}\n",
                 ":3:", "dependency cycle"},
         BadFile{"unknown_key", "tasks:\n  - {id: t0, type: goto, ms_class: g, reward: 1, rewrd: 2}\n", ":2:",
-                "unknown task key 'rewrd'"},
+                "unknown key 'rewrd' in task (allowed: id, type"},
         BadFile{"slash_id", "tasks:\n  - {id: a/b, type: goto, ms_class: g, reward: 1}\n", ":2:", "task id 'a/b'"},
         BadFile{"empty", "tasks: []\n", ":1:", "non-empty list"}),
     [](const ::testing::TestParamInfo<BadFile>& p) { return std::string(p.param.name); });
@@ -496,7 +496,7 @@ TEST(Auctioneer, MissingFileAndHelp) {
   Process missing({IQ_AUCTIONEER, "--tasks", dir.path() + "/none.yaml"}, dir.File("o1"), dir.File("e1"));
   ASSERT_TRUE(missing.WaitExit(10.0));
   EXPECT_EQ(missing.exit_code(), 2);
-  EXPECT_NE(ReadFile(dir.File("e1")).find("none.yaml: cannot read the file"), std::string::npos);
+  EXPECT_NE(ReadFile(dir.File("e1")).find("none.yaml: cannot open the file"), std::string::npos);
   Process help({IQ_AUCTIONEER, "--help"}, dir.File("o2"), dir.File("e2"));
   ASSERT_TRUE(help.WaitExit(10.0));
   EXPECT_EQ(help.exit_code(), 0);

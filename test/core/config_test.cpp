@@ -38,7 +38,7 @@ TEST(Config, RejectsBadFilesWithFileLineAndProblem) {
   ExpectConfigError(std::string(kHead) + "robot: {id: r}\n", "", "give 'require'");
   ExpectConfigError(std::string(kHead) + "robot: {id: r\n", "", "YAML syntax error");
   ExpectConfigError(std::string(kHead) + "costs: {cs: -1}\nrobot: {id: r}\nrequire: [\"F_G(local)\"]\n",
-                    "2", "negative");
+                    "2", "key 'costs.cs': must be >= 0 (got '-1')");
 }
 
 TEST(Config, LoadsCostsAndDefaults) {

@@ -86,10 +86,10 @@ TEST(WorldTest, TagOnTheWrongEntityIsRejected) {
 TEST(WorldTest, SensorWithoutItsParametersIsRejected) {
   std::string e = ErrorOf("bad_camera_params.yaml");
   EXPECT_NE(e.find("bad_camera_params.yaml:8:"), std::string::npos) << e;
-  EXPECT_NE(e.find("missing 'rate'"), std::string::npos) << e;
+  EXPECT_NE(e.find("sensors.camera.rate': missing"), std::string::npos) << e;
   e = ErrorOf("bad_laser_params.yaml");
   EXPECT_NE(e.find("bad_laser_params.yaml:8:"), std::string::npos) << e;
-  EXPECT_NE(e.find("missing 'beams'"), std::string::npos) << e;
+  EXPECT_NE(e.find("sensors.laser.beams': missing"), std::string::npos) << e;
 }
 
 TEST(WorldTest, CameraRigIsParsedWithEachMountAndName) {
@@ -143,7 +143,7 @@ TEST(WorldTest, FaultOnMissingSensorIsRejected) {
 
 TEST(WorldTest, MissingFileIsReported) {
   const std::string e = ErrorOf("no_such_world.yaml");
-  EXPECT_NE(e.find("no_such_world.yaml:0: cannot open"), std::string::npos) << e;
+  EXPECT_NE(e.find("no_such_world.yaml: cannot open the file"), std::string::npos) << e;
 }
 
 TEST(WorldTest, RuntimeFaultParsesAndChecks) {

@@ -1,7 +1,5 @@
 #include "iq/exec/localization.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <limits>
 
@@ -15,28 +13,20 @@ const TagMount* MarkerCatalog::Find(int tag_id) const {
 }
 
 MarkerCatalog LoadMarkers(const std::string& path) {
-  const YAML::Node root = ReadYamlFile(path);
-  CheckKeys(root, {"bodies"}, path, "marker file");
-  if (!root["bodies"] || !root["bodies"].IsSequence()) {
-    throw ConfigError(Where(root, path) + ": marker file needs a 'bodies' list");
-  }
+  const yaml::Node root = yaml::LoadFile(path);
+  root.CheckKeys({"bodies"}, "marker file");
+  if (!root["bodies"].IsSequence()) root.Fail("marker file needs a 'bodies' list");
   MarkerCatalog catalog;
-  for (const auto& b : root["bodies"]) {
-    CheckKeys(b, {"entity", "size", "tags"}, path, "body");
-    if (!b["entity"] || !b["size"] || !b["tags"]) {
-      throw ConfigError(Where(b, path) + ": a body needs entity, size and tags");
-    }
-    const auto entity = b["entity"].as<std::string>();
-    if (!b["size"].IsSequence() || b["size"].size() != 2) {
-      throw ConfigError(Where(b["size"], path) + ": size must be [length, width]");
-    }
-    const double length = b["size"][0].as<double>(), width = b["size"][1].as<double>();
-    if (!(length > 0 && width > 0)) throw ConfigError(Where(b["size"], path) + ": size must be positive");
-    CheckKeys(b["tags"], {"front", "back", "left", "right"}, path, "tags");
-    for (const auto& kv : b["tags"]) {
-      const auto face = kv.first.as<std::string>();
-      const int id = kv.second.as<int>();
-      if (catalog.Find(id)) throw ConfigError(Where(kv.second, path) + ": tag " + std::to_string(id) + " used twice");
+  for (const auto& b : root["bodies"].Items()) {
+    b.CheckKeys({"entity", "size", "tags"}, "body");
+    if (!b.Has("entity") || !b.Has("size") || !b.Has("tags")) b.Fail("a body needs entity, size and tags");
+    const auto entity = b.Get<std::string>("entity");
+    const auto size = b["size"].Numbers<2>("[length, width]", yaml::Range::Positive());
+    const double length = size[0], width = size[1];
+    b["tags"].CheckKeys({"front", "back", "left", "right"}, "tags");
+    for (const auto& [face, tag] : b["tags"].Entries()) {
+      const int id = tag.As<int>(yaml::Range::AtLeast(0));
+      if (catalog.Find(id)) tag.Fail("tag " + std::to_string(id) + " used twice");
       TagMount m{entity, 0.0, length / 2};
       if (face == "back") m = {entity, M_PI, length / 2};
       if (face == "left") m = {entity, M_PI / 2, width / 2};

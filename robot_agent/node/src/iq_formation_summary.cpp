@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
+#include "iq/yaml/reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,15 +103,15 @@ int main(int argc, char** argv) {
   }
   std::vector<Follower> followers;
   try {
-    const YAML::Node s = YAML::LoadFile(scenario);
-    for (const auto& r : s["robots"]) {
-      const auto& t = r["task"];
-      if (!t || t["ms_class"].as<std::string>() != "maintain-formation") continue;
-      followers.push_back(Follower{r["id"].as<std::string>(), t["reference"].as<std::string>(),
-                                   t["offset"][0].as<double>(), t["offset"][1].as<double>()});
+    const iq::yaml::Node s = iq::yaml::LoadFile(scenario);
+    for (const auto& r : s.Required("robots").Items()) {
+      const auto t = r["task"];
+      if (!t || t.Get<std::string>("ms_class") != "maintain-formation") continue;
+      const auto offset = t.Required("offset").Numbers<2>("[x, y]");
+      followers.push_back(Follower{r.Get<std::string>("id"), t.Get<std::string>("reference"), offset[0], offset[1]});
     }
-  } catch (const std::exception& e) {
-    std::cerr << "iq_formation_summary: " << scenario << ": " << e.what() << "\n";
+  } catch (const iq::yaml::Error& e) {
+    std::cerr << "iq_formation_summary: " << e.what() << "\n";
     return 2;
   }
   if (followers.empty()) {

@@ -13,7 +13,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
@@ -182,135 +181,110 @@ int main(int argc, char** argv) {
   std::string auction_tasks;
   std::vector<std::string> auction_args;
   try {
-    const YAML::Node s = iq::ReadYamlFile(scenario_path);
+    using iq::yaml::Range;
+    const iq::yaml::Node s = iq::yaml::LoadFile(scenario_path);
     const fs::path base = fs::absolute(scenario_path).parent_path();
-    iq::CheckKeys(s, {"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s",
-                      "rate_factor", "robots", "events", "auction"},
-                  scenario_path, "scenario");
-    if (const auto& a = s["auction"]) {
-      iq::CheckKeys(a, {"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s"},
-                    scenario_path, "auction");
-      if (!a["tasks"]) throw iq::ConfigError(iq::Where(a, scenario_path) + ": an auction needs a tasks file");
-      auction_tasks = (base / a["tasks"].as<std::string>()).lexically_normal().string();
-      if (!fs::exists(auction_tasks))
-        throw iq::ConfigError(iq::Where(a["tasks"], scenario_path) + ": no such tasks file " + auction_tasks);
-      if (a["method"]) auction_args.insert(auction_args.end(), {"--method", a["method"].as<std::string>()});
-      if (a["bid_time_s"]) auction_args.insert(auction_args.end(), {"--bid-time", Num(a["bid_time_s"].as<double>())});
-      if (a["retry_s"]) auction_args.insert(auction_args.end(), {"--retry", Num(a["retry_s"].as<double>())});
-      if (a["ims_after_s"]) auction_args.insert(auction_args.end(), {"--ims-after", Num(a["ims_after_s"].as<double>())});
-      if (a["seed"]) auction_args.insert(auction_args.end(), {"--seed", std::to_string(a["seed"].as<unsigned>())});
+    s.CheckKeys({"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s", "rate_factor",
+                 "robots", "events", "auction"},
+                "scenario");
+    std::string decide_after;
+    if (const auto a = s["auction"]) {
+      a.CheckKeys({"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s"});
+      const auto tasks = a.Required("tasks");
+      auction_tasks = (base / tasks.As<std::string>()).lexically_normal().string();
+      if (!fs::exists(auction_tasks)) tasks.Fail("no such tasks file " + auction_tasks);
+      if (const auto m = a["method"]) auction_args.insert(auction_args.end(), {"--method", m.OneOf({"rca", "rc", "au", "mu", "opt"})});
+      if (const auto v = a.Opt<double>("bid_time_s", Range::Positive())) auction_args.insert(auction_args.end(), {"--bid-time", Num(*v)});
+      if (const auto v = a.Opt<double>("retry_s", Range::NonNegative())) auction_args.insert(auction_args.end(), {"--retry", Num(*v)});
+      if (const auto v = a.Opt<double>("ims_after_s", Range::NonNegative())) auction_args.insert(auction_args.end(), {"--ims-after", Num(*v)});
+      if (const auto v = a.Opt<unsigned>("seed")) auction_args.insert(auction_args.end(), {"--seed", std::to_string(*v)});
+      if (const auto v = a.Opt<double>("decide_after_s", Range::NonNegative())) decide_after = Num(*v);
       // The tasks the run waits for: every task of the file (IMS tasks the auctioneer may add
-      // are not waited for).
-      const YAML::Node tf = iq::ReadYamlFile(auction_tasks);
-      if (!tf["tasks"] || !tf["tasks"].IsSequence())
-        throw iq::ConfigError(auction_tasks + ": missing 'tasks' list");
-      for (const auto& t : tf["tasks"]) {
-        if (!t["id"]) throw iq::ConfigError(iq::Where(t, auction_tasks) + ": a task needs an id");
-        const auto tid = t["id"].as<std::string>();
-        if (!task_ids.insert(tid).second) throw iq::ConfigError(iq::Where(t["id"], auction_tasks) + ": task id used twice");
+      // are not waited for). The file itself is checked by `auctioneer --check`.
+      const iq::yaml::Node tf = iq::yaml::LoadFile(auction_tasks);
+      if (!tf["tasks"].IsSequence()) tf.Fail("missing 'tasks' list");
+      for (const auto& t : tf["tasks"].Items()) {
+        const auto id = t.Required("id");
+        const auto tid = id.As<std::string>();
+        if (!task_ids.insert(tid).second) id.Fail("task id used twice");
         expected.push_back({{"task_id", tid},
-                            {"robot", t["target"] ? t["target"].as<std::string>() : std::string()},
-                            {"ms_class", t["ms_class"] ? t["ms_class"].as<std::string>() : std::string()}});
+                            {"robot", t.Get<std::string>("target", "")},
+                            {"ms_class", t.Get<std::string>("ms_class", "")}});
       }
     }
     const bool auction_mode = !auction_tasks.empty();
-    std::string decide_after;
-    if (auction_mode && s["auction"]["decide_after_s"]) decide_after = Num(s["auction"]["decide_after_s"].as<double>());
-    for (const char* k : {"name", "world", "robots"})
-      if (!s[k]) throw iq::ConfigError(scenario_path + ": missing '" + k + "'");
-    name = s["name"].as<std::string>();
-    world = (base / s["world"].as<std::string>()).lexically_normal().string();
-    if (!fs::exists(world)) throw iq::ConfigError(iq::Where(s["world"], scenario_path) + ": no such world " + world);
-    if (s["lcm_url"]) lcm_url = s["lcm_url"].as<std::string>();
-    else if (s["lcm_port"]) lcm_url = "udpm://239.255.76.67:" + std::to_string(s["lcm_port"].as<int>()) + "?ttl=0";
-    else throw iq::ConfigError(scenario_path + ": give lcm_port or lcm_url (one per scenario)");
-    if (s["timeout_s"]) timeout = s["timeout_s"].as<double>();
-    if (s["rate_factor"]) rate_factor = s["rate_factor"].as<double>();
-    if (ros_port < 0 && s["ros_port"]) ros_port = s["ros_port"].as<int>();
-    for (const auto& r : s["robots"]) {
-      iq::CheckKeys(r, {"id", "config", "start_yaw_deg", "task", "v_max"}, scenario_path, "robot");
-      if (!r["id"] || !r["config"]) throw iq::ConfigError(iq::Where(r, scenario_path) + ": a robot needs id and config");
-      RobotEntry e{r["id"].as<std::string>(), (base / r["config"].as<std::string>()).lexically_normal().string(), {}};
-      e.where = iq::Where(r, scenario_path);
-      if (!fs::exists(e.config)) throw iq::ConfigError(iq::Where(r["config"], scenario_path) + ": no such config " + e.config);
-      if (r["start_yaw_deg"]) e.extra = {"--start-yaw-deg", Num(r["start_yaw_deg"].as<double>())};
-      if (r["v_max"]) {
-        const double v = r["v_max"].as<double>();
-        if (!(v > 0)) throw iq::ConfigError(iq::Where(r["v_max"], scenario_path) + ": v_max must be positive");
-        e.extra.insert(e.extra.end(), {"--v-max", Num(v)});
-      }
+    for (const char* k : {"name", "world", "robots"}) s.Required(k);
+    name = s.Get<std::string>("name");
+    world = (base / s.Get<std::string>("world")).lexically_normal().string();
+    if (!fs::exists(world)) s["world"].Fail("no such world " + world);
+    if (s.Has("lcm_url")) lcm_url = s.Get<std::string>("lcm_url");
+    else if (s.Has("lcm_port")) lcm_url = "udpm://239.255.76.67:" + std::to_string(s.Get<int>("lcm_port", Range::Closed(1, 65535))) + "?ttl=0";
+    else s.Fail("give lcm_port or lcm_url (one per scenario)");
+    s.Read("timeout_s", &timeout, Range::Positive());
+    s.Read("rate_factor", &rate_factor, Range::Positive());
+    if (s.Has("ros_port")) {
+      const int port = s.Get<int>("ros_port", Range::Closed(1, 65535));
+      if (ros_port < 0) ros_port = port;
+    }
+    for (const auto& r : s["robots"].Items()) {
+      r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
+      RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {}};
+      e.where = r.Where();
+      if (!fs::exists(e.config)) r["config"].Fail("no such config " + e.config);
+      if (const auto v = r.Opt<double>("start_yaw_deg")) e.extra = {"--start-yaw-deg", Num(*v)};
+      if (const auto v = r.Opt<double>("v_max", Range::Positive())) e.extra.insert(e.extra.end(), {"--v-max", Num(*v)});
       if (auction_mode) {
-        if (r["task"])
-          throw iq::ConfigError(iq::Where(r["task"], scenario_path) +
-                                ": a robot of an auction scenario gets its task from the auctioneer (remove 'task')");
+        if (r.Has("task"))
+          r["task"].Fail("a robot of an auction scenario gets its task from the auctioneer (remove 'task')");
         e.extra.push_back("--auction");
         if (!decide_after.empty()) e.extra.insert(e.extra.end(), {"--decide-after", decide_after});
       }
-      if (const auto& t = r["task"]) {
-        iq::CheckKeys(t, {"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset"}, scenario_path, "task");
-        if (!t["id"] || !t["ms_class"]) throw iq::ConfigError(iq::Where(t, scenario_path) + ": a task needs id and ms_class");
-        const auto tid = t["id"].as<std::string>();
-        if (!task_ids.insert(tid).second) throw iq::ConfigError(iq::Where(t["id"], scenario_path) + ": task id used twice");
-        e.extra.insert(e.extra.end(), {"--task-id", tid, "--ms-class", t["ms_class"].as<std::string>()});
-        if (t["goal"]) {
-          if (!t["goal"].IsSequence() || t["goal"].size() != 2) throw iq::ConfigError(iq::Where(t["goal"], scenario_path) + ": goal must be [x, y]");
-          e.extra.insert(e.extra.end(), {"--goal", Num(t["goal"][0].as<double>()), Num(t["goal"][1].as<double>())});
+      if (const auto t = r["task"]) {
+        t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset"}, "task");
+        const auto tid = t.Get<std::string>("id");
+        if (!task_ids.insert(tid).second) t["id"].Fail("task id used twice");
+        const auto ms_class = t.Get<std::string>("ms_class");
+        e.extra.insert(e.extra.end(), {"--task-id", tid, "--ms-class", ms_class});
+        nlohmann::json task{{"task_id", tid}, {"robot", e.id}, {"ms_class", ms_class}};
+        if (const auto g = t["goal"]) {
+          const auto goal = g.Numbers<2>("[x, y]");
+          e.extra.insert(e.extra.end(), {"--goal", Num(goal[0]), Num(goal[1])});
+          // Where the robot is to stop: the goal plus its place there, map frame.
+          task["goal"] = {goal[0], goal[1]};
         }
-        if (t["goal_offset"]) {
-          if (!t["goal_offset"].IsSequence() || t["goal_offset"].size() != 2)
-            throw iq::ConfigError(iq::Where(t["goal_offset"], scenario_path) + ": goal_offset must be [x, y]");
-          if (!t["goal"])
-            throw iq::ConfigError(iq::Where(t["goal_offset"], scenario_path) + ": goal_offset needs a goal");
-          e.extra.insert(e.extra.end(), {"--goal-offset", Num(t["goal_offset"][0].as<double>()),
-                                         Num(t["goal_offset"][1].as<double>())});
+        if (const auto o = t["goal_offset"]) {
+          const auto offset = o.Numbers<2>("[x, y]");
+          if (!t.Has("goal")) o.Fail("goal_offset needs a goal");
+          e.extra.insert(e.extra.end(), {"--goal-offset", Num(offset[0]), Num(offset[1])});
+          task["goal"] = {task["goal"][0].get<double>() + offset[0], task["goal"][1].get<double>() + offset[1]};
         }
-        if (t["goal_entity"]) e.extra.insert(e.extra.end(), {"--goal-entity", t["goal_entity"].as<std::string>()});
-        if (t["reference"]) e.extra.insert(e.extra.end(), {"--reference", t["reference"].as<std::string>()});
-        if (t["offset"]) {
-          if (!t["offset"].IsSequence() || t["offset"].size() != 2) throw iq::ConfigError(iq::Where(t["offset"], scenario_path) + ": offset must be [x, y]");
-          e.extra.insert(e.extra.end(), {"--offset", Num(t["offset"][0].as<double>()), Num(t["offset"][1].as<double>())});
-        }
-        nlohmann::json task{{"task_id", tid}, {"robot", e.id}, {"ms_class", t["ms_class"].as<std::string>()}};
-        if (t["goal"]) {  // where the robot is to stop: the goal plus its place there, map frame
-          double gx = t["goal"][0].as<double>(), gy = t["goal"][1].as<double>();
-          if (t["goal_offset"]) {
-            gx += t["goal_offset"][0].as<double>();
-            gy += t["goal_offset"][1].as<double>();
-          }
-          task["goal"] = {gx, gy};
+        if (const auto v = t.Opt<std::string>("goal_entity")) e.extra.insert(e.extra.end(), {"--goal-entity", *v});
+        if (const auto v = t.Opt<std::string>("reference")) e.extra.insert(e.extra.end(), {"--reference", *v});
+        if (const auto o = t["offset"]) {
+          const auto offset = o.Numbers<2>("[x, y]");
+          e.extra.insert(e.extra.end(), {"--offset", Num(offset[0]), Num(offset[1])});
         }
         expected.push_back(task);
       }
       robots.push_back(e);
     }
-    if (const auto& evs = s["events"]) {
-      if (!evs.IsSequence()) throw iq::ConfigError(iq::Where(evs, scenario_path) + ": events must be a list");
-      for (const auto& ev : evs) {
-        iq::CheckKeys(ev, {"at_s", "action", "robot", "helper_of", "sensor", "mode"}, scenario_path, "event");
-        Event e;
-        if (!ev["at_s"] || !ev["action"]) throw iq::ConfigError(iq::Where(ev, scenario_path) + ": an event needs at_s and action");
-        e.at_s = ev["at_s"].as<double>();
-        e.action = ev["action"].as<std::string>();
-        if (ev["robot"]) e.robot = ev["robot"].as<std::string>();
-        if (ev["helper_of"]) e.helper_of = ev["helper_of"].as<std::string>();
-        if (ev["sensor"]) e.sensor = ev["sensor"].as<std::string>();
-        e.mode = ev["mode"] ? ev["mode"].as<std::string>() : "stop";
-        if (e.action != "kill" && e.action != "fault")
-          throw iq::ConfigError(iq::Where(ev["action"], scenario_path) + ": action must be kill or fault");
-        if (e.robot.empty() == e.helper_of.empty())
-          throw iq::ConfigError(iq::Where(ev, scenario_path) + ": give exactly one of robot and helper_of");
-        if (!e.helper_of.empty() && !task_ids.count(e.helper_of))
-          throw iq::ConfigError(iq::Where(ev["helper_of"], scenario_path) + ": no task " + e.helper_of);
-        if (e.action == "fault" && e.sensor.empty())
-          throw iq::ConfigError(iq::Where(ev, scenario_path) + ": a fault needs a sensor");
-        events.push_back(e);
-      }
+    for (const auto& ev : s["events"].Items()) {
+      ev.CheckKeys({"at_s", "action", "robot", "helper_of", "sensor", "mode"}, "event");
+      Event e;
+      if (!ev.Has("at_s") || !ev.Has("action")) ev.Fail("an event needs at_s and action");
+      e.at_s = ev.Get<double>("at_s", Range::NonNegative());
+      e.action = ev["action"].OneOf({"kill", "fault"});
+      e.robot = ev.Get<std::string>("robot", "");
+      e.helper_of = ev.Get<std::string>("helper_of", "");
+      e.sensor = ev.Get<std::string>("sensor", "");
+      e.mode = ev.Has("mode") ? ev["mode"].OneOf({"stop", "garbage", "die"}) : "stop";
+      if (e.robot.empty() == e.helper_of.empty()) ev.Fail("give exactly one of robot and helper_of");
+      if (!e.helper_of.empty() && !task_ids.count(e.helper_of)) ev["helper_of"].Fail("no task " + e.helper_of);
+      if (e.action == "fault" && e.sensor.empty()) ev.Fail("a fault needs a sensor");
+      events.push_back(e);
     }
-  } catch (const iq::ConfigError& e) {
+  } catch (const iq::yaml::Error& e) {
     std::cerr << "iq_run: " << e.what() << "\n";
-    return 2;
-  } catch (const YAML::Exception& e) {
-    std::cerr << "iq_run: " << scenario_path << ":" << e.mark.line + 1 << ": " << e.msg << "\n";
     return 2;
   }
   if (timeout_override > 0) timeout = timeout_override;

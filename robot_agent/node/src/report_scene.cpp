@@ -1,7 +1,5 @@
 #include "report_scene.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 
 #include "iq/core/config.hpp"
@@ -76,82 +74,66 @@ void AddWorld(const std::string& world_path, ReportScene* scene) {
 ReportScene LoadReportScene(const std::string& path) {
   ReportScene scene;
   scene.source = path;
-  YAML::Node root;
   try {
-    root = ReadYamlFile(path);
-  } catch (const ConfigError& e) {
-    throw SceneError(e.what());
-  } catch (const YAML::Exception& e) {
-    throw SceneError(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!root.IsMap()) throw SceneError(path + ": neither a scenario nor a world (not a YAML mapping)");
-  if (!root["world"]) {  // a world file itself
-    if (!root["robots"] && !root["walls"] && !root["obstacles"]) {
-      throw SceneError(path + ": neither a scenario (no 'world:') nor a world (no robots, walls or obstacles)");
+    const yaml::Node root = yaml::LoadFile(path);
+    if (!root.IsMap()) root.Fail("neither a scenario nor a world (not a YAML mapping)");
+    if (!root.Has("world")) {  // a world file itself
+      if (!root.Has("robots") && !root.Has("walls") && !root.Has("obstacles")) {
+        root.Fail("neither a scenario (no 'world:') nor a world (no robots, walls or obstacles)");
+      }
+      AddWorld(path, &scene);
+      return scene;
     }
-    AddWorld(path, &scene);
-    return scene;
-  }
-  const fs::path base = fs::absolute(path).parent_path();
-  std::string world;
-  try {
-    world = (base / root["world"].as<std::string>()).lexically_normal().string();
-  } catch (const YAML::Exception&) {
-    throw SceneError(Where(root["world"], path) + ": 'world' must be a file name");
-  }
-  if (!fs::exists(world)) throw SceneError(Where(root["world"], path) + ": no such world " + world);
-  AddWorld(world, &scene);
-  const YAML::Node robots = root["robots"];
-  if (robots && !robots.IsSequence()) throw SceneError(Where(robots, path) + ": 'robots' must be a list");
-  for (const auto& r : robots) {
-    if (!r.IsMap() || !r["id"] || !r["config"]) throw SceneError(Where(r, path) + ": a robot needs id and config");
-    std::string id, config;
-    try {
-      id = r["id"].as<std::string>();
-      config = (base / r["config"].as<std::string>()).lexically_normal().string();
-    } catch (const YAML::Exception&) {
-      throw SceneError(Where(r, path) + ": a robot's id and config must be strings");
-    }
-    if (!fs::exists(config)) throw SceneError(Where(r["config"], path) + ": no such robot config " + config);
-    RobotConfig rc;
-    try {
-      rc = LoadRobotConfig(config, id);
-    } catch (const std::exception& e) {  // ConfigError, or YAML errors of included files
-      throw SceneError("robot " + id + " of " + path + ": " + e.what());
-    }
-    SceneRobot& sr = scene.robots[id];
-    sr.id = id;
-    sr.cameras.clear();
-    for (const auto& c : rc.fiducial_cameras) {
-      SceneCamera sc;
-      sc.mount_x = c.mount.x();
-      sc.mount_y = c.mount.y();
-      sc.yaw = c.yaw;
-      sc.fov = c.fov;
-      sc.range = rc.fiducial_range;
-      sr.cameras.push_back(sc);
-    }
-    sr.camera_source = config;
-    if (const YAML::Node t = r["task"]) {
+    // Only what the picture needs; iq_run --check validates the whole scenario.
+    const fs::path base = fs::absolute(path).parent_path();
+    const std::string world = (base / root.Get<std::string>("world")).lexically_normal().string();
+    if (!fs::exists(world)) root["world"].Fail("no such world " + world);
+    AddWorld(world, &scene);
+    for (const auto& r : root["robots"].Items()) {
+      r.ExpectMap();
+      const std::string id = r.Get<std::string>("id");
+      const std::string config = (base / r.Get<std::string>("config")).lexically_normal().string();
+      if (!fs::exists(config)) r["config"].Fail("no such robot config " + config);
+      RobotConfig rc;
       try {
+        rc = LoadRobotConfig(config, id);
+      } catch (const std::exception& e) {  // ConfigError, of the config or the files it names
+        throw SceneError("robot " + id + " of " + path + ": " + e.what());
+      }
+      SceneRobot& sr = scene.robots[id];
+      sr.id = id;
+      sr.cameras.clear();
+      for (const auto& c : rc.fiducial_cameras) {
+        SceneCamera sc;
+        sc.mount_x = c.mount.x();
+        sc.mount_y = c.mount.y();
+        sc.yaw = c.yaw;
+        sc.fov = c.fov;
+        sc.range = rc.fiducial_range;
+        sr.cameras.push_back(sc);
+      }
+      sr.camera_source = config;
+      if (const yaml::Node t = r["task"]) {
         SceneTask st;
-        st.task_id = t["id"].as<std::string>();
+        st.task_id = t.Get<std::string>("id");
         st.robot = id;
-        st.ms_class = t["ms_class"] ? t["ms_class"].as<std::string>() : std::string();
-        if (const YAML::Node g = t["goal"]) {
-          st.goal_x = g[0].as<double>();
-          st.goal_y = g[1].as<double>();
+        st.ms_class = t.Get<std::string>("ms_class", "");
+        if (const yaml::Node g = t["goal"]) {
+          const auto goal = g.Numbers<2>("[x, y]");
+          st.goal_x = goal[0];
+          st.goal_y = goal[1];
           st.has_goal = true;
-          if (const YAML::Node o = t["goal_offset"]) {
-            st.goal_x += o[0].as<double>();
-            st.goal_y += o[1].as<double>();
+          if (const yaml::Node o = t["goal_offset"]) {
+            const auto offset = o.Numbers<2>("[x, y]");
+            st.goal_x += offset[0];
+            st.goal_y += offset[1];
           }
         }
         scene.tasks.push_back(st);
-      } catch (const YAML::Exception&) {
-        throw SceneError(Where(t, path) + ": a task needs an id, and goal and goal_offset are [x, y]");
       }
     }
+  } catch (const yaml::Error& e) {
+    throw SceneError(e.what());
   }
   return scene;
 }

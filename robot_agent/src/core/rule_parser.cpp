@@ -9,9 +9,9 @@
 namespace iq {
 
 ParseError::ParseError(std::string file, int line, int column, const std::string& message)
-    : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                         message),
-      file_(std::move(file)), line_(line), column_(column), message_(message) {}
+    : yaml::Error(file, line, message,
+                  file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
+      column_(column) {}
 
 std::string Rps::ToString() const {
   std::string s;

@@ -35,9 +35,10 @@ struct TaskSpec {
   int line{0};  ///< 1-based line of the task in its file
 };
 
-/// Reads and checks a tasks file. Throws std::runtime_error whose message is
-/// "FILE:LINE:COLUMN: problem" for syntax errors, missing or bad fields, duplicate ids, unknown
-/// or cyclic dependencies, and "FILE: problem" when the file cannot be read.
+/// Reads and checks a tasks file (through the shared reader, iq/yaml/reader.hpp). Throws
+/// yaml::Error (a std::runtime_error) whose message is "FILE:LINE: problem" for syntax errors,
+/// unknown keys, missing or bad fields, duplicate ids, unknown or cyclic dependencies, and
+/// "FILE: cannot open the file" when the file cannot be read.
 /// O(|tasks| + |dependencies|).
 std::vector<TaskSpec> LoadTasks(const std::string& path);
 

@@ -10,13 +10,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "iq/yaml/reader.hpp"
+
 namespace iq::perception {
 
-/// Error in a tag map file; what() reads "FILE:LINE: problem".
-class TagMapError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// Error in a tag map file; what() reads "FILE:LINE: problem" (the shared reader's error type).
+using TagMapError = yaml::Error;
 
 /// Mapping tag id -> entity name for one tag family and one physical tag size.
 class TagMap {

@@ -9,19 +9,13 @@
 #include <vector>
 
 #include "iq/core/schema.hpp"
+#include "iq/yaml/reader.hpp"
 #include "iq/core/solution_space.hpp"
-
-namespace YAML {
-class Node;
-}
 
 namespace iq {
 
-/// "FILE:LINE: message" for configuration problems.
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// "FILE:LINE: message" for configuration problems: the shared reader's one error type.
+using ConfigError = yaml::Error;
 
 /// A reasoning experiment for `iq_reason`: the domain, one robot, and what its MS requires.
 struct ReasoningExperiment {
@@ -41,25 +35,23 @@ struct ReasoningExperiment {
 /// ParseError naming the file and line.
 ReasoningExperiment LoadReasoningExperiment(const std::string& path);
 
-/// Loads a type table: a YAML map label -> arity. Throws ConfigError.
-TypeRegistry LoadTypes(const YAML::Node& node, const std::string& file);
+/// Loads a type table: a YAML map label -> arity in [0, 8]. Throws ConfigError.
+TypeRegistry LoadTypes(const yaml::Node& node);
+/// `types:` of a config: a file name (relative to `base_dir`) or the table itself.
+TypeRegistry LoadTypesAt(const yaml::Node& node, const std::string& base_dir);
 
 /// Loads a robot's capabilities from a YAML node (`id`, `sensors`, `rules`, `a_priori`,
 /// `ms_classes`, `communication`). `base_dir` resolves relative rule-file paths.
-RobotCapabilities LoadRobot(const YAML::Node& node, const TypeRegistry& types,
-                            const std::string& file, const std::string& base_dir);
+RobotCapabilities LoadRobot(const yaml::Node& node, const TypeRegistry& types, const std::string& base_dir);
 
-/// Loads schema costs (`rps`, `es_eps`, `cs`, `ms`, `a_priori`), defaulting to Sec. 7.1.1.
-SchemaCosts LoadCosts(const YAML::Node& node, const std::string& file);
+/// Loads schema costs (`rps`, `es_eps`, `cs`, `ms`, `a_priori`, each >= 0), defaulting to
+/// Sec. 7.1.1 (an absent node gives the defaults).
+SchemaCosts LoadCosts(const yaml::Node& node);
 
-/// Reads a YAML file; throws ConfigError with the parser's line on a syntax error.
-YAML::Node ReadYamlFile(const std::string& path);
+/// `objects:` of a config: a list of entity names (absent: the catalog's default).
+void LoadObjects(const yaml::Node& node, EntityCatalog* entities);
 
-/// Throws ConfigError if `node` has keys outside `allowed`.
-void CheckKeys(const YAML::Node& node, const std::vector<std::string>& allowed,
-               const std::string& file, const std::string& where);
-
-/// "FILE:LINE" of a node (1-based line).
-std::string Where(const YAML::Node& node, const std::string& file);
+/// `p` relative to `base_dir` unless absolute (lexically normalised).
+std::string ResolvePath(const std::string& base_dir, const std::string& p);
 
 }  // namespace iq

@@ -17,23 +17,19 @@
 #include <vector>
 
 #include "iq/core/information.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace iq {
 
-/// A located input error: "FILE:LINE:COL: message".
-class ParseError : public std::runtime_error {
+/// A located input error of the rule language: "FILE:LINE:COL: message". It is a yaml::Error
+/// (the one input-error type of the loaders) with a column.
+class ParseError : public yaml::Error {
  public:
   ParseError(std::string file, int line, int column, const std::string& message);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
   int column() const { return column_; }
-  const std::string& message() const { return message_; }
 
  private:
-  std::string file_;
-  int line_{0};
   int column_{0};
-  std::string message_;
 };
 
 /// An information conversion in IQ form (Def. 3.2.5): inputs joined by iAND => one output.

@@ -13,14 +13,12 @@
 #include <vector>
 
 #include "iq/perception/tag_map.h"
+#include "iq/yaml/reader.hpp"
 
 namespace iq::sim {
 
-/// Error in a world file; what() reads "FILE:LINE: problem".
-class WorldError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// Error in a world file; what() reads "FILE:LINE: problem" (the shared reader's error type).
+using WorldError = yaml::Error;
 
 /// Planar pose in the map frame.
 struct Pose2 {
