@@ -73,6 +73,25 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_offset.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_bad_goal_offset PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_scenario_goal_offset.yaml:9: key 'robots\\[[0-9]+\\].task.goal_offset': must be \\[x, y\\].*exit=2")
+  add_test(NAME scenario_check_rejects_bad_event_action
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_event.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_bad_event_action PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_event.yaml:9: key 'events\\[0\\].action': must be one of 'kill' or 'fault' \\(got 'explode'\\).*exit=2")
+  add_test(NAME scenario_check_rejects_bad_formation_offset
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_formation_offset.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_bad_formation_offset PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_formation_offset.yaml:12: key 'robots\\[1\\].task.offset': must be \\[x, y\\].*exit=2")
+  # The summary tools read scenarios through the same reader: file, line, key, exit code 2.
+  if(IQ_BUILD_ALLOCATION)
+    add_test(NAME formation_summary_rejects_bad_offset
+             COMMAND sh -c "$<TARGET_FILE:iq_formation_summary> /nonexistent_run --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_formation_offset.yaml --out /tmp 2>&1; echo exit=$?")
+    set_tests_properties(formation_summary_rejects_bad_offset PROPERTIES
+                         PASS_REGULAR_EXPRESSION "bad_scenario_formation_offset.yaml:12: key 'robots\\[1\\].task.offset': must be \\[x, y\\].*exit=2")
+  endif()
+  add_test(NAME iq_feasible_rejects_unknown_robot_key
+           COMMAND sh -c "$<TARGET_FILE:iq_feasible> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_robot_key.yaml 2>&1; echo exit=$?")
+  set_tests_properties(iq_feasible_rejects_unknown_robot_key PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_robot_key.yaml:9: unknown key 'confg' in robot \\(allowed: id, config.*exit=2")
   # A robot config with a value out of range is refused with its file and line and exit code 2.
   add_test(NAME robot_check_rejects_bad_keep_view_quality
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_keep_view.yaml --check 2>&1; echo exit=$?")

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
@@ -373,7 +372,9 @@ TEST(Markers, BadFileNamesLine) {
     LoadMarkers(path);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad_markers.yaml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad_markers.yaml:2: key 'bodies[0].size': must be [length, width]"),
+              std::string::npos)
+        << e.what();
   }
 }
 

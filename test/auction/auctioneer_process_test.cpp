@@ -488,7 +488,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"unknown_key", "tasks:\n  - {id: t0, type: goto, ms_class: g, reward: 1, rewrd: 2}\n", ":2:",
                 "unknown key 'rewrd' in task (allowed: id, type"},
         BadFile{"slash_id", "tasks:\n  - {id: a/b, type: goto, ms_class: g, reward: 1}\n", ":2:", "task id 'a/b'"},
-        BadFile{"empty", "tasks: []\n", ":1:", "non-empty list"}),
+        BadFile{"empty", "tasks: []\n", ":1:", "non-empty list"},
+        BadFile{"bad_goal", "tasks:\n  - {id: t0, type: goto, ms_class: g, reward: 1, goal: [1]}\n", ":2:",
+                "key 'tasks[0].goal': must be [x, y]"},
+        BadFile{"top_unknown", "taks: []\ntasks:\n  - {id: t0, type: goto, ms_class: g, reward: 1}\n", ":1:",
+                "unknown key 'taks' in the tasks file (allowed: tasks)"}),
     [](const ::testing::TestParamInfo<BadFile>& p) { return std::string(p.param.name); });
 
 TEST(Auctioneer, MissingFileAndHelp) {

@@ -2,6 +2,8 @@
 // file, the line and the problem.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <cmath>
 #include <string>
 
@@ -129,6 +131,15 @@ TEST(WorldTest, BadCameraRigIsRejected) {
   EXPECT_NE(e.find("unknown key 'yaw_deg' in robot 'r1'.sensors.cameras[1]"), std::string::npos) << e;
 }
 
+TEST(WorldTest, OutOfRangeValuesNameFileLineAndKey) {
+  std::string e = ErrorOf("bad_out_of_range.yaml");
+  EXPECT_NE(e.find("bad_out_of_range.yaml:8: key 'robot 'r1'.color[1]': must be in [0, 1] (got '1.5')"),
+            std::string::npos) << e;
+  e = ErrorOf("bad_physics_step.yaml");
+  EXPECT_NE(e.find("bad_physics_step.yaml:4: key 'physics.step': must be in (0, 0.05] (got '0.1')"),
+            std::string::npos) << e;
+}
+
 TEST(WorldTest, SyntaxErrorNamesFileAndLine) {
   const std::string e = ErrorOf("bad_syntax.yaml");
   EXPECT_NE(e.find("bad_syntax.yaml:"), std::string::npos) << e;
@@ -185,6 +196,25 @@ TEST(TagMapTest, DefaultMapNamesEntities) {
   EXPECT_EQ(m.EntityOf(100).value(), "box1");
   EXPECT_EQ(m.EntityOf(200).value(), "goal");
   EXPECT_FALSE(m.EntityOf(586).has_value());
+}
+
+TEST(TagMapTest, BadValuesAndUnknownKeysNameFileLineAndKey) {
+  const std::string path = ::testing::TempDir() + "/bad_tag_map.yaml";
+  const auto error_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      perception::LoadTagMap(path);
+    } catch (const perception::TagMapError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string e = error_of("family: tag36h11\nsize: 0.1\ntags:\n  - {id: 0, entity: r1, face: front}\n");
+  EXPECT_NE(e.find(path + ":4: unknown key 'face' in tag entry (allowed: id, entity)"), std::string::npos) << e;
+  e = error_of("family: tag36h11\nsize: -0.1\ntags: []\n");
+  EXPECT_NE(e.find(path + ":2: key 'size': must be > 0 (got '-0.1')"), std::string::npos) << e;
+  e = error_of("family: tag36h11\nsize: 0.1\ntags:\n  - {id: 587, entity: r1}\n");
+  EXPECT_NE(e.find(path + ":4: key 'tags[0].id': must be in [0, 586] (got '587')"), std::string::npos) << e;
 }
 
 TEST(TagMapTest, DuplicateIdInMapIsRejected) {
