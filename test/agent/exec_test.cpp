@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
@@ -323,9 +322,9 @@ TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {
 
 RobotCapabilities LoadKind(const std::string& kind) {
   const std::string path = kConfig + "/robots/" + kind + ".yaml";
-  const YAML::Node root = ReadYamlFile(path);
-  const TypeRegistry types = LoadTypes(ReadYamlFile(kConfig + "/types/navigation.yaml"), "types");
-  return LoadRobot(root["robot"], types, path, kConfig + "/robots");
+  const yaml::Node root = yaml::LoadFile(path);
+  const TypeRegistry types = LoadTypes(yaml::LoadFile(kConfig + "/types/navigation.yaml"));
+  return LoadRobot(root["robot"], types, kConfig + "/robots");
 }
 
 TEST(MinIis, KernelsOfTheConfiguredMsClasses) {
@@ -374,7 +373,9 @@ TEST(Markers, BadFileNamesLine) {
     LoadMarkers(path);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad_markers.yaml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad_markers.yaml:2: key 'bodies[0].size': must be [length, width]"),
+              std::string::npos)
+        << e.what();
   }
 }
 
