@@ -187,6 +187,11 @@ TEST(TaskAllocationWithExecutableCoalitions, Figure734) {
   EXPECT_EQ(tasks["nav_f1"]["outcome"], "done") << tasks["nav_f1"].dump(2);
   EXPECT_NE(tasks["nav_f3"]["outcome"], "done");
   EXPECT_FALSE(j["ims_plans"].empty()) << "f3's missing information should start the IMS auction";
+  // f3's information task request names only what it lacks: its own global position (F_G(local),
+  // F_G(f3) on the network), not its a-priori F_G(goal) (it used to list the whole requirement).
+  ASSERT_TRUE(tasks.count("nav_f3/ims1")) << j.dump(2);
+  EXPECT_EQ(tasks["nav_f3/ims1"]["provides"], nlohmann::json(std::vector<std::string>{"find-entity:F_G(f3)"}))
+      << tasks["nav_f3/ims1"].dump(2);
 }
 
 TEST(TaskAllocationWithExecutableCoalitions, AReleasedTaskIsAnnouncedAgainAndWonAgain) {

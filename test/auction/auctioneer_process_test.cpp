@@ -408,6 +408,7 @@ TEST(Auctioneer, TaskWithoutExecutableCoalitionBecomesAnImsPlan) {
                                 [](const Announcement& a) { return a.task_id == "nav_f3/ims1"; });
   ASSERT_NE(ims, run.announcements.end());
   EXPECT_EQ(ims->ms_class, "find-entity");
+  EXPECT_EQ(ims->target, "") << "the IMS task is open to any robot that can provide the information";
   EXPECT_DOUBLE_EQ(ims->reward, 40.0);  // ims_reward of the file
   ASSERT_EQ(ims->missing.size(), 1u);
   EXPECT_EQ(ims->missing[0].Encode(), "find-entity:F_R(f3,l3)");

@@ -247,7 +247,10 @@ struct Auctioneer::Impl {
       s.spec.ims_reward = p.spec.ims_reward / 2.0;
       s.spec.goal_x = p.spec.goal_x;
       s.spec.goal_y = p.spec.goal_y;
-      s.spec.target = p.spec.target;
+      // Open to every robot that can provide the missing information (Fig. 6.1: the follower
+      // finding its leader, or the leader finding the follower; in Fig. 7.34(c) both bid), not
+      // only to the parent's leader.
+      s.spec.target.clear();
       s.parent = p.spec.id;
       s.provides = {e};
       s.depth = p.depth + 1;

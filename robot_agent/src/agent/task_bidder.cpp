@@ -41,14 +41,15 @@ void TaskBidder::Step(double now_s) {
         if (a.phase == auction::Phase::kEasy && client_.Bid(a, members, c->cost, c->quality)) ++bids_sent_;
       } else {
         // No executable coalition: say what information is missing (Sec. 6.1.2).
+        // Only what no executable solution yields and the robot does not have itself (its a-priori
+        // F_G(goal), its own sensing): not the whole requirement.
         std::vector<auction::MissingInfo> missing;
-        for (const auto& x : config_.requirements[a.ms_class])
-          if (!agent_.Value(x, now_s)) missing.push_back({config_.ims_class, x.ToString()});
-        if (missing.empty()) {
-          for (const auto& x : config_.requirements[a.ms_class])
-            missing.push_back({config_.ims_class, x.ToString()});
+        for (const auto& x : agent_.Unsatisfied(now_s)) {
+          std::string text = agent_.ToNetwork(x).ToString();  // network naming, no spaces on the wire
+          text.erase(std::remove(text.begin(), text.end(), ' '), text.end());
+          missing.push_back({config_.ims_class, text});
         }
-        if (client_.RequestInformation(a, missing)) ++info_requests_sent_;
+        if (!missing.empty() && client_.RequestInformation(a, missing)) ++info_requests_sent_;
         agent_.Stop(now_s);
         pending_.reset();
       }

@@ -116,6 +116,10 @@ class CoalitionAgent : public MessageSink {
   void UpdateSensed(std::vector<SensedValue> values, double now_s);
   /// Sets this robot's global pose for heartbeats, when it has one.
   void SetPose(double x, double y, double yaw, bool localized);
+  /// The required instances of the MS being searched for (StartMs / Evaluate) that no executable
+  /// solution provides now and the robot does not have itself: what an information task request
+  /// asks for (Sec. 6.1.2). Empty when every independent part has a solution.
+  std::vector<InformationInstance> Unsatisfied(double now_s) const;
   /// What this robot's own task goal, "goal" in its local naming, is called in messages: by
   /// default "goal-<robot id>", or the marker entity that stands for it (the same physical goal
   /// then has one name for every robot). A teammate's request about another robot's goal is never
