@@ -27,6 +27,13 @@ target_compile_definitions(core_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DI
 # The distributed layer (Alg. 2 over a Transport; LCM adapter; the in-memory bus of the tests).
 add_library(iq_agent STATIC
   src/agent/coalition_agent.cpp
+  src/agent/agent_counters.cpp
+  src/agent/coalition_search.cpp
+  src/agent/helper_provisions.cpp
+  src/agent/info_store.cpp
+  src/agent/membership_monitor.cpp
+  src/agent/problem.cpp
+  src/agent/setup_negotiation.cpp
   src/agent/lcm_transport.cpp
   src/agent/wire_codec.cpp
   src/agent/memory_bus.cpp

@@ -9,6 +9,13 @@ target_compile_definitions(agent_core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOU
 gtest_discover_tests(agent_core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core."
                      PROPERTIES LABELS agent_unit)
 add_test(NAME agent_core.agent_bench_help COMMAND agent_bench --help)
+# The agent's parts alone (their private headers in robot_agent/src/agent), label agent_unit.
+add_executable(agent_parts_tests agent_parts_test.cpp)
+target_include_directories(agent_parts_tests PRIVATE ${PROJECT_SOURCE_DIR}/robot_agent/src/agent)
+target_link_libraries(agent_parts_tests PRIVATE iq_agent GTest::gtest_main iq_warnings)
+target_compile_definitions(agent_parts_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(agent_parts_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "agent_core."
+                     PROPERTIES LABELS agent_unit)
 
 # The real LcmTransport: UDP multicast on loopback, its own port (label agent_lcm).
 add_executable(lcm_transport_tests lcm_transport_test.cpp)

@@ -1,0 +1,144 @@
+#include "coalition_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace iq::agent {
+
+CoalitionSearch::CoalitionSearch(const AgentConfig& config, const SolutionSpaceBuilder& builder,
+                                 const InfoStore& store, Transport& out, AgentCounters& counters,
+                                 RefusedFn refused)
+    : config_(config), builder_(builder), store_(store), out_(out), counters_(counters),
+      refused_(std::move(refused)) {}
+
+void CoalitionSearch::Restart(double now_s, const std::set<std::string>& allowed) {
+  restrict_to = allowed;
+  if (!restrict_to.empty()) restrict_to.insert(config_.robot_id);
+  problems.clear();
+  for (const auto& part : SplitIndependent(required)) problems.push_back(MakeProblem(part, false));
+  first_feasible_s = detail::kNever;
+  outstanding_.clear();
+  distinct_ = DistinctRequests{};
+  restart_s = now_s;
+}
+
+Problem CoalitionSearch::MakeProblem(const Iis& iis, bool cs_root) const {
+  Problem p;
+  p.required = iis;
+  p.space = cs_root ? builder_.BuildForCs(iis.front()) : builder_.BuildForMs(ms_name, iis);
+  std::set<std::string> seen;
+  for (auto& s : p.space.PotentialSolutions(config_.max_potential_solutions))
+    if (seen.insert(s.leaf_key).second) p.pos.push_back(std::move(s));
+  return p;
+}
+
+void CoalitionSearch::ActivateCs(const Problem& p, size_t i, double now_s, int hops) {
+  // The MS's search among this robot alone asks nobody (an empty target list would ask
+  // everyone).
+  if (hops == 0 && restrict_to.size() == 1) return;
+  for (int leaf : p.pos[i].leaves) {
+    const SchemaNode& n = p.space.nodes()[leaf];
+    if (n.kind != SchemaKind::kCs) continue;
+    const InformationInstance net = store_.ToNetwork(n.output);
+    if (!distinct_.MaySend(net, now_s)) continue;
+    distinct_.Record(net, now_s, config_.request_expiry_s);
+    RequestMessage m;
+    m.utime_us = detail::Micros(now_s);
+    m.requester = config_.robot_id;
+    m.request_id = next_request_id_++;
+    m.info = net;
+    for (const auto& r : restrict_to)
+      if (r != config_.robot_id) m.targets.push_back(r);
+    m.expiry_s = config_.request_expiry_s;
+    m.hops = hops;
+    out_.Send(m);
+    outstanding_[net.ToString()] = OutstandingRequest{m, now_s + config_.resend_initial_s, config_.resend_initial_s,
+                                                      now_s + config_.request_expiry_s};
+  }
+}
+
+bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude) {
+  if (p.locked) return false;
+  // The next PoS, T_G after the previous one (all of them at once when T_G is 0).
+  while (p.next < p.pos.size() && now_s - p.last_check_s >= config_.t_g) {
+    ActivateCs(p, p.next, now_s, hops);
+    ++p.next;
+    if (config_.t_g > 0) p.last_check_s = now_s;
+    if (count_stats) counters_.CountPosChecked();
+  }
+  const auto obs = store_.Observations(now_s, restrict_to);
+  InstantiationOptions io;
+  io.communication_scale = config_.communication_scale;
+  std::optional<LocalCoalitionSolution> best;
+  int best_pos = -1;
+  double best_cost = detail::kNever;
+  for (size_t i = 0; i < p.next; ++i) {
+    auto lcs = Instantiate(p.space, p.pos[i], obs, config_.robot_id, io);
+    for (auto& s : lcs) {
+      double cost;
+      std::set<std::string> members;
+      if (!store_.CoalitionOf(s, cost, members) || refused_(members, now_s)) continue;
+      if (exclude && members.count(*exclude)) continue;
+      if (count_stats) counters_.CountExecutable(members);
+      if (cost < best_cost - 1e-9 || (std::abs(cost - best_cost) <= 1e-9 && best && s.quality > best->quality)) {
+        best_cost = cost;
+        best = s;
+        best->members = members;
+        best->cost = cost;
+        best_pos = static_cast<int>(i);
+      }
+    }
+    if (count_stats) {
+      InstantiationOptions loose = io;
+      loose.check_referents = false;
+      for (const auto& s : Instantiate(p.space, p.pos[i], obs, config_.robot_id, loose)) {
+        double cost;
+        std::set<std::string> members;
+        if (!store_.CoalitionOf(s, cost, members)) continue;
+        counters_.CountFeasible(members);
+      }
+    }
+  }
+  const bool changed = best_pos != p.best_pos || (best && p.best && best->binding != p.best->binding);
+  p.best = best;
+  p.best_pos = best_pos;
+  return changed;
+}
+
+bool CoalitionSearch::AllFeasible() const {
+  for (const auto& p : problems)
+    if (!p.best) return false;
+  return true;
+}
+
+bool CoalitionSearch::AllChecked() const {
+  bool all_checked = true;
+  for (const auto& p : problems) all_checked &= p.next >= p.pos.size();
+  return all_checked;
+}
+
+void CoalitionSearch::Resend(double now_s) {
+  for (auto it = outstanding_.begin(); it != outstanding_.end();) {
+    OutstandingRequest& o = it->second;
+    if (now_s > o.expires_s) {
+      it = outstanding_.erase(it);
+      continue;
+    }
+    if (now_s >= o.next_send_s) {
+      o.msg.utime_us = detail::Micros(now_s);
+      out_.Send(o.msg);
+      o.backoff_s = std::min(o.backoff_s * 2.0, config_.resend_max_s);
+      o.next_send_s = now_s + o.backoff_s;
+    }
+    ++it;
+  }
+}
+
+void CoalitionSearch::Answered(const InformationInstance& info) {
+  for (auto it = outstanding_.begin(); it != outstanding_.end();) {
+    if (DistinctRequests::Covers(it->second.msg.info, info)) it = outstanding_.erase(it);
+    else ++it;
+  }
+}
+
+}  // namespace iq::agent

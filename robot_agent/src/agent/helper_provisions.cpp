@@ -1,0 +1,218 @@
+#include "helper_provisions.hpp"
+
+#include <algorithm>
+
+#include "setup_negotiation.hpp"
+
+namespace iq::agent {
+
+void HelperProvisions::OnRequest(const RequestMessage& m, double now_s) {
+  if (m.requester == config_.robot_id) return;
+  if (!m.targets.empty() && std::find(m.targets.begin(), m.targets.end(), config_.robot_id) == m.targets.end())
+    return;
+  // The answer to our own outstanding request can not come from the requester's own need.
+  for (const auto& asked : LocalizeRequest(RenameEntity(m.info, store_.goal_name(), kGoal), config_.robot_id)) {
+    if (!asked.MentionsLocal()) continue;  // Localness: only what involves this robot
+    const std::string key = m.requester + "|" + asked.ToString();
+    auto it = provisions_.find(key);
+    if (it != provisions_.end()) {
+      it->second.expires_s = std::max(it->second.expires_s, now_s + m.expiry_s);
+      it->second.request_id = m.request_id;
+      continue;
+    }
+    Provision v;
+    v.requester = m.requester;
+    v.request_id = m.request_id;
+    v.asked = asked;
+    v.problem = search_.MakeProblem({asked}, true);
+    v.expires_s = now_s + m.expiry_s;
+    provisions_.emplace(key, std::move(v));
+  }
+}
+
+void HelperProvisions::MarkDirty() {
+  for (auto& [k, v] : provisions_) v.dirty = true;
+}
+
+void HelperProvisions::Step(double now_s) {
+  std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
+  std::map<std::string, const Provision*> evaluated;
+  for (auto it = provisions_.begin(); it != provisions_.end();) {
+    Provision& v = it->second;
+    if (!v.committed && now_s > v.expires_s) {
+      it = provisions_.erase(it);
+      continue;
+    }
+    if (v.committed && members_.TimedOut(v.requester, now_s)) {
+      const std::string requester = v.requester;
+      it = provisions_.erase(it);
+      bool more = false;
+      for (const auto& [k, w] : provisions_) more |= w.requester == requester;
+      if (!more) ReleaseUpstream(requester, SetupMessage{}, now_s);
+      continue;
+    }
+    // Helpers re-send at the providing rate, and at once when new information arrives
+    // (event driven): a solution that becomes feasible is shared without waiting.
+    const bool due = now_s - v.last_sent_s >= config_.provide_period_s;
+    if (!due && !(v.dirty && !v.problem.best)) {
+      ++it;
+      continue;
+    }
+    v.dirty = false;
+    v.last_sent_s = now_s;
+    // Several requesters of the same instance share one evaluation per step.
+    const std::string share_key = v.asked.ToString() + "|" + v.requester;
+    auto shared = evaluated.find(share_key);
+    if (shared != evaluated.end()) {
+      v.problem.best = shared->second->problem.best;
+      v.problem.best_pos = shared->second->problem.best_pos;
+      v.problem.next = std::max(v.problem.next, shared->second->problem.next);
+    } else {
+      const bool had = v.problem.best.has_value();
+      search_.Advance(v.problem, now_s, 1, false, &v.requester);
+      evaluated[share_key] = &v;
+      if (!had && v.problem.best)
+        detail::Debug(config_.robot_id,
+                      "can provide " + v.asked.ToString() + " to " + v.requester + " at " + std::to_string(now_s));
+    }
+    if (v.problem.best) {
+      v.recent_best = v.problem.best;
+      v.recent_best_pos = v.problem.best_pos;
+      v.recent_best_s = now_s;
+      auto value = EvaluateSolution(v.problem, v.problem.best_pos, *v.problem.best, v.asked, now_s, store_,
+                                    conversions_, rules_);
+      if (value) {
+        InfoMessage m;
+        m.utime_us = detail::Micros(now_s);
+        m.source = config_.robot_id;
+        m.info = store_.ToNetwork(BindVariables(v.asked, v.problem.best->binding));
+        m.quality = value->quality;
+        m.payload = Encode(value->value);
+        m.request_id = v.request_id;
+        double cost;
+        std::set<std::string> members;
+        store_.CoalitionOf(*v.problem.best, cost, members);
+        m.cost = cost;
+        m.members.assign(members.begin(), members.end());
+        std::string sent_key = m.info.ToString();
+        for (const auto& member : m.members) sent_key += "," + member;
+        if (sent_now.insert(sent_key).second) out_.Send(m);
+      }
+    }
+    ++it;
+  }
+}
+
+HelperProvisions::Held HelperProvisions::HeldBest(const Provision& v, double now_s) const {
+  if (v.problem.best) return {&*v.problem.best, v.problem.best_pos};
+  if (v.recent_best && now_s - v.recent_best_s <= config_.provision_hold_s) return {&*v.recent_best, v.recent_best_pos};
+  return {nullptr, -1};
+}
+
+HelperProvisions::Held HelperProvisions::ActiveBest(const Provision& v, double now_s) const {
+  if (!(v.committed || now_s <= v.expires_s)) return {nullptr, -1};
+  return HeldBest(v, now_s);
+}
+
+void HelperProvisions::SetUpUpstream(const SetupMessage& m, const std::vector<std::string>& keys, double now_s) {
+  std::map<std::string, std::vector<InformationInstance>> items;
+  for (const auto& k : keys) AddProviders(provisions_[k].problem, m.sender, store_, items);
+  for (const auto& [provider, list] : items) {
+    // setup_id -1: not this robot's own set-up, so the answers are ignored
+    SetupMessage r = MakeSetup(config_.robot_id, SetupMessage::Kind::kRequest, provider, -1, m.task_id, m.ms_name, now_s);
+    r.items = list;
+    out_.Send(r);
+    upstream_[m.sender].insert(provider);
+    detail::Debug(config_.robot_id, "nested set-up: " + provider + " commits to this robot for " + m.sender);
+  }
+}
+
+void HelperProvisions::ReleaseUpstream(const std::string& requester, const SetupMessage& m, double now_s) {
+  auto it = upstream_.find(requester);
+  if (it == upstream_.end()) return;
+  for (const auto& provider : it->second) {
+    bool still_needed = false;  // another requester's provision may use the same robot
+    for (const auto& [other, robots] : upstream_)
+      if (other != requester && robots.count(provider)) still_needed = true;
+    if (still_needed) continue;
+    out_.Send(MakeSetup(config_.robot_id, SetupMessage::Kind::kRelease, provider, 0, m.task_id, m.ms_name, now_s));
+  }
+  upstream_.erase(it);
+}
+
+void HelperProvisions::OnSetupRequest(const SetupMessage& m, double now_s) {
+  bool ok = true;
+  std::string missing;  // for the log
+  std::vector<std::string> keys;
+  for (const auto& item : m.items) {
+    // (provisions are keyed by requester and the instance asked, in local naming)
+    const std::string key = m.sender + "|" + store_.ToLocal(item).ToString();
+    // The item was provided under its localised form; find the provision that produced it.
+    // Any provision that yields the item now will do (the requester may have used an answer
+    // this robot sent to someone else); it is kept for the requester from now on.
+    const Provision* source = nullptr;
+    Held held{nullptr, -1};
+    for (auto& [k, v] : provisions_) {
+      const auto h = HeldBest(v, now_s);
+      if (!h.first) continue;
+      if (BindVariables(v.asked, h.first->binding) == store_.ToLocal(item)) {
+        source = &v;
+        held = h;
+      }
+    }
+    if (!source) {
+      ok = false;
+      missing += " " + item.ToString();
+      continue;
+    }
+    if (!provisions_.count(key) || !HeldBest(provisions_[key], now_s).first) {
+      Provision copy = *source;
+      copy.requester = m.sender;
+      copy.problem.best = *held.first;  // the next evaluation recomputes it from what is sensed
+      copy.problem.best_pos = held.second;
+      provisions_[key] = std::move(copy);
+    }
+    keys.push_back(key);
+  }
+  if (ok) {
+    for (const auto& k : keys) provisions_[k].committed = true;
+    SetUpUpstream(m, keys, now_s);
+  }
+  detail::Debug(config_.robot_id,
+                std::string(ok ? "accept " : "reject ") + m.sender + (ok ? "" : ": cannot provide" + missing));
+  out_.Send(MakeSetup(config_.robot_id, ok ? SetupMessage::Kind::kAccept : SetupMessage::Kind::kReject, m.sender,
+                      m.setup_id, m.task_id, m.ms_name, now_s));
+}
+
+void HelperProvisions::OnRelease(const SetupMessage& m, double now_s) {
+  for (auto it = provisions_.begin(); it != provisions_.end();) {
+    if (it->second.requester == m.sender) it = provisions_.erase(it);
+    else ++it;
+  }
+  ReleaseUpstream(m.sender, m, now_s);
+}
+
+std::set<std::string> HelperProvisions::Helping(double now_s) const {
+  std::set<std::string> out;
+  for (const auto& [k, v] : provisions_)
+    if (ActiveBest(v, now_s).first) out.insert(v.requester);
+  return out;
+}
+
+std::vector<SensorConstraint> HelperProvisions::ProvidedSightings(double now_s) const {
+  std::vector<SensorConstraint> out;
+  for (const auto& [k, v] : provisions_) {
+    const auto held = ActiveBest(v, now_s);
+    if (!held.first) continue;
+    ForEachLeaf(v.problem, *held.first, held.second, [&](const SchemaNode& n, const InformationInstance& inst) {
+      if (n.kind != SchemaKind::kEsEps) return;
+      for (const auto& c : out) {
+        if (c.info == inst && c.sensor == n.name) return;
+      }
+      out.push_back(SensorConstraint{n.name, inst});
+    });
+  }
+  return out;
+}
+
+}  // namespace iq::agent

@@ -1,0 +1,101 @@
+#pragma once
+/// @file
+/// What a helper provides to its teammates (private header of iq_agent).
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "agent_util.hpp"
+#include "coalition_search.hpp"
+#include "info_store.hpp"
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/agent/messages.hpp"
+#include "iq/core/conversions.hpp"
+#include "membership_monitor.hpp"
+#include "problem.hpp"
+
+namespace iq::agent {
+
+/// What a helper keeps providing to a requester (Sec. 3.2.4: "keep sending the information until
+/// the temporary activations of the schemas expire"), or for good after a set-up.
+struct Provision {
+  std::string requester;
+  int32_t request_id{0};
+  InformationInstance asked;  ///< in local naming, localised (footnote 6)
+  Problem problem;
+  double expires_s{0.0};
+  bool committed{false};      ///< set up: keep providing until released
+  double last_sent_s{-detail::kNever};
+  bool dirty{true};           ///< new information arrived since the last evaluation
+  /// The last solution the provision had, and when: held AgentConfig::provision_hold_s.
+  std::optional<LocalCoalitionSolution> recent_best;
+  int recent_best_pos{-1};
+  double recent_best_s{-detail::kNever};
+};
+
+/// The helper's side of Alg. 2: a teammate's request for information that involves this robot
+/// (Localness, footnote 6) activates a CS-rooted problem temporarily (Sec. 3.2.4); while it
+/// lasts, the helper searches it with the same PoS advancing, evaluates the chosen solution
+/// (Def. 4.1.1) and streams the value with its coalition's cost and members (Def. 3.2.8) at
+/// AgentConfig::provide_period_s, or at once when new information makes it feasible. A set-up
+/// request commits the provisions it names (Sec. 3.2.6), and, for a provision built on other
+/// robots' information, sets those robots up in turn (the nested set-up of a recursive
+/// coalition, Def. 3.2.9); a release, or a requester whose heartbeats stop, ends them.
+class HelperProvisions {
+ public:
+  HelperProvisions(const AgentConfig& config, const std::vector<Rps>& rules, const ConversionRegistry& conversions,
+                   const InfoStore& store, CoalitionSearch& search, const MembershipMonitor& members,
+                   Transport& out)
+      : config_(config), rules_(rules), conversions_(conversions), store_(store), search_(search),
+        members_(members), out_(out) {}
+
+  /// A teammate's request: starts or renews a provision for each localised instance of it that
+  /// involves this robot. Requests from this robot or targeted at others are ignored.
+  void OnRequest(const RequestMessage& m, double now_s);
+  /// New information arrived: every provision re-evaluates at once.
+  void MarkDirty();
+  /// Drops expired provisions and those of silent requesters; evaluates and sends the due ones.
+  void Step(double now_s);
+  /// A set-up request to this robot: commits the provisions of its items and answers accept,
+  /// or reject when some item cannot be provided now (nor within provision_hold_s).
+  void OnSetupRequest(const SetupMessage& m, double now_s);
+  /// A release from a requester: its provisions end, and the nested set-ups made for it.
+  void OnRelease(const SetupMessage& m, double now_s);
+
+  bool empty() const { return provisions_.empty(); }
+  /// Robots this one currently provides information to.
+  std::set<std::string> Helping(double now_s) const;
+  /// The EPS leaves of the provisions in force (the sensor constraints kept for teammates).
+  std::vector<SensorConstraint> ProvidedSightings(double now_s) const;
+
+ private:
+  using Held = std::pair<const LocalCoalitionSolution*, int>;
+  /// The provision's solution now, or the one it had within provision_hold_s (a sighting that
+  /// missed a few frames does not end what the helper can provide).
+  Held HeldBest(const Provision& v, double now_s) const;
+  /// HeldBest of a provision still in force (committed, or its temporary activation unexpired).
+  Held ActiveBest(const Provision& v, double now_s) const;
+  /// Asks the providers of the committed provisions `keys` to commit to this robot in turn.
+  /// Their answers are not awaited (the requester's own set-up already succeeded); a lost
+  /// request leaves that provision temporary.
+  void SetUpUpstream(const SetupMessage& m, const std::vector<std::string>& keys, double now_s);
+  void ReleaseUpstream(const std::string& requester, const SetupMessage& m, double now_s);
+
+  const AgentConfig& config_;
+  const std::vector<Rps>& rules_;
+  const ConversionRegistry& conversions_;
+  const InfoStore& store_;
+  CoalitionSearch& search_;
+  const MembershipMonitor& members_;
+  Transport& out_;
+  std::map<std::string, Provision> provisions_;  // key: requester + "|" + asked (local naming)
+  /// Nested set-up (Def. 3.2.9): for each robot this one is committed to, the robots whose
+  /// provisions its own provision uses, set up in turn and released with it.
+  std::map<std::string, std::set<std::string>> upstream_;
+};
+
+}  // namespace iq::agent

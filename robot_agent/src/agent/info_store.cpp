@@ -1,0 +1,106 @@
+#include "info_store.hpp"
+
+#include "agent_util.hpp"
+
+namespace iq::agent {
+
+InfoStore::InfoStore(std::string robot_id, Iis a_priori, double info_ttl_s, double communication_scale)
+    : robot_id_(std::move(robot_id)), goal_name_(kGoalPrefix + robot_id_), a_priori_(std::move(a_priori)),
+      info_ttl_s_(info_ttl_s), communication_scale_(communication_scale), sensed_at_s_(-detail::kNever) {}
+
+InformationInstance InfoStore::ToLocal(const InformationInstance& info) const {
+  return RenameEntity(RenameEntity(info, robot_id_, kLocal), goal_name_, kGoal);
+}
+
+InformationInstance InfoStore::ToNetwork(const InformationInstance& info) const {
+  return RenameEntity(RenameEntity(info, kLocal, robot_id_), kGoal, goal_name_);
+}
+
+SolutionTree InfoStore::ToNetwork(const SolutionTree& tree) const {
+  return RenameEntities(RenameEntities(tree, kLocal, robot_id_), kGoal, goal_name_);
+}
+
+void InfoStore::UpdateSensed(std::vector<SensedValue> values, double now_s) {
+  sensed_ = std::move(values);
+  sensed_at_s_ = now_s;
+}
+
+void InfoStore::SetAPrioriValue(const InformationInstance& info, std::vector<double> payload) {
+  a_priori_values_[info.ToString()] = std::move(payload);
+}
+
+bool InfoStore::Receive(const InfoMessage& m, double now_s) {
+  const std::string key = Key(m.info, m.source);
+  const bool is_new = !received_.count(key);
+  received_[key] = Received{m, now_s};
+  return is_new;
+}
+
+std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to) const {
+  std::vector<Observation> out;
+  if (now_s - sensed_at_s_ <= info_ttl_s_)
+    for (const auto& s : sensed_)
+      out.push_back(Observation{s.info, Observation::Source::kSensor, s.sensor, "", s.quality});
+  for (const auto& [key, r] : received_) {
+    if (now_s - r.at_s > info_ttl_s_) continue;
+    if (!restrict_to.empty() && !restrict_to.count(r.msg.source)) continue;
+    out.push_back(Observation{ToLocal(r.msg.info), Observation::Source::kCommunicated, "", r.msg.source,
+                              r.msg.quality});
+  }
+  for (const auto& a : a_priori_) out.push_back(Observation{a, Observation::Source::kAPriori, "", "", 1.0});
+  return out;
+}
+
+const std::vector<double>* InfoStore::PayloadOf(const Observation& o, double now_s) const {
+  if (o.source == Observation::Source::kSensor) {
+    if (now_s - sensed_at_s_ > info_ttl_s_) return nullptr;
+    for (const auto& s : sensed_)
+      if (s.sensor == o.sensor && s.info == o.info) return &s.payload;
+    return nullptr;
+  }
+  if (o.source == Observation::Source::kCommunicated) {
+    auto it = received_.find(Key(ToNetwork(o.info), o.robot));
+    if (it == received_.end() || now_s - it->second.at_s > info_ttl_s_) return nullptr;
+    return &it->second.msg.payload;
+  }
+  auto it = a_priori_values_.find(o.info.ToString());
+  if (it != a_priori_values_.end()) return &it->second;
+  static const std::vector<double> kEmpty;
+  return &kEmpty;
+}
+
+std::optional<EvaluatedInfo> InfoStore::LeafNow(const Observation& o, double now_s) const {
+  const std::vector<double>* payload = PayloadOf(o, now_s);
+  if (!payload) return std::nullopt;
+  auto v = Decode(kinds_.Of(o.info.type), *payload);
+  if (!v) return std::nullopt;
+  double q = 1.0;
+  if (o.source == Observation::Source::kSensor) {
+    for (const auto& s : sensed_)
+      if (s.sensor == o.sensor && s.info == o.info) q = s.quality;
+  } else if (o.source == Observation::Source::kCommunicated) {
+    auto it = received_.find(Key(ToNetwork(o.info), o.robot));  // found: PayloadOf found it
+    q = it->second.msg.quality * communication_scale_;
+  }
+  return EvaluatedInfo{std::move(*v), q};
+}
+
+bool InfoStore::CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std::set<std::string>& members) const {
+  cost = lcs.cost;
+  members = lcs.members;
+  std::set<std::string> counted;
+  bool acyclic = true;
+  for (const Observation& o : lcs.used) {
+    if (o.source != Observation::Source::kCommunicated) continue;
+    auto it = received_.find(Key(ToNetwork(o.info), o.robot));
+    if (it == received_.end()) continue;
+    if (counted.insert(it->first).second) cost += it->second.msg.cost;
+    for (const auto& m : it->second.msg.members) {
+      if (m == robot_id_) acyclic = false;
+      members.insert(m);
+    }
+  }
+  return acyclic;
+}
+
+}  // namespace iq::agent

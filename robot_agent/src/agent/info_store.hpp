@@ -1,0 +1,88 @@
+#pragma once
+/// @file
+/// What one robot knows, for instantiating potential solutions (private header of iq_agent).
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/agent/messages.hpp"
+#include "iq/core/info_value.hpp"
+#include "iq/core/instantiation.hpp"
+#include "iq/core/solution_tree.hpp"
+
+namespace iq::agent {
+
+/// The information store: the concrete information a robot has now, against which potential
+/// solutions are instantiated into local coalition solutions (Def. 3.2.7; Alg. 2 "if the
+/// required information is available"). It holds the values of the robot's own EPSs
+/// (SensedValue), the InfoMessages teammates sent (Sec. 3.2.4) and a-priori values; sensed and
+/// received information is available for `info_ttl_s` after it arrived, a-priori information
+/// always. It also translates between the network naming (robot ids; a robot's own task goal as
+/// "goal-<id>" or its marker entity) and the local naming ("local" for this robot, "goal" for its
+/// own task goal). A teammate's "goal" is never this robot's.
+class InfoStore {
+ public:
+  InfoStore(std::string robot_id, Iis a_priori, double info_ttl_s, double communication_scale);
+
+  // --- naming ------------------------------------------------------------------------------
+  const std::string& robot_id() const { return robot_id_; }
+  /// What this robot's own task goal is called on the network (default "goal-<robot id>").
+  void SetGoalName(const std::string& network_name) { goal_name_ = network_name; }
+  const std::string& goal_name() const { return goal_name_; }
+  InformationInstance ToLocal(const InformationInstance& info) const;
+  InformationInstance ToNetwork(const InformationInstance& info) const;
+  SolutionTree ToNetwork(const SolutionTree& tree) const;
+
+  // --- what arrives ------------------------------------------------------------------------
+  /// Replaces what the robot's EPSs yield (local naming), all stamped `now_s`.
+  void UpdateSensed(std::vector<SensedValue> values, double now_s);
+  /// The value of an a-priori instance (local naming).
+  void SetAPrioriValue(const InformationInstance& info, std::vector<double> payload);
+  /// Keeps a teammate's message (network naming), replacing the last one of the same instance
+  /// from the same source. Returns true when that instance and source are new.
+  bool Receive(const InfoMessage& m, double now_s);
+
+  // --- lookups -----------------------------------------------------------------------------
+  /// Everything the robot has now, in local naming: sensed and received (both unexpired), then
+  /// a priori. With `restrict_to` non-empty only information from those robots is counted as
+  /// received (Alg. 6).
+  std::vector<Observation> Observations(double now_s, const std::set<std::string>& restrict_to) const;
+  /// The payload behind observation `o` now; nullptr when it expired or is gone. An a-priori
+  /// instance without a value has an empty payload.
+  const std::vector<double>* PayloadOf(const Observation& o, double now_s) const;
+  /// A leaf's value and IQ measure now (the inputs of Def. 4.1.1): `o` looked up afresh and
+  /// decoded by its type's value kind; communicated quality scaled by communication_scale
+  /// (Sec. 4.1.3). nullopt when unavailable or not decodable.
+  std::optional<EvaluatedInfo> LeafNow(const Observation& o, double now_s) const;
+  /// The cost and members of the coalition behind `lcs` (Def. 3.2.8, 3.2.9): its own cost and
+  /// members plus what the providers of its CS leaves reported (each message counted once).
+  /// Returns false when a provider's coalition includes this robot (the information would be
+  /// derived from this robot's own, the loop Distinct Requests prevents, Lemma 3.2.3).
+  bool CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std::set<std::string>& members) const;
+
+ private:
+  struct Received {
+    InfoMessage msg;
+    double at_s{0.0};
+  };
+  static std::string Key(const InformationInstance& network_info, const std::string& source) {
+    return network_info.ToString() + "@" + source;
+  }
+
+  std::string robot_id_;
+  std::string goal_name_;
+  Iis a_priori_;
+  double info_ttl_s_;
+  double communication_scale_;
+  ValueKinds kinds_;
+  std::vector<SensedValue> sensed_;
+  double sensed_at_s_;
+  std::map<std::string, Received> received_;                   // key: Key(instance, source)
+  std::map<std::string, std::vector<double>> a_priori_values_;  // key: instance text
+};
+
+}  // namespace iq::agent

@@ -1,0 +1,368 @@
+// The parts of CoalitionAgent alone (robot_agent/src/agent, private headers): the information
+// store's naming and TTL, the membership monitor's timeouts and heartbeats, the set-up
+// negotiation's request-and-wait, the Alg. 2 search's re-sends, and the counters.
+// Deterministic: no bus, no clock, a transport that records what is sent.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "agent_counters.hpp"
+#include "agent_test_support.hpp"
+#include "coalition_search.hpp"
+#include "info_store.hpp"
+#include "membership_monitor.hpp"
+#include "setup_negotiation.hpp"
+
+namespace iq::agent {
+namespace {
+
+/// Records every message sent.
+struct RecordingTransport : Transport {
+  void Send(const InfoMessage& m) override { infos.push_back(m); }
+  void Send(const RequestMessage& m) override { requests.push_back(m); }
+  void Send(const SetupMessage& m) override { setups.push_back(m); }
+  void Send(const HeartbeatMessage& m) override { heartbeats.push_back(m); }
+  std::vector<InfoMessage> infos;
+  std::vector<RequestMessage> requests;
+  std::vector<SetupMessage> setups;
+  std::vector<HeartbeatMessage> heartbeats;
+};
+
+InformationInstance I(const std::string& s) { return ParseInstance(s); }
+
+InfoMessage Info(const std::string& source, const std::string& info, double quality = 1.0,
+                 std::vector<double> payload = {1.0, 2.0, 0.0}) {
+  InfoMessage m;
+  m.source = source;
+  m.info = I(info);
+  m.quality = quality;
+  m.payload = std::move(payload);
+  return m;
+}
+
+size_t Count(const std::vector<Observation>& obs, Observation::Source source) {
+  size_t n = 0;
+  for (const auto& o : obs) n += o.source == source;
+  return n;
+}
+
+// --- InfoStore ---------------------------------------------------------------------------
+
+TEST(InfoStore, NamesThisRobotAndItsOwnGoalLocally) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  EXPECT_EQ(s.goal_name(), "goal-r1");
+  EXPECT_EQ(s.ToNetwork(I("F_R(local, goal)")), I("F_R(r1, goal-r1)"));
+  EXPECT_EQ(s.ToLocal(I("F_R(r1, goal-r1)")), I("F_R(local, goal)"));
+  // A teammate's goal is not this robot's.
+  EXPECT_EQ(s.ToLocal(I("F_G(goal-r2)")), I("F_G(goal-r2)"));
+  EXPECT_EQ(s.ToLocal(I("F_R(r2, r1)")), I("F_R(r2, local)"));
+}
+
+TEST(InfoStore, GoalNameCanBeAMarkerEntity) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  s.SetGoalName("tag7");
+  EXPECT_EQ(s.ToNetwork(I("F_G(goal)")), I("F_G(tag7)"));
+  EXPECT_EQ(s.ToLocal(I("F_G(tag7)")), I("F_G(goal)"));
+  EXPECT_EQ(s.ToLocal(I("F_G(goal-r1)")), I("F_G(goal-r1)"));  // the default name no longer applies
+}
+
+TEST(InfoStore, SensedValuesLastTheirTtl) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  s.UpdateSensed({SensedValue{I("F_R(r2, local)"), "fiducial", {1.0, 0.0, 0.0}, 0.9}}, 10.0);
+  const auto obs = s.Observations(12.0, {});
+  ASSERT_EQ(obs.size(), 1u);
+  EXPECT_EQ(obs[0].source, Observation::Source::kSensor);
+  EXPECT_EQ(obs[0].sensor, "fiducial");
+  EXPECT_DOUBLE_EQ(obs[0].quality, 0.9);
+  ASSERT_NE(s.PayloadOf(obs[0], 12.0), nullptr);
+  const auto leaf = s.LeafNow(obs[0], 11.0);
+  ASSERT_TRUE(leaf);
+  EXPECT_DOUBLE_EQ(leaf->quality, 0.9);
+  EXPECT_TRUE(s.Observations(12.01, {}).empty());
+  EXPECT_EQ(s.PayloadOf(obs[0], 12.01), nullptr);
+  EXPECT_FALSE(s.LeafNow(obs[0], 12.01));
+}
+
+TEST(InfoStore, ReceivedInformationLastsItsTtlAndCanBeRestricted) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  EXPECT_TRUE(s.Receive(Info("r2", "F_R(r2, r1)"), 0.0));
+  EXPECT_FALSE(s.Receive(Info("r2", "F_R(r2, r1)"), 1.0));  // the same instance and source: replaced
+  EXPECT_TRUE(s.Receive(Info("r3", "F_R(r2, r1)"), 1.0));   // another source
+  auto obs = s.Observations(3.0, {});
+  ASSERT_EQ(obs.size(), 2u);
+  EXPECT_EQ(obs[0].info, I("F_R(r2, local)"));  // local naming
+  EXPECT_EQ(Count(obs, Observation::Source::kCommunicated), 2u);
+  // Alg. 6: only information from the allowed robots counts.
+  obs = s.Observations(3.0, {"r1", "r3"});
+  ASSERT_EQ(obs.size(), 1u);
+  EXPECT_EQ(obs[0].robot, "r3");
+  EXPECT_NE(s.PayloadOf(obs[0], 3.0), nullptr);
+  EXPECT_EQ(s.PayloadOf(obs[0], 3.01), nullptr);
+  EXPECT_TRUE(s.Observations(3.01, {}).empty());
+}
+
+TEST(InfoStore, CommunicatedQualityIsScaled) {
+  InfoStore s("r1", {}, 2.0, 0.5);
+  s.Receive(Info("r2", "F_G(r1)", 0.8), 0.0);
+  const auto obs = s.Observations(0.0, {});
+  ASSERT_EQ(obs.size(), 1u);
+  const auto leaf = s.LeafNow(obs[0], 0.5);
+  ASSERT_TRUE(leaf);
+  EXPECT_DOUBLE_EQ(leaf->quality, 0.4);
+  EXPECT_DOUBLE_EQ(leaf->value.pose.pose.x, 1.0);
+  // A payload that does not decode as its type's kind is no value.
+  s.Receive(Info("r2", "F_G(r1)", 0.8, {1.0}), 0.6);
+  EXPECT_FALSE(s.LeafNow(obs[0], 0.7));
+}
+
+TEST(InfoStore, APrioriInformationNeverExpires) {
+  InfoStore s("r1", {I("F_G(goal)")}, 2.0, 1.0);
+  auto obs = s.Observations(1e6, {});
+  ASSERT_EQ(obs.size(), 1u);
+  EXPECT_EQ(obs[0].source, Observation::Source::kAPriori);
+  ASSERT_NE(s.PayloadOf(obs[0], 1e6), nullptr);
+  EXPECT_TRUE(s.PayloadOf(obs[0], 1e6)->empty());  // no value given yet
+  s.SetAPrioriValue(I("F_G(goal)"), {4.0, 5.0, 0.0});
+  EXPECT_EQ(*s.PayloadOf(obs[0], 1e6), (std::vector<double>{4.0, 5.0, 0.0}));
+}
+
+TEST(InfoStore, CoalitionOfAddsTheProvidersCoalitionsAndFindsLoops) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  InfoMessage m = Info("r2", "F_G(r1)");
+  m.cost = 2.5;
+  m.members = {"r2", "r3"};
+  s.Receive(m, 0.0);
+  LocalCoalitionSolution lcs;
+  lcs.cost = 1.0;
+  lcs.members = {"r1", "r2"};
+  lcs.used = s.Observations(0.0, {});
+  lcs.used.push_back(lcs.used.front());  // the same message twice is counted once
+  double cost = 0;
+  std::set<std::string> members;
+  EXPECT_TRUE(s.CoalitionOf(lcs, cost, members));
+  EXPECT_DOUBLE_EQ(cost, 3.5);
+  EXPECT_EQ(members, (std::set<std::string>{"r1", "r2", "r3"}));
+  // The provider's coalition already holds this robot: a loop (Lemma 3.2.3).
+  m.members = {"r2", "r1"};
+  s.Receive(m, 0.1);
+  EXPECT_FALSE(s.CoalitionOf(lcs, cost, members));
+}
+
+// --- MembershipMonitor -------------------------------------------------------------------
+
+HeartbeatMessage Beat(const std::string& robot) {
+  HeartbeatMessage h;
+  h.robot = robot;
+  h.state = "executing";
+  return h;
+}
+
+TEST(MembershipMonitor, TimedOutOnlyAfterBeingHeard) {
+  MembershipMonitor mon("r1", 0.5, 2.0);
+  EXPECT_FALSE(mon.TimedOut("r2", 100.0));  // never heard: no timeout
+  mon.OnHeartbeat(Beat("r2"), 10.0);
+  EXPECT_EQ(mon.LastHeard("r2").value_or(-1), 10.0);
+  EXPECT_FALSE(mon.TimedOut("r2", 12.0));
+  EXPECT_TRUE(mon.TimedOut("r2", 12.01));
+  ASSERT_TRUE(mon.LastHeartbeat("r2"));
+  EXPECT_EQ(mon.LastHeartbeat("r2")->state, "executing");
+  EXPECT_FALSE(mon.LastHeartbeat("r3"));
+}
+
+TEST(MembershipMonitor, LostMemberCountsFromTheCoalitionsFormation) {
+  MembershipMonitor mon("r1", 0.5, 2.0);
+  mon.OnHeartbeat(Beat("r2"), 5.0);   // heard before the coalition formed at 10
+  mon.OnHeartbeat(Beat("r3"), 11.0);
+  const std::set<std::string> members{"r1", "r2", "r3"};
+  EXPECT_FALSE(mon.LostMember(members, 10.0, 12.0));
+  EXPECT_EQ(mon.LostMember(members, 10.0, 12.01).value_or(""), "r2");
+  EXPECT_EQ(mon.LostMember({"r1", "r3"}, 10.0, 13.01).value_or(""), "r3");
+  // A member never heard counts from the formation too; this robot is never lost.
+  EXPECT_FALSE(mon.LostMember({"r1", "r4"}, 10.0, 12.0));
+  EXPECT_EQ(mon.LostMember({"r1", "r4"}, 10.0, 12.01).value_or(""), "r4");
+  EXPECT_FALSE(mon.LostMember({"r1"}, 10.0, 1e6));
+}
+
+TEST(MembershipMonitor, HeartbeatsEveryPeriodWithStatusAndPose) {
+  MembershipMonitor mon("r1", 0.5, 2.0);
+  AgentStats stats;
+  stats.messages_sent = 7;
+  stats.messages_received = 3;
+  mon.SetPose(1.0, 2.0, 0.5, true);
+  const std::set<std::string> members{"r1", "r2"};
+  auto h = mon.Heartbeat(0.0, "executing", "t1", &members, stats);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->robot, "r1");
+  EXPECT_EQ(h->state, "executing");
+  EXPECT_EQ(h->task_id, "t1");
+  EXPECT_EQ(h->members, (std::vector<std::string>{"r1", "r2"}));
+  EXPECT_DOUBLE_EQ(h->y, 2.0);
+  EXPECT_TRUE(h->localized);
+  EXPECT_EQ(h->messages_sent, 8);  // this heartbeat included
+  EXPECT_EQ(h->messages_received, 3);
+  EXPECT_FALSE(mon.Heartbeat(0.49, "executing", "t1", &members, stats));
+  mon.SetStatus("done");
+  h = mon.Heartbeat(0.5, "executing", "t1", nullptr, stats);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->state, "done");
+  EXPECT_TRUE(h->members.empty());
+  mon.SetStatus("");
+  EXPECT_EQ(mon.Heartbeat(1.0, "idle", "", nullptr, stats)->state, "idle");
+}
+
+// --- SetupNegotiation ----------------------------------------------------------------------
+
+AgentConfig Cfg() {
+  AgentConfig c;
+  c.robot_id = "r1";
+  c.resend_initial_s = 0.5;  // re-sends every 0.25 s, deadline 1.5 s
+  c.refusal_s = 3.0;
+  return c;
+}
+
+SetupMessage Answer(const SetupNegotiation& n, const std::string& from, SetupMessage::Kind kind) {
+  return MakeSetup(from, kind, "r1", n.pending(), "t", "goto", 0.0);
+}
+
+TEST(SetupNegotiation, NobodyToAskIsDoneAtOnce) {
+  const AgentConfig c = Cfg();
+  RecordingTransport out;
+  SetupNegotiation n(c, out);
+  n.Begin({}, {}, "t", "goto", 0.0);
+  EXPECT_TRUE(n.Done());
+  EXPECT_EQ(n.Step(0.0), SetupNegotiation::Progress::kAccepted);
+  EXPECT_TRUE(out.setups.empty());
+}
+
+TEST(SetupNegotiation, WaitsForEveryProviderAndResendsToTheSilentOnes) {
+  const AgentConfig c = Cfg();
+  RecordingTransport out;
+  SetupNegotiation n(c, out);
+  n.Begin({{"r2", {I("F_G(r1)")}}, {"r3", {I("F_R(r1, r3)")}}}, {}, "t", "goto", 0.0);
+  ASSERT_EQ(out.setups.size(), 2u);
+  EXPECT_EQ(out.setups[0].kind, SetupMessage::Kind::kRequest);
+  EXPECT_EQ(out.setups[0].receiver, "r2");
+  EXPECT_EQ(out.setups[0].items, (std::vector<InformationInstance>{I("F_G(r1)")}));
+  EXPECT_EQ(out.setups[0].setup_id, n.pending());
+  EXPECT_EQ(n.OnAnswer(Answer(n, "r2", SetupMessage::Kind::kAccept), 0.1), SetupNegotiation::Progress::kWaiting);
+  EXPECT_EQ(n.Step(0.2), SetupNegotiation::Progress::kWaiting);
+  EXPECT_EQ(out.setups.size(), 2u);  // not yet due
+  EXPECT_EQ(n.Step(0.25), SetupNegotiation::Progress::kWaiting);
+  ASSERT_EQ(out.setups.size(), 3u);
+  EXPECT_EQ(out.setups[2].receiver, "r3");  // only to whoever has not answered
+  // An answer to another set-up changes nothing.
+  SetupMessage old = Answer(n, "r3", SetupMessage::Kind::kAccept);
+  old.setup_id = n.pending() + 1;
+  n.OnAnswer(old, 0.3);
+  EXPECT_FALSE(n.Done());
+  n.OnAnswer(Answer(n, "r3", SetupMessage::Kind::kAccept), 0.3);
+  EXPECT_EQ(n.Step(0.3), SetupNegotiation::Progress::kAccepted);
+}
+
+TEST(SetupNegotiation, SilenceUntilTheDeadlineRefusesTheSilentForAWhile) {
+  const AgentConfig c = Cfg();
+  RecordingTransport out;
+  SetupNegotiation n(c, out);
+  n.Begin({{"r2", {I("F_G(r1)")}}, {"r3", {I("F_G(r1)")}}}, {}, "t", "goto", 0.0);
+  n.OnAnswer(Answer(n, "r3", SetupMessage::Kind::kAccept), 0.1);
+  EXPECT_EQ(n.Step(1.5), SetupNegotiation::Progress::kWaiting);
+  EXPECT_EQ(n.Step(1.51), SetupNegotiation::Progress::kFailed);
+  EXPECT_TRUE(n.RefusedAny({"r1", "r2"}, 1.51));
+  EXPECT_FALSE(n.RefusedAny({"r1", "r3"}, 1.51));  // r3 answered
+  EXPECT_TRUE(n.RefusedAny({"r2"}, 4.5));
+  EXPECT_FALSE(n.RefusedAny({"r2"}, 4.51));  // the refusal expired
+}
+
+TEST(SetupNegotiation, ARejectFailsAndRefusesItsSender) {
+  const AgentConfig c = Cfg();
+  RecordingTransport out;
+  SetupNegotiation n(c, out);
+  n.Begin({{"r2", {I("F_G(r1)")}}, {"r3", {I("F_G(r1)")}}}, {}, "t", "goto", 0.0);
+  EXPECT_EQ(n.OnAnswer(Answer(n, "r2", SetupMessage::Kind::kReject), 0.1), SetupNegotiation::Progress::kFailed);
+  EXPECT_TRUE(n.RefusedAny({"r2"}, 0.1));
+  EXPECT_FALSE(n.RefusedAny({"r3"}, 0.1));
+  n.ClearRefusals();
+  EXPECT_FALSE(n.RefusedAny({"r2"}, 0.1));
+  // A new set-up has a new id.
+  const int32_t first = n.pending();
+  n.Begin({{"r3", {I("F_G(r1)")}}}, {}, "t", "goto", 1.0);
+  EXPECT_NE(n.pending(), first);
+}
+
+// --- CoalitionSearch ---------------------------------------------------------------------
+
+TEST(CoalitionSearch, RequestsAreResentWithBackoffUntilAnsweredOrExpired) {
+  AgentConfig c;
+  c.robot_id = "r1";
+  c.resend_initial_s = 0.5;
+  c.resend_max_s = 1.0;
+  c.request_expiry_s = 5.0;
+  const RobotCapabilities robot = test::Robot("r1", false);  // no GPS: F_G(local) must be asked for
+  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
+  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
+  RecordingTransport out;
+  AgentCounters counters;
+  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
+  search.ms_name = "goto";
+  search.required = {I("F_G(local)")};
+  search.Restart(0.0, {});
+  ASSERT_FALSE(search.problems.empty());
+  for (auto& p : search.problems) search.Advance(p, 0.0, 0, true);
+  const size_t n = out.requests.size();
+  ASSERT_GT(n, 0u);
+  EXPECT_EQ(search.outstanding_requests(), n);
+  EXPECT_GT(counters.stats().potential_solutions_checked, 0);
+  EXPECT_FALSE(search.AllFeasible());
+  for (const auto& r : out.requests) {
+    EXPECT_EQ(r.requester, "r1");
+    EXPECT_FALSE(r.info.MentionsLocal());  // network naming
+  }
+  search.Resend(0.49);
+  EXPECT_EQ(out.requests.size(), n);
+  search.Resend(0.5);
+  EXPECT_EQ(out.requests.size(), 2 * n);
+  search.Resend(1.49);  // back-off doubled to 1 s (resend_max_s)
+  EXPECT_EQ(out.requests.size(), 2 * n);
+  search.Resend(1.5);
+  EXPECT_EQ(out.requests.size(), 3 * n);
+  // Answering the first request stops its re-sending.
+  search.Answered(out.requests.front().info);
+  EXPECT_LT(search.outstanding_requests(), n);
+  search.Resend(5.01);  // expired
+  EXPECT_EQ(search.outstanding_requests(), 0u);
+}
+
+// --- AgentCounters -----------------------------------------------------------------------
+
+TEST(AgentCounters, CountsDistinctMemberSets) {
+  AgentCounters c;
+  c.CountFeasible({"r1", "r2"});
+  c.CountFeasible({"r1", "r2"});
+  c.CountFeasible({"r1", "r2", "r3", "r4"});
+  c.CountExecutable({"r1", "r2"});
+  c.CountExecutable({"r1", "r2", "r3"});
+  c.Publish();
+  const AgentStats& s = c.stats();
+  EXPECT_EQ(s.feasible_coalitions, 2);
+  EXPECT_EQ(s.feasible_two_robot, 1);
+  EXPECT_EQ(s.feasible_upto3, 1);
+  EXPECT_EQ(s.executable_coalitions, 2);
+  EXPECT_EQ(s.executable_two_robot, 1);
+  EXPECT_EQ(s.executable_upto3, 2);
+  EXPECT_EQ(s.executable_sets, (std::vector<std::string>{"r1,r2,", "r1,r2,r3,"}));
+}
+
+TEST(AgentCounters, CountingTransportCountsEverySend) {
+  RecordingTransport inner;
+  AgentStats stats;
+  CountingTransport out(inner, stats);
+  out.Send(InfoMessage{});
+  out.Send(RequestMessage{});
+  out.Send(SetupMessage{});
+  out.Send(HeartbeatMessage{});
+  EXPECT_EQ(stats.messages_sent, 4);
+  EXPECT_EQ(inner.infos.size() + inner.requests.size() + inner.setups.size() + inner.heartbeats.size(), 4u);
+}
+
+}  // namespace
+}  // namespace iq::agent
