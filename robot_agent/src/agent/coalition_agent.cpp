@@ -9,7 +9,6 @@
 #include "coalition_search.hpp"
 #include "helper_provisions.hpp"
 #include "info_store.hpp"
-#include "iq/core/min_iis.hpp"
 #include "membership_monitor.hpp"
 #include "problem.hpp"
 #include "setup_negotiation.hpp"

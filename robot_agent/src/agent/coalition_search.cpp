@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "iq/core/min_iis.hpp"
+
 namespace iq::agent {
 
 CoalitionSearch::CoalitionSearch(const AgentConfig& config, const SolutionSpaceBuilder& builder,
