@@ -27,7 +27,6 @@
 //    plus the cost h reports for each answer (its CS root included).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -42,6 +41,7 @@
 #include <set>
 
 #include "iq/core/config.hpp"
+#include "iq/yaml/reader.hpp"
 #include "iq/core/instantiation.hpp"
 #include "iq/core/min_iis.hpp"
 #include "iq/core/solution_space.hpp"
@@ -65,68 +65,51 @@ struct Robot {
   std::unique_ptr<SolutionSpaceBuilder> builder;
 };
 
-double Num(const YAML::Node& n, const std::string& file) {
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw ConfigError(Where(n, file) + ": expected a number");
-  }
-}
-
 /// The fiducial sensor's view from the robot config (hardware.camera: one camera, or a rig whose
 /// union is the view), as the agent's IQ measure takes it.
-void LoadCamera(Robot& r, const YAML::Node& cam, const std::string& path) {
+void LoadCamera(Robot& r, const yaml::Node& cam) {
   if (!cam) return;
-  if (cam["range"]) r.range = Num(cam["range"], path);
-  if (cam["rig"]) {
-    if (!cam["rig"].IsSequence() || cam["rig"].size() == 0)
-      throw ConfigError(Where(cam["rig"], path) + ": rig must be a non-empty list of cameras");
+  cam.Read("range", &r.range, yaml::Range::Positive());
+  if (cam.Has("rig")) {
+    const yaml::Node rig = cam["rig"];
+    rig.ExpectList(1);
     double lo = kInf, hi = -kInf;
-    for (const auto& c : cam["rig"]) {
-      if (!c["fov_deg"]) throw ConfigError(Where(c, path) + ": a rig camera needs fov_deg");
-      const double yaw = c["yaw_deg"] ? Num(c["yaw_deg"], path) : 0.0;
-      const double half = Num(c["fov_deg"], path) / 2;
+    for (const auto& c : rig.Items()) {
+      const double yaw = c.Get<double>("yaw_deg", 0.0);
+      const double half = c.Get<double>("fov_deg", yaml::Range::LeftOpen(0, 360)) / 2;
       lo = std::min(lo, yaw - half);
       hi = std::max(hi, yaw + half);
-      if (c["mount"] && c["mount"].IsSequence() && c["mount"].size() >= 1) r.mount_x = Num(c["mount"][0], path);
+      if (c.Has("mount")) r.mount_x = c["mount"].Numbers<3>("[x, y, z]")[0];
     }
     r.fov = (hi - lo) * M_PI / 180.0;
     r.fov_centre = (hi + lo) / 2 * M_PI / 180.0;
     return;
   }
-  if (cam["fov_deg"]) r.fov = Num(cam["fov_deg"], path) * M_PI / 180.0;
-  if (cam["mount"] && cam["mount"].IsSequence() && cam["mount"].size() >= 1) r.mount_x = Num(cam["mount"][0], path);
+  if (const auto fov = cam.Opt<double>("fov_deg", yaml::Range::LeftOpen(0, 360))) r.fov = *fov * M_PI / 180.0;
+  if (cam.Has("mount")) r.mount_x = cam["mount"].Numbers<3>("[x, y, z]")[0];
 }
 
-Robot LoadRobotEntry(const YAML::Node& e, const std::string& scenario, const fs::path& base) {
-  CheckKeys(e, {"id", "config", "start_yaw_deg", "task"}, scenario, "robot");
-  if (!e["id"] || !e["config"]) throw ConfigError(Where(e, scenario) + ": a robot needs id and config");
+Robot LoadRobotEntry(const yaml::Node& e, const fs::path& base) {
+  e.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
   Robot r;
-  r.id = e["id"].as<std::string>();
-  r.config = (base / e["config"].as<std::string>()).lexically_normal().string();
-  if (!fs::exists(r.config)) throw ConfigError(Where(e["config"], scenario) + ": no such robot config " + r.config);
-  if (const auto& t = e["task"]) {
-    if (!t["ms_class"]) throw ConfigError(Where(t, scenario) + ": a task needs ms_class");
-    r.ms_class = t["ms_class"].as<std::string>();
-  }
-  const fs::path cbase = fs::path(r.config).parent_path();
-  const YAML::Node root = ReadYamlFile(r.config);
-  if (!root.IsMap() || !root["types"] || !root["robot"])
-    throw ConfigError(r.config + ": a robot config needs 'types' and 'robot'");
-  const std::string types_path = (cbase / root["types"].as<std::string>()).lexically_normal().string();
-  r.types = LoadTypes(ReadYamlFile(types_path), types_path);
-  r.costs = LoadCosts(root["costs"], r.config);
-  if (root["objects"]) {
-    r.entities.objects.clear();
-    for (const auto& o : root["objects"]) r.entities.objects.insert(o.as<std::string>());
-  }
-  r.caps = LoadRobot(root["robot"], r.types, r.config, cbase.string());
+  r.id = e.Get<std::string>("id");
+  r.config = (base / e.Get<std::string>("config")).lexically_normal().string();
+  if (!fs::exists(r.config)) e["config"].Fail("no such robot config " + r.config);
+  if (const auto t = e["task"]) r.ms_class = t.Get<std::string>("ms_class");
+  const std::string cbase = fs::path(r.config).parent_path().string();
+  const yaml::Node root = yaml::LoadFile(r.config);
+  if (!root.IsMap()) root.Fail("a robot config must be a map");
+  for (const char* k : {"types", "robot"}) root.Required(k);
+  r.types = LoadTypes(yaml::LoadFile(ResolvePath(cbase, root.Get<std::string>("types"))));
+  r.costs = LoadCosts(root["costs"]);
+  LoadObjects(root["objects"], &r.entities);
+  r.caps = LoadRobot(root["robot"], r.types, cbase);
   r.caps.id = r.id;
-  if (root["hardware"]) LoadCamera(r, root["hardware"]["camera"], r.config);
+  LoadCamera(r, root["hardware"]["camera"]);
   if (!r.ms_class.empty()) {
     bool found = false;
     for (const auto& c : r.caps.ms_classes) found |= c.name == r.ms_class;
-    if (!found) throw ConfigError(Where(e["task"], scenario) + ": robot " + r.id + " has no MS class " + r.ms_class);
+    if (!found) e["task"].Fail("robot " + r.id + " has no MS class " + r.ms_class);
   }
   return r;
 }
@@ -333,28 +316,26 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_file, "write the output here instead of stdout");
   CLI11_PARSE(app, argc, argv);
   try {
-    const YAML::Node s = ReadYamlFile(scenario);
-    if (!s.IsMap() || !s["robots"] || !s["robots"].IsSequence() || !s["world"])
-      throw ConfigError(scenario + ": expected a scenario with 'world' and a 'robots' list");
+    const yaml::Node s = yaml::LoadFile(scenario);
+    if (!s.IsMap()) s.Fail("expected a scenario with 'world' and a 'robots' list");
     const fs::path base = fs::absolute(scenario).parent_path();
     std::vector<Robot> robots;
     std::map<std::string, int> index;
-    for (const auto& e : s["robots"]) {
-      robots.push_back(LoadRobotEntry(e, scenario, base));
+    for (const auto& e : s.Required("robots").ExpectList(1).Items()) {
+      robots.push_back(LoadRobotEntry(e, base));
       if (!index.emplace(robots.back().id, static_cast<int>(robots.size()) - 1).second)
-        throw ConfigError(Where(e["id"], scenario) + ": robot id " + robots.back().id + " used twice");
+        e["id"].Fail("robot id " + robots.back().id + " used twice");
     }
-    const std::string world = (base / s["world"].as<std::string>()).lexically_normal().string();
-    const YAML::Node w = ReadYamlFile(world);
-    if (!w["robots"] || !w["robots"].IsSequence()) throw ConfigError(world + ": no 'robots' list");
-    for (const auto& wr : w["robots"]) {
-      if (!wr["id"] || !wr["pose"]) throw ConfigError(Where(wr, world) + ": a robot needs id and pose");
-      auto it = index.find(wr["id"].as<std::string>());
+    const std::string world = (base / s.Get<std::string>("world")).lexically_normal().string();
+    const yaml::Node w = yaml::LoadFile(world);
+    for (const auto& wr : w.Required("robots").ExpectList().Items()) {
+      auto it = index.find(wr.Get<std::string>("id"));
       if (it == index.end()) continue;
       Robot& r = robots[it->second];
-      r.x = Num(wr["pose"]["x"], world);
-      r.y = Num(wr["pose"]["y"], world);
-      r.yaw = (wr["pose"]["yaw_deg"] ? Num(wr["pose"]["yaw_deg"], world) : 0.0) * M_PI / 180.0;
+      const yaml::Node pose = wr.Required("pose");
+      r.x = pose.Get<double>("x");
+      r.y = pose.Get<double>("y");
+      r.yaw = pose.Get<double>("yaw_deg", 0.0) * M_PI / 180.0;
       r.has_pose = true;
     }
     for (const auto& r : robots)
