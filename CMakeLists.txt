@@ -38,6 +38,17 @@ include(GoogleTest)
 # Parts can be switched off for a quicker partial build; the default builds everything.
 option(IQ_BUILD_ALLOCATION "Build auctioneer/ (task allocation)" ON)
 option(IQ_BUILD_SIMULATION "Build perception/ and sim_ode/" ON)
+# The libFuzzer targets of test/fuzz, and everything built with ASan + UBSan (clang-14:
+# -DCMAKE_CXX_COMPILER=clang++-14; scripts/test.sh builds it in build-fuzz/).
+option(IQ_FUZZ "Build the fuzz targets; compile everything with -fsanitize=address,undefined" OFF)
+if(IQ_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "IQ_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(lcmtypes)
 add_subdirectory(robot_agent)
@@ -49,3 +60,6 @@ if(IQ_BUILD_SIMULATION)
   add_subdirectory(sim_ode)
 endif()
 add_subdirectory(test)
+if(IQ_FUZZ)
+  add_subdirectory(test/fuzz)
+endif()

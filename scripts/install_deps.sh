@@ -21,6 +21,8 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # fuzzing and sanitizer builds (test/fuzz, build-fuzz)
+  clang-14 libfuzzer-14-dev
   # tools the tests and scenario runner use
   procps psmisc iproute2
 )

@@ -1,9 +1,17 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds, and runs every test with CTest.
+# The whole test suite: installs what is missing, builds, and runs every test with CTest; then
+# the ASan + UBSan build (clang-14, build-fuzz/) runs the deterministic unit tests and a short
+# run of every libFuzzer target (ctest label fuzz, IQ_FUZZ_SECONDS each; test/fuzz/README.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 export PATH=/usr/bin:$PATH
 export ROS_PACKAGE_PATH="$PWD${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}"
-cd build
-ctest --output-on-failure -j"$(nproc)" --timeout 600
+(cd build && ctest --output-on-failure -j"$(nproc)" --timeout 600)
+
+bash scripts/build_fuzz.sh
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+cd build-fuzz
+ctest --output-on-failure -j"$(nproc)" --timeout 600 -L 'agent_unit|core_unit'
+ctest --output-on-failure -j"$(nproc)" -L fuzz

@@ -9,7 +9,7 @@ if(IQ_BUILD_SIMULATION)
   add_executable(robot_config_tests robot_config_test.cpp)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(robot_config_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  gtest_discover_tests(robot_config_tests DISCOVERY_MODE PRE_TEST)
+  gtest_discover_tests(robot_config_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core_unit)
   # The run report's trajectories.png: walls grey, camera views where the cameras look; a
   # scenario or world that does not parse is refused naming its file.
   add_executable(report_tests report_test.cpp)

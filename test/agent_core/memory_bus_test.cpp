@@ -216,6 +216,9 @@ TEST(MemoryBus, MalformedMessagesAreDroppedAndCountedByTheCodec) {
   EXPECT_EQ(m1.dropped_by_reason().at("unknown type"), 1);
   EXPECT_EQ(m1.dropped_by_reason().at("nan"), 1);
   EXPECT_EQ(m1.dropped_by_reason().at("arity"), 1);
+  ASSERT_EQ(m1.dropped_by_channel().size(), 1u);  // all of them on IQ_INFO
+  EXPECT_EQ(m1.dropped_by_channel().at(kInfoChannel).at("decode"), 1);
+  EXPECT_EQ(m1.dropped_by_channel().at(kInfoChannel).at("nan"), 1);
   ASSERT_EQ(sink.info.size(), 1u);
   EXPECT_EQ(sink.info[0].first.info.ToString(), "F_G(r9)");
 }
@@ -312,6 +315,16 @@ TEST(WireCodec, CorruptBodyBehindAValidHeaderIsDroppedNotThrown) {
   for (int i = 16; i < 20; ++i) w.bytes[static_cast<size_t>(i)] = 0x7f;  // absurdly long instead
   EXPECT_NO_THROW(EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0)));
   EXPECT_EQ(codec.dropped_by_reason().at("decode"), 2);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("decode"), 2);
+  // The same corruption on IQ_HEARTBEAT is counted on its own channel.
+  HeartbeatMessage hb;
+  hb.robot = "r7";
+  WireMessage h = WireCodec::Encode(hb);
+  ASSERT_GT(h.bytes.size(), 20u);
+  for (int i = 16; i < 20; ++i) h.bytes[static_cast<size_t>(i)] = 0xff;
+  EXPECT_NO_THROW(EXPECT_FALSE(codec.Dispatch(h.channel, h.bytes.data(), h.bytes.size(), 1.0)));
+  EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("decode"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("decode"), 2);
   EXPECT_TRUE(rec.info.empty());
 }
 

@@ -340,6 +340,15 @@ TEST(Auctioneer, MalformedBidsAndStatusAreDroppedAndCounted) {
   EXPECT_EQ(d["not assigned"], 1);
   EXPECT_EQ(d["not winner"], 1);
   EXPECT_EQ(s["messages"]["dropped"], 16);
+  // By channel: the status drops apart from the bid drops.
+  const auto& c = s["messages"]["dropped_by_channel"];
+  EXPECT_EQ(c[kStatusChannel]["decode"], 1);
+  EXPECT_EQ(c[kStatusChannel]["range"], 1);
+  EXPECT_EQ(c[kStatusChannel]["not assigned"], 1);
+  EXPECT_EQ(c[kStatusChannel]["not winner"], 1);
+  EXPECT_EQ(c[kBidChannel]["decode"], 3);
+  EXPECT_EQ(c[kBidChannel]["range"], 2);
+  EXPECT_EQ(c[kBidChannel]["stale"], 1);
   EXPECT_EQ(s["tasks"][0]["winner"], "r9");
   EXPECT_EQ(s["stopped_by"], "done");
 }

@@ -238,6 +238,19 @@ TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   EXPECT_EQ(client.dropped().count("missing"), 1);
   EXPECT_EQ(client.dropped().count("members"), 2);
   EXPECT_EQ(client.dropped().count("steps"), 1);
+  // The same drops by channel, then reason.
+  const auto& by_channel = client.dropped().by_channel();
+  EXPECT_EQ(by_channel.at(kAnnounceChannel).at("decode"), 1);
+  EXPECT_EQ(by_channel.at(kAnnounceChannel).at("range"), 1);
+  EXPECT_EQ(by_channel.at(kAssignChannel).at("decode"), 1);
+  EXPECT_EQ(by_channel.at(kAssignChannel).at("members"), 2);
+  EXPECT_EQ(by_channel.at(kImsPlanChannel).at("decode"), 1);
+  EXPECT_EQ(by_channel.at(kImsPlanChannel).at("steps"), 1);
+  EXPECT_EQ(by_channel.at(kStatusChannel).at("range"), 1);
+  std::int64_t sum = 0;
+  for (const auto& [channel, reasons] : by_channel)
+    for (const auto& [why, n] : reasons) sum += n;
+  EXPECT_EQ(sum, client.dropped().total());
   EXPECT_EQ(client.received(), 14);
   ASSERT_EQ(ann.size(), 1u);
   EXPECT_EQ(ann[0].task_id, "t0");

@@ -11,7 +11,7 @@ add_executable(core_tests
 )
 target_link_libraries(core_tests PRIVATE iq_core GTest::gtest_main iq_warnings)
 target_compile_definitions(core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "core.")
+gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "core." PROPERTIES LABELS core_unit)
 
 add_test(NAME core.iq_reason_help COMMAND iq_reason --help)
 add_test(NAME core.iq_reason_bad_file COMMAND iq_reason ${PROJECT_SOURCE_DIR}/test/core/data/bad_rule.yaml)
@@ -24,4 +24,4 @@ add_test(NAME core.core_bench_help COMMAND core_bench --help)
 
 add_executable(lcm_types_tests lcm_roundtrip_test.cpp)
 target_link_libraries(lcm_types_tests PRIVATE iq_lcmtypes GTest::gtest_main)
-gtest_discover_tests(lcm_types_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "lcm.")
+gtest_discover_tests(lcm_types_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "lcm." PROPERTIES LABELS core_unit)

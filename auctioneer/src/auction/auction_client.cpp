@@ -40,10 +40,10 @@ struct AuctionClient::Impl {
   DropCounter dropped;
 
   template <typename T>
-  bool Decode(const lcm::ReceiveBuffer* rbuf, T& msg) {
+  bool Decode(const lcm::ReceiveBuffer* rbuf, const char* channel, T& msg) {
     ++received;
     if (!SafeDecode(rbuf->data, rbuf->data_size, msg)) {
-      dropped.Drop("decode");
+      dropped.Drop(channel, "decode");
       return false;
     }
     return true;
@@ -51,9 +51,9 @@ struct AuctionClient::Impl {
 
   void OnAnnounceMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     iq_lcm::task_announce_t w;
-    if (!Decode(rbuf, w)) return;
+    if (!Decode(rbuf, kAnnounceChannel, w)) return;
     const std::string why = ValidateAnnounce(w);
-    if (!why.empty()) { dropped.Drop(why); return; }
+    if (!why.empty()) { dropped.Drop(kAnnounceChannel, why); return; }
     Announcement a;
     a.auction_id = w.auction_id;
     a.task_id = w.task_id;
@@ -73,9 +73,9 @@ struct AuctionClient::Impl {
 
   void OnAssignMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     iq_lcm::task_assign_t w;
-    if (!Decode(rbuf, w)) return;
+    if (!Decode(rbuf, kAssignChannel, w)) return;
     const std::string why = ValidateAssign(w);
-    if (!why.empty()) { dropped.Drop(why); return; }
+    if (!why.empty()) { dropped.Drop(kAssignChannel, why); return; }
     Assignment a;
     a.auction_id = w.auction_id;
     a.task_id = w.task_id;
@@ -91,9 +91,9 @@ struct AuctionClient::Impl {
 
   void OnStatusMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     iq_lcm::task_status_t w;
-    if (!Decode(rbuf, w)) return;
+    if (!Decode(rbuf, kStatusChannel, w)) return;
     const std::string why = ValidateStatus(w);
-    if (!why.empty()) { dropped.Drop(why); return; }
+    if (!why.empty()) { dropped.Drop(kStatusChannel, why); return; }
     // The leader's end of the task frees its members too.
     if (current && current->task_id == w.task_id && current->winner == w.robot &&
         w.status != iq_lcm::task_status_t::STARTED) {
@@ -103,9 +103,9 @@ struct AuctionClient::Impl {
 
   void OnPlanMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     iq_lcm::ims_plan_t w;
-    if (!Decode(rbuf, w)) return;
+    if (!Decode(rbuf, kImsPlanChannel, w)) return;
     const std::string why = ValidatePlan(w);
-    if (!why.empty()) { dropped.Drop(why); return; }
+    if (!why.empty()) { dropped.Drop(kImsPlanChannel, why); return; }
     ImsPlan p;
     p.task_id = w.task_id;
     for (const auto& s : w.steps) p.steps.push_back(PlanStep{s.step_id, s.task_id, s.robot, s.after});

@@ -406,7 +406,7 @@ void Auctioneer::HandleBid(const void* data, std::size_t size, double now_s) {
   iq_lcm::bid_t m;
   if (!SafeDecode(data, size, m)) {
     ++impl_->received;
-    impl_->dropped.Drop("decode");
+    impl_->dropped.Drop(kBidChannel, "decode");
     return;
   }
   OnBid(m, now_s);
@@ -416,7 +416,7 @@ void Auctioneer::HandleStatus(const void* data, std::size_t size, double now_s) 
   iq_lcm::task_status_t m;
   if (!SafeDecode(data, size, m)) {
     ++impl_->received;
-    impl_->dropped.Drop("decode");
+    impl_->dropped.Drop(kStatusChannel, "decode");
     return;
   }
   OnStatus(m, now_s);
@@ -427,23 +427,23 @@ void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
   ++a.received;
   const std::string why = ValidateBid(bid);
   if (!why.empty()) {
-    a.dropped.Drop(why);
+    a.dropped.Drop(kBidChannel, why);
     spdlog::debug("dropped bid from '{}' for '{}': {}", bid.robot, bid.task_id, why);
     return;
   }
   const auto it = a.index.find(bid.task_id);
-  if (it == a.index.end()) { a.dropped.Drop("unknown task"); return; }
+  if (it == a.index.end()) { a.dropped.Drop(kBidChannel, "unknown task"); return; }
   Task& t = a.tasks[it->second];
   if (t.state != State::kAnnounced || bid.auction_id != t.auction_id || now_s > a.round_deadline) {
-    a.dropped.Drop("stale");
+    a.dropped.Drop(kBidChannel, "stale");
     return;
   }
   if (std::fabs(bid.reward - t.spec.reward) > 1e-9 * (1.0 + t.spec.reward)) {
-    a.dropped.Drop("reward");
+    a.dropped.Drop(kBidChannel, "reward");
     return;
   }
   if (static_cast<int>(t.bids.size() + t.requests.size()) >= a.options.max_bids_per_task) {
-    a.dropped.Drop("flood");
+    a.dropped.Drop(kBidChannel, "flood");
     return;
   }
   if (bid.num_members == 0) {
@@ -472,13 +472,13 @@ void Auctioneer::OnStatus(const iq_lcm::task_status_t& status, double now_s) {
   Impl& a = *impl_;
   ++a.received;
   const std::string why = ValidateStatus(status);
-  if (!why.empty()) { a.dropped.Drop(why); return; }
+  if (!why.empty()) { a.dropped.Drop(kStatusChannel, why); return; }
   const auto it = a.index.find(status.task_id);
-  if (it == a.index.end()) { a.dropped.Drop("unknown task"); return; }
+  if (it == a.index.end()) { a.dropped.Drop(kStatusChannel, "unknown task"); return; }
   const int ti = it->second;
   Task& t = a.tasks[ti];
-  if (t.state != State::kAssigned) { a.dropped.Drop("not assigned"); return; }
-  if (status.robot != t.winner) { a.dropped.Drop("not winner"); return; }
+  if (t.state != State::kAssigned) { a.dropped.Drop(kStatusChannel, "not assigned"); return; }
+  if (status.robot != t.winner) { a.dropped.Drop(kStatusChannel, "not winner"); return; }
   switch (status.status) {
     case iq_lcm::task_status_t::STARTED:
       if (t.started_at < 0) t.started_at = now_s;
@@ -561,6 +561,7 @@ nlohmann::json Auctioneer::Summary(double now_s) const {
   j["messages"] = {{"received", a.received},
                    {"dropped", a.dropped.total()},
                    {"dropped_by_reason", a.dropped.by_reason()},
+                   {"dropped_by_channel", a.dropped.by_channel()},
                    {"bids_with_busy_robots", a.busy_bids}};
   return j;
 }

@@ -495,12 +495,14 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   double t_first_hb = -1;
   double t_end = 0;
   int64_t undecodable = 0;
+  std::map<std::string, int64_t> undecodable_by_channel;
   std::string world_in_log;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     if (ev->channel == iq::kGroundTruthChannel) {
       iq_lcm::ground_truth_t g;
       if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) {
         ++undecodable;
+        ++undecodable_by_channel[ev->channel];
         continue;
       }
       const double t = static_cast<double>(g.utime) * 1e-6;
@@ -519,6 +521,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       iq_lcm::task_status_t s;
       if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), s)) {
         ++undecodable;
+        ++undecodable_by_channel[ev->channel];
         continue;
       }
       // The detail is a robot's JSON: a field of the wrong type counts the event as undecodable.
@@ -569,11 +572,13 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
       } catch (const nlohmann::json::exception&) {
         ++undecodable;
+        ++undecodable_by_channel[ev->channel];
       }
     } else if (ev->channel == iq::kHeartbeatChannel) {
       iq_lcm::heartbeat_t h;
       if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), h)) {
         ++undecodable;
+        ++undecodable_by_channel[ev->channel];
         continue;
       }
       const double t = static_cast<double>(h.utime) * 1e-6;
@@ -588,6 +593,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   report["log"] = log_path;
   report["duration_s"] = t_end;
   report["undecodable_log_events"] = undecodable;
+  report["undecodable_log_events_by_channel"] = undecodable_by_channel;
   if (scene) {
     report["scenario"] = std::filesystem::absolute(scene->source).lexically_normal().string();
     report["world"] = std::filesystem::absolute(scene->world_path).lexically_normal().string();

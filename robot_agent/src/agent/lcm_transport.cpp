@@ -53,5 +53,8 @@ int64_t LcmTransport::dropped() const { return impl_->codec.dropped(); }
 const std::map<std::string, int64_t>& LcmTransport::dropped_by_reason() const {
   return impl_->codec.dropped_by_reason();
 }
+const std::map<std::string, std::map<std::string, int64_t>>& LcmTransport::dropped_by_channel() const {
+  return impl_->codec.dropped_by_channel();
+}
 
 }  // namespace iq::agent

@@ -124,9 +124,10 @@ std::string SolutionFromWire(const TypeRegistry& types, const std::vector<iq_lcm
 WireCodec::WireCodec(std::string self_id, TypeRegistry types)
     : self_id_(std::move(self_id)), types_(std::move(types)) {}
 
-void WireCodec::Drop(const std::string& why) {
+void WireCodec::Drop(const char* channel, const std::string& why) {
   ++dropped_;
   ++dropped_by_reason_[why];
+  ++dropped_by_channel_[channel][why];
 }
 
 bool WireCodec::Dispatch(const std::string& channel, const void* data, std::size_t size, double now_s) {
@@ -140,27 +141,28 @@ bool WireCodec::Dispatch(const std::string& channel, const void* data, std::size
 #define IQ_DECODE(w)                                                  \
   ++received_;                                                        \
   if (!iq_lcm::SafeDecode(data, size, (w))) {                         \
-    Drop("decode");                                                   \
+    Drop(kChannel, "decode");                                         \
     return false;                                                     \
   }
 
 bool WireCodec::OnInfo(const void* data, std::size_t size, double now_s) {
+  const char* const kChannel = kInfoChannel;
   iq_lcm::info_instance_t w;
   IQ_DECODE(w);
   if (w.source_robot == self_id_) return false;
   InfoMessage m;
   if (auto why = FromWire(types_, w.type_label, w.num_referents, w.referents, m.info); !why.empty()) {
-    Drop(why);
+    Drop(kChannel, why);
     return false;
   }
-  if (!m.info.FullyInstantiated()) { Drop("not instantiated"); return false; }
+  if (!m.info.FullyInstantiated()) { Drop(kChannel, "not instantiated"); return false; }
   if (!Finite(w.quality) || w.quality < 0 || w.quality > 1 || !Finite(w.cost) || w.cost < 0) {
-    Drop("nan");
+    Drop(kChannel, "nan");
     return false;
   }
   for (double v : w.payload)
-    if (!Finite(v)) { Drop("nan"); return false; }
-  if (w.source_robot.empty()) { Drop("sender"); return false; }
+    if (!Finite(v)) { Drop(kChannel, "nan"); return false; }
+  if (w.source_robot.empty()) { Drop(kChannel, "sender"); return false; }
   m.utime_us = w.utime;
   m.source = w.source_robot;
   m.quality = w.quality;
@@ -174,16 +176,17 @@ bool WireCodec::OnInfo(const void* data, std::size_t size, double now_s) {
 }
 
 bool WireCodec::OnRequest(const void* data, std::size_t size, double now_s) {
+  const char* const kChannel = kRequestChannel;
   iq_lcm::info_request_t w;
   IQ_DECODE(w);
   if (w.requester == self_id_) return false;
   RequestMessage m;
   if (auto why = FromWire(types_, w.type_label, w.num_referents, w.referents, m.info); !why.empty()) {
-    Drop(why);
+    Drop(kChannel, why);
     return false;
   }
   if (!Finite(w.expiry_s) || w.expiry_s <= 0 || w.expiry_s > 3600 || w.requester.empty()) {
-    Drop("request");
+    Drop(kChannel, "request");
     return false;
   }
   m.utime_us = w.utime;
@@ -198,11 +201,12 @@ bool WireCodec::OnRequest(const void* data, std::size_t size, double now_s) {
 }
 
 bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
+  const char* const kChannel = kSetupChannel;
   iq_lcm::coalition_setup_t w;
   IQ_DECODE(w);
   if (w.sender == self_id_) return false;
   if (w.kind < 0 || w.kind > 3 || w.sender.empty() || !Finite(w.quality)) {
-    Drop("setup");
+    Drop(kChannel, "setup");
     return false;
   }
   SetupMessage m;
@@ -215,19 +219,19 @@ bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
   m.ms_name = w.ms_name;
   m.quality = w.quality;
   if (w.num_items != static_cast<int16_t>(w.items.size()) || w.num_nodes != static_cast<int16_t>(w.solution.size())) {
-    Drop("setup");
+    Drop(kChannel, "setup");
     return false;
   }
   for (const auto& item : w.items) {
     InformationInstance x;
     if (!FromWire(types_, item.type_label, item.num_referents, item.referents, x).empty()) {
-      Drop("setup item");
+      Drop(kChannel, "setup item");
       return false;
     }
     m.items.push_back(std::move(x));
   }
   if (auto why = SolutionFromWire(types_, w.solution, m.solution); !why.empty()) {
-    Drop(why);
+    Drop(kChannel, why);
     return false;
   }
   if (!sink_) return false;
@@ -236,11 +240,12 @@ bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
 }
 
 bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
+  const char* const kChannel = kHeartbeatChannel;
   iq_lcm::heartbeat_t w;
   IQ_DECODE(w);
   if (w.robot == self_id_) return false;
   if (w.robot.empty() || !Finite(w.x) || !Finite(w.y) || !Finite(w.yaw)) {
-    Drop("heartbeat");
+    Drop(kChannel, "heartbeat");
     return false;
   }
   HeartbeatMessage m;

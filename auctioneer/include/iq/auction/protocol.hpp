@@ -136,15 +136,22 @@ void FixCounts(iq_lcm::bid_t& m);
 void FixCounts(iq_lcm::task_assign_t& m);
 void FixCounts(iq_lcm::ims_plan_t& m);
 
-/// Counts of dropped messages by reason.
+/// Counts of dropped messages by reason, and by channel and reason.
 class DropCounter {
  public:
   void Drop(const std::string& reason) {
     ++total_;
     ++by_reason_[reason];
   }
+  /// A message of `channel` dropped for `reason`: counted by reason and by channel.
+  void Drop(const std::string& channel, const std::string& reason) {
+    Drop(reason);
+    ++by_channel_[channel][reason];
+  }
   std::int64_t total() const { return total_; }
   const std::map<std::string, std::int64_t>& by_reason() const { return by_reason_; }
+  /// channel -> reason -> count, for the drops given a channel.
+  const std::map<std::string, std::map<std::string, std::int64_t>>& by_channel() const { return by_channel_; }
   std::int64_t count(const std::string& reason) const {
     const auto it = by_reason_.find(reason);
     return it == by_reason_.end() ? 0 : it->second;
@@ -153,6 +160,7 @@ class DropCounter {
  private:
   std::int64_t total_{0};
   std::map<std::string, std::int64_t> by_reason_;
+  std::map<std::string, std::map<std::string, std::int64_t>> by_channel_;
 };
 
 }  // namespace iq::auction

@@ -45,6 +45,8 @@ class LcmTransport : public Transport {
   int64_t dropped() const;
   /// Dropped messages by reason ("decode", "arity", "unknown type", "nan", ...).
   const std::map<std::string, int64_t>& dropped_by_reason() const;
+  /// Dropped messages by channel, then reason.
+  const std::map<std::string, std::map<std::string, int64_t>>& dropped_by_channel() const;
 
  private:
   struct Impl;

@@ -110,6 +110,9 @@ class BusTransport : public Transport {
   int64_t received() const { return codec_.received(); }
   int64_t dropped() const { return codec_.dropped(); }
   const std::map<std::string, int64_t>& dropped_by_reason() const { return codec_.dropped_by_reason(); }
+  const std::map<std::string, std::map<std::string, int64_t>>& dropped_by_channel() const {
+    return codec_.dropped_by_channel();
+  }
 
  private:
   void Publish(WireMessage w);

@@ -51,9 +51,13 @@ class WireCodec {
   int64_t dropped() const { return dropped_; }
   /// Dropped messages by reason ("decode", "arity", "unknown type", "nan", ...).
   const std::map<std::string, int64_t>& dropped_by_reason() const { return dropped_by_reason_; }
+  /// Dropped messages by channel, then reason (IQ_SETUP -> "solution shape" -> 2).
+  const std::map<std::string, std::map<std::string, int64_t>>& dropped_by_channel() const {
+    return dropped_by_channel_;
+  }
 
  private:
-  void Drop(const std::string& why);
+  void Drop(const char* channel, const std::string& why);
   bool OnInfo(const void* data, std::size_t size, double now_s);
   bool OnRequest(const void* data, std::size_t size, double now_s);
   bool OnSetup(const void* data, std::size_t size, double now_s);
@@ -64,6 +68,7 @@ class WireCodec {
   MessageSink* sink_{nullptr};
   int64_t received_{0}, dropped_{0};
   std::map<std::string, int64_t> dropped_by_reason_;
+  std::map<std::string, std::map<std::string, int64_t>> dropped_by_channel_;
 };
 
 }  // namespace iq::agent
