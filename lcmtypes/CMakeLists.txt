@@ -11,7 +11,9 @@ foreach(lcm_file ${IQ_LCM_FILES})
   add_custom_command(
     OUTPUT ${header}
     COMMAND ${LCM_GEN} --cpp --cpp-hpath ${IQ_LCM_OUT} ${lcm_file}
-    DEPENDS ${lcm_file}
+    # the decoder refuses string lengths <= 0 and counts beyond the datagram (harden_decoders.cmake)
+    COMMAND ${CMAKE_COMMAND} -DHEADER=${header} -P ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake
+    DEPENDS ${lcm_file} ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake
     COMMENT "lcm-gen ${type_name}"
     VERBATIM)
 endforeach()

@@ -176,10 +176,10 @@ int main(int argc, char** argv) {
   summary["tasks_file"] = tasks_path;
   summary["messages"]["sent"] = output.sent();
   summary["stopped_by"] = g_stop ? "signal" : (rc ? "error" : (auctioneer.AllDone() ? "done" : "timeout"));
-  std::cout << summary.dump(2) << std::endl;
+  std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   if (!log_json.empty()) {
     std::ofstream out(log_json);
-    out << summary.dump(2) << "\n";
+    out << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     if (!out) {
       std::cerr << "error: cannot write " << log_json << "\n";
       return 2;

@@ -328,5 +328,41 @@ TEST(WireCodec, CorruptBodyBehindAValidHeaderIsDroppedNotThrown) {
   EXPECT_TRUE(rec.info.empty());
 }
 
+// Names that go on into JSON status details and reports are printable ASCII: a sender, member or
+// referent with control bytes or bytes above 0x7f (not UTF-8) is dropped, not passed on.
+TEST(WireCodec, NamesWithControlOrNonAsciiBytesAreDropped) {
+  Recorder rec;
+  WireCodec codec("r1", NavTypes());
+  codec.SetSink(&rec);
+  InfoMessage m;
+  m.source = "r7";
+  m.info = ParseInstance("F_G(r7)");
+  m.payload = {1, 2, 3};
+  WireMessage w = WireCodec::Encode(m);
+  EXPECT_TRUE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  m.source = "r\xff";
+  w = WireCodec::Encode(m);
+  EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  m.source = "r7";
+  m.members = {"r7", "r\x07"};
+  w = WireCodec::Encode(m);
+  EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  m.members = {};
+  m.info = ParseInstance("F_G(r7)");
+  m.info.referents[0] = Referent::Entity("r\xc3");
+  w = WireCodec::Encode(m);
+  EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  HeartbeatMessage hb;
+  hb.robot = "r7";
+  hb.state = "exec\x1buting";
+  WireMessage h = WireCodec::Encode(hb);
+  EXPECT_FALSE(codec.Dispatch(h.channel, h.bytes.data(), h.bytes.size(), 1.0));
+  EXPECT_EQ(rec.info.size(), 1u);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("sender"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("members"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("referent"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("heartbeat"), 1);
+}
+
 }  // namespace
 }  // namespace iq::agent

@@ -83,6 +83,30 @@ TEST(Protocol, PlanValidation) {
   EXPECT_EQ(ValidatePlan(p), "count");
 }
 
+// Found by fuzz_auctioneer_bid: a bid whose robot id held bytes above 0x7f (not UTF-8) was
+// accepted, and the auctioneer's JSON summary then threw nlohmann::json's type_error 316 at exit
+// (std::terminate, no summary). Ids are printable ASCII now; target and parent too.
+TEST(Protocol, IdsWithNonAsciiOrControlBytesAreRefused) {
+  iq_lcm::bid_t b{};
+  b.auction_id = 1; b.task_id = "t0"; b.robot = "r1"; b.members = {"r1"}; b.num_members = 1;
+  b.cost = 1; b.quality = 1; b.expected_cost = 1; b.reward = 10; b.num_missing = 0;
+  EXPECT_EQ(ValidateBid(b), "");
+  auto x = b; x.robot = "r\xff"; x.members = {"r\xff"};
+  EXPECT_EQ(ValidateBid(x), "empty id");
+  x = b; x.members = {"r1", "r\x7f"}; x.num_members = 2;
+  EXPECT_EQ(ValidateBid(x), "members");
+  iq_lcm::task_announce_t a{};
+  a.task_id = "t0"; a.task_type = "goto"; a.ms_class = "goto-global"; a.reward = 10; a.target = "goal";
+  EXPECT_EQ(ValidateAnnounce(a), "");
+  a.target = "go\x01al";
+  EXPECT_EQ(ValidateAnnounce(a), "range");
+  a.target = ""; a.parent_task_id = "t\xc3";
+  EXPECT_EQ(ValidateAnnounce(a), "range");
+  iq_lcm::task_status_t st{};
+  st.task_id = "t0"; st.robot = "r\xe9"; st.status = 1;
+  EXPECT_EQ(ValidateStatus(st), "empty id");
+}
+
 CandidateBid B(const std::string& task, std::vector<std::string> members, double expected) {
   return CandidateBid{task, members.front(), members, 100.0, expected};
 }

@@ -2,6 +2,10 @@
 
 #include <vector>
 
+#include <cstring>
+
+#include "iq_lcm/ground_truth_t.hpp"
+#include "iq_lcm/heartbeat_t.hpp"
 #include "iq_lcm/info_instance_t.hpp"
 #include "iq_lcm/info_request_t.hpp"
 #include "iq_lcm/ims_plan_t.hpp"
@@ -100,6 +104,46 @@ TEST(LcmTypes, TruncatedBufferIsRejected) {
   m.encode(buf.data(), 0, static_cast<int>(buf.size()));
   iq_lcm::info_instance_t out;
   EXPECT_LT(out.decode(buf.data(), 0, static_cast<int>(buf.size()) - 3), 0);
+}
+
+// Found by fuzz_agent_heartbeat (and every LCM target): the generated decoder computes
+// `length - 1` of a string's wire length, which overflows for INT32_MIN (undefined behaviour; in
+// practice a 2 GiB copy out of a short datagram), and throws std::length_error for 0.
+// lcmtypes/harden_decoders.cmake makes both a clean -1.
+TEST(LcmTypes, StringLengthOfZeroOrInt32MinIsRejectedWithoutThrowing) {
+  iq_lcm::heartbeat_t m{};
+  m.robot = "r7";
+  std::vector<uint8_t> buf(m.getEncodedSize());
+  m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  // hash (8), utime (8), then the robot's length (big-endian int32).
+  for (const uint32_t len : {0x80000000u, 0u, 0xffffffffu}) {
+    for (int i = 0; i < 4; ++i) buf[16 + i] = static_cast<uint8_t>(len >> (24 - 8 * i));
+    iq_lcm::heartbeat_t out;
+    int r = 0;
+    EXPECT_NO_THROW(r = out.decode(buf.data(), 0, static_cast<int>(buf.size()))) << std::hex << len;
+    EXPECT_LT(r, 0) << std::hex << len;
+  }
+}
+
+// Found by fuzz_agent_info (out of memory): a count of 2^30 in a datagram of a few dozen bytes
+// made the decoder resize its vectors to the count before reading a single element (gigabytes,
+// or std::bad_alloc). A count larger than the bytes left is now refused before any allocation.
+TEST(LcmTypes, CountBeyondTheDatagramIsRejectedBeforeAllocating) {
+  iq_lcm::ground_truth_t g{};
+  g.world = "w";
+  g.num_bodies = 0;
+  std::vector<uint8_t> buf(g.getEncodedSize());
+  g.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  // hash (8), utime (8), world (4 + 2), then num_bodies (big-endian int32).
+  const size_t at = 8 + 8 + 4 + 2;
+  for (const uint32_t n : {0x40000000u, 0xffffffffu, 1000u}) {
+    for (int i = 0; i < 4; ++i) buf[at + static_cast<size_t>(i)] = static_cast<uint8_t>(n >> (24 - 8 * i));
+    iq_lcm::ground_truth_t out;
+    int r = 0;
+    EXPECT_NO_THROW(r = out.decode(buf.data(), 0, static_cast<int>(buf.size()))) << n;
+    EXPECT_LT(r, 0) << n;
+    EXPECT_TRUE(out.name.empty()) << n;
+  }
 }
 
 }  // namespace

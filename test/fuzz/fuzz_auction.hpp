@@ -13,6 +13,8 @@
 #include "iq/auction/protocol.hpp"
 #include "iq/auction/task_file.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace iq::fuzz {
 
 template <typename T>
@@ -42,6 +44,9 @@ struct RecordingOutput : auction::AuctionOutput {
     sent.emplace_back(auction::kImsPlanChannel, Encode(c));
   }
 };
+
+/// The auctioneer logs every round at info level; quiet, so that fuzzing is not a log writer.
+inline void QuietLogs() { spdlog::set_level(spdlog::level::warn); }
 
 inline const std::vector<auction::TaskSpec>& Fig71Tasks() {
   static const auto t = auction::LoadTasks(std::string(IQ_CONFIG_DIR) + "/tasks/fig7_1_auction.yaml");

@@ -32,6 +32,11 @@ using iq::fuzz::Check;
 #error "define IQ_FUZZ_ANNOUNCE, IQ_FUZZ_ASSIGN, IQ_FUZZ_STATUS or IQ_FUZZ_PLAN"
 #endif
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  iq::fuzz::QuietLogs();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iq::auction::AuctionClient::Options o;
   o.robot_id = "r1";

@@ -17,6 +17,11 @@
 
 using iq::fuzz::Check;
 
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  iq::fuzz::QuietLogs();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   iq::fuzz::RecordingOutput out;
   iq::auction::Auctioneer a(iq::fuzz::Fig71Tasks(), iq::fuzz::FuzzAuctionOptions(), out, 0.0);

@@ -39,6 +39,7 @@
 #define IQ_FUZZ_SUBDIR "tasks"
 #define IQ_FUZZ_FILE "fuzzed.yaml"
 #elif defined(IQ_FUZZ_RULES)
+#include <yaml-cpp/yaml.h>
 #include "iq/core/config.hpp"
 #include "iq/core/rule_parser.hpp"
 #define IQ_FUZZ_SUBDIR "rules"

@@ -108,9 +108,10 @@ void Auction(const fs::path& root) {
   const auto bid = fuzz::Encode(fuzz::CoalitionBid(ann[0], "r1", {"r1", "r4"}, 6.0, 0.8));
   a.HandleBid(bid.data(), bid.size(), 0.2);
   a.Step(1.1);
+  int k = 0;
   for (const auto& [channel, bytes] : out.sent) {
     const std::string c = channel;
-    const std::string n = std::to_string(&bytes - &out.sent.front().second) + ".bin";
+    const std::string n = "msg" + std::to_string(k++) + ".bin";
     if (c == auction::kAnnounceChannel) Put(root / "client_announce", n, bytes);
     if (c == auction::kAssignChannel) Put(root / "client_assign", n, bytes);
   }
@@ -200,6 +201,7 @@ void ReplayLog(const fs::path& root) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fuzz::QuietLogs();
   if (argc != 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::printf("usage: fuzz_seeds OUT_DIR\n"
                 "Writes the seed corpora of the LCM fuzz targets (valid messages, utime 0), one\n"

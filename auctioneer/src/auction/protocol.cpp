@@ -13,12 +13,13 @@ namespace {
 
 bool Finite(double v) { return std::isfinite(v); }
 
-/// A usable identifier: non-empty, at most kMaxIdLength, printable, no whitespace.
+/// A usable identifier: non-empty, at most kMaxIdLength, printable ASCII without whitespace
+/// (bytes above 0x7f are refused too: they may not be UTF-8, and the summaries are JSON).
 bool GoodId(const std::string& s) {
   if (s.empty() || s.size() > kMaxIdLength) return false;
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (std::isspace(u) || std::iscntrl(u)) return false;
+    if (u <= 0x20 || u >= 0x7f) return false;
   }
   return true;
 }
@@ -89,7 +90,8 @@ std::optional<MissingInfo> ParseMissingInfo(const std::string& entry) {
 
 std::string ValidateAnnounce(const iq_lcm::task_announce_t& m) {
   if (!GoodId(m.task_id) || !GoodId(m.task_type) || !GoodId(m.ms_class)) return "empty id";
-  if (m.target.size() > kMaxIdLength || m.parent_task_id.size() > kMaxIdLength) return "range";
+  if ((!m.target.empty() && !GoodId(m.target)) || (!m.parent_task_id.empty() && !GoodId(m.parent_task_id)))
+    return "range";
   if (!Finite(m.reward) || !Finite(m.goal_x) || !Finite(m.goal_y) || !Finite(m.bid_deadline_s)) {
     return "nan";
   }

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       std::cerr << "iq_replay: " << e.what() << "\niq_replay: the report without the world (give --scenario)\n";
       r = iq::node::BuildReport(log, out, nullptr, "");
     }
-    std::cout << r.dump(2) << "\n";
+    std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } catch (const std::exception& e) {
     std::cerr << "iq_replay: " << e.what() << "\n";
     return 2;

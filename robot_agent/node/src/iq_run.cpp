@@ -541,7 +541,7 @@ int main(int argc, char** argv) {
       report["auction"] = a.is_discarded() ? nlohmann::json{{"error", "no auction.json (see logs/auctioneer.log)"}} : a;
       rewrite = true;
     }
-    if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
+    if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     int ok = 0;
     for (const auto& t : report["tasks"]) ok += t["outcome"] == "done";
     std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done; wrote " << out_dir

@@ -743,7 +743,8 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   panel(40, sr, "messages sent per second (grey lines: coalitions formed)");
   panel(360, rr, "messages received per second");
   cv::imwrite(out_dir + "/timeline.png", tl);
-  std::ofstream(out_dir + "/report.json") << report.dump(2) << "\n";
+  // Strings from the log (robot and task ids) may hold bytes that are not UTF-8: replaced, not thrown.
+  std::ofstream(out_dir + "/report.json") << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return report;
 }
 

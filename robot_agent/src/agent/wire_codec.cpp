@@ -26,6 +26,30 @@ std::vector<iq_lcm::referent_t> ToWire(const InformationInstance& x) {
 
 bool Finite(double v) { return std::isfinite(v); }
 
+/// Text a receiver passes on (into logs, JSON status details, reports): printable ASCII only, so
+/// that a corrupt or hostile datagram cannot put control bytes or invalid UTF-8 there.
+bool Printable(const std::string& s) {
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u > 0x7e) return false;
+  }
+  return true;
+}
+/// A robot id or referent name: 1-64 printable ASCII characters, no spaces.
+bool GoodName(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u <= 0x20 || u > 0x7e) return false;
+  }
+  return true;
+}
+bool GoodNames(const std::vector<std::string>& v) {
+  for (const auto& s : v)
+    if (!GoodName(s)) return false;
+  return true;
+}
+
 template <typename T>
 WireMessage Bytes(const char* channel, const T& w) {
   WireMessage out;
@@ -45,7 +69,7 @@ std::string FromWire(const TypeRegistry& types, const std::string& label, int16_
   out.type = label;
   out.referents.clear();
   for (const auto& r : refs) {
-    if (r.name.empty() || r.name.size() > 64) return "referent";
+    if (!GoodName(r.name)) return "referent";
     const Referent parsed = ParseReferent(r.name);
     if (parsed.instantiated != r.instantiated) return "referent";
     out.referents.push_back(r.instantiated ? Referent::Entity(r.name) : Referent::Variable(r.name));
@@ -98,6 +122,7 @@ std::string SolutionFromWire(const TypeRegistry& types, const std::vector<iq_lcm
       const auto& n = w[i];
       if (n.kind < 0 || n.kind > iq_lcm::solution_node_t::A_PRIORI) return "solution node";
       if (n.num_children != static_cast<int16_t>(n.children.size())) return "solution node";
+      if (!Printable(n.schema) || !Printable(n.provider)) return "solution node";
       SolutionNode node;
       node.kind = static_cast<SchemaKind>(n.kind);
       node.schema = n.schema;
@@ -162,7 +187,8 @@ bool WireCodec::OnInfo(const void* data, std::size_t size, double now_s) {
   }
   for (double v : w.payload)
     if (!Finite(v)) { Drop(kChannel, "nan"); return false; }
-  if (w.source_robot.empty()) { Drop(kChannel, "sender"); return false; }
+  if (!GoodName(w.source_robot)) { Drop(kChannel, "sender"); return false; }
+  if (!GoodNames(w.members)) { Drop(kChannel, "members"); return false; }
   m.utime_us = w.utime;
   m.source = w.source_robot;
   m.quality = w.quality;
@@ -185,7 +211,8 @@ bool WireCodec::OnRequest(const void* data, std::size_t size, double now_s) {
     Drop(kChannel, why);
     return false;
   }
-  if (!Finite(w.expiry_s) || w.expiry_s <= 0 || w.expiry_s > 3600 || w.requester.empty()) {
+  if (!Finite(w.expiry_s) || w.expiry_s <= 0 || w.expiry_s > 3600 || !GoodName(w.requester) ||
+      !GoodNames(w.targets)) {
     Drop(kChannel, "request");
     return false;
   }
@@ -205,7 +232,8 @@ bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
   iq_lcm::coalition_setup_t w;
   IQ_DECODE(w);
   if (w.sender == self_id_) return false;
-  if (w.kind < 0 || w.kind > 3 || w.sender.empty() || !Finite(w.quality)) {
+  if (w.kind < 0 || w.kind > 3 || !GoodName(w.sender) || !Finite(w.quality) ||
+      (!w.receiver.empty() && !GoodName(w.receiver)) || !Printable(w.task_id) || !Printable(w.ms_name)) {
     Drop(kChannel, "setup");
     return false;
   }
@@ -244,7 +272,8 @@ bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
   iq_lcm::heartbeat_t w;
   IQ_DECODE(w);
   if (w.robot == self_id_) return false;
-  if (w.robot.empty() || !Finite(w.x) || !Finite(w.y) || !Finite(w.yaw)) {
+  if (!GoodName(w.robot) || !Finite(w.x) || !Finite(w.y) || !Finite(w.yaw) || !GoodNames(w.members) ||
+      !Printable(w.state) || !Printable(w.task_id)) {
     Drop(kChannel, "heartbeat");
     return false;
   }
