@@ -38,6 +38,9 @@ function(iq_add_fuzzer name source define libs seeds)
   add_test(NAME fuzz.${name}
            COMMAND sh -c "mkdir -p ${work} && exec $<TARGET_FILE:fuzz_${name}> -max_total_time=${IQ_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 ${leaks} -artifact_prefix=${work}- ${work} ${seeds}")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300)
+  if(leaks)  # and no leak check at exit either
+    set_tests_properties(fuzz.${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=0")
+  endif()
 endfunction()
 
 # What the agents receive: WireCodec::Dispatch (LcmTransport's handler) into a CoalitionAgent.
