@@ -216,6 +216,9 @@ TEST(MemoryBus, MalformedMessagesAreDroppedAndCountedByTheCodec) {
   EXPECT_EQ(m1.dropped_by_reason().at("unknown type"), 1);
   EXPECT_EQ(m1.dropped_by_reason().at("nan"), 1);
   EXPECT_EQ(m1.dropped_by_reason().at("arity"), 1);
+  ASSERT_EQ(m1.dropped_by_channel().size(), 1u);  // all of them on IQ_INFO
+  EXPECT_EQ(m1.dropped_by_channel().at(kInfoChannel).at("decode"), 1);
+  EXPECT_EQ(m1.dropped_by_channel().at(kInfoChannel).at("nan"), 1);
   ASSERT_EQ(sink.info.size(), 1u);
   EXPECT_EQ(sink.info[0].first.info.ToString(), "F_G(r9)");
 }
@@ -312,7 +315,53 @@ TEST(WireCodec, CorruptBodyBehindAValidHeaderIsDroppedNotThrown) {
   for (int i = 16; i < 20; ++i) w.bytes[static_cast<size_t>(i)] = 0x7f;  // absurdly long instead
   EXPECT_NO_THROW(EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0)));
   EXPECT_EQ(codec.dropped_by_reason().at("decode"), 2);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("decode"), 2);
+  // The same corruption on IQ_HEARTBEAT is counted on its own channel.
+  HeartbeatMessage hb;
+  hb.robot = "r7";
+  WireMessage h = WireCodec::Encode(hb);
+  ASSERT_GT(h.bytes.size(), 20u);
+  for (int i = 16; i < 20; ++i) h.bytes[static_cast<size_t>(i)] = 0xff;
+  EXPECT_NO_THROW(EXPECT_FALSE(codec.Dispatch(h.channel, h.bytes.data(), h.bytes.size(), 1.0)));
+  EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("decode"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("decode"), 2);
   EXPECT_TRUE(rec.info.empty());
+}
+
+// Names that go on into JSON status details and reports are printable ASCII: a sender, member or
+// referent with control bytes or bytes above 0x7f (not UTF-8) is dropped, not passed on.
+TEST(WireCodec, NamesWithControlOrNonAsciiBytesAreDropped) {
+  Recorder rec;
+  WireCodec codec("r1", NavTypes());
+  codec.SetSink(&rec);
+  InfoMessage m;
+  m.source = "r7";
+  m.info = ParseInstance("F_G(r7)");
+  m.payload = {1, 2, 3};
+  WireMessage w = WireCodec::Encode(m);
+  EXPECT_TRUE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  m.source = "r\xff";
+  w = WireCodec::Encode(m);
+  EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  m.source = "r7";
+  m.members = {"r7", "r\x07"};
+  w = WireCodec::Encode(m);
+  EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  m.members = {};
+  m.info = ParseInstance("F_G(r7)");
+  m.info.referents[0] = Referent::Entity("r\xc3");
+  w = WireCodec::Encode(m);
+  EXPECT_FALSE(codec.Dispatch(w.channel, w.bytes.data(), w.bytes.size(), 1.0));
+  HeartbeatMessage hb;
+  hb.robot = "r7";
+  hb.state = "exec\x1buting";
+  WireMessage h = WireCodec::Encode(hb);
+  EXPECT_FALSE(codec.Dispatch(h.channel, h.bytes.data(), h.bytes.size(), 1.0));
+  EXPECT_EQ(rec.info.size(), 1u);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("sender"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("members"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("referent"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("heartbeat"), 1);
 }
 
 }  // namespace

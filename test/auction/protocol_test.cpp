@@ -83,6 +83,30 @@ TEST(Protocol, PlanValidation) {
   EXPECT_EQ(ValidatePlan(p), "count");
 }
 
+// Found by fuzz_auctioneer_bid: a bid whose robot id held bytes above 0x7f (not UTF-8) was
+// accepted, and the auctioneer's JSON summary then threw nlohmann::json's type_error 316 at exit
+// (std::terminate, no summary). Ids are printable ASCII now; target and parent too.
+TEST(Protocol, IdsWithNonAsciiOrControlBytesAreRefused) {
+  iq_lcm::bid_t b{};
+  b.auction_id = 1; b.task_id = "t0"; b.robot = "r1"; b.members = {"r1"}; b.num_members = 1;
+  b.cost = 1; b.quality = 1; b.expected_cost = 1; b.reward = 10; b.num_missing = 0;
+  EXPECT_EQ(ValidateBid(b), "");
+  auto x = b; x.robot = "r\xff"; x.members = {"r\xff"};
+  EXPECT_EQ(ValidateBid(x), "empty id");
+  x = b; x.members = {"r1", "r\x7f"}; x.num_members = 2;
+  EXPECT_EQ(ValidateBid(x), "members");
+  iq_lcm::task_announce_t a{};
+  a.task_id = "t0"; a.task_type = "goto"; a.ms_class = "goto-global"; a.reward = 10; a.target = "goal";
+  EXPECT_EQ(ValidateAnnounce(a), "");
+  a.target = "go\x01al";
+  EXPECT_EQ(ValidateAnnounce(a), "range");
+  a.target = ""; a.parent_task_id = "t\xc3";
+  EXPECT_EQ(ValidateAnnounce(a), "range");
+  iq_lcm::task_status_t st{};
+  st.task_id = "t0"; st.robot = "r\xe9"; st.status = 1;
+  EXPECT_EQ(ValidateStatus(st), "empty id");
+}
+
 CandidateBid B(const std::string& task, std::vector<std::string> members, double expected) {
   return CandidateBid{task, members.front(), members, 100.0, expected};
 }
@@ -238,6 +262,19 @@ TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   EXPECT_EQ(client.dropped().count("missing"), 1);
   EXPECT_EQ(client.dropped().count("members"), 2);
   EXPECT_EQ(client.dropped().count("steps"), 1);
+  // The same drops by channel, then reason.
+  const auto& by_channel = client.dropped().by_channel();
+  EXPECT_EQ(by_channel.at(kAnnounceChannel).at("decode"), 1);
+  EXPECT_EQ(by_channel.at(kAnnounceChannel).at("range"), 1);
+  EXPECT_EQ(by_channel.at(kAssignChannel).at("decode"), 1);
+  EXPECT_EQ(by_channel.at(kAssignChannel).at("members"), 2);
+  EXPECT_EQ(by_channel.at(kImsPlanChannel).at("decode"), 1);
+  EXPECT_EQ(by_channel.at(kImsPlanChannel).at("steps"), 1);
+  EXPECT_EQ(by_channel.at(kStatusChannel).at("range"), 1);
+  std::int64_t sum = 0;
+  for (const auto& [channel, reasons] : by_channel)
+    for (const auto& [why, n] : reasons) sum += n;
+  EXPECT_EQ(sum, client.dropped().total());
   EXPECT_EQ(client.received(), 14);
   ASSERT_EQ(ann.size(), 1u);
   EXPECT_EQ(ann[0].task_id, "t0");
