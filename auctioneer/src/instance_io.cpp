@@ -98,6 +98,8 @@ Problem ParseProblem(const std::string& text, const std::string& source) {
     const std::size_t pos = what.find("syntax error");
     throw InstanceError(source + ": " + LineColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": " +
                         (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number like 6e666
+    throw InstanceError(source + ": " + e.what());
   }
   if (!doc.is_object()) rd.Fail("", "the instance must be a JSON object");
   rd.CheckKeys(doc, "", {"robots", "tasks", "capability_costs", "max_coalition_size",

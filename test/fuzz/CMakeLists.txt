@@ -11,6 +11,7 @@ add_custom_target(iq_fuzz_all)
 # ported to one shared YAML reader on another branch (yamlreader); until that is merged these
 # targets are built with IQ_FUZZ_TOLERATE_LOADER_LEAKS: those two exception types are tolerated,
 # crashes, sanitizer reports and every other exception still fail. Empty the list after the merge.
+set(IQ_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the CI runs (everything random is seeded)")
 set(IQ_FUZZ_KNOWN_FAILING robot_config experiment world tag_map scenario
     CACHE STRING "loader fuzz targets that tolerate yaml-cpp and ifstream exceptions (known loader bugs)" FORCE)
 
@@ -36,7 +37,7 @@ function(iq_add_fuzzer name source define libs seeds)
     set(leaks "-detect_leaks=0")
   endif()
   add_test(NAME fuzz.${name}
-           COMMAND sh -c "mkdir -p ${work} && exec $<TARGET_FILE:fuzz_${name}> -max_total_time=${IQ_FUZZ_SECONDS} -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 ${leaks} -artifact_prefix=${work}- ${work} ${seeds}")
+           COMMAND sh -c "mkdir -p ${work} && exec $<TARGET_FILE:fuzz_${name}> -max_total_time=${IQ_FUZZ_SECONDS} -seed=${IQ_FUZZ_SEED} -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 ${leaks} -artifact_prefix=${work}- ${work} ${seeds}")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 300)
   if(leaks)  # and no leak check at exit either
     set_tests_properties(fuzz.${name} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=0")

@@ -20,6 +20,7 @@
 
 #if defined(IQ_FUZZ_ROBOT_CONFIG)
 #include "iq/core/config.hpp"
+#include "iq/yaml/reader.hpp"
 #include "iq/core/rule_parser.hpp"
 #include "iq/perception/tag_map.h"
 #include "robot_config.hpp"
@@ -75,8 +76,8 @@ void Expected(const std::exception& e, const char* kind) {
 
 #if defined(IQ_FUZZ_RULES)
 const iq::TypeRegistry& Types() {
-  static const iq::TypeRegistry t = iq::LoadTypes(iq::ReadYamlFile(std::string(IQ_CONFIG_DIR) + "/types/navigation.yaml"),
-                                                  std::string(IQ_CONFIG_DIR) + "/types/navigation.yaml");
+  static const iq::TypeRegistry t =
+      iq::LoadTypes(iq::yaml::LoadFile(std::string(IQ_CONFIG_DIR) + "/types/navigation.yaml"));
   return t;
 }
 #endif

@@ -44,12 +44,16 @@ struct Snapshot {
   double t{0};
 };
 
+/// A picture coordinate or label value from a double that came from a log: clamped, so that a
+/// corrupt or absurd log (a time of 1e11 s) draws off the picture instead of overflowing an int.
+int ToPixel(double v) { return static_cast<int>(std::isfinite(v) ? std::clamp(v, -1e8, 1e8) : 0.0); }
+
 /// Map (metres) to picture (pixels) for trajectories.png.
 struct Frame {
   double x0{0}, y1{0}, scale{1};
   int left{0}, top{0};
   cv::Point Px(double x, double y) const {
-    return {left + static_cast<int>(std::lround((x - x0) * scale)), top + static_cast<int>(std::lround((y1 - y) * scale))};
+    return {left + ToPixel(std::round((x - x0) * scale)), top + ToPixel(std::round((y1 - y) * scale))};
   }
 };
 
@@ -103,7 +107,7 @@ std::vector<cv::Point> Wedge(const Frame& f, const Sample& s, const SceneCamera&
   const bool full = fov >= 2 * M_PI - 1e-6;
   std::vector<cv::Point> p;
   if (!full) p.push_back(f.Px(cx, cy));
-  const int n = std::max(8, static_cast<int>(fov / (2 * M_PI / 180)));
+  const int n = std::max(8, ToPixel(fov / (2 * M_PI / 180)));
   for (int k = 0; k <= n; ++k) {
     const double a = s.yaw + cam.yaw - fov / 2 + fov * k / n;
     p.push_back(f.Px(cx + cam.range * std::cos(a), cy + cam.range * std::sin(a)));
@@ -193,7 +197,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   y1 += margin;
   const double scale = std::min(1400.0 / (x1 - x0), 1000.0 / (y1 - y0));
   const int top = 52, legend_w = 360;
-  const int map_w = static_cast<int>((x1 - x0) * scale), map_h = static_cast<int>((y1 - y0) * scale);
+  const int map_w = ToPixel((x1 - x0) * scale), map_h = ToPixel((y1 - y0) * scale);
   const int legend_h = 40 * static_cast<int>(traj.size()) + 380;  // robots (up to two lines each), symbols
   const int w = map_w + legend_w, h = std::max(map_h + top + 24, top + legend_h);
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -258,7 +262,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   auto body_poly = [&](const SceneBody& b, double x, double y, double yaw) {
     if (!b.cylinder) return BoxCorners(f, x, y, yaw, b.length, b.width);
     std::vector<cv::Point> p;
-    cv::ellipse2Poly(f.Px(x, y), cv::Size(std::max(1, static_cast<int>(b.length / 2 * scale)), std::max(1, static_cast<int>(b.width / 2 * scale))),
+    cv::ellipse2Poly(f.Px(x, y), cv::Size(std::max(1, ToPixel(b.length / 2 * scale)), std::max(1, ToPixel(b.width / 2 * scale))),
                      0, 0, 360, 5, p);
     return p;
   };
@@ -303,7 +307,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   }
 
   // Labels clear of a robot's body outline.
-  const int off = std::max(8, static_cast<int>(0.3 * scale));
+  const int off = std::max(8, ToPixel(0.3 * scale));
   // --- trajectories, start (open circle) and end (filled), ids at both ---
   for (const auto& [r, v] : traj) {
     if (v.empty()) continue;
@@ -461,7 +465,7 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
     text("obstacle a fault adds", lx + 52);
   }
   ly += 30;
-  const int bar = static_cast<int>(std::lround(scale * every));
+  const int bar = ToPixel(std::round(scale * every));
   cv::line(img, {lx + 8, ly}, {lx + 8 + bar, ly}, {0, 0, 0}, 2);
   cv::line(img, {lx + 8, ly - 5}, {lx + 8, ly + 5}, {0, 0, 0}, 2);
   cv::line(img, {lx + 8 + bar, ly - 5}, {lx + 8 + bar, ly + 5}, {0, 0, 0}, 2);
@@ -697,7 +701,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     std::vector<std::pair<double, double>> out;
     for (size_t i = 1; i < s.size(); ++i) {
       const double dt = s[i].first - s[i - 1].first;
-      if (dt > 1e-3) out.push_back({s[i].first, (s[i].second - s[i - 1].second) / dt});
+      if (dt > 1e-3) out.push_back({s[i].first, (static_cast<double>(s[i].second) - s[i - 1].second) / dt});
     }
     return out;
   };
@@ -717,18 +721,18 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     cv::putText(tl, title, {left, top - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1);
     for (int k = 0; k <= 5; ++k) {
       const int y = top + height - k * height / 5;
-      cv::putText(tl, std::to_string(static_cast<int>(rate_max * k / 5)), {20, y + 4},
+      cv::putText(tl, std::to_string(ToPixel(rate_max * k / 5)), {20, y + 4},
                   cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1);
       const int x = left + k * width / 5;
-      cv::putText(tl, std::to_string(static_cast<int>(tmax * k / 5)) + " s", {x - 10, top + height + 16},
+      cv::putText(tl, std::to_string(ToPixel(tmax * k / 5)) + " s", {x - 10, top + height + 16},
                   cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1);
     }
     int legend = 0;
     for (const auto& [r, s] : series) {
       std::vector<cv::Point> pts;
       for (const auto& p : s)
-        pts.push_back({left + static_cast<int>(p.first / tmax * width),
-                       top + height - static_cast<int>(p.second / rate_max * height)});
+        pts.push_back({left + ToPixel(p.first / tmax * width),
+                       top + height - ToPixel(p.second / rate_max * height)});
       const cv::Scalar col = colour.count(r) ? colour[r] : Colour(static_cast<size_t>(legend));
       if (pts.size() > 1) cv::polylines(tl, pts, false, col, 1, cv::LINE_AA);
       cv::putText(tl, r, {left + width - 60, top + 16 + 14 * legend}, cv::FONT_HERSHEY_SIMPLEX, 0.4, col, 1);
@@ -736,7 +740,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     }
     for (const auto& [id, t] : tasks)
       for (const auto& c : t["coalitions"]) {
-        const int x = left + static_cast<int>(c.value("formed_at_s", 0.0) / tmax * width);
+        const int x = left + ToPixel(c.value("formed_at_s", 0.0) / tmax * width);
         cv::line(tl, {x, top}, {x, top + height}, {160, 160, 160}, 1);
       }
   };
