@@ -48,18 +48,14 @@ void TaskSession::Assign(const MsTask& task) {
           << ToString(executor_->required()) << " (kernel of the approximated MinIIS, Alg. 5)\n";
 }
 
-void TaskSession::Start(double now_s, nlohmann::json detail) {
-  if (!executor_) return;
-  executor_->Start(now_s);
-  started_ = true;
-  detail["event"] = "search";
-  detail["ms_class"] = executor_->task().ms_class;
-  Report(TaskReport::kStarted, -1.0, std::move(detail), now_s);
-}
+void TaskSession::Start(double now_s, nlohmann::json detail) { Begin(now_s, std::move(detail), false); }
 
-void TaskSession::StartWithCoalition(double now_s, nlohmann::json detail) {
+void TaskSession::StartWithCoalition(double now_s, nlohmann::json detail) { Begin(now_s, std::move(detail), true); }
+
+void TaskSession::Begin(double now_s, nlohmann::json detail, bool with_coalition) {
   if (!executor_) return;
-  executor_->StartWithCoalition(now_s);
+  if (with_coalition) executor_->StartWithCoalition(now_s);
+  else executor_->Start(now_s);
   started_ = true;
   detail["event"] = "search";
   detail["ms_class"] = executor_->task().ms_class;

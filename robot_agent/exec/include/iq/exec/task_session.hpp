@@ -73,6 +73,7 @@ class TaskSession {
   void CountKeptView() { ++kept_view_steps_; }
 
  private:
+  void Begin(double now_s, nlohmann::json detail, bool with_coalition);
   void Report(TaskReport status, double progress, nlohmann::json detail, double now_s);
   void SendConstrainedInformation(const ExecutionStep& s, const Perception& p, double now_s);
 
