@@ -715,6 +715,37 @@ INSTANTIATE_TEST_SUITE_P(
                       Geometry{"behind_left", Pose2{-1.2, 1.0, -0.6}}),
     [](const ::testing::TestParamInfo<Geometry>& i) { return std::string(i.param.name); });
 
+// Alg. 3 maintains the sensor constraints of the robot's own coalition too, not only those it
+// provides: the follower's goal lies 80 degrees to its left, its coalition rests on its own
+// sighting of the localiser straight ahead (60 degree view). goto-global alone turns it on the
+// spot until the localiser leaves its view (then Alg. 7 relaxes and nothing else is seen); the
+// command it executes keeps the localiser in view instead, and nothing is relaxed.
+TEST(Algorithm7, TheMsCommandDoesNotLoseTheSightingTheCoalitionRestsOn) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 0.0, 0.0});
+  const MsTask task = FollowerGoto(pair, 0.0, 0.3);
+  pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {0.2, 1.2, 0.0});
+  MsTask beside = task;
+  beside.goal = {0.2, 1.2};
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, beside, Pair::Params());
+  ex.Start(pair.t);
+  ExecutionStep s;
+  for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) s = pair.Step(ex);
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  int unseen = 0, kept = 0;
+  double turned = 0.0;
+  for (int i = 0; i < 120; ++i) {
+    s = pair.Step(ex);
+    if (pair.Sees(pair.f_pose, "r1", pair.l_pose).empty()) ++unseen;
+    if (s.kept_views) ++kept;
+    turned = std::max(turned, pair.f_pose.theta);
+    if (std::getenv("IQ_TEST_TRACE") && i % 10 == 0) std::printf("f=(%.2f %.2f %.2f) %s d=%.2f u=%.2f,%.2f kept=%d\n", pair.f_pose.x, pair.f_pose.y, pair.f_pose.theta, Alg7ActionName(s.action), s.goal_distance, s.command.v, s.command.omega, s.kept_views);
+  }
+  EXPECT_EQ(unseen, 0) << "follower heading " << pair.f_pose.theta;
+  EXPECT_GT(kept, 0) << "the MS's own command never needed changing: the test does not test";
+  EXPECT_GT(turned, 0.1) << "it turns towards its goal as far as the view allows";
+  EXPECT_EQ(ex.relaxations(), 0);
+}
+
 // MS^Delta in any geometry: the localiser helps without a task of its own, the follower's goal is
 // 3 m ahead, beyond where a localiser standing still would keep it in its 60 degree, 4 m view.
 // It holds its place in the follower's frame and keeps the follower in view, so the follower

@@ -110,7 +110,7 @@ std::vector<bool> KeepsViews(const SensorModel& model, const std::vector<Command
   const std::vector<Command> still{Command{}};
   for (const auto& view : views) {
     const double now = ChooseCommand(model, view.target, view.samples, still, dt, risk).best_quality;
-    const double floor = std::min(keep_quality, now) - 1e-3;
+    const double floor = std::min(view.floor >= 0 ? view.floor : keep_quality, now) - 1e-3;
     const auto predicted = ChooseCommand(model, view.target, view.samples, candidates, dt, risk);
     for (size_t i = 0; i < candidates.size(); ++i) {
       if (predicted.qualities[i] < floor) keeps[i] = false;
@@ -135,6 +135,7 @@ Command CentreViews(const Command& u, const std::vector<TargetView>& views, cons
   const double edge = edge_fraction * model.max_angle;
   double need = 0.0, worst = 0.0;
   for (const auto& v : views) {
+    if (!v.centre) continue;
     const double b = std::atan2(v.target.y(), v.target.x());
     const double excess = std::abs(b) - edge;
     if (excess <= worst) continue;
@@ -315,11 +316,36 @@ std::vector<TargetView> ProvidedViews(const agent::CoalitionAgent& agent, double
   return views;
 }
 
+std::vector<TargetView> OwnCoalitionViews(const agent::CoalitionAgent& agent, const Perception& p,
+                                          const ExecutionParams& params, std::mt19937_64& rng) {
+  std::vector<TargetView> views;
+  if (params.keep_view_quality <= 0 || agent.state() != agent::CoalitionAgent::State::kExecuting ||
+      !agent.coalition())
+    return views;
+  for (const auto& c : agent.coalition()->constraints) {
+    if (c.info.type != "F_R" || c.info.referents.size() < 2 || !c.info.referents[1].IsLocal() ||
+        c.info.referents[0].IsLocal())
+      continue;
+    const auto* v = FindSensed(p.sensed, c);
+    if (!v || v->payload.size() < 2) continue;
+    const Eigen::Vector2d target(v->payload[0], v->payload[1]);
+    // Only its loss is prevented (the measure kept above rho2): between rho2 and rho1 Alg. 7
+    // improves it with Alg. 4 itself, and the MS may turn the view towards its edge meanwhile.
+    views.push_back(TargetView{target,
+                               PrepareTargetSamples(params.fiducial, target, params.target_radius, p.env_samples,
+                                                    params.uncertainty_samples, rng),
+                               params.rho2, false});
+  }
+  return views;
+}
+
 Command KeepProvidedViews(const Command& u, const agent::CoalitionAgent& agent, double now_s,
                           const Perception& p, const ExecutionParams& params,
                           const std::vector<Command>& grid, std::mt19937_64& rng,
-                          const std::vector<double>* own) {
-  return KeepViews(u, grid, ProvidedViews(agent, now_s, p, params, rng), params.fiducial,
+                          const std::vector<double>* own, const std::vector<TargetView>& extra) {
+  std::vector<TargetView> views = ProvidedViews(agent, now_s, p, params, rng);
+  views.insert(views.end(), extra.begin(), extra.end());
+  return KeepViews(u, grid, views, params.fiducial,
                    params.predict_dt, params.risk, params.keep_view_quality, params.schemas.v_max,
                    params.schemas.omega_max, own);
 }
@@ -568,7 +594,10 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
         break;
       }
       {
-        const Command kept = KeepProvidedViews(out.command, agent_, now_s, p, params_, commands_, rng_);
+        // Neither a sighting this robot provides nor one its own coalition rests on is lost
+        // to the MS's command (Alg. 3 over every coalition the robot is in).
+        const Command kept = KeepProvidedViews(out.command, agent_, now_s, p, params_, commands_, rng_, nullptr,
+                                               OwnCoalitionViews(agent_, p, params_, rng_));
         out.kept_views = kept.v != out.command.v || kept.omega != out.command.omega;
         out.command = kept;
       }

@@ -123,6 +123,11 @@ std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
 struct TargetView {
   Eigen::Vector2d target;
   std::vector<WeightedSample> samples;
+  /// The measure a command may not bring it below (with the measure of standing still, if that
+  /// is lower); < 0: KeepsViews' keep_quality.
+  double floor{-1.0};
+  /// Whether CentreViews turns back towards it near the edge of the view.
+  bool centre{true};
 };
 
 /// For each candidate command, whether it keeps every view: Alg. 4's predicted measure after `dt`
@@ -222,12 +227,21 @@ std::vector<TargetView> ProvidedViews(const agent::CoalitionAgent& agent, double
                                       const Perception& p, const ExecutionParams& params,
                                       std::mt19937_64& rng);
 
-/// KeepViews on ProvidedViews with the parameters' sensor model, horizon and floor: what a robot
-/// that helps teammates executes instead of `u` (its own MS, Alg. 4 or MS^Delta).
+/// The sightings of this robot's own coalition that its own sensor makes (the coalition's
+/// F_R(x, local) sensor constraints, x a teammate or a marker) and that it sees now, prepared for
+/// KeepViews: Alg. 3 maintains every sensor constraint of the coalitions a robot is in, its own
+/// as well as those it helps (Sec. 4.1.1). Empty without a coalition.
+std::vector<TargetView> OwnCoalitionViews(const agent::CoalitionAgent& agent, const Perception& p,
+                                          const ExecutionParams& params, std::mt19937_64& rng);
+
+/// KeepViews on ProvidedViews (and `extra`, e.g. OwnCoalitionViews) with the parameters' sensor
+/// model, horizon and floor: what a robot executes instead of `u` (its own MS, Alg. 4 or
+/// MS^Delta) so that no command loses a sighting a coalition rests on.
 Command KeepProvidedViews(const Command& u, const agent::CoalitionAgent& agent, double now_s,
                           const Perception& p, const ExecutionParams& params,
                           const std::vector<Command>& grid, std::mt19937_64& rng,
-                          const std::vector<double>* own = nullptr);
+                          const std::vector<double>* own = nullptr,
+                          const std::vector<TargetView>& extra = {});
 
 /// What one step of Algorithm 7 produced.
 struct ExecutionStep {
