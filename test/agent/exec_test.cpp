@@ -746,6 +746,47 @@ TEST(Algorithm7, TheMsCommandDoesNotLoseTheSightingTheCoalitionRestsOn) {
   EXPECT_EQ(ex.relaxations(), 0);
 }
 
+// Alg. 7's look back: with the view guard off (keep_view_quality 0), goto-global turns the
+// follower away from the localiser it sees, and the sighting its coalition rests on is gone. It
+// turns back towards where it last saw it, sees it again and keeps its coalition with it (at the
+// edge of its view: the MS and the look back take turns); without looking back (look_back_s 0)
+// it stands where it lost it and never sees the localiser again.
+TEST(Algorithm7, ALostSightingIsLookedForWhereItWasLastSeen) {
+  for (const double look_back : {6.0, 0.0}) {
+    Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 0.0, 0.0});
+    MsTask task = FollowerGoto(pair, 0.0, 0.3);
+    pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {0.2, 1.2, 0.0});
+    task.goal = {0.2, 1.2};
+    ExecutionParams params = Pair::Params();
+    params.keep_view_quality = 0.0;
+    params.look_back_s = look_back;
+    IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
+    ex.Start(pair.t);
+    bool formed = false, lost = false;
+    int seen_again = 0;  // steps it sees the localiser after it first lost it
+    for (int i = 0; i < 240; ++i) {
+      const ExecutionStep s = pair.Step(ex);
+      const bool executing = s.action == Alg7Action::kExecuteMs || s.action == Alg7Action::kImproveIq;
+      const bool seen = !pair.Sees(pair.f_pose, "r1", pair.l_pose).empty();
+      if (executing && !lost) formed = true;
+      if (formed && !seen) lost = true;
+      if (lost && seen) ++seen_again;
+      if (std::getenv("IQ_TEST_TRACE") && i % 5 == 0)
+        std::printf("lb=%.0f t=%.2f f=(%.2f %.2f %.2f) %s seen=%d u=%.2f,%.2f\n", look_back, i * 0.05, pair.f_pose.x,
+                    pair.f_pose.y, pair.f_pose.theta, Alg7ActionName(s.action), seen, s.command.v, s.command.omega);
+    }
+    ASSERT_TRUE(formed);
+    ASSERT_TRUE(lost) << "goto-global did not turn the follower away: the test does not test";
+    if (look_back > 0) {
+      EXPECT_GT(seen_again, 60) << "it did not turn back to the localiser";
+      ASSERT_TRUE(pair.f.coalition());
+      EXPECT_TRUE(pair.f.coalition()->members.count("r1"));
+    } else {
+      EXPECT_EQ(seen_again, 0);
+    }
+  }
+}
+
 // MS^Delta in any geometry: the localiser helps without a task of its own, the follower's goal is
 // 3 m ahead, beyond where a localiser standing still would keep it in its 60 degree, 4 m view.
 // It holds its place in the follower's frame and keeps the follower in view, so the follower

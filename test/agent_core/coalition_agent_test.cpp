@@ -151,6 +151,46 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
 }
 
+// A column where the middle robot has a task of its own (Fig. 7.3 advancing): c2 localises
+// through c3, and c1 through c2 and c3 (nested set-up). A robot that finishes releases its own
+// coalition, but not a provider its provisions still use for a teammate: when c2 is done, c3
+// keeps providing to c2 for c1, and c1 keeps its localisation. When c1 is done instead, the
+// release of its nested set-up does not end c2's own coalition with c3.
+TEST(CoalitionAgent, AFinishedRobotDoesNotReleaseWhatItsTeammatesStillUseThroughIt) {
+  for (const bool middle_finishes : {true, false}) {
+    Net net;
+    Node a(net, "c1", false), b(net, "c2", false), f(net, "c3", true);
+    auto sense = [&](double now) {
+      a.agent.UpdateSensed({Sees("c2", 1, 0, 0)}, now);  // c1 at x=0, c2 at 1, c3 at 2
+      b.agent.UpdateSensed({Sees("c3", 1, 0, 0)}, now);
+      f.agent.UpdateSensed({Gps(2, 0, 0)}, now);
+    };
+    sense(net.Now());
+    b.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+    ASSERT_TRUE(net.RunUntil(8.0, [&] {
+      sense(net.Now());
+      return b.agent.state() == CoalitionAgent::State::kExecuting;
+    }));
+    a.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+    ASSERT_TRUE(net.RunUntil(8.0, [&] {
+      sense(net.Now());
+      return a.agent.state() == CoalitionAgent::State::kExecuting;
+    }));
+    ASSERT_EQ(a.agent.coalition()->members, (std::set<std::string>{"c1", "c2", "c3"}));
+    CoalitionAgent& done = middle_finishes ? b.agent : a.agent;
+    CoalitionAgent& going = middle_finishes ? a.agent : b.agent;
+    done.Stop(net.Now());
+    net.RunUntil(3.0, [&] {
+      sense(net.Now());
+      return false;
+    });
+    EXPECT_EQ(going.state(), CoalitionAgent::State::kExecuting) << "middle finishes " << middle_finishes;
+    EXPECT_TRUE(going.Value(ParseInstance("F_G(local)"), net.Now()).has_value())
+        << "middle finishes " << middle_finishes << ": localisation lost 3 s after the other robot was done";
+    EXPECT_TRUE(f.agent.Helping(net.Now()).count("c2")) << "middle finishes " << middle_finishes;
+  }
+}
+
 // Fig. 7.30 / 7.31 (Sec. 7.5.1): a line of N followers behind one leader, a fixed 2 m between
 // neighbours, each sighting dead ahead with the sensor quality model of Sec. 4.1.2 (Eq. 4.1,
 // a = 0.5, l_max = 4 m, theta_max = 90 degrees: the 180 degree, 4 m fiducial of Sec. 7.5), the

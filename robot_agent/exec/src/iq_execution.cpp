@@ -386,9 +386,45 @@ std::set<std::string> IqExecutor::AlternativesTo(const agent::Coalition& coaliti
 }
 
 ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
+  // The remembered bearings turn with the robot (its last command, the odometry of Alg. 4).
+  if (last_step_s_ >= 0 && now_s > last_step_s_) {
+    const double turned = last_command_.omega * (now_s - last_step_s_);
+    for (auto& [who, l] : last_seen_) l.bearing = std::remainder(l.bearing - turned, 2 * M_PI);
+  }
+  last_step_s_ = now_s;
+  TrackOwnSightings(now_s, p);
   ExecutionStep out = Decide(now_s, p);
   last_command_ = out.command;
   return out;
+}
+
+void IqExecutor::TrackOwnSightings(double now_s, const Perception& p) {
+  if (agent_.state() != agent::CoalitionAgent::State::kExecuting || !agent_.coalition()) return;
+  for (const auto& c : agent_.coalition()->constraints) {
+    if (c.info.type != "F_R" || c.info.referents.size() < 2 || !c.info.referents[1].IsLocal() ||
+        c.info.referents[0].IsLocal())
+      continue;
+    const std::string& who = c.info.referents[0].name;
+    const auto* v = FindSensed(p.sensed, c);
+    if (v && v->payload.size() >= 2) {
+      last_seen_[who] = LastSeen{std::atan2(v->payload[1], v->payload[0]), now_s, -1.0};
+    } else if (auto it = last_seen_.find(who); it != last_seen_.end() && it->second.lost_s < 0) {
+      it->second.lost_s = now_s;
+    }
+  }
+}
+
+std::optional<Command> IqExecutor::LookBack(double now_s) const {
+  if (params_.look_back_s <= 0) return std::nullopt;
+  const LastSeen* latest = nullptr;
+  for (const auto& [who, l] : last_seen_) {
+    if (l.lost_s < 0 || now_s - l.lost_s > params_.look_back_s) continue;
+    if (!latest || l.lost_s > latest->lost_s) latest = &l;
+  }
+  // Turned back far enough: the teammate is in the middle of the view again, if it is there.
+  if (!latest || std::abs(latest->bearing) < 0.25 * params_.fiducial.max_angle) return std::nullopt;
+  const double w = 0.5 * params_.schemas.omega_max;
+  return Command{0.0, std::clamp(2.0 * latest->bearing, -w, w)};
 }
 
 ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
@@ -411,6 +447,7 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
   if (state != agent::CoalitionAgent::State::kExecuting || !agent_.coalition()) {
     out.action = Alg7Action::kWaiting;
     low_since_s_ = -1.0;
+    if (const auto back = LookBack(now_s)) out.command = *back;
     // A search that ended without a coalition (idle), or a relaxation that found nothing among
     // the coalition's robots for twice as long, starts again among all robots (Alg. 6 anew).
     if (started_s_ >= 0) {
@@ -546,10 +583,11 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
           // excluded from consideration (Sec. 7.2.1, Fig. 7.11); Alg. 6 runs among the others.
           agent_.StartMs(task_.ms_class, required_, now_s, task_.task_id, alternatives);
         }
-        out.command = Command{};
+        out.command = LookBack(now_s).value_or(Command{});
         break;
       }
-      // Not yet persistent: hold still; the MS is not executed on information below rho2. A
+      if (const auto back = LookBack(now_s)) out.command = *back;
+      // Not yet persistent: hold still (or look back towards a lost sighting); the MS is not executed on information below rho2. A
       // robot that drove on such a sighting until it relaxed (grace_s plus relax_persist_s)
       // turned away from every teammate, and then no search found anything: it saw nobody and
       // nobody saw it (Fig. 7.12's position 4 on a sighting of 0.01; Fig. 7.13's r3, whose

@@ -134,6 +134,9 @@ struct CoalitionAgent::Impl {
     }
     c.members.insert(config.robot_id);
     for (auto& p : search.problems) p.locked = true;
+    std::set<std::string> providers = c.members;
+    providers.erase(config.robot_id);
+    provisions.SetOwnProviders(std::move(providers));
     coalition = c;
     state = State::kExecuting;
     if (counters.stats().coalition_formed_s < 0) counters.stats().coalition_formed_s = now_s;
@@ -143,8 +146,12 @@ struct CoalitionAgent::Impl {
     if (!coalition) return;
     for (const auto& m : coalition->members) {
       if (m == config.robot_id) continue;
+      // A provider that a nested set-up of this robot's provisions still uses keeps providing
+      // (a release ends every provision for this robot); it is released with that set-up.
+      if (provisions.UsesUpstream(m)) continue;
       out.Send(MakeSetup(config.robot_id, SetupMessage::Kind::kRelease, m, 0, search.task_id, search.ms_name, now_s));
     }
+    provisions.SetOwnProviders({});
     coalition.reset();
   }
 

@@ -131,13 +131,20 @@ void HelperProvisions::ReleaseUpstream(const std::string& requester, const Setup
   auto it = upstream_.find(requester);
   if (it == upstream_.end()) return;
   for (const auto& provider : it->second) {
-    bool still_needed = false;  // another requester's provision may use the same robot
+    // Another requester's provision may use the same robot, or this robot's own coalition.
+    bool still_needed = own_providers_.count(provider) > 0;
     for (const auto& [other, robots] : upstream_)
       if (other != requester && robots.count(provider)) still_needed = true;
     if (still_needed) continue;
     out_.Send(MakeSetup(config_.robot_id, SetupMessage::Kind::kRelease, provider, 0, m.task_id, m.ms_name, now_s));
   }
   upstream_.erase(it);
+}
+
+bool HelperProvisions::UsesUpstream(const std::string& provider) const {
+  for (const auto& [requester, robots] : upstream_)
+    if (robots.count(provider)) return true;
+  return false;
 }
 
 void HelperProvisions::OnSetupRequest(const SetupMessage& m, double now_s) {

@@ -66,6 +66,13 @@ class HelperProvisions {
   /// A release from a requester: its provisions end, and the nested set-ups made for it.
   void OnRelease(const SetupMessage& m, double now_s);
 
+  /// The providers of this robot's own coalition (none without one): a nested set-up made for
+  /// a teammate does not release them when that teammate releases this robot.
+  void SetOwnProviders(std::set<std::string> providers) { own_providers_ = std::move(providers); }
+  /// Whether a nested set-up for some teammate uses `provider`: this robot's own release (its
+  /// task done or given up) must not release it then.
+  bool UsesUpstream(const std::string& provider) const;
+
   bool empty() const { return provisions_.empty(); }
   /// Robots this one currently provides information to.
   std::set<std::string> Helping(double now_s) const;
@@ -96,6 +103,7 @@ class HelperProvisions {
   /// Nested set-up (Def. 3.2.9): for each robot this one is committed to, the robots whose
   /// provisions its own provision uses, set up in turn and released with it.
   std::map<std::string, std::set<std::string>> upstream_;
+  std::set<std::string> own_providers_;
 };
 
 }  // namespace iq::agent

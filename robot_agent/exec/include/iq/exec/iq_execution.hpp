@@ -70,6 +70,11 @@ struct ExecutionParams {
   /// bring the predicted measure of one below min(keep_view_quality, its measure if the robot
   /// stood still): well above rho2, at which the teammate relaxes. 0 turns the guard off.
   double keep_view_quality{0.12};
+  /// A sighting of its own coalition that this robot lost (its view turned away, faster than
+  /// Alg. 4 could act): while the relaxation is pending and while it searches again, for at most
+  /// this long, the robot turns on the spot towards where it last saw the teammate (its bearing
+  /// kept up to date with the robot's own turning), so that Alg. 6 can find it again. 0: off.
+  double look_back_s{6.0};
   uint64_t seed{1};
 };
 
@@ -334,6 +339,19 @@ class IqExecutor {
   int livelocks_{0};
   std::string failure_;
   Command last_command_;
+  /// Alg. 7's look back: where this robot last saw each teammate of its coalition's own
+  /// sightings (bearing in base_link, turned with the robot since), and when.
+  struct LastSeen {
+    double bearing{0.0};
+    double seen_s{-1.0};
+    double lost_s{-1.0};  ///< when the sighting went (-1 while seen)
+  };
+  std::map<std::string, LastSeen> last_seen_;
+  double last_step_s_{-1.0};
+  /// Updates last_seen_ from this step's sightings of the coalition's own constraints.
+  void TrackOwnSightings(double now_s, const Perception& p);
+  /// The command that turns towards the most recently lost sighting, if one is to be looked for.
+  std::optional<Command> LookBack(double now_s) const;
   double low_since_s_{-1.0};
   double idle_since_s_{-1.0};
   bool done_{false};
