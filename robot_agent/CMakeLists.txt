@@ -35,6 +35,7 @@ add_library(iq_agent STATIC
   src/agent/problem.cpp
   src/agent/setup_negotiation.cpp
   src/agent/lcm_transport.cpp
+  src/agent/net_faults.cpp
   src/agent/wire_codec.cpp
   src/agent/memory_bus.cpp
 )

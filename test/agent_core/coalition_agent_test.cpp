@@ -35,19 +35,21 @@ struct Net {
 
 /// One robot: a transport on the bus and an agent, stepped by the net's clock while alive.
 struct Node {
-  Node(Net& net, const std::string& id, bool gps)
+  Node(Net& net, const std::string& id, bool gps, double helper_timeout_s = 1.0)
       : transport(net.bus, id, NavTypes()),
-        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport) {
+        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id, helper_timeout_s),
+              transport) {
     transport.SetSink(&agent);
     net.sim.Add([this](double now) {
+      transport.Poll(now);  // injected faults' delayed datagrams (none without faults)
       if (alive) agent.Step(now);
     });
   }
-  static AgentConfig Config(const std::string& id) {
+  static AgentConfig Config(const std::string& id, double helper_timeout_s = 1.0) {
     AgentConfig c;
     c.robot_id = id;
     c.search_time_s = 0.2;
-    c.helper_timeout_s = 1.0;
+    c.helper_timeout_s = helper_timeout_s;
     return c;
   }
   /// The robot stops: no more steps (no heartbeats, no information), and it hears nothing.
@@ -131,7 +133,8 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   // The set-up is nested: c2, committed to c1, commits c3's provision to itself in turn, so
   // that c3 keeps providing after the temporary activation of its schemas expires (5 s).
   const double formed = net.Now();
-  net.RunUntil(6.5, [&] {
+  // (past every temporary activation: requests are re-sent up to 3.5 s, each activates 5 s)
+  net.RunUntil(9.5, [&] {
     sense(net.Now());
     return false;
   });
@@ -190,6 +193,85 @@ TEST(CoalitionAgent, AFinishedRobotDoesNotReleaseWhatItsTeammatesStillUseThrough
     EXPECT_TRUE(f.agent.Helping(net.Now()).count("c2")) << "middle finishes " << middle_finishes;
   }
 }
+
+// Fig. 3.6 / 7.3's column over a faulty radio: every robot's receive path loses 20 % of the
+// datagrams, delays the rest by 30 +- 15 ms, duplicates 5 % and reorders 5 % (seeded). The
+// coalitions still form (requests and answers are re-sent at their periods; duplicates and
+// stale answers are harmless), with the same members and the right value, and the faults
+// really happened.
+struct FaultCase {
+  const char* name;
+  NetFaults faults;
+};
+class FaultyColumn : public ::testing::TestWithParam<FaultCase> {};
+
+NetFaults Faults(double loss, double delay, double sd, double duplicate, double reorder) {
+  NetFaults f;
+  f.loss = loss;
+  f.delay_mean_ms = delay;
+  f.delay_sd_ms = sd;
+  f.duplicate = duplicate;
+  f.reorder = reorder;
+  return f;
+}
+
+TEST_P(FaultyColumn, CoalitionsFormWithTheSameMembersAndValue) {
+  for (const uint64_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u}) {
+    Net net;
+    // The robots' configured helper timeout (config/robots: 2 s, four heartbeats): with 1 s,
+    // two heartbeats lost in a row (4 % at 20 % loss) make a helper look gone.
+    Node a(net, "c1", false, 2.0), b(net, "c2", false, 2.0), f(net, "c3", true, 2.0);
+    uint64_t k = 0;
+    for (Node* n : {&a, &b, &f}) {
+      NetFaults faults = GetParam().faults;
+      faults.seed = seed * 10 + k++;
+      n->transport.SetFaults(faults);
+    }
+    auto sense = [&](double now) {
+      a.agent.UpdateSensed({Sees("c2", 1, 0, 0)}, now);
+      b.agent.UpdateSensed({Sees("c3", 1, 0, 0)}, now);
+      f.agent.UpdateSensed({Gps(2, 0, 0)}, now);
+    };
+    sense(net.Now());
+    a.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+    ASSERT_TRUE(net.RunUntil(15.0, [&] {
+      sense(net.Now());
+      return a.agent.state() == CoalitionAgent::State::kExecuting;
+    })) << "seed " << seed << ", state " << static_cast<int>(a.agent.state());
+    EXPECT_EQ(a.agent.coalition()->members, (std::set<std::string>{"c1", "c2", "c3"}));
+    int with = 0, steps = 0;
+    net.RunUntil(5.0, [&] {
+      sense(net.Now());
+      ++steps;
+      if (a.agent.Value(ParseInstance("F_G(local)"), net.Now())) ++with;
+      if (std::getenv("IQ_TEST_TRACE") && steps % 20 == 0)
+        std::printf("t=%.2f state=%d value=%d c2 value=%d c3 helps c2=%d c2 helps c1=%d\n", net.Now(),
+                    static_cast<int>(a.agent.state()), a.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value(),
+                    b.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value(),
+                    static_cast<int>(f.agent.Helping(net.Now()).count("c2")),
+                    static_cast<int>(b.agent.Helping(net.Now()).count("c1")));
+      return false;
+    });
+    // Localised through the coalition nearly all the time for the next 5 s.
+    EXPECT_GE(with, 0.95 * steps) << "seed " << seed << ": F_G(local) in " << with << " of " << steps << " steps";
+    const auto g = a.agent.Value(ParseInstance("F_G(local)"), net.Now());
+    ASSERT_TRUE(g.has_value()) << "seed " << seed;
+    EXPECT_NEAR((*g)[0], 0.0, 1e-9);
+    const NetFaultCounts c = a.transport.fault_counts();
+    const NetFaults& asked = GetParam().faults;
+    EXPECT_EQ(c.lost > 0, asked.loss > 0);
+    EXPECT_EQ(c.duplicated > 0, asked.duplicate > 0);
+    EXPECT_EQ(c.reordered > 0, asked.reorder > 0);
+    EXPECT_EQ(a.transport.dropped(), 0) << "a duplicate or a late datagram is not a bad one";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Radio, FaultyColumn,
+    ::testing::Values(FaultCase{"loss20", Faults(0.2, 0, 0, 0, 0)}, FaultCase{"delay30", Faults(0, 30, 15, 0, 0)},
+                      FaultCase{"duplicate5", Faults(0, 0, 0, 0.05, 0)}, FaultCase{"reorder5", Faults(0, 0, 0, 0, 0.05)},
+                      FaultCase{"all", Faults(0.2, 30, 15, 0.05, 0.05)}),
+    [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
 
 // Fig. 7.30 / 7.31 (Sec. 7.5.1): a line of N followers behind one leader, a fixed 2 m between
 // neighbours, each sighting dead ahead with the sensor quality model of Sec. 4.1.2 (Eq. 4.1,

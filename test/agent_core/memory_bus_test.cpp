@@ -364,5 +364,106 @@ TEST(WireCodec, NamesWithControlOrNonAsciiBytesAreDropped) {
   EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("heartbeat"), 1);
 }
 
+// The injected faults (NetFaults, FaultyLink) in simulated time.
+std::vector<uint8_t> Bytes(int i) { return {static_cast<uint8_t>(i & 0xff), static_cast<uint8_t>(i >> 8)}; }
+int Index(const FaultyLink::Datagram& d) { return d.bytes[0] | (d.bytes[1] << 8); }
+
+TEST(FaultyLink, LossRateDuplicatesAndDelayAreThoseAsked) {
+  NetFaults f;
+  f.loss = 0.2;
+  f.duplicate = 0.1;
+  f.delay_mean_ms = 40;
+  f.delay_sd_ms = 10;
+  f.seed = 5;
+  FaultyLink link(f);
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const auto b = Bytes(i);
+    link.Arrive("ch", b.data(), b.size(), i * 0.001);
+  }
+  EXPECT_TRUE(link.TakeDue(n * 0.001 - 0.2).size() > 0);
+  link.TakeDue(1e9);
+  const NetFaultCounts& c = link.counts();
+  EXPECT_EQ(c.arrived, n);
+  EXPECT_NEAR(static_cast<double>(c.lost) / n, 0.2, 0.015);
+  EXPECT_NEAR(static_cast<double>(c.duplicated) / (n - c.lost), 0.1, 0.015);
+  EXPECT_EQ(c.delivered, n - c.lost + c.duplicated);
+  EXPECT_EQ(link.pending(), 0u);
+}
+
+TEST(FaultyLink, NothingIsDeliveredBeforeItsDelayAndTheSameSeedGivesTheSameRun) {
+  NetFaults f;
+  f.delay_mean_ms = 50;
+  f.seed = 9;
+  FaultyLink link(f);
+  const auto b = Bytes(1);
+  link.Arrive("ch", b.data(), b.size(), 1.0);
+  EXPECT_TRUE(link.TakeDue(1.049).empty());
+  ASSERT_EQ(link.TakeDue(1.050).size(), 1u);
+  // Same seed, same faults: the same datagrams lost, duplicated and delivered in the same order.
+  auto run = [](uint64_t seed) {
+    NetFaults g;
+    g.loss = 0.3;
+    g.duplicate = 0.2;
+    g.reorder = 0.2;
+    g.delay_mean_ms = 5;
+    g.delay_sd_ms = 5;
+    g.seed = seed;
+    FaultyLink l(g);
+    std::vector<int> order;
+    for (int i = 0; i < 300; ++i) {
+      const auto x = Bytes(i);
+      l.Arrive("ch", x.data(), x.size(), i * 0.002);
+      for (const auto& d : l.TakeDue(i * 0.002)) order.push_back(Index(d));
+    }
+    for (const auto& d : l.TakeDue(1e9)) order.push_back(Index(d));
+    return order;
+  };
+  EXPECT_EQ(run(3), run(3));
+  EXPECT_NE(run(3), run(4));
+}
+
+TEST(FaultyLink, AReorderedDatagramIsOvertakenByLaterOnes) {
+  NetFaults f;
+  f.reorder = 1.0;  // every datagram is held: none is overtaken by a later one that is also held
+  FaultyLink all(f);
+  NetFaults g;
+  g.reorder = 0.3;
+  g.seed = 2;
+  FaultyLink some(g);
+  int overtaken = 0;
+  int last = -1;
+  for (int i = 0; i < 200; ++i) {
+    const auto b = Bytes(i);
+    some.Arrive("ch", b.data(), b.size(), i * 0.001);
+    for (const auto& d : some.TakeDue(i * 0.001)) {
+      if (Index(d) < last) ++overtaken;
+      last = std::max(last, Index(d));
+    }
+  }
+  for (const auto& d : some.TakeDue(1e9)) {
+    if (Index(d) < last) ++overtaken;
+    last = std::max(last, Index(d));
+  }
+  EXPECT_GT(some.counts().reordered, 30);
+  EXPECT_EQ(overtaken, some.counts().reordered) << "each held datagram arrives after later ones";
+  EXPECT_DOUBLE_EQ(f.ReorderHoldMs(), 10.0);
+}
+
+TEST(FaultyLink, BadParametersAreNamed) {
+  NetFaults f;
+  f.loss = 1.5;
+  try {
+    FaultyLink link(f);
+    FAIL() << "accepted loss 1.5";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("loss"), std::string::npos) << e.what();
+  }
+  NetFaults g;
+  g.delay_sd_ms = -1;
+  EXPECT_THROW(FaultyLink{g}, std::invalid_argument);
+  EXPECT_FALSE(NetFaults{}.active());
+}
+
 }  // namespace
 }  // namespace iq::agent

@@ -35,6 +35,14 @@ void HelperProvisions::MarkDirty() {
 }
 
 void HelperProvisions::Step(double now_s) {
+  for (auto& [requester, u] : upstream_setups_) {
+    if (now_s - u.sent_s < 0.5 * config_.request_expiry_s) continue;
+    u.sent_s = now_s;
+    for (auto r : u.requests) {
+      r.utime_us = detail::Micros(now_s);
+      out_.Send(r);
+    }
+  }
   std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
   std::map<std::string, const Provision*> evaluated;
   for (auto it = provisions_.begin(); it != provisions_.end();) {
@@ -45,6 +53,8 @@ void HelperProvisions::Step(double now_s) {
     }
     if (v.committed && members_.TimedOut(v.requester, now_s)) {
       const std::string requester = v.requester;
+      detail::Debug(config_.robot_id, "requester " + requester + " silent: provision of " + v.asked.ToString() +
+                                          " ended at " + std::to_string(now_s));
       it = provisions_.erase(it);
       bool more = false;
       for (const auto& [k, w] : provisions_) more |= w.requester == requester;
@@ -74,6 +84,9 @@ void HelperProvisions::Step(double now_s) {
       if (!had && v.problem.best)
         detail::Debug(config_.robot_id,
                       "can provide " + v.asked.ToString() + " to " + v.requester + " at " + std::to_string(now_s));
+      if (had && !v.problem.best && v.committed)
+        detail::Debug(config_.robot_id,
+                      "cannot provide " + v.asked.ToString() + " to " + v.requester + " any more at " + std::to_string(now_s));
     }
     if (v.problem.best) {
       v.recent_best = v.problem.best;
@@ -122,6 +135,12 @@ void HelperProvisions::SetUpUpstream(const SetupMessage& m, const std::vector<st
     SetupMessage r = MakeSetup(config_.robot_id, SetupMessage::Kind::kRequest, provider, -1, m.task_id, m.ms_name, now_s);
     r.items = list;
     out_.Send(r);
+    auto& u = upstream_setups_[m.sender];
+    u.requests.erase(std::remove_if(u.requests.begin(), u.requests.end(),
+                                    [&](const SetupMessage& x) { return x.receiver == provider; }),
+                     u.requests.end());
+    u.requests.push_back(r);
+    u.sent_s = now_s;
     upstream_[m.sender].insert(provider);
     detail::Debug(config_.robot_id, "nested set-up: " + provider + " commits to this robot for " + m.sender);
   }
@@ -139,6 +158,13 @@ void HelperProvisions::ReleaseUpstream(const std::string& requester, const Setup
     out_.Send(MakeSetup(config_.robot_id, SetupMessage::Kind::kRelease, provider, 0, m.task_id, m.ms_name, now_s));
   }
   upstream_.erase(it);
+  upstream_setups_.erase(requester);
+}
+
+bool HelperProvisions::Wants(const std::string& key) const {
+  for (const auto& [k, v] : provisions_)
+    if (search_.Asks(v.problem, key)) return true;
+  return false;
 }
 
 bool HelperProvisions::UsesUpstream(const std::string& provider) const {

@@ -11,8 +11,23 @@ struct LcmTransport::Impl {
   double now_s{0.0};
   int64_t sent{0};
 
+  std::unique_ptr<FaultyLink> link;  ///< message faults on receive, if any
+
   void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    if (link) {
+      link->Arrive(channel, static_cast<const uint8_t*>(rbuf->data), rbuf->data_size, now_s);
+      return;
+    }
     codec.Dispatch(channel, rbuf->data, rbuf->data_size, now_s);
+  }
+  int DeliverDue() {
+    if (!link) return 0;
+    int n = 0;
+    for (const auto& d : link->TakeDue(now_s)) {
+      codec.Dispatch(d.channel, d.bytes.data(), d.bytes.size(), now_s);
+      ++n;
+    }
+    return n;
   }
   void Publish(const WireMessage& w) {
     lcm.publish(w.channel, w.bytes.data(), static_cast<unsigned int>(w.bytes.size()));
@@ -39,8 +54,16 @@ int LcmTransport::Handle(int timeout_ms, double now_s) {
   int r = impl_->lcm.handleTimeout(timeout_ms);
   // At most a bounded batch per call, so a flood cannot starve the caller's loop.
   while (r > 0 && ++handled < 256) r = impl_->lcm.handleTimeout(0);
-  return r < 0 ? -1 : handled;
+  if (r < 0) return -1;
+  impl_->DeliverDue();
+  return handled;
 }
+
+void LcmTransport::SetFaults(const NetFaults& faults) {
+  impl_->link = faults.active() ? std::make_unique<FaultyLink>(faults) : nullptr;
+}
+
+NetFaultCounts LcmTransport::fault_counts() const { return impl_->link ? impl_->link->counts() : NetFaultCounts{}; }
 
 void LcmTransport::Send(const InfoMessage& m) { impl_->Publish(WireCodec::Encode(m)); }
 void LcmTransport::Send(const RequestMessage& m) { impl_->Publish(WireCodec::Encode(m)); }

@@ -64,8 +64,22 @@ BusTransport::BusTransport(MemoryBus& bus, std::string self_id, TypeRegistry typ
     : bus_(bus), codec_(self_id, std::move(types)) {
   endpoint_ = bus_.Attach(std::move(self_id), [this](const std::string& channel, const std::vector<uint8_t>& bytes,
                                                      double now_s) {
+    if (link_) {
+      link_->Arrive(channel, bytes.data(), bytes.size(), now_s);
+      Poll(now_s);
+      return;
+    }
     codec_.Dispatch(channel, bytes.data(), bytes.size(), now_s);
   });
+}
+
+void BusTransport::SetFaults(const NetFaults& faults) {
+  link_ = faults.active() ? std::make_unique<FaultyLink>(faults) : nullptr;
+}
+
+void BusTransport::Poll(double now_s) {
+  if (!link_) return;
+  for (const auto& d : link_->TakeDue(now_s)) codec_.Dispatch(d.channel, d.bytes.data(), d.bytes.size(), now_s);
 }
 
 BusTransport::~BusTransport() { bus_.Detach(endpoint_); }

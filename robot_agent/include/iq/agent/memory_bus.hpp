@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "iq/agent/messages.hpp"
+#include "iq/agent/net_faults.hpp"
 #include "iq/agent/wire_codec.hpp"
 
 namespace iq::agent {
@@ -100,6 +101,12 @@ class BusTransport : public Transport {
   /// Off: this robot hears nothing (its messages are lost to it), e.g. a robot that died.
   void SetConnected(bool connected) { bus_.SetConnected(endpoint_, connected); }
   int endpoint() const { return endpoint_; }
+  /// Injects message faults on receive, as LcmTransport::SetFaults: what the bus delivers goes
+  /// through a FaultyLink, and Poll hands on what is due.
+  void SetFaults(const NetFaults& faults);
+  /// Dispatches the delayed datagrams due at `now_s` (nothing without faults).
+  void Poll(double now_s);
+  NetFaultCounts fault_counts() const { return link_ ? link_->counts() : NetFaultCounts{}; }
 
   void Send(const InfoMessage& m) override { Publish(WireCodec::Encode(m)); }
   void Send(const RequestMessage& m) override { Publish(WireCodec::Encode(m)); }
@@ -118,6 +125,7 @@ class BusTransport : public Transport {
   void Publish(WireMessage w);
   MemoryBus& bus_;
   WireCodec codec_;
+  std::unique_ptr<FaultyLink> link_;
   int endpoint_{-1};
   int64_t sent_{0};
 };
