@@ -110,6 +110,10 @@ std::vector<bool> KeepsViews(const SensorModel& model, const std::vector<Command
   const std::vector<Command> still{Command{}};
   for (const auto& view : views) {
     const double now = ChooseCommand(model, view.target, view.samples, still, dt, risk).best_quality;
+    // A view with a floor of its own (the robot's own coalition's) is kept above it only while
+    // the prediction of standing still is: where the model already predicts less (close range,
+    // the edge), it does not hold the robot still against a measure the sensor still gives.
+    if (view.floor >= 0 && now < view.floor) continue;
     const double floor = std::min(view.floor >= 0 ? view.floor : keep_quality, now) - 1e-3;
     const auto predicted = ChooseCommand(model, view.target, view.samples, candidates, dt, risk);
     for (size_t i = 0; i < candidates.size(); ++i) {

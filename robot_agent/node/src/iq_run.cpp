@@ -185,8 +185,25 @@ int main(int argc, char** argv) {
     const iq::yaml::Node s = iq::yaml::LoadFile(scenario_path);
     const fs::path base = fs::absolute(scenario_path).parent_path();
     s.CheckKeys({"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s", "rate_factor",
-                 "robots", "events", "auction"},
+                 "robots", "events", "auction", "network"},
                 "scenario");
+    // Message faults injected on receive in every robot (robot_agent --net-*), seeded per robot.
+    std::vector<std::string> network_args;
+    uint64_t network_seed = 1;
+    if (const auto n = s["network"]) {
+      n.CheckKeys({"loss", "delay_ms", "duplicate", "reorder", "seed"}, "network");
+      if (const auto v = n.Opt<double>("loss", Range::Closed(0, 1))) network_args.insert(network_args.end(), {"--net-loss", Num(*v)});
+      if (const auto d = n["delay_ms"]) {
+        const auto ms = d.Numbers<2>("[mean, sd]");
+        if (ms[0] < 0 || ms[1] < 0) d.Fail("delay_ms [mean, sd] must be >= 0");
+        network_args.insert(network_args.end(), {"--net-delay-ms", Num(ms[0]), Num(ms[1])});
+      }
+      if (const auto v = n.Opt<double>("duplicate", Range::Closed(0, 1)))
+        network_args.insert(network_args.end(), {"--net-duplicate", Num(*v)});
+      if (const auto v = n.Opt<double>("reorder", Range::Closed(0, 1)))
+        network_args.insert(network_args.end(), {"--net-reorder", Num(*v)});
+      if (const auto v = n.Opt<unsigned>("seed")) network_seed = *v;
+    }
     std::string decide_after;
     if (const auto a = s["auction"]) {
       a.CheckKeys({"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s"});
@@ -228,10 +245,14 @@ int main(int argc, char** argv) {
     }
     for (const auto& r : s["robots"].Items()) {
       r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
-      RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {}};
-      e.where = r.Where();
+      RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {},
+                   r.Where()};
+      if (!network_args.empty()) {
+        e.extra = network_args;
+        e.extra.insert(e.extra.end(), {"--net-seed", std::to_string(network_seed * 1000 + robots.size())});
+      }
       if (!fs::exists(e.config)) r["config"].Fail("no such config " + e.config);
-      if (const auto v = r.Opt<double>("start_yaw_deg")) e.extra = {"--start-yaw-deg", Num(*v)};
+      if (const auto v = r.Opt<double>("start_yaw_deg")) e.extra.insert(e.extra.end(), {"--start-yaw-deg", Num(*v)});
       if (const auto v = r.Opt<double>("v_max", Range::Positive())) e.extra.insert(e.extra.end(), {"--v-max", Num(*v)});
       if (auction_mode) {
         if (r.Has("task"))

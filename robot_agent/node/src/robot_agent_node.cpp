@@ -67,6 +67,9 @@ struct Options {
   double decide_after{0.6};
   double release_after{12.0};
   double v_max{-1.0};
+  double net_loss{0.0}, net_duplicate{0.0}, net_reorder{0.0};
+  std::vector<double> net_delay_ms;
+  uint64_t net_seed{1};
 };
 
 }  // namespace
@@ -95,6 +98,13 @@ int main(int argc, char** argv) {
   app.add_flag("--auction", o.auction,
                "take tasks from the auctioneer (Alg. 12): search for an executable coalition for each "
                "announced task this robot can lead, bid it, execute what it wins; excludes --ms-class");
+  app.add_option("--net-loss", o.net_loss, "injected on receive: probability a message is lost")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-delay-ms", o.net_delay_ms, "injected on receive: delay mean and sd, ms")->expected(2);
+  app.add_option("--net-duplicate", o.net_duplicate, "injected on receive: probability a message arrives twice")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-reorder", o.net_reorder, "injected on receive: probability a message is overtaken by later ones")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-seed", o.net_seed, "seed of the injected message faults")->capture_default_str();
   app.add_flag("--check", o.check, "load and validate the robot config and the task options, then exit (no ROS, no LCM)");
   app.add_option("--v-max", o.v_max, "top speed of this robot's own MS, m/s (overrides execution.v_max of the config)")
       ->check(CLI::PositiveNumber);
@@ -183,6 +193,25 @@ int main(int argc, char** argv) {
     std::cerr << "robot_agent: cannot open LCM at " << o.lcm_url << "\n";
     return 3;
   }
+  agent::NetFaults faults;
+  faults.loss = o.net_loss;
+  faults.duplicate = o.net_duplicate;
+  faults.reorder = o.net_reorder;
+  faults.seed = o.net_seed;
+  if (o.net_delay_ms.size() == 2) {
+    faults.delay_mean_ms = o.net_delay_ms[0];
+    faults.delay_sd_ms = o.net_delay_ms[1];
+  }
+  try {
+    transport.SetFaults(faults);
+  } catch (const std::exception& e) {
+    std::cerr << "robot_agent: --net-*: " << e.what() << "\n";
+    return 2;
+  }
+  if (faults.active())
+    std::cerr << "robot_agent: injecting message faults on receive: loss " << faults.loss << ", delay "
+              << faults.delay_mean_ms << " +- " << faults.delay_sd_ms << " ms, duplicate " << faults.duplicate
+              << ", reorder " << faults.reorder << ", seed " << faults.seed << "\n";
   lcm::LCM status_lcm(o.lcm_url);
   agent::CoalitionAgent ag(cfg.robot, cfg.costs, cfg.entities, cfg.options, cfg.agent, transport);
   exec::TeammateRelay tee(ag, self);
@@ -339,7 +368,14 @@ int main(int argc, char** argv) {
         static constexpr int8_t kCode[] = {iq_lcm::task_status_t::STARTED, iq_lcm::task_status_t::DONE,
                                            iq_lcm::task_status_t::FAILED, iq_lcm::task_status_t::RELEASED};
         nlohmann::json d = r.detail;
-        if (d.value("event", "") == "progress") d["dropped"] = transport.dropped();
+        if (d.value("event", "") == "progress") {
+          d["dropped"] = transport.dropped();
+          if (faults.active()) {
+            const auto c = transport.fault_counts();
+            d["net_faults"] = {{"arrived", c.arrived}, {"lost", c.lost}, {"duplicated", c.duplicated},
+                               {"reordered", c.reordered}, {"delivered", c.delivered}};
+          }
+        }
         publish_status(r.task_id, kCode[static_cast<int>(r.status)], r.progress, d, r.now_s);
       },
       &std::cerr, debug);

@@ -128,8 +128,9 @@ std::vector<WeightedSample> PrepareTargetSamples(const SensorModel& model,
 struct TargetView {
   Eigen::Vector2d target;
   std::vector<WeightedSample> samples;
-  /// The measure a command may not bring it below (with the measure of standing still, if that
-  /// is lower); < 0: KeepsViews' keep_quality.
+  /// The measure a command may not bring it below, while standing still is predicted at least
+  /// that (otherwise the view constrains nothing); < 0: KeepsViews' keep_quality, or the
+  /// measure of standing still if that is lower.
   double floor{-1.0};
   /// Whether CentreViews turns back towards it near the edge of the view.
   bool centre{true};
