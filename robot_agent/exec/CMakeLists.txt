@@ -6,6 +6,7 @@ add_library(iq_exec STATIC
   src/formation_control.cpp
   src/iq_execution.cpp
   src/ms_registry.cpp
+  src/push_box.cpp
   src/robot_io.cpp
   src/task_session.cpp
   src/localization.cpp)

@@ -31,7 +31,7 @@ const char* Alg7ActionName(Alg7Action a) {
 }
 
 Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
-                        const std::string& reference) {
+                        const std::string& reference, const std::string& box) {
   const MsClass* cls = nullptr;
   for (const auto& c : robot.ms_classes) {
     if (c.name == ms_class) cls = &c;
@@ -45,11 +45,11 @@ Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_cl
   Iis prefer = robot.a_priori;
   for (const auto& s : robot.sensors) prefer.insert(prefer.end(), s.yields.begin(), s.yields.end());
   Iis kernel = KernelIis(min_iis, robot.rules, prefer);
-  if (!reference.empty()) {
-    for (auto& inst : kernel) {
-      for (auto& r : inst.referents) {
-        if (r.instantiated && r.name == "leader") r.name = reference;
-      }
+  for (auto& inst : kernel) {
+    for (auto& r : inst.referents) {
+      if (!r.instantiated) continue;
+      if (!reference.empty() && r.name == "leader") r.name = reference;
+      if (!box.empty() && r.name == "box") r.name = box;
     }
   }
   return kernel;
@@ -225,7 +225,7 @@ IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& ro
       task_(std::move(task)),
       params_(params),
       controller_(MsRegistry::Default().Make(task_, params_.schemas, agent.conversions())),
-      required_(RequiredInformation(robot_, task_.ms_class, task_.reference)),
+      required_(RequiredInformation(robot_, task_.ms_class, task_.reference, task_.box)),
       rng_(params.seed),
       commands_(SampleCommands(params.schemas.v_max, params.schemas.omega_max,
                                params.command_speeds, params.command_turns)) {}

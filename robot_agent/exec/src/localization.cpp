@@ -12,6 +12,17 @@ const TagMount* MarkerCatalog::Find(int tag_id) const {
   return it == mounts_.end() ? nullptr : &it->second;
 }
 
+std::optional<Eigen::Vector2d> MarkerCatalog::HalfExtents(const std::string& entity) const {
+  double hx = -1, hy = -1;
+  for (const auto& [id, m] : mounts_) {
+    if (m.entity != entity) continue;
+    if (std::abs(std::sin(m.face_angle)) < 0.5) hx = m.face_depth;
+    else hy = m.face_depth;
+  }
+  if (hx < 0 || hy < 0) return std::nullopt;
+  return Eigen::Vector2d(hx, hy);
+}
+
 MarkerCatalog LoadMarkers(const std::string& path) {
   const yaml::Node root = yaml::LoadFile(path);
   root.CheckKeys({"bodies"}, "marker file");

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "iq/exec/iq_execution.hpp"
+#include "iq/exec/push_box.hpp"
 
 namespace iq::exec {
 
@@ -139,6 +140,12 @@ MsRegistry& MsRegistry::Default() {
                  return std::unique_ptr<MsController>(new FormationController(t, p, c));
                },
                "hold a place in the reference robot's frame: F_R(reference, local), or the F_G pair");
+    m.Register("push-box-to-goal",
+               [](const MsTask& t, const MotorSchemaParams& p, const ConversionRegistry& c) {
+                 return std::unique_ptr<MsController>(new PushBoxController(t, p, c));
+               },
+               "push the box to the goal from its far side: F_R(box, local) and F_R(goal, local), or the F_G "
+               "triple; F_B(box, local) when required");
     return m;
   }();
   return r;

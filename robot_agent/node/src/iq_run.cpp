@@ -240,7 +240,9 @@ int main(int argc, char** argv) {
         if (!decide_after.empty()) e.extra.insert(e.extra.end(), {"--decide-after", decide_after});
       }
       if (const auto t = r["task"]) {
-        t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset"}, "task");
+        t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset", "box",
+                     "goal_clearance"},
+                    "task");
         const auto tid = t.Get<std::string>("id");
         if (!task_ids.insert(tid).second) t["id"].Fail("task id used twice");
         const auto ms_class = t.Get<std::string>("ms_class");
@@ -260,6 +262,14 @@ int main(int argc, char** argv) {
         }
         if (const auto v = t.Opt<std::string>("goal_entity")) e.extra.insert(e.extra.end(), {"--goal-entity", *v});
         if (const auto v = t.Opt<std::string>("reference")) e.extra.insert(e.extra.end(), {"--reference", *v});
+        if (const auto v = t.Opt<std::string>("box")) {
+          e.extra.insert(e.extra.end(), {"--box", *v});
+          task["box"] = *v;  // report.json's boxes list follows it
+        }
+        if (const auto v = t.Opt<double>("goal_clearance", Range::NonNegative())) {
+          e.extra.insert(e.extra.end(), {"--goal-clearance", Num(*v)});
+          task["goal_clearance"] = *v;
+        }
         if (const auto o = t["offset"]) {
           const auto offset = o.Numbers<2>("[x, y]");
           e.extra.insert(e.extra.end(), {"--offset", Num(offset[0]), Num(offset[1])});

@@ -11,6 +11,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Bool.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +31,7 @@
 #endif
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/localization.hpp"
+#include "iq/exec/push_box.hpp"
 #include "iq/exec/robot_io.hpp"
 #include "iq/exec/task_session.hpp"
 #ifdef IQ_HAVE_BIDDER
@@ -59,6 +61,8 @@ struct Options {
   std::string goal_entity{"goal"};
   std::string reference;
   std::vector<double> offset;
+  std::string box;
+  double goal_clearance{0.0};
   double start_yaw_deg{0.0};
   double start_delay{2.0};
   double rate{20.0};
@@ -87,6 +91,10 @@ int main(int argc, char** argv) {
   app.add_option("--goal-entity", o.goal_entity, "the marker entity that stands for 'goal'")->capture_default_str();
   app.add_option("--reference", o.reference, "reference robot (maintain-formation)");
   app.add_option("--offset", o.offset, "place x y in the reference's frame (maintain-formation)")->expected(2);
+  app.add_option("--box", o.box, "push-box-to-goal: the box entity to push (a body of the marker file)");
+  app.add_option("--goal-clearance", o.goal_clearance,
+                 "push-box-to-goal: the box stops this far short of the goal, on the line from the box, m")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--start-yaw-deg", o.start_yaw_deg,
                  "start heading prior of a GPS robot (operator-supplied; refined from the GPS track)")
       ->capture_default_str();
@@ -141,6 +149,23 @@ int main(int argc, char** argv) {
     t.reference = o.reference;
     if (o.offset.size() == 2) t.offset = Eigen::Vector2d(o.offset[0], o.offset[1]);
     t.tolerance = cfg.goal_tolerance;
+    if (t.ms_class == "push-box-to-goal") {
+      // F_O of the box and of this robot from the marker file (config).
+      const auto box_half = o.box.empty() ? std::nullopt : cfg.markers.HalfExtents(o.box);
+      if (!box_half) {
+        std::cerr << "robot_agent: " << o.config << ": push-box-to-goal needs --box naming a body of the marker file"
+                  << (o.box.empty() ? "" : " ('" + o.box + "' has no body with front/back and left/right tags there)")
+                  << "\n";
+        return 2;
+      }
+      t.box = o.box;
+      t.box_half = *box_half;
+      if (const auto self_half = cfg.markers.HalfExtents(self)) t.robot_half = self_half->x();
+      t.goal_clearance = o.goal_clearance;
+    } else if (!o.box.empty()) {
+      std::cerr << "robot_agent: --box is for push-box-to-goal\n";
+      return 2;
+    }
     try {
       exec::CheckMsClass(t.ms_class);
     } catch (const std::exception& e) {
@@ -164,7 +189,7 @@ int main(int argc, char** argv) {
 
   if (o.check) {
     try {
-      if (task) exec::RequiredInformation(cfg.robot, task->ms_class, task->reference);
+      if (task) exec::RequiredInformation(cfg.robot, task->ms_class, task->reference, task->box);
     } catch (const std::exception& e) {
       std::cerr << "robot_agent: " << o.config << ": " << e.what() << "\n";
       return 2;
@@ -240,6 +265,14 @@ int main(int argc, char** argv) {
   for (const auto& s : cfg.robot.sensors) has_gps |= s.name == "gps";
   exec::GpsOdomLocalizer localizer(o.start_yaw_deg * M_PI / 180.0, 0.5);
   bool have_odom = false;
+  Pose2 odom_pose;
+  // push-box-to-goal: the box EPS (camera-seeded laser scan matching, push_box.hpp) and the bumper.
+  std::optional<exec::BoxTracker> box_tracker;
+  if (task && !task->box.empty()) box_tracker.emplace(task->box_half);
+  bool has_bumper = false;
+  for (const auto& s : cfg.robot.sensors) has_bumper |= s.name == "bumper";
+  double bumper_at = -1e9;
+  bool bumper_contact = false;
 
   // The marker entity this robot's sightings name "goal" (its task's, or its auction tasks').
   const std::string sighting_goal_entity = task ? task->goal_entity : (o.auction ? o.goal_entity : "");
@@ -250,6 +283,19 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d nx = d.tag_in_base.rotation().col(0);
       tags.push_back(exec::TagDetection{d.tag_id, d.tag_in_base.translation().head<2>(), std::atan2(nx.y(), nx.x()),
                                         d.decision_margin});
+    }
+    // A pusher sees over the box it pushes (lower than its camera, Fig. 7.9): the laser's
+    // returns from that box are no occluders of its sightings (Sec. 4.1.2's environment samples).
+    if (box_tracker) {
+      if (const auto b = box_tracker->Estimate(frame.stamp)) {
+        std::vector<Eigen::Vector2d> others;
+        for (const auto& e : env_samples) {
+          const Pose2 q = iq::ComposePose(iq::InversePose(*b), Pose2{e.x(), e.y(), 0.0});
+          if (std::abs(q.x) > task->box_half.x() + 0.15 || std::abs(q.y) > task->box_half.y() + 0.15) others.push_back(e);
+        }
+        sightings.AddFrame(frame.stamp, tags, others, sighting_goal_entity);
+        return;
+      }
     }
     sightings.AddFrame(frame.stamp, tags, env_samples, sighting_goal_entity);
   };
@@ -309,13 +355,21 @@ int main(int argc, char** argv) {
   ros::Subscriber odom_sub = nh.subscribe<nav_msgs::Odometry>("odom", 5, [&](const nav_msgs::Odometry::ConstPtr& m) {
     const auto& q = m->pose.pose.orientation;
     const double yaw = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
-    localizer.AddOdom(m->header.stamp.toSec(), Pose2{m->pose.pose.position.x, m->pose.pose.position.y, yaw});
+    odom_pose = Pose2{m->pose.pose.position.x, m->pose.pose.position.y, yaw};
+    localizer.AddOdom(m->header.stamp.toSec(), odom_pose);
     have_odom = true;
   });
   ros::Subscriber gps_sub;
   if (has_gps) {
     gps_sub = nh.subscribe<geometry_msgs::PointStamped>("gps", 5, [&](const geometry_msgs::PointStamped::ConstPtr& m) {
       localizer.AddGps(m->header.stamp.toSec(), m->point.x, m->point.y);
+    });
+  }
+  ros::Subscriber bumper_sub;
+  if (has_bumper) {
+    bumper_sub = nh.subscribe<std_msgs::Bool>("bumper", 5, [&](const std_msgs::Bool::ConstPtr& m) {
+      bumper_contact = m->data;
+      bumper_at = ros::Time::now().toSec();
     });
   }
   ros::Publisher cmd_pub = nh.advertise<geometry_msgs::Twist>("cmd_vel", 2);
@@ -398,7 +452,30 @@ int main(int argc, char** argv) {
       p.self_in_map = g;
       p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(local)"), "gps", {g.x, g.y, g.theta}, 1.0});
     }
-    for (auto& v : sightings.Current(now)) p.sensed.push_back(std::move(v));
+    std::optional<Pose2> box_seen;
+    for (auto& v : sightings.Current(now)) {
+      // The camera's sighting of the box seeds the box EPS, which yields F_R(box, local).
+      if (box_tracker && v.info.type == "F_R" && v.info.referents[0].name == task->box && v.payload.size() >= 3) {
+        box_seen = Pose2{v.payload[0], v.payload[1], v.payload[2]};
+        continue;
+      }
+      p.sensed.push_back(std::move(v));
+    }
+    if (box_tracker && have_odom) {
+      static const std::vector<Eigen::Vector2d> kNoPoints;
+      box_tracker->Update(now, odom_pose, box_seen, now - laser_at <= 0.5 ? laser_points : kNoPoints);
+      if (const auto b = box_tracker->Estimate(now)) {
+        // The fiducial EPS's sighting of the box, kept by laser scan matching (push_box.hpp).
+        p.sensed.push_back(agent::SensedValue{ParseInstance("F_R(" + task->box + ", local)"), "fiducial",
+                                              {b->x, b->y, b->theta}, box_tracker->laser_fitted() || box_seen ? 1.0 : 0.5});
+      }
+    }
+    // The bumper EPS: F_B(box, local), contact anywhere on the body (sim_ode's ODE contacts),
+    // taken as contact with the box being pushed; the contact point is the robot's front.
+    if (box_tracker && has_bumper && now - bumper_at <= 0.5) {
+      p.sensed.push_back(agent::SensedValue{ParseInstance("F_B(" + task->box + ", local)"), "bumper",
+                                            iq::Encode(iq::InfoValue::Contact(bumper_contact, {task->robot_half, 0.0})), 1.0});
+    }
     p.received = tee.Received(now, cfg.agent.info_ttl_s);
     ag.UpdateSensed(p.sensed, now);
     if (p.self_in_map) {

@@ -493,6 +493,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   std::map<std::string, std::vector<Sample>> traj;
   std::map<std::string, std::string> kind_of;
   std::map<std::string, Sample> statics;
+  std::map<std::string, std::vector<Sample>> box_traj;  ///< movable boxes, every 0.2 s
   std::map<std::string, nlohmann::json> tasks;
   std::map<std::string, iq_lcm::heartbeat_t> last_hb;
   std::map<std::string, std::vector<std::pair<double, int>>> sent_series, recv_series;
@@ -519,6 +520,10 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
           if (v.empty() || t - v.back().t >= 0.2) v.push_back({t, g.x[i], g.y[i], g.yaw[i]});
         } else {
           statics[g.name[i]] = {t, g.x[i], g.y[i], g.yaw[i]};
+          if (g.kind[i] == "box") {
+            auto& v = box_traj[g.name[i]];
+            if (v.empty() || t - v.back().t >= 0.2) v.push_back({t, g.x[i], g.y[i], g.yaw[i]});
+          }
         }
       }
     } else if (ev->channel == iq::kStatusChannel) {
@@ -624,6 +629,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       t["robot"] = e["robot"];
       if (!t.contains("ms_class")) t["ms_class"] = e["ms_class"];
       if (e.contains("goal")) t["goal"] = e["goal"];
+      if (e.contains("box")) t["box"] = e["box"];
     }
   }
   for (auto& [id, t] : tasks) {
@@ -662,10 +668,46 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   if (report.contains("tasks")) {
     for (auto& t : report["tasks"]) {
       const std::string robot = t.value("robot", "");
-      if (!t.contains("goal") || !traj.count(robot) || traj[robot].empty()) continue;
+      if (!t.contains("goal") || t.contains("box") || !traj.count(robot) || traj[robot].empty()) continue;
       const auto& end = traj[robot].back();
       t["end_distance_m"] = std::hypot(end.x - t["goal"][0].get<double>(), end.y - t["goal"][1].get<double>());
     }
+  }
+  // Every movable box by ground truth: where it started and ended, how far it went, and, for a box
+  // a push-box-to-goal task names, its goal (`goal_clearance` short of the task's goal on the line
+  // from the box's start), the final distance to it, the largest turn of the box from its start
+  // heading and the largest distance from the line of pushing (start to goal).
+  for (const auto& [name, v] : box_traj) {
+    if (v.empty()) continue;
+    double len = 0, max_angle = 0;
+    for (size_t i = 1; i < v.size(); ++i) {
+      len += std::hypot(v[i].x - v[i - 1].x, v[i].y - v[i - 1].y);
+    }
+    for (const auto& q : v) max_angle = std::max(max_angle, std::abs(std::remainder(q.yaw - v.front().yaw, 2 * M_PI)));
+    nlohmann::json b{{"id", name},
+                     {"start", {v.front().x, v.front().y}},
+                     {"end", {v.back().x, v.back().y}},
+                     {"path_length_m", len},
+                     {"max_angle_error_deg", max_angle * 180 / M_PI}};
+    if (expected) {
+      for (const auto& e : *expected) {
+        if (e.value("box", "") != name || !e.contains("goal")) continue;
+        const double gx = e["goal"][0].get<double>(), gy = e["goal"][1].get<double>();
+        const double clearance = e.value("goal_clearance", 0.0);
+        const double dx = gx - v.front().x, dy = gy - v.front().y, d = std::hypot(dx, dy);
+        const double ux = d > 1e-9 ? dx / d : 1.0, uy = d > 1e-9 ? dy / d : 0.0;
+        const double tx = gx - ux * clearance, ty = gy - uy * clearance;
+        double max_lateral = 0;
+        for (const auto& q : v) max_lateral = std::max(max_lateral, std::abs(-(q.x - v.front().x) * uy + (q.y - v.front().y) * ux));
+        b["task_id"] = e["task_id"];
+        b["goal"] = {tx, ty};
+        b["final_distance_m"] = std::hypot(v.back().x - tx, v.back().y - ty);
+        b["max_lateral_error_m"] = max_lateral;
+        for (auto& t : report["tasks"])
+          if (t.value("task_id", "") == e.value("task_id", "")) t["box_end_distance_m"] = b["final_distance_m"];
+      }
+    }
+    report["boxes"].push_back(b);
   }
   std::filesystem::create_directories(out_dir);
 

@@ -30,10 +30,10 @@ void CheckMsClass(const std::string& ms_class);
 /// Alg. 5 then a kernel (Def. 4.1.7) for an MS class: the approximated MinIIS of its implemented
 /// MSs, reduced to a kernel that prefers what the robot's own sensors yield, with the placeholder
 /// entity `leader` replaced by `reference` (maintain-formation names its reference robot that way
-/// in robot configs). Throws std::invalid_argument if the robot has no such class or the MinIIS
-/// is empty.
+/// in robot configs), and the placeholder `box` by `box` (push-box-to-goal names the task's box
+/// that way). Throws std::invalid_argument if the robot has no such class or the MinIIS is empty.
 Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
-                        const std::string& reference = "");
+                        const std::string& reference = "", const std::string& box = "");
 
 /// Parameters of Algorithm 7.
 struct ExecutionParams {

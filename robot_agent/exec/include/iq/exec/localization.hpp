@@ -28,6 +28,10 @@ class MarkerCatalog {
   void Add(int tag_id, TagMount mount) { mounts_[tag_id] = std::move(mount); }
   const TagMount* Find(int tag_id) const;
   size_t size() const { return mounts_.size(); }
+  /// F_O(entity) from the marker file: the half extents [length / 2, width / 2] of the body
+  /// carrying its tags (from the faces' depths); nullopt for an entity without a front or back
+  /// and a left or right tag.
+  std::optional<Eigen::Vector2d> HalfExtents(const std::string& entity) const;
 
  private:
   std::map<int, TagMount> mounts_;

@@ -5,7 +5,7 @@
 /// CoalitionAgent::Evaluate) and produces the command vector of Alg. 7 ("execute the command
 /// vector of the MS class"). The implementations an MS class has (their required IISs) come from
 /// the robot config; what the controller is comes from here. Registered by default: goto-global,
-/// goto-relative and maintain-formation. A new class (box pushing, tracking, find-entity) is one
+/// goto-relative, maintain-formation and push-box-to-goal (push_box.hpp). A new class (box pushing, tracking, find-entity) is one
 /// more Register call: the agent and the executor stay as they are.
 
 #include <Eigen/Core>
@@ -37,6 +37,14 @@ struct MsTask {
   std::string reference;                          ///< maintain-formation: reference robot id
   Eigen::Vector2d offset{Eigen::Vector2d::Zero()};  ///< maintain-formation: place in reference frame
   double tolerance{0.35};                         ///< goal reached within this, metres
+  /// push-box-to-goal: the box (its entity, standing for the placeholder `box` of the robot
+  /// config's implementations), its half extents and this robot's half length (F_O, from the
+  /// marker file), and how far short of the goal the box is to stop, on the line from the box to
+  /// the goal (a goal marker is a body the box cannot reach).
+  std::string box;
+  Eigen::Vector2d box_half{Eigen::Vector2d::Zero()};
+  double robot_half{0.22};
+  double goal_clearance{0.0};
 };
 
 /// The required instances evaluated now, by instance in local naming ("local" is this robot).
@@ -69,7 +77,7 @@ using MsFactory = std::function<std::unique_ptr<MsController>(const MsTask&, con
 
 class MsRegistry {
  public:
-  /// goto-global, goto-relative, maintain-formation.
+  /// goto-global, goto-relative, maintain-formation, push-box-to-goal.
   static MsRegistry& Default();
   void Register(const std::string& name, MsFactory factory, std::string description);
   /// nullptr when no such class is registered.

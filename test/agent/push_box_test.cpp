@@ -1,0 +1,275 @@
+// Unit tests of box pushing (exec/push_box.hpp): the box EPS's laser scan matching on synthetic
+// scans, the tracker carried by odometry, the push-box-to-goal controller's decisions and a
+// closed loop of it against a quasi-static pushing model, and Algorithm 7 executing the MS class
+// on a real CoalitionAgent of the pusher robot config.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <cstdlib>
+#include <iostream>
+
+#include "iq/agent/coalition_agent.hpp"
+#include "iq/core/config.hpp"
+#include "iq/exec/iq_execution.hpp"
+#include "iq/exec/push_box.hpp"
+
+namespace iq::exec {
+namespace {
+
+const std::string kConfig = IQ_CONFIG_DIR;
+
+/// A laser at the origin of base_link (180 beams over 180 degrees, no noise unless given): the
+/// points where its beams first meet the box of half extents `half` at `box` (base_link).
+std::vector<Eigen::Vector2d> Scan(const Pose2& box, const Eigen::Vector2d& half, double noise = 0.0,
+                                  uint64_t seed = 1) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, noise > 0 ? noise : 1e-12);
+  std::vector<Eigen::Vector2d> pts;
+  const double c = std::cos(box.theta), s = std::sin(box.theta);
+  for (int i = 0; i < 180; ++i) {
+    const double a = -M_PI / 2 + (i + 0.5) * M_PI / 180;
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    // The ray in the box frame; slab intersection.
+    const Eigen::Vector2d o(-(c * box.x + s * box.y), -(-s * box.x + c * box.y));
+    const Eigen::Vector2d dir(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+    double t0 = 0, t1 = 100;
+    bool hit = true;
+    for (int k = 0; k < 2 && hit; ++k) {
+      const double h = k == 0 ? half.x() : half.y();
+      const double ok = k == 0 ? o.x() : o.y(), dk = k == 0 ? dir.x() : dir.y();
+      if (std::abs(dk) < 1e-12) {
+        hit = std::abs(ok) <= h;
+        continue;
+      }
+      double a0 = (-h - ok) / dk, a1 = (h - ok) / dk;
+      if (a0 > a1) std::swap(a0, a1);
+      t0 = std::max(t0, a0);
+      t1 = std::min(t1, a1);
+      hit = t0 <= t1;
+    }
+    if (hit && t0 > 0.02) pts.push_back(d * (t0 + n(rng)));
+  }
+  return pts;
+}
+
+TEST(BoxLaser, FitsTheNearFaceSeenEndToEnd) {
+  const Eigen::Vector2d half(0.3, 0.3);
+  const Pose2 truth{1.0, 0.1, 0.1};
+  const auto pts = Scan(truth, half, 0.005);
+  // The prediction is off by 0.1 m and 0.1 rad: the fit recovers the box.
+  const auto fit = FitBoxToLaser(Pose2{1.08, 0.17, 0.0}, half, pts);
+  ASSERT_TRUE(fit);
+  EXPECT_TRUE(fit->lateral);
+  EXPECT_NEAR(fit->box.x, truth.x, 0.02);
+  EXPECT_NEAR(fit->box.y, truth.y, 0.02);
+  EXPECT_NEAR(fit->box.theta, truth.theta, 0.03);
+  EXPECT_LT(fit->rms, 0.01);
+}
+
+TEST(BoxLaser, AFacePartlyHiddenKeepsThePredictedPositionAlongIt) {
+  const Eigen::Vector2d half(0.3, 0.3);
+  const Pose2 truth{0.8, 0.0, 0.0};
+  auto pts = Scan(truth, half);
+  // Something hides the face's left half: the points span less than the face.
+  std::vector<Eigen::Vector2d> right;
+  for (const auto& p : pts)
+    if (p.y() < 0.05) right.push_back(p);
+  const auto fit = FitBoxToLaser(Pose2{0.85, 0.08, 0.0}, half, right);
+  ASSERT_TRUE(fit);
+  EXPECT_FALSE(fit->lateral);
+  EXPECT_NEAR(fit->box.x, truth.x, 0.01);      // the distance to the face is measured
+  EXPECT_NEAR(fit->box.y, 0.08, 0.01);         // along the face: the prediction's
+  // Nothing near the prediction: no fit.
+  EXPECT_FALSE(FitBoxToLaser(Pose2{3.0, 2.0, 0.0}, half, pts));
+}
+
+TEST(BoxTracker, SeededByTheCameraCarriedByOdometryAndTheLaser) {
+  const Eigen::Vector2d half(0.3, 0.3);
+  BoxTracker tracker(half, 1.0);
+  EXPECT_FALSE(tracker.Estimate(0.0));  // nothing seen yet
+  // The camera sees the box 1.5 m ahead (the laser is out of range of nothing: no points).
+  tracker.Update(0.0, Pose2{0, 0, 0}, Pose2{1.5, 0.0, 0.0}, {});
+  ASSERT_TRUE(tracker.Estimate(0.0));
+  // The robot drives 0.5 m forward; the camera has lost the box: odometry carries it...
+  tracker.Update(0.5, Pose2{0.5, 0, 0}, std::nullopt, {});
+  ASSERT_TRUE(tracker.Estimate(0.5));
+  EXPECT_NEAR(tracker.Estimate(0.5)->x, 1.0, 1e-9);
+  EXPECT_FALSE(tracker.laser_fitted());
+  // ...and it expires without a measurement for ttl_s.
+  EXPECT_FALSE(tracker.Estimate(1.6));
+  // The laser sees the box where it really is (it was pushed 0.1 m to the left): the fit follows.
+  tracker.Update(0.6, Pose2{0.5, 0, 0}, std::nullopt, Scan(Pose2{1.0, 0.1, 0.0}, half, 0.005));
+  EXPECT_TRUE(tracker.laser_fitted());
+  EXPECT_NEAR(tracker.Estimate(0.6)->y, 0.1, 0.02);
+  EXPECT_TRUE(tracker.Estimate(1.5));
+}
+
+MsTask PushTask() {
+  MsTask t;
+  t.task_id = "t_push";
+  t.ms_class = "push-box-to-goal";
+  t.box = "box1";
+  t.box_half = {0.3, 0.3};
+  t.robot_half = 0.22;
+  t.goal_clearance = 0.0;
+  t.tolerance = 0.15;
+  return t;
+}
+
+TEST(PushBoxController, ApproachesBehindTurnsThenPushes) {
+  MotorSchemaParams mp;
+  PushBoxController c(PushTask(), mp, ConversionRegistry::Default());
+  // Box 1.5 m ahead and 0.4 m to the left; goal 3 m beyond it on the same line: the approach point
+  // is 0.77 m short of the box on that line, to the left: drive there.
+  auto o = c.Control(Pose2{1.5, 0.4, 0.0}, Eigen::Vector2d(4.5, 0.4), false, {});
+  EXPECT_EQ(c.phase(), PushBoxController::Phase::kApproach);
+  EXPECT_GT(o.command.v, 0.0);
+  EXPECT_GT(o.command.omega, 0.0);
+  EXPECT_NEAR(o.goal_distance, 3.0, 1e-9);
+  // On the line behind the box, facing away from it: turn on the spot towards it.
+  o = c.Control(Pose2{-0.8, 0.0, 0.0}, Eigen::Vector2d(-3.8, 0.0), false, {});
+  EXPECT_EQ(c.phase(), PushBoxController::Phase::kTurn);
+  EXPECT_EQ(o.command.v, 0.0);
+  EXPECT_NE(o.command.omega, 0.0);
+  // Facing it: push.
+  o = c.Control(Pose2{0.8, 0.0, 0.0}, Eigen::Vector2d(3.8, 0.0), true, {});
+  EXPECT_EQ(c.phase(), PushBoxController::Phase::kPush);
+  EXPECT_GT(o.command.v, 0.0);
+  EXPECT_NEAR(o.command.omega, 0.0, 1e-9);
+  // The box drifted to the left of the line to the goal: steer left, to come round behind it.
+  o = c.Control(Pose2{0.55, 0.08, 0.0}, Eigen::Vector2d(3.0, 0.0), true, {});
+  EXPECT_EQ(c.phase(), PushBoxController::Phase::kPush);
+  EXPECT_GT(o.command.omega, 0.0);
+  // The box at its goal: done, no command.
+  o = c.Control(Pose2{0.55, 0.0, 0.0}, Eigen::Vector2d(0.65, 0.0), true, {});
+  EXPECT_TRUE(o.done);
+  EXPECT_EQ(o.command.v, 0.0);
+}
+
+TEST(PushBoxController, GoesRoundABoxItStandsOnTheGoalSideOf) {
+  MotorSchemaParams mp;
+  PushBoxController c(PushTask(), mp, ConversionRegistry::Default());
+  // The goal is behind the robot, the box ahead: the robot must get to the far side of the box;
+  // it heads for a point beside the box, not through it.
+  const auto o = c.Control(Pose2{1.0, 0.1, 0.0}, Eigen::Vector2d(-2.0, 0.1), false, Scan(Pose2{1.0, 0.1, 0.0}, {0.3, 0.3}));
+  EXPECT_EQ(c.phase(), PushBoxController::Phase::kApproach);
+  // The waypoint beside the box on the robot's side (right of it: y < 0.1) is 0.77 m aside.
+  EXPECT_LT(o.command.omega, 0.0);
+}
+
+/// A quasi-static push: the robot (a unicycle, its front a segment of half width 0.19 at
+/// robot_half) moves the box along its heading by as much as its front would overlap the box's
+/// near face, and turns the box about the contact with the offset of the contact from the box's
+/// centre. Crude, but enough for the controller's loop to have to correct a drifting box.
+struct PushWorld {
+  Pose2 robot{3.0, 0.6, M_PI};
+  Pose2 box{1.5, 0.0, 0.0};
+  void Step(const Command& u, double dt) {
+    robot.theta = std::remainder(robot.theta + u.omega * dt, 2 * M_PI);
+    robot.x += u.v * dt * std::cos(robot.theta);
+    robot.y += u.v * dt * std::sin(robot.theta);
+    // The robot's front centre in the box frame; overlap with the box.
+    const Pose2 front = ComposePose(robot, Pose2{0.22, 0.0, 0.0});
+    const Pose2 in_box = ComposePose(InversePose(box), front);
+    const double h = 0.3;
+    if (std::abs(in_box.x) < h && std::abs(in_box.y) < h + 0.1) {
+      // Push out along the robot's heading by the penetration past the nearest face.
+      const double pen = h - std::abs(in_box.x);
+      const double hx = std::cos(robot.theta), hy = std::sin(robot.theta);
+      box.x += pen * hx;
+      box.y += pen * hy;
+      box.theta = std::remainder(box.theta - 0.5 * pen * in_box.y / h, 2 * M_PI);
+    }
+  }
+  Pose2 BoxInRobot() const { return ComposePose(InversePose(robot), box); }
+  Eigen::Vector2d InRobot(const Eigen::Vector2d& map) const {
+    const Pose2 p = ComposePose(InversePose(robot), Pose2{map.x(), map.y(), 0.0});
+    return {p.x, p.y};
+  }
+};
+
+TEST(PushBoxController, ClosedLoopPushesTheBoxToTheGoal) {
+  MotorSchemaParams mp;
+  mp.v_max = 0.3;
+  MsTask task = PushTask();
+  task.goal_clearance = 0.6;
+  PushBoxController c(task, mp, ConversionRegistry::Default());
+  PushWorld w;
+  const Eigen::Vector2d marker(-1.5, 0.3);
+  bool done = false;
+  double t = 0;
+  for (; t < 120 && !done; t += 0.05) {
+    const auto o = c.Control(w.BoxInRobot(), w.InRobot(marker), std::nullopt, {});
+    done = o.done;
+    if (std::getenv("PB_DEBUG") && static_cast<int>(t * 20) % 20 == 0)
+      std::cerr << "t=" << t << " phase " << static_cast<int>(c.phase()) << " robot " << w.robot.x << "," << w.robot.y << "," << w.robot.theta
+                << " box " << w.box.x << "," << w.box.y << "," << w.box.theta << " cmd " << o.command.v << "," << o.command.omega << " d " << o.goal_distance << "\n";
+    w.Step(o.command, 0.05);
+  }
+  ASSERT_TRUE(done) << "box at " << w.box.x << "," << w.box.y;
+  // The box's goal is 0.6 m short of the marker: within the tolerance of it (0.15), plus a margin
+  // for its drift off the line.
+  const double dx = w.box.x - marker.x(), dy = w.box.y - marker.y();
+  EXPECT_NEAR(std::hypot(dx, dy), 0.6, 0.25) << "box at " << w.box.x << "," << w.box.y;
+  EXPECT_LT(w.box.x, -0.5);
+}
+
+RobotCapabilities LoadKind(const std::string& kind) {
+  const std::string path = kConfig + "/robots/" + kind + ".yaml";
+  const yaml::Node root = yaml::LoadFile(path);
+  const TypeRegistry types = LoadTypes(yaml::LoadFile(kConfig + "/types/navigation.yaml"));
+  return LoadRobot(root["robot"], types, kConfig + "/robots");
+}
+
+class NoNetwork : public agent::Transport {
+ public:
+  void Send(const agent::InfoMessage&) override {}
+  void Send(const agent::RequestMessage&) override {}
+  void Send(const agent::SetupMessage&) override {}
+  void Send(const agent::HeartbeatMessage&) override {}
+};
+
+agent::SensedValue Sensed(const std::string& info, const std::string& sensor, std::vector<double> payload) {
+  return agent::SensedValue{ParseInstance(info), sensor, std::move(payload), 1.0};
+}
+
+TEST(PushBoxToGoal, RequiresTheTasksBoxAndExecutesOnThePushersOwnSensors) {
+  RobotCapabilities r = LoadKind("pusher");
+  r.id = "r1";
+  EntityCatalog e;
+  e.objects = {"goal", "box", "box1"};
+  agent::AgentConfig ac;
+  ac.robot_id = "r1";
+  NoNetwork net;
+  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  MsTask task = PushTask();
+  task.goal_clearance = 0.6;
+  ag.SetAPrioriValue(ParseInstance("F_G(goal)"), {-1.6, 0.0, 0.0});
+  IqExecutor ex(ag, r, e, task, ExecutionParams{});
+  // The placeholder `box` is the task's box.
+  const std::string req = ToString(ex.required());
+  EXPECT_NE(req.find("F_R(box1, local)"), std::string::npos) << req;
+  EXPECT_EQ(req.find("(box,"), std::string::npos) << req;
+  Perception p;
+  p.sensed = {Sensed("F_A(local)", "laser", {}), Sensed("F_R(box1, local)", "fiducial", {1.5, 0.3, 0.0}),
+              Sensed("F_R(goal, local)", "fiducial", {3.4, 0.3, M_PI}),
+              Sensed("F_B(box1, local)", "bumper", Encode(InfoValue::Contact(false, {0.22, 0.0})))};
+  double t = 0;
+  ag.UpdateSensed(p.sensed, t);
+  ex.Start(t);
+  ExecutionStep s;
+  for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) {
+    t += 0.05;
+    ag.UpdateSensed(p.sensed, t);
+    ag.Step(t);
+    s = ex.Step(t, p);
+  }
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs) << Alg7ActionName(s.action) << " state " << static_cast<int>(ag.state()) << " feasible " << ag.stats().feasible_coalitions << " required " << req;
+  EXPECT_GT(s.command.v, 0.0);
+  EXPECT_NEAR(s.goal_distance, 3.4 - 0.6 - 1.5, 1e-6);  // the box's way to its goal
+}
+
+}  // namespace
+}  // namespace iq::exec
