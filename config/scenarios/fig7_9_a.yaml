@@ -7,6 +7,7 @@
 name: fig7_9_a
 world: worlds/fig7_9_a.yaml
 lcm_port: 7940
+ros_port: 11440
 timeout_s: 90
 robots:
   - id: r1

@@ -51,7 +51,8 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_1:Fig71EveryFollowerReachesItsGoal"
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
                         "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns"
-                        "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal")
+                        "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
+                        "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)

@@ -304,3 +304,28 @@ TEST(EndToEnd, FollowerLocalisedByARobotBesideItReachesItsGoal) {
 }
 
 }  // namespace
+
+namespace {
+
+// Box pushing (Fig. 7.9 (a)): real ODE contacts, rendered camera images, AprilTag detection of the
+// box and the goal marker, the box EPS and the bumper. The box must end within 0.3 m of its goal
+// by ground truth, moved by the pusher (not left where it was), and the run leaves nothing behind.
+TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
+  // The scenario's own port (7941, of the box-pushing range 7940-7959).
+  const ScenarioRun run = RunScenario("fig7_9_a_e2e", 7941);
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_EQ(run.report["tasks"].size(), 1u);
+  EXPECT_EQ(run.report["tasks"][0]["outcome"], "done");
+  ASSERT_TRUE(run.report.contains("boxes")) << run.report.dump();
+  ASSERT_EQ(run.report["boxes"].size(), 1u);
+  const auto& box = run.report["boxes"][0];
+  EXPECT_EQ(box["id"], "box1");
+  EXPECT_EQ(box["task_id"], "t_push");
+  EXPECT_NEAR(Distance(box["goal"], -1.0, 0.0), 0.0, 1e-3) << box.dump();
+  EXPECT_LT(box["final_distance_m"].get<double>(), 0.3) << box.dump();
+  EXPECT_GT(box["path_length_m"].get<double>(), 0.7) << box.dump();
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
+}  // namespace

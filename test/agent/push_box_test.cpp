@@ -7,8 +7,6 @@
 #include <cmath>
 #include <memory>
 #include <random>
-#include <cstdlib>
-#include <iostream>
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/core/config.hpp"
@@ -203,9 +201,6 @@ TEST(PushBoxController, ClosedLoopPushesTheBoxToTheGoal) {
   for (; t < 120 && !done; t += 0.05) {
     const auto o = c.Control(w.BoxInRobot(), w.InRobot(marker), std::nullopt, {});
     done = o.done;
-    if (std::getenv("PB_DEBUG") && static_cast<int>(t * 20) % 20 == 0)
-      std::cerr << "t=" << t << " phase " << static_cast<int>(c.phase()) << " robot " << w.robot.x << "," << w.robot.y << "," << w.robot.theta
-                << " box " << w.box.x << "," << w.box.y << "," << w.box.theta << " cmd " << o.command.v << "," << o.command.omega << " d " << o.goal_distance << "\n";
     w.Step(o.command, 0.05);
   }
   ASSERT_TRUE(done) << "box at " << w.box.x << "," << w.box.y;
