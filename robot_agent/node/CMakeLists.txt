@@ -17,7 +17,8 @@ target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json
                                             yaml-cpp::yaml-cpp iq_warnings)
 
 add_executable(iq_run src/iq_run.cpp)
-target_link_libraries(iq_run PRIVATE iq_run_report iq_core iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11 iq_warnings)
+# iq_sim: the world parser, for the checks of a task against its world (a box to push, a goal marker).
+target_link_libraries(iq_run PRIVATE iq_run_report iq_sim iq_core iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11 iq_warnings)
 add_dependencies(iq_run robot_agent sim_ode)
 
 add_executable(iq_replay src/iq_replay.cpp)

@@ -108,6 +108,15 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_unknown_ms.yaml --check 2>&1; echo exit=$?")
   set_tests_properties(robot_check_rejects_unknown_ms_class PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_robot_unknown_ms.yaml:18:.*MS class 'push-box-to-nowhere' has no registered controller.*exit=2")
+  # push-box-to-goal: a box without a tag, and a goal marker the world does not contain.
+  add_test(NAME scenario_check_rejects_box_without_tag
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_box_no_tag.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_box_without_tag PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_box_no_tag.yaml:8: box 'box2' of world .*bad_box_world.yaml \\(line 16\\) carries no AprilTag.*exit=2")
+  add_test(NAME scenario_check_rejects_missing_goal_marker
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_missing.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_missing_goal_marker PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_goal_missing.yaml:9: the goal 'goal_far' is not a tagged marker of world .*exit=2")
   add_test(NAME scenario_check_rejects_unknown_ms_class
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_ms.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_unknown_ms_class PROPERTIES

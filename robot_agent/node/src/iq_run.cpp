@@ -20,12 +20,14 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
+#include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
 #include "report_scene.hpp"
@@ -226,6 +228,7 @@ int main(int argc, char** argv) {
       const int port = s.Get<int>("ros_port", Range::Closed(1, 65535));
       if (ros_port < 0) ros_port = port;
     }
+    std::optional<iq::sim::World> push_world;  // loaded for the first push-box-to-goal task
     for (const auto& r : s["robots"].Items()) {
       r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
       RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {}};
@@ -262,6 +265,34 @@ int main(int argc, char** argv) {
         }
         if (const auto v = t.Opt<std::string>("goal_entity")) e.extra.insert(e.extra.end(), {"--goal-entity", *v});
         if (const auto v = t.Opt<std::string>("reference")) e.extra.insert(e.extra.end(), {"--reference", *v});
+        if (ms_class == "push-box-to-goal") {
+          // The box and the goal marker must be in the world, the box seen by its AprilTags.
+          if (!t.Has("box")) t.Fail("push-box-to-goal needs 'box' (a box of the world)");
+          if (!push_world) push_world = iq::sim::LoadWorld(world);
+          const std::string box = t.Get<std::string>("box");
+          const iq::sim::BoxSpec* spec = nullptr;
+          std::string boxes;
+          for (const auto& b : push_world->boxes) {
+            boxes += (boxes.empty() ? "" : ", ") + b.name;
+            if (b.name == box) spec = &b;
+          }
+          if (!spec) t["box"].Fail("no box '" + box + "' in world " + world + " (boxes: " + (boxes.empty() ? "none" : boxes) + ")");
+          if (spec->tags.empty())
+            t["box"].Fail("box '" + box + "' of world " + world + " (line " + std::to_string(spec->line) +
+                          ") carries no AprilTag: no robot can see it (give it tags)");
+          const std::string goal_entity = t.Get<std::string>("goal_entity", "goal");
+          bool has_goal = false;
+          std::string markers;
+          for (const auto& st : push_world->statics) {
+            if (st.kind != "goal" && st.kind != "target") continue;
+            markers += (markers.empty() ? "" : ", ") + st.name;
+            has_goal |= st.name == goal_entity && !st.tags.empty();
+          }
+          if (!has_goal)
+            (t.Has("goal_entity") ? t["goal_entity"] : t).Fail(
+                "the goal '" + goal_entity + "' is not a tagged marker of world " + world +
+                " (markers: " + (markers.empty() ? "none" : markers) + ")");
+        }
         if (const auto v = t.Opt<std::string>("box")) {
           e.extra.insert(e.extra.end(), {"--box", *v});
           task["box"] = *v;  // report.json's boxes list follows it
