@@ -12,6 +12,7 @@
 #include "iq/core/config.hpp"
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/push_box.hpp"
+#include "iq/exec/task_session.hpp"
 
 namespace iq::exec {
 namespace {
@@ -264,6 +265,54 @@ TEST(PushBoxToGoal, RequiresTheTasksBoxAndExecutesOnThePushersOwnSensors) {
   ASSERT_EQ(s.action, Alg7Action::kExecuteMs) << Alg7ActionName(s.action) << " state " << static_cast<int>(ag.state()) << " feasible " << ag.stats().feasible_coalitions << " required " << req;
   EXPECT_GT(s.command.v, 0.0);
   EXPECT_NEAR(s.goal_distance, 3.4 - 0.6 - 1.5, 1e-6);  // the box's way to its goal
+}
+
+// Without a bumper (the third RPS of Table 7.6): F_B(box1, local) is evaluated through the one
+// evaluator from F_R(box1, local) and the a-priori geometries the task gives (TaskSession).
+TEST(PushBoxToGoal, WithoutABumperTheContactIsApproximatedFromPositionAndGeometry) {
+  RobotCapabilities r = LoadKind("pusher_no_bumper");
+  r.id = "r1";
+  EntityCatalog e;
+  e.objects = {"goal", "box", "box1"};
+  agent::AgentConfig ac;
+  ac.robot_id = "r1";
+  NoNetwork net;
+  agent::CoalitionAgent ag(r, SchemaCosts{}, e, ReasoningOptions{}, ac, net);
+  MsTask task = PushTask();
+  task.goal = {-1.6, 0.0};
+  TaskSession session(ag, net, r, e, ExecutionParams{}, nullptr, nullptr);
+  session.Assign(task);
+  const std::string req = ToString(session.executor()->required());
+  auto sensing = [](double box_x) {
+    Perception p;
+    p.sensed = {Sensed("F_A(local)", "laser", {}), Sensed("F_R(box1, local)", "fiducial", {box_x, 0.0, 0.0}),
+                Sensed("F_R(goal, local)", "fiducial", {3.4, 0.0, M_PI})};
+    return p;
+  };
+  double t = 0;
+  ag.UpdateSensed(sensing(1.5).sensed, t);
+  session.Start(t);
+  ExecutionStep s;
+  for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) {
+    t += 0.05;
+    ag.UpdateSensed(sensing(1.5).sensed, t);
+    ag.Step(t);
+    s = session.Step(t, sensing(1.5));
+  }
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs) << Alg7ActionName(s.action) << " required " << req;
+  ASSERT_TRUE(ag.coalition());
+  EXPECT_NE(req.find("F_B(box1, local)"), std::string::npos) << req;  // required, and no bumper yields it
+  // The contact is evaluated, not sensed: apart (the box 1.5 m ahead) and touching (its near face
+  // at the robot's front, 0.22 + 0.3 m ahead).
+  const auto contact = ag.Evaluate(ParseInstance("F_B(box1, local)"), t);
+  ASSERT_TRUE(contact) << "required " << req;
+  EXPECT_EQ(contact->value.kind, ValueKind::kContact);
+  EXPECT_FALSE(contact->value.contact);
+  t += 0.05;
+  ag.UpdateSensed(sensing(0.52).sensed, t);
+  const auto touching = ag.Evaluate(ParseInstance("F_B(box1, local)"), t);
+  ASSERT_TRUE(touching);
+  EXPECT_TRUE(touching->value.contact);
 }
 
 }  // namespace

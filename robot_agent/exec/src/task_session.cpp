@@ -43,6 +43,13 @@ void TaskSession::Assign(const MsTask& task) {
     agent_.SetGoalName(task.goal_entity != kGoal ? task.goal_entity
                                                  : kGoalPrefix + agent_.config().robot_id);
   }
+  if (!task.box.empty()) {
+    // push-box-to-goal: the geometries F_O(box) and F_O(local) from the marker file (the robot
+    // as a circle of its half length, its front), for a robot that approximates F_B (Table 7.6).
+    agent_.SetAPrioriValue(ParseInstance("F_O(" + task.box + ")"),
+                           Encode(InfoValue::Box(task.box_half.x(), task.box_half.y())));
+    agent_.SetAPrioriValue(ParseInstance("F_O(local)"), Encode(InfoValue::Circle(task.robot_half)));
+  }
   if (log_)
     *log_ << "[" << agent_.config().robot_id << "] " << task.ms_class << " requires "
           << ToString(executor_->required()) << " (kernel of the approximated MinIIS, Alg. 5)\n";
