@@ -705,6 +705,8 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         b["max_lateral_error_m"] = max_lateral;
         for (auto& t : report["tasks"])
           if (t.value("task_id", "") == e.value("task_id", "")) t["box_end_distance_m"] = b["final_distance_m"];
+        // The picture marks where the box is to go as the task's goal.
+        if (tasks.count(e["task_id"].get<std::string>())) tasks[e["task_id"].get<std::string>()]["goal"] = b["goal"];
       }
     }
     report["boxes"].push_back(b);
