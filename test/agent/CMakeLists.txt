@@ -5,6 +5,11 @@ if(IQ_BUILD_SIMULATION)
   target_link_libraries(exec_tests PRIVATE iq_exec iq_agent iq_core yaml-cpp::yaml-cpp nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
   target_compile_definitions(exec_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(exec_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
+  # Box pushing: the box EPS (laser scan matching), the push-box-to-goal controller, Alg. 7 on it.
+  add_executable(push_box_tests push_box_test.cpp)
+  target_link_libraries(push_box_tests PRIVATE iq_exec iq_agent iq_core yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
+  target_compile_definitions(push_box_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(push_box_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
   # The robot_agent node's config (hardware.camera and its rig of cameras).
   add_executable(robot_config_tests robot_config_test.cpp)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
@@ -46,7 +51,8 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_1:Fig71EveryFollowerReachesItsGoal"
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
                         "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns"
-                        "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal")
+                        "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
+                        "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)
@@ -102,6 +108,15 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_unknown_ms.yaml --check 2>&1; echo exit=$?")
   set_tests_properties(robot_check_rejects_unknown_ms_class PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_robot_unknown_ms.yaml:18:.*MS class 'push-box-to-nowhere' has no registered controller.*exit=2")
+  # push-box-to-goal: a box without a tag, and a goal marker the world does not contain.
+  add_test(NAME scenario_check_rejects_box_without_tag
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_box_no_tag.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_box_without_tag PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_box_no_tag.yaml:8: box 'box2' of world .*bad_box_world.yaml \\(line 16\\) carries no AprilTag.*exit=2")
+  add_test(NAME scenario_check_rejects_missing_goal_marker
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_missing.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_missing_goal_marker PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_goal_missing.yaml:9: the goal 'goal_far' is not a tagged marker of world .*exit=2")
   add_test(NAME scenario_check_rejects_unknown_ms_class
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_ms.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_unknown_ms_class PROPERTIES
