@@ -10,6 +10,8 @@ add_library(iq_alloc STATIC
   src/instance_io.cpp
   src/generators.cpp
   src/stats.cpp
+  src/memory.cpp
+  src/fleet.cpp
 )
 target_include_directories(iq_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_alloc PUBLIC nlohmann_json::nlohmann_json PRIVATE iq::cbc iq_warnings)

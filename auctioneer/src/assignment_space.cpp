@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "iq/alloc/memory.hpp"
+
 namespace iq::alloc {
 namespace {
 
@@ -89,10 +91,15 @@ void CoalitionTable::BuildSubsets() const {
   }
 }
 
-AssignmentSpace::AssignmentSpace(const Problem& problem, std::size_t max_coalitions)
+AssignmentSpace::AssignmentSpace(const Problem& problem, std::size_t max_coalitions,
+                                 std::size_t memory_budget)
     : problem_(&problem), coalitions_(0, 0) {
   const int n = problem.num_robots();
   const int k = problem.effective_k();
+  if (n > kMaxRobots) {
+    throw std::length_error("the instance has " + std::to_string(n) + " robots; the mask-based assignment space "
+                            "holds at most " + std::to_string(kMaxRobots) + " (FleetSpace holds more)");
+  }
   double count = 0.0;
   for (int s = 1; s <= k; ++s) count += Binomial(n, s);
   if (count > static_cast<double>(max_coalitions)) {
@@ -100,6 +107,17 @@ AssignmentSpace::AssignmentSpace(const Problem& problem, std::size_t max_coaliti
                             " coalitions of size <= " + std::to_string(k) + ", more than the limit " +
                             std::to_string(max_coalitions));
   }
+  const std::size_t budget = ResolveMemoryBudget(memory_budget);
+  // The coalition table: mask, member offset, members, hash entry (~48 bytes), subset ids of RC.
+  const double table_bytes = count * (8.0 + 8.0 + 4.0 * k + 48.0);
+  CheckMemory(table_bytes, budget,
+              "the coalition table of " + std::to_string(static_cast<long long>(count)) + " coalitions");
+  // Each assignment is held twice while the space is built (per task, then merged).
+  const double per_assignment = 2.0 * sizeof(Assignment);
+  const double pairs = count * problem.num_tasks();
+  const std::size_t max_assignments =
+      static_cast<std::size_t>(std::max(0.0, (static_cast<double>(budget) - table_bytes) / per_assignment));
+  std::size_t found = 0;
   coalitions_ = CoalitionTable(n, k);
   const int h = problem.num_capabilities();
   const int num_tasks = problem.num_tasks();
@@ -122,7 +140,18 @@ AssignmentSpace::AssignmentSpace(const Problem& problem, std::size_t max_coaliti
       for (int j = 0; j < h && ok; ++j) ok = sum[j] + kCapabilityTolerance >= p[j];
       if (!ok) continue;
       const double u = base[l] - problem.CoordinationCost(mask, size, l);
-      if (u > 0.0) per_task[l].push_back(Assignment{l, c, mask, size, u});
+      if (u > 0.0) {
+        if (++found > max_assignments) {
+          const double done = static_cast<double>(c + 1) / coalitions_.size();
+          CheckMemory(table_bytes + per_assignment * std::max(static_cast<double>(found), found / done),
+                      budget,
+                      "the assignment space (" + std::to_string(found) + " assignments found in the first " +
+                          std::to_string(c + 1) + " of " + std::to_string(coalitions_.size()) +
+                          " coalitions, " + std::to_string(static_cast<long long>(pairs)) +
+                          " coalition-task pairs in all; estimate extrapolated)");
+        }
+        per_task[l].push_back(Assignment{l, c, mask, size, u});
+      }
     }
   }
   task_begin_.assign(num_tasks + 1, 0);

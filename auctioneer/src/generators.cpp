@@ -1,8 +1,11 @@
 #include "iq/alloc/generators.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
+#include "iq/alloc/memory.hpp"
 
 namespace iq::alloc {
 namespace {
@@ -15,7 +18,34 @@ bool Chance(std::mt19937_64& rng, double p) { return std::bernoulli_distribution
 
 }  // namespace
 
+double EstimateInstanceBytes(const RandomInstanceSpec& spec) {
+  const double h = std::max(0, spec.capabilities);
+  const double robots = std::max(0, spec.robots);
+  const double tasks = std::max(0, spec.tasks);
+  // An id of up to 15 characters lives in the std::string itself.
+  double bytes = robots * (sizeof(Robot) + 8.0 * h) + tasks * (sizeof(Task) + 8.0 * h) + 8.0 * h;
+  if (spec.dependencies) {
+    // Two dependencies per task on average, each naming each other task with probability p.
+    bytes += tasks * 2.0 * (sizeof(Dependency) + 4.0 * std::max(1.0, spec.dependency_task_probability * tasks));
+  }
+  return bytes;
+}
+
 Problem GenerateRandomInstance(const RandomInstanceSpec& spec, std::mt19937_64& rng) {
+  if (spec.robots < 0 || spec.tasks < 0 || spec.capabilities < 0) {
+    throw std::invalid_argument("GenerateRandomInstance: negative number of robots, tasks or capabilities");
+  }
+  if (spec.max_coalition_size < 1) {
+    throw std::invalid_argument("GenerateRandomInstance: max_coalition_size must be at least 1, got " +
+                                std::to_string(spec.max_coalition_size));
+  }
+  const double bytes = EstimateInstanceBytes(spec);
+  if (spec.memory_budget != 0 || bytes > 64.0 * 1024 * 1024) {  // /proc only for large ones
+    CheckMemory(bytes, spec.memory_budget,
+                "GenerateRandomInstance: an instance of " + std::to_string(spec.robots) + " robots, " +
+                    std::to_string(spec.tasks) + " tasks and " + std::to_string(spec.capabilities) +
+                    " capabilities" + (spec.dependencies ? " with dependencies" : ""));
+  }
   Problem pb;
   const int h = spec.capabilities;
   pb.max_coalition_size = spec.max_coalition_size;

@@ -31,14 +31,21 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+template <typename Int>
+std::string WideKey(int task, const Int* members, std::size_t size) {
+  std::string key = std::to_string(task) + ":";
+  for (std::size_t i = 0; i < size; ++i) key += std::to_string(members[i]) + ",";
+  return key;
+}
+
 }  // namespace
 
 int Problem::effective_k() const { return std::min(max_coalition_size, num_robots()); }
 
 void Problem::Validate() {
   const std::size_t h = capability_costs.size();
-  if (robots.size() > static_cast<std::size_t>(kMaxRobots)) {
-    Fail("/robots", "at most " + std::to_string(kMaxRobots) + " robots are supported, got " +
+  if (robots.size() > static_cast<std::size_t>(kMaxFleetRobots)) {
+    Fail("/robots", "at most " + std::to_string(kMaxFleetRobots) + " robots are supported, got " +
                         std::to_string(robots.size()));
   }
   for (std::size_t j = 0; j < h; ++j) {
@@ -85,23 +92,29 @@ void Problem::Validate() {
   }
 
   cost_lookup_.clear();
+  wide_cost_lookup_.clear();
   for (std::size_t e = 0; e < coordination_costs.size(); ++e) {
     const std::string p = At("/coordination_costs", e);
     const CoordinationCostEntry& entry = coordination_costs[e];
     if (entry.task < 0 || entry.task >= num_tasks()) Fail(p + "/task", "unknown task");
     if (entry.robots.empty()) Fail(p + "/robots", "empty coalition");
     std::uint64_t mask = 0;
+    std::vector<int> sorted;
     for (std::size_t r = 0; r < entry.robots.size(); ++r) {
       const int i = entry.robots[r];
       if (i < 0 || i >= num_robots()) Fail(At(p + "/robots", r), "unknown robot");
-      const std::uint64_t bit = std::uint64_t{1} << i;
-      if (mask & bit) Fail(At(p + "/robots", r), "robot listed twice");
-      mask |= bit;
+      if (std::find(sorted.begin(), sorted.end(), i) != sorted.end()) {
+        Fail(At(p + "/robots", r), "robot listed twice");
+      }
+      sorted.push_back(i);
+      if (i < 64) mask |= std::uint64_t{1} << i;
     }
     CheckFiniteNonNegative(entry.cost, p + "/cost", "coordination cost");
-    if (!cost_lookup_.emplace(std::make_pair(entry.task, mask), entry.cost).second) {
-      Fail(p, "a second cost for the same task and coalition");
-    }
+    std::sort(sorted.begin(), sorted.end());
+    const bool inserted = sorted.back() < 64
+                              ? cost_lookup_.emplace(std::make_pair(entry.task, mask), entry.cost).second
+                              : wide_cost_lookup_.emplace(WideKey(entry.task, sorted.data(), sorted.size()), entry.cost).second;
+    if (!inserted) Fail(p, "a second cost for the same task and coalition");
   }
 
   for (std::size_t d = 0; d < dependencies.size(); ++d) {
@@ -155,6 +168,32 @@ double Problem::CoordinationCost(std::uint64_t mask, int size, int task) const {
   if (random_cost) {
     const std::uint64_t h =
         SplitMix64(SplitMix64(random_cost->seed ^ (static_cast<std::uint64_t>(task) << 1)) ^ mask);
+    const double u = static_cast<double>(h >> 11) * 0x1.0p-53;  // [0, 1)
+    return u * random_cost->max_per_robot * size;
+  }
+  return coordination_cost_per_robot * size;
+}
+
+double Problem::CoordinationCost(const std::uint16_t* members, int size, int task) const {
+  std::uint64_t mask = 0;
+  std::uint64_t wide = 0;  // the members above 63, hashed
+  bool any_wide = false;
+  for (int i = 0; i < size; ++i) {
+    if (members[i] < 64) {
+      mask |= std::uint64_t{1} << members[i];
+    } else {
+      any_wide = true;
+      wide ^= SplitMix64(0x5851F42D4C957F2DULL * members[i]);
+    }
+  }
+  if (!any_wide) return CoordinationCost(mask, size, task);
+  if (!wide_cost_lookup_.empty()) {
+    const auto it = wide_cost_lookup_.find(WideKey(task, members, static_cast<std::size_t>(size)));
+    if (it != wide_cost_lookup_.end()) return it->second;
+  }
+  if (random_cost) {
+    const std::uint64_t h = SplitMix64(SplitMix64(random_cost->seed ^ (static_cast<std::uint64_t>(task) << 1)) ^
+                                       mask ^ wide);
     const double u = static_cast<double>(h >> 11) * 0x1.0p-53;  // [0, 1)
     return u * random_cost->max_per_robot * size;
   }

@@ -8,6 +8,7 @@ add_executable(alloc_tests
   optimum_test.cpp
   stats_test.cpp
   cli_test.cpp
+  fleet_test.cpp
 )
 target_link_libraries(alloc_tests PRIVATE iq_alloc GTest::gtest_main GTest::gmock iq_warnings)
 target_compile_definitions(alloc_tests PRIVATE

@@ -72,8 +72,12 @@ struct Assignment {
 class AssignmentSpace {
  public:
   /// Enumerates C (depth first, accumulating capability sums) and tests every task against
-  /// every coalition. O(|C| (H + |T| H)). Throws std::length_error if |C| exceeds max_coalitions.
-  explicit AssignmentSpace(const Problem& problem, std::size_t max_coalitions = 20'000'000);
+  /// every coalition. O(|C| (H + |T| H)). Throws std::length_error if the problem has more than
+  /// kMaxRobots robots (use FleetSpace) or |C| exceeds max_coalitions, and MemoryLimitError (a
+  /// std::length_error) when the coalition table, or the assignments as they are found, would
+  /// exceed `memory_budget` bytes (0: DefaultMemoryBudget()).
+  explicit AssignmentSpace(const Problem& problem, std::size_t max_coalitions = 20'000'000,
+                           std::size_t memory_budget = 0);
 
   const Problem& problem() const { return *problem_; }
   const CoalitionTable& coalitions() const { return coalitions_; }

@@ -4,6 +4,7 @@
 /// example of Sec. 5.3.1 and the 3-Partition reduction of Theorem 5.4.1. Every draw comes from
 /// the engine passed in.
 
+#include <cstddef>
 #include <random>
 #include <vector>
 
@@ -29,12 +30,19 @@ struct RandomInstanceSpec {
   double dependency_task_probability{0.2};
   double vr_min{0.0}, vr_max{100.0};    ///< v_D^r
   double vp_min{200.0}, vp_max{400.0};  ///< v_D^p
+  std::size_t memory_budget{0};         ///< bytes the instance may take; 0: DefaultMemoryBudget()
 };
+
+/// An upper estimate of the bytes of the instance `spec` describes (robots, tasks, and the
+/// expected dependency lists). O(1).
+double EstimateInstanceBytes(const RandomInstanceSpec& spec);
 
 /// Draws an instance by `spec`: capabilities present with probability p and valued uniformly;
 /// with dependencies, |Gamma^p| and |Gamma^r| uniform in {0, 1, 2} per task, each other task in a
 /// dependency with probability 0.2 (a dependency that came out empty is drawn again). O(|R|H +
-/// |T|H + |T|^2).
+/// |T|H + |T|^2). Throws std::invalid_argument for negative counts or k < 1, and MemoryLimitError
+/// (a std::length_error, memory.hpp) with the estimated size, before drawing anything, when the
+/// instance would not fit in spec.memory_budget.
 Problem GenerateRandomInstance(const RandomInstanceSpec& spec, std::mt19937_64& rng);
 
 /// Sec. 7.3.1: two limited capabilities held by two robots each, two common capabilities held

@@ -11,8 +11,11 @@
 
 namespace iq::alloc {
 
-/// The largest team the library handles: a coalition is a 64-bit robot mask.
+/// The largest team the mask-based AssignmentSpace handles: there a coalition is a 64-bit robot
+/// mask. Larger teams use the FleetSpace of fleet.hpp (coalitions as member lists).
 inline constexpr int kMaxRobots = 64;
+/// The largest team a Problem may hold (FleetSpace stores robot indices as 16-bit numbers).
+inline constexpr int kMaxFleetRobots = 65535;
 
 /// Absolute tolerance of the capability test sum_i B_i[h] >= P_l[h] (Sec. 5.1), so that
 /// capabilities written as decimals (0.1 + 0.2 against 0.3) behave as a reader expects.
@@ -84,8 +87,13 @@ struct Problem {
 
   /// sum_h P_l[h] W[h], the capability cost of task l. O(H).
   double CapabilityCost(int task) const;
-  /// Cost(c, t) for the coalition with robot mask `mask` and `size` robots. O(1) expected.
+  /// Cost(c, t) for the coalition with robot mask `mask` and `size` robots (all robots below
+  /// kMaxRobots). O(1) expected.
   double CoordinationCost(std::uint64_t mask, int size, int task) const;
+  /// Cost(c, t) for the coalition of the `size` sorted robot indices at `members`, any robot
+  /// index. Equals the mask version when every member is below 64; beyond, the random draw hashes
+  /// the members above 63 into the mask. O(size) expected.
+  double CoordinationCost(const std::uint16_t* members, int size, int task) const;
 
  private:
   struct PairHash {
@@ -95,6 +103,8 @@ struct Problem {
     }
   };
   std::unordered_map<std::pair<int, std::uint64_t>, double, PairHash> cost_lookup_;
+  /// Entries of coordination_costs naming a robot above 63: "task:r1,r2,..." -> cost.
+  std::unordered_map<std::string, double> wide_cost_lookup_;
 };
 
 /// The -TD reward rules of Sec. 5.4.3 for one task: Gamma_l splits into Gamma^p (v_D >= V[l])
