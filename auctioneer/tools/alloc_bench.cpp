@@ -9,7 +9,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +27,8 @@
 #include <CLI/CLI.hpp>
 
 #include "iq/alloc/allocation.hpp"
+#include "iq/alloc/fleet.hpp"
+#include "iq/alloc/memory.hpp"
 #include "iq/alloc/generators.hpp"
 #include "iq/alloc/optimum.hpp"
 #include "iq/alloc/stats.hpp"
@@ -383,6 +388,8 @@ struct Measured {
   double value{0.0};
   double solve_seconds{0.0};  ///< the method alone, without enumerating the assignment space
   double warm_seconds{0.0};   ///< the method alone, median of repeated calls after the first
+  double extra{0.0};          ///< free for the caller (the CBC bound in the scale experiment)
+  double extra2{0.0};         ///< free for the caller (1 when CBC proved optimality)
 };
 
 /// Runs `fn` in a forked child so that its peak resident memory is its own. `fn` returns its
@@ -395,12 +402,12 @@ Measured Isolated(const std::function<double(Measured&)>& fn) {
     close(fds[0]);
     Measured t;
     const double v = fn(t);
-    const double s[4] = {t.seconds, v, t.solve_seconds, t.warm_seconds};
+    const double s[6] = {t.seconds, v, t.solve_seconds, t.warm_seconds, t.extra, t.extra2};
     if (write(fds[1], s, sizeof s) != static_cast<ssize_t>(sizeof s)) _exit(1);
     _exit(0);
   }
   close(fds[1]);
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  double s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   const ssize_t n = read(fds[0], s, sizeof s);
   close(fds[0]);
   int status = 0;
@@ -409,7 +416,7 @@ Measured Isolated(const std::function<double(Measured&)>& fn) {
   if (n != static_cast<ssize_t>(sizeof s) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error("measurement child failed");
   }
-  return Measured{s[0], ru.ru_maxrss, s[1], s[2], s[3]};
+  return Measured{s[0], ru.ru_maxrss, s[1], s[2], s[3], s[4], s[5]};
 }
 
 void RunSpeed(const Options& o) {
@@ -526,6 +533,212 @@ void RunSpeed(const Options& o) {
   std::cout << md.str();
 }
 
+
+// ---- allocation at fleet size (issue 18) ---------------------------------------------------
+
+/// One method of the scale experiment: a greedy on the fleet path or on today's mask-based path,
+/// or the CBC optimum (mask-based space).
+struct ScaleMethod {
+  std::string label;
+  Method method;
+  enum Path { kFleet, kMask, kCbc } path;
+};
+
+void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k, double cbc_limit) {
+  const std::filesystem::path dir(o.out);
+  const std::vector<ScaleMethod> methods{
+      {"AU (fleet)", Method::kAverageUtility, ScaleMethod::kFleet},
+      {"MU (fleet)", Method::kMaxUtility, ScaleMethod::kFleet},
+      {"RCA (fleet)", Method::kResourceCentricApprox, ScaleMethod::kFleet},
+      {"AU (mask)", Method::kAverageUtility, ScaleMethod::kMask},
+      {"MU (mask)", Method::kMaxUtility, ScaleMethod::kMask},
+      {"RCA (mask)", Method::kResourceCentricApprox, ScaleMethod::kMask},
+      {"RC (mask)", Method::kResourceCentric, ScaleMethod::kMask},
+      {"CBC optimum", Method::kMaxUtility, ScaleMethod::kCbc},
+  };
+  struct Family {
+    std::string name, settings;
+    double requirement_max;
+  };
+  const std::vector<Family> families{
+      {"Sec. 7.3 settings", "7 capabilities, p = 0.5, values U[0, 8], W U[0, 1], rewards U[100, 200], Cost = 4n", 8.0},
+      {"every pair feasible", "as Sec. 7.3 but no task requires anything (P = 0): |M| = |C| |T|", 0.0},
+  };
+  std::ofstream csv(dir / "scale.csv");
+  csv << "family,robots,tasks,k,run,method,coalitions,assignments,seconds,max_rss_kb,total_utility,cbc_bound,"
+         "cbc_proven,same_as_mask_path\n";
+  std::ostringstream md;
+  md << "## Allocation at fleet size (issue 18)\n\nCommand: `" << o.command << "`\n\n"
+     << tasks << " tasks, k = " << k << "; each figure is one forked process, wall clock on one thread, "
+     << "enumeration of the assignment space included; memory is that process's peak RSS. `fleet` is "
+     << "FleetSpace + RunFleetGreedy (fleet.hpp), `mask` today's AssignmentSpace + GreedySolver (at most "
+     << kMaxRobots << " robots); CBC has a time limit of " << cbc_limit << " s (bound = its upper bound). "
+     << o.runs << " instance(s) per point; the table gives the median time and the largest RSS.\n\n";
+  // results[family][method][point] = (median seconds, max rss MiB), NaN when not run
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::vector<std::vector<std::pair<double, double>>>> results(
+      families.size(), std::vector<std::vector<std::pair<double, double>>>(methods.size(),
+                                                                             std::vector<std::pair<double, double>>(robots.size(), {nan, nan})));
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    md << "### " << families[f].name << " (" << families[f].settings << ")\n\n"
+       << "| robots | \\|C\\| | \\|M\\| | method | median s | peak RSS MiB | total utility | CBC bound | same choices as mask path |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t p = 0; p < robots.size(); ++p) {
+      const int n = robots[p];
+      std::vector<std::vector<double>> secs(methods.size());
+      std::vector<long> rss(methods.size(), 0);
+      std::vector<double> value(methods.size(), nan), bound(methods.size(), nan);
+      std::vector<int> proven(methods.size(), 0);
+      std::vector<std::string> same(methods.size(), "");
+      double coalitions = 0.0, assignments = 0.0;
+      for (int r = 0; r < o.runs; ++r) {
+        std::mt19937_64 rng(Mix(o.seed ^ HashName("scale")) ^ Mix(f * 1000003ULL + p * 1009ULL + r));
+        RandomInstanceSpec spec;
+        spec.robots = n;
+        spec.tasks = tasks;
+        spec.max_coalition_size = k;
+        spec.task_requirement_max = families[f].requirement_max;
+        const Problem pb = GenerateRandomInstance(spec, rng);
+        std::vector<double> run_value(methods.size(), nan);
+        for (std::size_t m = 0; m < methods.size(); ++m) {
+          const ScaleMethod& sm = methods[m];
+          if (sm.path != ScaleMethod::kFleet && n > kMaxRobots) continue;
+          std::fprintf(stderr, "\r[scale] %s, %d robots, run %d/%d: %-12s      ", families[f].name.c_str(), n, r + 1,
+                       o.runs, sm.label.c_str());
+          std::fflush(stderr);
+          double sizes[2] = {0.0, 0.0};
+          int sizes_fd[2];
+          if (pipe(sizes_fd) != 0) throw std::runtime_error("pipe failed");
+          const Measured x = Isolated([&](Measured& t) {
+            close(sizes_fd[0]);
+            const auto t0 = Clock::now();
+            double v = 0.0, c = 0.0, a = 0.0;
+            if (sm.path == ScaleMethod::kFleet) {
+              const FleetSpace space(pb);
+              c = space.num_coalitions();
+              a = static_cast<double>(space.size());
+              v = SolveFleetGreedy(space, sm.method).total_utility;
+            } else {
+              const AssignmentSpace space(pb);
+              c = space.coalitions().size();
+              a = space.size();
+              if (sm.path == ScaleMethod::kMask) {
+                v = SolveGreedy(space, sm.method).total_utility;
+              } else {
+                OptimumOptions oo;
+                oo.time_limit_seconds = cbc_limit;
+                const OptimumResult opt = SolveOptimum(space, false, oo);
+                v = opt.allocation.total_utility;
+                t.extra = opt.bound;
+                t.extra2 = opt.proven_optimal ? 1.0 : 0.0;
+              }
+            }
+            t.seconds = Seconds(t0);
+            const double out[2] = {c, a};
+            if (write(sizes_fd[1], out, sizeof out) != static_cast<ssize_t>(sizeof out)) _exit(1);
+            return v;
+          });
+          close(sizes_fd[1]);
+          if (read(sizes_fd[0], sizes, sizeof sizes) != static_cast<ssize_t>(sizeof sizes)) {
+            close(sizes_fd[0]);
+            throw std::runtime_error("measurement child sent no sizes");
+          }
+          close(sizes_fd[0]);
+          coalitions = sizes[0];
+          assignments = sizes[1];
+          secs[m].push_back(x.seconds);
+          rss[m] = std::max(rss[m], x.max_rss_kb);
+          run_value[m] = x.value;
+          value[m] = x.value;
+          if (sm.path == ScaleMethod::kCbc) {
+            bound[m] = x.extra;
+            proven[m] += x.extra2 > 0.5 ? 1 : 0;
+          }
+          std::string same_here;
+          if (sm.path == ScaleMethod::kMask && m >= 3 && methods[m - 3].method == sm.method) {
+            same_here = run_value[m - 3] == x.value ? "yes" : "NO";
+            same[m - 3] += same_here.substr(0, 1);
+          }
+          csv << families[f].name << "," << n << "," << tasks << "," << k << "," << r << "," << sm.label << ","
+              << Fmt(coalitions, 0) << "," << Fmt(assignments, 0) << "," << Fmt(x.seconds, 6) << "," << x.max_rss_kb
+              << "," << Fmt(x.value, 6) << "," << (sm.path == ScaleMethod::kCbc ? Fmt(x.extra, 6) : "") << ","
+              << (sm.path == ScaleMethod::kCbc ? (x.extra2 > 0.5 ? "1" : "0") : "") << "," << same_here << "\n";
+          csv.flush();
+        }
+      }
+      for (std::size_t m = 0; m < methods.size(); ++m) {
+        if (secs[m].empty()) {
+          md << "| " << n << " | " << Fmt(coalitions, 0) << " | " << Fmt(assignments, 0) << " | " << methods[m].label
+             << " | not run: more than " << kMaxRobots << " robots | | | | |\n";
+          continue;
+        }
+        results[f][m][p] = {median(secs[m]), rss[m] / 1024.0};
+        md << "| " << n << " | " << Fmt(coalitions, 0) << " | " << Fmt(assignments, 0) << " | " << methods[m].label
+           << " | " << Fmt(median(secs[m]), 3) << " | " << Fmt(rss[m] / 1024.0, 1) << " | " << Fmt(value[m], 2) << " | ";
+        if (methods[m].path == ScaleMethod::kCbc) {
+          md << Fmt(bound[m], 2) << (proven[m] == o.runs ? " (proven optimal)" : " (" + std::to_string(o.runs - proven[m]) +
+                                                                                  " of " + std::to_string(o.runs) + " not proven)");
+        }
+        md << " | ";
+        if (methods[m].path == ScaleMethod::kFleet) {
+          const bool all = !same[m].empty() && same[m].find('N') == std::string::npos;
+          md << (same[m].empty() ? "(no mask run)" : all ? "yes (" + std::to_string(same[m].size()) + " of " + std::to_string(same[m].size()) + ")" : "NO: " + same[m]);
+        }
+        md << " |\n";
+      }
+    }
+    md << "\n";
+  }
+  std::fprintf(stderr, "\r[scale] done%60s\n", "");
+
+  using iq::alloc::plot::Panel;
+  using iq::alloc::plot::Series;
+  cv::Mat fig = plot::NewFigure(1400, 1040, "Allocation at fleet size: " + std::to_string(tasks) + " tasks, k = " +
+                                                std::to_string(k) + " (time incl. enumeration; peak RSS)");
+  std::vector<double> xs(robots.begin(), robots.end());
+  for (std::size_t f = 0; f < families.size(); ++f) {
+    Panel time{"(" + std::string(1, static_cast<char>('a' + 2 * f)) + ") " + families[f].name + ": wall time", "robots",
+               "seconds (log10)", {}};
+    time.log_y = true;
+    Panel mem{"(" + std::string(1, static_cast<char>('b' + 2 * f)) + ") " + families[f].name + ": peak RSS", "robots",
+              "MiB (log10)", {}};
+    mem.log_y = true;
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      // Colour by method (as in the other figures: AU, MU, RC, RCA), CBC grey; the mask path
+      // drawn as unconnected squares over the fleet path's lines.
+      const Method me = methods[m].method;
+      const int colour = methods[m].path == ScaleMethod::kCbc ? 5
+                         : me == Method::kAverageUtility ? 0
+                         : me == Method::kMaxUtility     ? 1
+                         : me == Method::kResourceCentric ? 2
+                                                          : 3;
+      const bool mask = methods[m].path == ScaleMethod::kMask;
+      Series st{methods[m].label, plot::MethodColor(colour), {}, {}, {}, !mask, mask ? 1 : (methods[m].path == ScaleMethod::kCbc ? 3 : 0)};
+      Series sm = st;
+      for (std::size_t p = 0; p < robots.size(); ++p) {
+        if (std::isnan(results[f][m][p].first)) continue;
+        st.x.push_back(xs[p]);
+        st.y.push_back(results[f][m][p].first);
+        sm.x.push_back(xs[p]);
+        sm.y.push_back(results[f][m][p].second);
+      }
+      if (st.x.empty()) continue;
+      time.series.push_back(st);
+      mem.series.push_back(sm);
+    }
+    plot::DrawPanel(fig, cv::Rect(0, 40 + static_cast<int>(f) * 500, 700, 500), time);
+    plot::DrawPanel(fig, cv::Rect(700, 40 + static_cast<int>(f) * 500, 700, 500), mem);
+  }
+  plot::Save(fig, (dir / "scale.png").string());
+  md << "![scale](scale.png)\n";
+  std::ofstream(dir / "scale.md") << md.str();
+  std::cout << md.str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -534,13 +747,19 @@ int main(int argc, char** argv) {
   std::string name;
   app.add_option("--experiment", name,
                  "7.19, 7.20, 7.21a, 7.21b, 7.22, 7.23, 7.24, 7.25, 7.26, 7.27, 7.28a, 7.28b, 7.29a, 7.29b "
-                 "(7.21, 7.28, 7.29 run both panels), all, or speed")
+                 "(7.21, 7.28, 7.29 run both panels), all, speed, or scale (issue 18: --robots, --tasks, --k)")
       ->required();
   app.add_option("--runs", o.runs, "runs (instances) per point")->check(CLI::PositiveNumber);
   app.add_option("--seed", o.seed, "seed of every random draw");
   app.add_option("--out", o.out, "output directory");
   app.add_option("--points", o.points, "only the first N points (0: all)")->check(CLI::NonNegativeNumber);
   app.add_option("--time-limit", o.time_limit, "CBC time limit per instance, seconds")->check(CLI::PositiveNumber);
+  std::vector<int> scale_robots{20, 40, 60, 80, 100};
+  int scale_tasks = 100;
+  int scale_k = 3;
+  app.add_option("--robots", scale_robots, "scale: numbers of robots")->delimiter(',');
+  app.add_option("--tasks", scale_tasks, "scale: number of tasks")->check(CLI::NonNegativeNumber);
+  app.add_option("--k", scale_k, "scale: largest coalition")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -553,6 +772,11 @@ int main(int argc, char** argv) {
     std::ostringstream cmd;
     cmd << "build/bin/alloc_bench --experiment " << name << " --runs " << o.runs << " --seed " << o.seed;
     if (o.points > 0) cmd << " --points " << o.points;
+    if (name == "scale") {
+      cmd << " --robots ";
+      for (std::size_t i = 0; i < scale_robots.size(); ++i) cmd << (i ? "," : "") << scale_robots[i];
+      cmd << " --tasks " << scale_tasks << " --k " << scale_k;
+    }
     cmd << " --time-limit " << o.time_limit << " --out " << o.out;
     o.command = cmd.str();
   }
@@ -564,7 +788,7 @@ int main(int argc, char** argv) {
       chosen.push_back(&e);
     }
   }
-  if (chosen.empty() && name != "speed") {
+  if (chosen.empty() && name != "speed" && name != "scale") {
     std::cerr << "alloc_bench: unknown experiment '" << name << "' (see --help)\n";
     return 2;
   }
@@ -572,6 +796,39 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(o.out);
     if (name == "speed") {
       RunSpeed(o);
+      return 0;
+    }
+    if (name == "scale") {
+      for (const int n : scale_robots) {
+        if (n < 1) {
+          std::cerr << "alloc_bench: --robots: " << n << " is not a positive number of robots\n";
+          return 2;
+        }
+      }
+      // Bad input: an instance too large to hold stops here with its estimated size.
+      for (const int n : scale_robots) {
+        RandomInstanceSpec spec;
+        spec.robots = n;
+        spec.tasks = scale_tasks;
+        spec.max_coalition_size = scale_k;
+        const double bytes = EstimateInstanceBytes(spec);
+        try {
+          CheckMemory(bytes, 0, "an instance of " + std::to_string(n) + " robots and " + std::to_string(scale_tasks) + " tasks");
+          // The fleet space's bound from the counts alone (no instance drawn).
+          double count = 0.0, binom = 1.0;
+          for (int s = 1; s <= std::min(scale_k, n); ++s) {
+            binom = binom * (n - s + 1) / s;
+            count += binom;
+          }
+          const double space_bytes = count * (7.0 * scale_k + 1.0 + 8.0 * ((scale_tasks + 63) / 64) + 1.0);
+          CheckMemory(space_bytes, 0, "the coalition tables of " + Fmt(count, 0) + " coalitions of up to " +
+                                          std::to_string(scale_k) + " of " + std::to_string(n) + " robots");
+        } catch (const MemoryLimitError& e) {
+          std::cerr << "alloc_bench: " << e.what() << "\n";
+          return 2;
+        }
+      }
+      RunScale(o, scale_robots, scale_tasks, scale_k, o.time_limit);
       return 0;
     }
     for (const Experiment* e : chosen) {
