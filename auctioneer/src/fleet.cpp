@@ -58,6 +58,19 @@ FleetSpace::FleetSpace(const Problem& problem, std::size_t memory_budget) : prob
   if (count > static_cast<double>(std::numeric_limits<std::uint32_t>::max())) {
     throw std::length_error("the instance has " + what + ", more than 2^32 - 1");
   }
+  n_ = n;
+  // G(m, j) = sum_{i <= j} C(m, i); the block of element y at depth `level` holds
+  // G(n - 1 - y, k - 1 - level) coalitions (as CoalitionTable).
+  auto lists = [](int m, int j) {
+    double g = 0.0;
+    for (int i = 0; i <= j; ++i) g += Binomial(m, i);
+    return static_cast<std::int64_t>(g + 0.5);
+  };
+  prefix_.assign(static_cast<std::size_t>(k_) * (n + 1), 0);
+  for (int level = 0; level < k_; ++level) {
+    std::int64_t* row = prefix_.data() + static_cast<std::size_t>(level) * (n + 1);
+    for (int y = 0; y < n; ++y) row[y + 1] = row[y] + lists(n - 1 - y, k_ - 1 - level);
+  }
   const std::size_t budget = ResolveMemoryBudget(memory_budget);
   const double table_bytes = count * CoalitionBytes(k_, words_);
   CheckMemory(table_bytes, budget, "the coalition tables of " + what);
@@ -128,6 +141,17 @@ FleetSpace::FleetSpace(const Problem& problem, std::size_t memory_budget) : prob
   for (std::size_t c = 0; c < sizes_.size(); ++c) {
     for (int i = 0; i < sizes_[c]; ++i) robot_coalitions_[fill[members_[c * k_ + i]]++] = static_cast<std::uint32_t>(c);
   }
+}
+
+int FleetSpace::IdOf(const std::uint16_t* members, int size) const {
+  std::int64_t id = -1;
+  int start = 0;
+  for (int level = 0; level < size; ++level) {
+    const std::int64_t* row = prefix_.data() + static_cast<std::size_t>(level) * (n_ + 1);
+    id += row[members[level]] - row[start] + 1;
+    start = members[level] + 1;
+  }
+  return static_cast<int>(id);
 }
 
 double FleetSpace::Utility(int c, int l) const {

@@ -5,6 +5,8 @@
 #include <CoinPackedMatrix.hpp>
 #include <OsiClpSolverInterface.hpp>
 
+#include "iq/alloc/fleet.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -208,6 +210,120 @@ OptimumResult SolveOptimum(const AssignmentSpace& space, bool td, const OptimumO
   }
   std::sort(chosen.begin(), chosen.end());
   result.allocation = MakeAllocation(space, chosen, td);
+  result.proven_optimal = model.isProvenOptimal();
+  result.bound = -model.getBestPossibleObjValue();
+  if (result.proven_optimal) result.bound = std::max(result.bound, result.allocation.total_utility);
+  return result;
+}
+
+FleetOptimumResult SolveFleetOptimum(const FleetSpace& space, double time_limit_seconds) {
+  const Problem& pb = space.problem();
+  const int nr = pb.num_robots();
+  const int nt = pb.num_tasks();
+  const int nc = space.num_coalitions();
+  FleetOptimumResult result;
+  // Dominance pruning as NonDominatedAssignments: coalitions by increasing size (ids of one size
+  // are not ordered by size, so sort), best utility of any proper subset through the immediate ones.
+  std::vector<int> by_size(nc);
+  for (int c = 0; c < nc; ++c) by_size[c] = c;
+  std::stable_sort(by_size.begin(), by_size.end(),
+                   [&](int a, int b) { return space.coalition_size(a) < space.coalition_size(b); });
+  std::vector<double> own(nc), best_sub(nc);
+  struct Column {
+    int task, coalition;
+    double utility;
+  };
+  std::vector<Column> columns;
+  std::vector<std::uint16_t> sub(static_cast<std::size_t>(std::max(1, space.k())));
+  for (int l = 0; l < nt; ++l) {
+    std::fill(own.begin(), own.end(), kNoUtility);
+    const std::vector<std::uint32_t>& cl = space.task_coalitions(l);
+    const std::vector<double>& ul = space.task_utilities(l);
+    for (std::size_t i = 0; i < cl.size(); ++i) own[cl[i]] = ul[i];
+    for (const int c : by_size) {
+      double b = kNoUtility;
+      const int size = space.coalition_size(c);
+      if (size > 1) {
+        for (int drop = 0; drop < size; ++drop) {
+          int w = 0;
+          for (int j = 0; j < size; ++j) {
+            if (j != drop) sub[w++] = space.members(c)[j];
+          }
+          const int s = space.IdOf(sub.data(), size - 1);
+          b = std::max({b, own[s], best_sub[s]});
+        }
+      }
+      best_sub[c] = b;
+    }
+    for (std::size_t i = 0; i < cl.size(); ++i) {
+      if (!(best_sub[cl[i]] >= ul[i])) columns.push_back(Column{l, static_cast<int>(cl[i]), ul[i]});
+    }
+  }
+  result.columns = static_cast<int>(columns.size());
+  if (columns.empty()) {
+    result.proven_optimal = true;
+    return result;
+  }
+  const int nx = static_cast<int>(columns.size());
+  std::vector<double> obj(nx), col_lb(nx, 0.0), col_ub(nx, 1.0), row_lb, row_ub;
+  std::vector<std::vector<int>> task_cols(nt), robot_cols(nr);
+  for (int j = 0; j < nx; ++j) {
+    obj[j] = -columns[j].utility;
+    task_cols[columns[j].task].push_back(j);
+    const int c = columns[j].coalition;
+    for (int q = 0; q < space.coalition_size(c); ++q) robot_cols[space.members(c)[q]].push_back(j);
+  }
+  CoinPackedMatrix matrix(false, 0, 0);
+  matrix.setDimensions(0, nx);
+  auto add_row = [&](const std::vector<int>& idx) {
+    const std::vector<double> ones(idx.size(), 1.0);
+    matrix.appendRow(static_cast<int>(idx.size()), idx.data(), ones.data());
+    row_lb.push_back(-COIN_DBL_MAX);
+    row_ub.push_back(1.0);
+  };
+  for (int i = 0; i < nr; ++i) {
+    if (robot_cols[i].size() > 1) add_row(robot_cols[i]);
+  }
+  for (int l = 0; l < nt; ++l) {
+    if (task_cols[l].size() > 1) add_row(task_cols[l]);
+  }
+  OsiClpSolverInterface solver;
+  solver.messageHandler()->setLogLevel(0);
+  solver.loadProblem(matrix, col_lb.data(), col_ub.data(), obj.data(), row_lb.data(), row_ub.data());
+  for (int j = 0; j < nx; ++j) solver.setInteger(j);
+  CbcModel model(solver);
+  model.setLogLevel(0);
+  model.messageHandler()->setLogLevel(0);
+  CbcSolverUsefulData data;
+  data.noPrinting_ = true;
+  CbcMain0(model, data);
+  model.setLogLevel(0);
+  std::vector<std::string> args{"iq_alloc", "-log", "0", "-slog", "0"};
+  if (time_limit_seconds > 0.0) {
+    args.push_back("-sec");
+    args.push_back(std::to_string(time_limit_seconds));
+  }
+  args.push_back("-solve");
+  args.push_back("-quit");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  CbcMain1(static_cast<int>(argv.size()), argv.data(), model, NoCallback, data);
+  const double* x = model.bestSolution();
+  std::vector<int> chosen;
+  if (x != nullptr) {
+    for (int j = 0; j < nx; ++j) {
+      if (x[j] > 0.5) chosen.push_back(j);
+    }
+  }
+  for (const int j : chosen) {  // by task, as MakeAllocation of sorted assignment indices
+    ChosenAssignment a;
+    a.task = columns[j].task;
+    const int c = columns[j].coalition;
+    a.robots.assign(space.members(c), space.members(c) + space.coalition_size(c));
+    a.utility = columns[j].utility;
+    result.allocation.total_utility += a.utility;
+    result.allocation.assignments.push_back(std::move(a));
+  }
   result.proven_optimal = model.isProvenOptimal();
   result.bound = -model.getBestPossibleObjValue();
   if (result.proven_optimal) result.bound = std::max(result.bound, result.allocation.total_utility);

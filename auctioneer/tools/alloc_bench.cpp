@@ -572,7 +572,8 @@ void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k
      << tasks << " tasks, k = " << k << "; each figure is one forked process, wall clock on one thread, "
      << "enumeration of the assignment space included; memory is that process's peak RSS. `fleet` is "
      << "FleetSpace + RunFleetGreedy (fleet.hpp), `mask` today's AssignmentSpace + GreedySolver (at most "
-     << kMaxRobots << " robots); CBC has a time limit of " << cbc_limit << " s (bound = its upper bound). "
+     << kMaxRobots << " robots); CBC (SolveFleetOptimum, the set-packing model of optimum.hpp on the fleet space) "
+     << "has a time limit of " << cbc_limit << " s (bound = its upper bound). "
      << o.runs << " instance(s) per point; the table gives the median time and the largest RSS.\n\n";
   // results[family][method][point] = (median seconds, max rss MiB), NaN when not run
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -606,7 +607,7 @@ void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k
         std::vector<double> run_value(methods.size(), nan);
         for (std::size_t m = 0; m < methods.size(); ++m) {
           const ScaleMethod& sm = methods[m];
-          if (sm.path != ScaleMethod::kFleet && n > kMaxRobots) continue;
+          if (sm.path == ScaleMethod::kMask && n > kMaxRobots) continue;
           std::fprintf(stderr, "\r[scale] %s, %d robots, run %d/%d: %-12s      ", families[f].name.c_str(), n, r + 1,
                        o.runs, sm.label.c_str());
           std::fflush(stderr);
@@ -617,25 +618,23 @@ void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k
             close(sizes_fd[0]);
             const auto t0 = Clock::now();
             double v = 0.0, c = 0.0, a = 0.0;
-            if (sm.path == ScaleMethod::kFleet) {
+            if (sm.path != ScaleMethod::kMask) {
               const FleetSpace space(pb);
               c = space.num_coalitions();
               a = static_cast<double>(space.size());
-              v = SolveFleetGreedy(space, sm.method).total_utility;
-            } else {
-              const AssignmentSpace space(pb);
-              c = space.coalitions().size();
-              a = space.size();
-              if (sm.path == ScaleMethod::kMask) {
-                v = SolveGreedy(space, sm.method).total_utility;
+              if (sm.path == ScaleMethod::kFleet) {
+                v = SolveFleetGreedy(space, sm.method).total_utility;
               } else {
-                OptimumOptions oo;
-                oo.time_limit_seconds = cbc_limit;
-                const OptimumResult opt = SolveOptimum(space, false, oo);
+                const FleetOptimumResult opt = SolveFleetOptimum(space, cbc_limit);
                 v = opt.allocation.total_utility;
                 t.extra = opt.bound;
                 t.extra2 = opt.proven_optimal ? 1.0 : 0.0;
               }
+            } else {
+              const AssignmentSpace space(pb);
+              c = space.coalitions().size();
+              a = space.size();
+              v = SolveGreedy(space, sm.method).total_utility;
             }
             t.seconds = Seconds(t0);
             const double out[2] = {c, a};

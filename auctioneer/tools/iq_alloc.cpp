@@ -1,5 +1,5 @@
 // iq_alloc: runs one allocation method on an instance file (Zhang 2012, Ch. 5).
-//   iq_alloc --method au|mu|rc|rca|opt [--td] --instance FILE [--json]
+//   iq_alloc --method au|mu|rc|rca|opt [--td] [--fleet] --instance FILE [--json]
 // Exit codes: 0 success, 2 bad input (malformed instance or arguments), 1 other failures.
 
 #include <chrono>
@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "iq/alloc/allocation.hpp"
+#include "iq/alloc/fleet.hpp"
 #include "iq/alloc/instance_io.hpp"
 #include "iq/alloc/optimum.hpp"
 
@@ -18,15 +19,18 @@ namespace {
 
 using iq::alloc::Allocation;
 
-int Run(const std::string& method_name, bool td, const std::string& instance, bool as_json,
+int Run(const std::string& method_name, bool td, bool fleet, const std::string& instance, bool as_json,
         double time_limit) {
   const iq::alloc::Problem problem = iq::alloc::LoadProblem(instance);
   const auto start = std::chrono::steady_clock::now();
-  const iq::alloc::AssignmentSpace space(problem);
   Allocation allocation;
   bool proven = false;
   double bound = 0.0;
-  if (method_name == "opt") {
+  if (fleet) {
+    const iq::alloc::FleetSpace space(problem);
+    allocation = iq::alloc::SolveFleetGreedy(space, *iq::alloc::ParseMethod(method_name));
+  } else if (method_name == "opt") {
+    const iq::alloc::AssignmentSpace space(problem);
     iq::alloc::OptimumOptions options;
     options.time_limit_seconds = time_limit;
     const iq::alloc::OptimumResult r = iq::alloc::SolveOptimum(space, td, options);
@@ -34,6 +38,7 @@ int Run(const std::string& method_name, bool td, const std::string& instance, bo
     proven = r.proven_optimal;
     bound = r.bound;
   } else {
+    const iq::alloc::AssignmentSpace space(problem);
     const iq::alloc::Method method = *iq::alloc::ParseMethod(method_name);
     allocation = td ? iq::alloc::SolveWithDependencies(space, method) : iq::alloc::SolveGreedy(space, method);
   }
@@ -82,6 +87,7 @@ int main(int argc, char** argv) {
   std::string instance;
   bool td = false;
   bool as_json = false;
+  bool fleet = false;
   double time_limit = 0.0;
   app.add_option("--method", method,
                  "au (AverageUtility), mu (MaxUtility), rc (ResourceCentric), rca "
@@ -91,6 +97,9 @@ int main(int argc, char** argv) {
   app.add_flag("--td", td, "ST-MR-IA-TD: use the dependencies (Algorithm 10 for the heuristics)");
   app.add_option("--instance", instance, "instance JSON file")->required();
   app.add_flag("--json", as_json, "print one JSON object");
+  app.add_flag("--fleet", fleet,
+               "au, mu, rca on the fleet-size path (fleet.hpp: any number of robots, same choices); "
+               "without it more than 64 robots is an error");
   app.add_option("--time-limit", time_limit, "time limit of opt in seconds (0: none)")
       ->check(CLI::NonNegativeNumber);
   try {
@@ -102,7 +111,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return Run(method, td, instance, as_json, time_limit);
+    if (fleet && (td || (method != "au" && method != "mu" && method != "rca"))) {
+      std::cerr << "iq_alloc: --fleet runs au, mu and rca without --td\n";
+      return 2;
+    }
+    return Run(method, td, fleet, instance, as_json, time_limit);
   } catch (const iq::alloc::InstanceError& e) {
     std::cerr << "iq_alloc: " << e.what() << "\n";
     return 2;

@@ -97,6 +97,57 @@ TEST(Cli, IqAllocRejectsBadInputWithExitCode2) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, IqAllocFleetTakesMoreThan64Robots) {
+  const auto dir = TempDir("fleet");
+  const std::string file = (dir / "wide.json").string();
+  {
+    std::ofstream f(file);
+    f << R"({"robots": [)";
+    for (int i = 0; i < 70; ++i) f << (i ? "," : "") << R"({"id": "r)" << i << R"(", "capabilities": [)" << (i % 3) << "]}";
+    f << R"(], "tasks": [{"id": "a", "requires": [2], "reward": 50}, {"id": "b", "requires": [1], "reward": 40}],
+          "capability_costs": [1], "max_coalition_size": 2})";
+  }
+  Output o = RunCommand(std::string(IQ_ALLOC_CLI) + " --method rca --instance " + file);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.out, HasSubstr("70 robots"));
+  EXPECT_THAT(o.out, HasSubstr("FleetSpace"));
+  o = RunCommand(std::string(IQ_ALLOC_CLI) + " --method rca --fleet --json --instance " + file);
+  ASSERT_EQ(o.code, 0) << o.out;
+  const auto j = nlohmann::json::parse(o.out);
+  ASSERT_EQ(j["assignments"].size(), 2u);
+  EXPECT_EQ(j["assignments"][0]["robots"].size(), 1u);  // r2 (capability 2) does a alone
+  EXPECT_EQ(RunCommand(std::string(IQ_ALLOC_CLI) + " --method rc --fleet --instance " + file).code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, AllocBenchScaleStopsOnAnInstanceTooLargeToHold) {
+  const Output o = RunCommand(std::string(IQ_ALLOC_BENCH) + " --experiment scale --robots 20,2000000000 --out " +
+                              TempDir("huge").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.out, HasSubstr("2000000000 robots"));
+  EXPECT_THAT(o.out, HasSubstr("needs an estimated"));
+  EXPECT_THAT(o.out, HasSubstr("GiB, more than the memory budget"));
+  // 5000 robots is a small instance but C(5000, 3) coalitions are not.
+  const Output c = RunCommand(std::string(IQ_ALLOC_BENCH) + " --experiment scale --robots 5000 --out " +
+                              TempDir("huge").string());
+  EXPECT_EQ(c.code, 2);
+  EXPECT_THAT(c.out, HasSubstr("coalition tables of"));
+}
+
+TEST(Cli, AllocBenchTinyScaleRun) {
+  const auto dir = TempDir("scale");
+  const Output o = RunCommand(std::string(IQ_ALLOC_BENCH) + " --experiment scale --robots 6,66 --tasks 4 --runs 2 "
+                              "--time-limit 5 --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "scale.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "scale.csv"));
+  EXPECT_THAT(o.out, HasSubstr("| 6 | 41 |"));  // 6 + 15 + 20 coalitions
+  EXPECT_THAT(o.out, HasSubstr("yes (2 of 2)"));
+  EXPECT_THAT(o.out, ::testing::Not(HasSubstr("NO")));
+  EXPECT_THAT(o.out, HasSubstr("not run: more than 64 robots"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, AllocBenchTinyRunWritesCsvPlotAndReport) {
   const auto dir = TempDir("bench");
   for (const char* e : {"7.19", "7.24"}) {

@@ -16,6 +16,7 @@
 #include "iq/alloc/fleet.hpp"
 #include "iq/alloc/generators.hpp"
 #include "iq/alloc/memory.hpp"
+#include "iq/alloc/optimum.hpp"
 #include "test_helpers.hpp"
 
 namespace iq::alloc {
@@ -273,6 +274,43 @@ TEST(Fleet, WideRandomCostsAreDeterministicAndDifferPerCoalition) {
   EXPECT_EQ(pb.CoordinationCost(lo, 2, 1), pb.CoordinationCost((1ULL << 10) | (1ULL << 20), 2, 1));
   EXPECT_GE(pb.CoordinationCost(a, 2, 0), 0.0);
   EXPECT_LT(pb.CoordinationCost(a, 2, 0), 2 * spec.cost_per_robot);
+}
+
+TEST(Fleet, IdOfIsTheLexicographicRank) {
+  RandomInstanceSpec spec;
+  spec.robots = 9;
+  spec.tasks = 1;
+  spec.max_coalition_size = 4;
+  std::mt19937_64 rng(5);
+  const FleetSpace space(GenerateRandomInstance(spec, rng));
+  for (int c = 0; c < space.num_coalitions(); ++c) EXPECT_EQ(space.IdOf(space.members(c), space.coalition_size(c)), c);
+}
+
+TEST(Fleet, CbcOptimumEqualsTheMaskBasedOptimum) {
+  std::mt19937_64 rng(5150);
+  for (int trial = 0; trial < 25; ++trial) {
+    const Problem pb = testing::SmallRandomInstance(rng, 3 + trial % 10, 2 + trial % 6, 1 + trial % 4, false, trial % 2 == 0);
+    const AssignmentSpace old_space(pb);
+    const FleetSpace fleet(pb);
+    const OptimumResult a = SolveOptimum(old_space, false);
+    const FleetOptimumResult b = SolveFleetOptimum(fleet);
+    EXPECT_TRUE(a.proven_optimal && b.proven_optimal) << trial;
+    EXPECT_EQ(a.columns, b.columns) << trial;  // the same dominance pruning
+    EXPECT_NEAR(a.allocation.total_utility, b.allocation.total_utility, 1e-6) << trial;
+    EXPECT_EQ(CheckAllocation(pb, b.allocation), "") << trial;
+    EXPECT_NEAR(b.allocation.total_utility, testing::RecomputeUtility(pb, b.allocation, false), 1e-9);
+  }
+  // Beyond 64 robots: at least every greedy, at most its bound.
+  RandomInstanceSpec spec;
+  spec.robots = 90;
+  spec.tasks = 12;
+  spec.max_coalition_size = 2;
+  const Problem pb = GenerateRandomInstance(spec, rng);
+  const FleetSpace space(pb);
+  const FleetOptimumResult opt = SolveFleetOptimum(space, 30.0);
+  EXPECT_EQ(CheckAllocation(pb, opt.allocation), "");
+  for (const Method m : kFleetMethods) EXPECT_GE(opt.allocation.total_utility + 1e-9, SolveFleetGreedy(space, m).total_utility);
+  EXPECT_LE(opt.allocation.total_utility, opt.bound + 1e-6);
 }
 
 TEST(Fleet, RejectsTheMethodsItDoesNotRun) {

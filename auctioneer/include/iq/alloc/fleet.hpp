@@ -73,6 +73,9 @@ class FleetSpace {
   /// The ids of the coalitions containing robot r, increasing.
   const std::uint32_t* robot_coalitions_begin(int r) const { return robot_coalitions_.data() + robot_begin_[r]; }
   const std::uint32_t* robot_coalitions_end(int r) const { return robot_coalitions_.data() + robot_begin_[r + 1]; }
+  /// The id of the coalition of the `size` sorted robot indices at `members` (1 <= size <= k):
+  /// its lexicographic rank, O(size) with a table of prefix counts.
+  int IdOf(const std::uint16_t* members, int size) const;
   /// U(c, l) computed as during the enumeration (the same double), whether or not (c, l) is in M.
   double Utility(int c, int l) const;
   /// Bytes held.
@@ -84,6 +87,9 @@ class FleetSpace {
   int words_{0};
   std::size_t size_{0};
   std::vector<double> base_;  ///< V[l] - sum_h P_l[h] W[h]
+  int n_{0};
+  /// prefix_[level * (n + 1) + x]: coalitions in the blocks of the elements below x at depth level.
+  std::vector<std::int64_t> prefix_;
   std::vector<std::uint8_t> sizes_;
   std::vector<std::uint16_t> members_;  ///< k slots per coalition
   std::vector<std::uint64_t> does_;
@@ -117,5 +123,16 @@ FleetResult RunFleetGreedy(const FleetSpace& space, Method method);
 
 /// RunFleetGreedy as an Allocation (ST-MR-IA objective; dependencies ignored).
 Allocation SolveFleetGreedy(const FleetSpace& space, Method method);
+
+/// The exact ST-MR-IA optimum of a FleetSpace by CBC: the set-packing model of SolveOptimum
+/// (optimum.hpp) with td = false, over the assignments no proper sub-coalition does at least as
+/// well (same pruning). For any number of robots. Defined in optimum.cpp.
+struct FleetOptimumResult {
+  Allocation allocation;
+  bool proven_optimal{false};
+  double bound{0.0};
+  int columns{0};
+};
+FleetOptimumResult SolveFleetOptimum(const FleetSpace& space, double time_limit_seconds = 0.0);
 
 }  // namespace iq::alloc
