@@ -544,7 +544,7 @@ struct ScaleMethod {
   enum Path { kFleet, kMask, kCbc } path;
 };
 
-void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k, double cbc_limit) {
+void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k, double cbc_limit, bool cbc) {
   const std::filesystem::path dir(o.out);
   const std::vector<ScaleMethod> methods{
       {"AU (fleet)", Method::kAverageUtility, ScaleMethod::kFleet},
@@ -608,6 +608,7 @@ void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k
         for (std::size_t m = 0; m < methods.size(); ++m) {
           const ScaleMethod& sm = methods[m];
           if (sm.path == ScaleMethod::kMask && n > kMaxRobots) continue;
+          if (sm.path == ScaleMethod::kCbc && !cbc) continue;
           std::fprintf(stderr, "\r[scale] %s, %d robots, run %d/%d: %-12s      ", families[f].name.c_str(), n, r + 1,
                        o.runs, sm.label.c_str());
           std::fflush(stderr);
@@ -672,7 +673,9 @@ void RunScale(const Options& o, const std::vector<int>& robots, int tasks, int k
       for (std::size_t m = 0; m < methods.size(); ++m) {
         if (secs[m].empty()) {
           md << "| " << n << " | " << Fmt(coalitions, 0) << " | " << Fmt(assignments, 0) << " | " << methods[m].label
-             << " | not run: more than " << kMaxRobots << " robots | | | | |\n";
+             << " | not run: " << (methods[m].path == ScaleMethod::kCbc ? std::string("--no-cbc")
+                                                                          : "more than " + std::to_string(kMaxRobots) + " robots")
+             << " | | | | |\n";
           continue;
         }
         results[f][m][p] = {median(secs[m]), rss[m] / 1024.0};
@@ -759,6 +762,8 @@ int main(int argc, char** argv) {
   app.add_option("--robots", scale_robots, "scale: numbers of robots")->delimiter(',');
   app.add_option("--tasks", scale_tasks, "scale: number of tasks")->check(CLI::NonNegativeNumber);
   app.add_option("--k", scale_k, "scale: largest coalition")->check(CLI::PositiveNumber);
+  bool no_cbc = false;
+  app.add_flag("--no-cbc", no_cbc, "scale: skip the CBC optimum");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -774,7 +779,7 @@ int main(int argc, char** argv) {
     if (name == "scale") {
       cmd << " --robots ";
       for (std::size_t i = 0; i < scale_robots.size(); ++i) cmd << (i ? "," : "") << scale_robots[i];
-      cmd << " --tasks " << scale_tasks << " --k " << scale_k;
+      cmd << " --tasks " << scale_tasks << " --k " << scale_k << (no_cbc ? " --no-cbc" : "");
     }
     cmd << " --time-limit " << o.time_limit << " --out " << o.out;
     o.command = cmd.str();
@@ -827,7 +832,7 @@ int main(int argc, char** argv) {
           return 2;
         }
       }
-      RunScale(o, scale_robots, scale_tasks, scale_k, o.time_limit);
+      RunScale(o, scale_robots, scale_tasks, scale_k, o.time_limit, !no_cbc);
       return 0;
     }
     for (const Experiment* e : chosen) {

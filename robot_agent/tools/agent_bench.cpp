@@ -182,10 +182,11 @@ int main(int argc, char** argv) {
   if (!csv.empty()) {
     csv_out.open(csv);
     csv_out << "n,followers,run,time_to_coalition_s,members,quality,quality_0_75_pow,back_cpu_fraction,"
-               "max_cpu_fraction,max_rss_kb,messages_sent_back\n";
+               "max_cpu_fraction,max_rss_kb,messages_sent_back,messages_sent_per_robot,messages_received_per_robot,"
+               "messages_sent_max\n";
   }
-  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality", "cpu_back",
-              "cpu_max", "rss_kB");
+  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality",
+              "cpu_back", "cpu_max", "rss_kB", "sent/robot", "recv/robot", "sent_max");
   int run_index = 0;
   std::vector<double> ns, means, sds, qn, qmean, qref;
   for (int n = n_min; n <= n_max; ++n) {
@@ -216,12 +217,18 @@ int main(int argc, char** argv) {
       }
       double cpu_max = 0;
       long rss = 0;
+      double sent = 0, received = 0;
+      long sent_max = 0;
       for (const auto& r : results) {
         cpu_max = std::max(cpu_max, r.cpu_fraction);
         rss = std::max(rss, r.max_rss_kb);
+        sent += static_cast<double>(r.messages_sent) / n;
+        received += static_cast<double>(r.messages_received) / n;
+        sent_max = std::max(sent_max, r.messages_sent);
       }
-      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld\n", n, run, results[0].time_to_coalition_s,
-                  results[0].members, results[0].quality, 100 * results[0].cpu_fraction, 100 * cpu_max, rss);
+      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld %10.1f %10.1f %10ld\n", n, run,
+                  results[0].time_to_coalition_s, results[0].members, results[0].quality,
+                  100 * results[0].cpu_fraction, 100 * cpu_max, rss, sent, received, sent_max);
       std::fflush(stdout);
       std::fprintf(stderr, "agent_bench: N=%d run %d/%d done\n", n, run + 1, runs);
       if (results[0].time_to_coalition_s >= 0) {
@@ -231,7 +238,7 @@ int main(int argc, char** argv) {
       if (csv_out) csv_out << n << "," << n - 1 << "," << run << "," << results[0].time_to_coalition_s << ","
                            << results[0].members << "," << results[0].quality << "," << std::pow(0.75, n - 1)
                            << "," << results[0].cpu_fraction << "," << cpu_max << "," << rss << ","
-                           << results[0].messages_sent << "\n";
+                           << results[0].messages_sent << "," << sent << "," << received << "," << sent_max << "\n";
     }
     if (!times.empty()) {
       const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();
