@@ -73,6 +73,8 @@ struct Column {
 };
 
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
+std::size_t g_max_pos = 5000;  ///< AgentConfig::max_potential_solutions (--max-pos)
+
 void RunRobot(int index, int n, const std::string& url, double tg, double tc, double steady_s,
               double settle_s, double timeout_s, const Column& column, int out_fd) {
   const std::string id = "c" + std::to_string(index);
@@ -86,6 +88,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
   cfg.t_g = tg;
   cfg.t_c = tc;
   cfg.search_time_s = 0.0;
+  cfg.max_potential_solutions = g_max_pos;
   iq::agent::LcmTransport transport(url, id, Types());
   if (!transport.good()) _exit(3);
   iq::agent::CoalitionAgent agent(r, iq::SchemaCosts{}, iq::EntityCatalog{}, iq::ReasoningOptions{},
@@ -155,6 +158,7 @@ int main(int argc, char** argv) {
   app.add_option("--settle", settle, "seconds after the start before steady state is measured "
                                      "(requests expire after 5 s)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
+  app.add_option("--max-pos", g_max_pos, "AgentConfig::max_potential_solutions of every robot")->check(CLI::PositiveNumber);
   app.add_option("--port", port, "LCM multicast port (run i uses port + i modulo --port-span)");
   app.add_option("--port-span", port_span, "number of ports the runs cycle through")->check(CLI::PositiveNumber);
   app.add_option("--spacing", column.spacing, "metres between adjacent robots (centre to centre)")
