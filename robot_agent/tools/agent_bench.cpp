@@ -73,6 +73,8 @@ struct Column {
 };
 
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
+std::size_t g_max_pos = 5000;  ///< AgentConfig::max_potential_solutions (--max-pos)
+
 void RunRobot(int index, int n, const std::string& url, double tg, double tc, double steady_s,
               double settle_s, double timeout_s, const Column& column, int out_fd) {
   const std::string id = "c" + std::to_string(index);
@@ -86,6 +88,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
   cfg.t_g = tg;
   cfg.t_c = tc;
   cfg.search_time_s = 0.0;
+  cfg.max_potential_solutions = g_max_pos;
   iq::agent::LcmTransport transport(url, id, Types());
   if (!transport.good()) _exit(3);
   iq::agent::CoalitionAgent agent(r, iq::SchemaCosts{}, iq::EntityCatalog{}, iq::ReasoningOptions{},
@@ -155,6 +158,7 @@ int main(int argc, char** argv) {
   app.add_option("--settle", settle, "seconds after the start before steady state is measured "
                                      "(requests expire after 5 s)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
+  app.add_option("--max-pos", g_max_pos, "AgentConfig::max_potential_solutions of every robot")->check(CLI::PositiveNumber);
   app.add_option("--port", port, "LCM multicast port (run i uses port + i modulo --port-span)");
   app.add_option("--port-span", port_span, "number of ports the runs cycle through")->check(CLI::PositiveNumber);
   app.add_option("--spacing", column.spacing, "metres between adjacent robots (centre to centre)")
@@ -182,10 +186,11 @@ int main(int argc, char** argv) {
   if (!csv.empty()) {
     csv_out.open(csv);
     csv_out << "n,followers,run,time_to_coalition_s,members,quality,quality_0_75_pow,back_cpu_fraction,"
-               "max_cpu_fraction,max_rss_kb,messages_sent_back\n";
+               "max_cpu_fraction,max_rss_kb,messages_sent_back,messages_sent_per_robot,messages_received_per_robot,"
+               "messages_sent_max\n";
   }
-  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality", "cpu_back",
-              "cpu_max", "rss_kB");
+  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality",
+              "cpu_back", "cpu_max", "rss_kB", "sent/robot", "recv/robot", "sent_max");
   int run_index = 0;
   std::vector<double> ns, means, sds, qn, qmean, qref;
   for (int n = n_min; n <= n_max; ++n) {
@@ -216,12 +221,18 @@ int main(int argc, char** argv) {
       }
       double cpu_max = 0;
       long rss = 0;
+      double sent = 0, received = 0;
+      long sent_max = 0;
       for (const auto& r : results) {
         cpu_max = std::max(cpu_max, r.cpu_fraction);
         rss = std::max(rss, r.max_rss_kb);
+        sent += static_cast<double>(r.messages_sent) / n;
+        received += static_cast<double>(r.messages_received) / n;
+        sent_max = std::max(sent_max, r.messages_sent);
       }
-      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld\n", n, run, results[0].time_to_coalition_s,
-                  results[0].members, results[0].quality, 100 * results[0].cpu_fraction, 100 * cpu_max, rss);
+      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld %10.1f %10.1f %10ld\n", n, run,
+                  results[0].time_to_coalition_s, results[0].members, results[0].quality,
+                  100 * results[0].cpu_fraction, 100 * cpu_max, rss, sent, received, sent_max);
       std::fflush(stdout);
       std::fprintf(stderr, "agent_bench: N=%d run %d/%d done\n", n, run + 1, runs);
       if (results[0].time_to_coalition_s >= 0) {
@@ -231,7 +242,7 @@ int main(int argc, char** argv) {
       if (csv_out) csv_out << n << "," << n - 1 << "," << run << "," << results[0].time_to_coalition_s << ","
                            << results[0].members << "," << results[0].quality << "," << std::pow(0.75, n - 1)
                            << "," << results[0].cpu_fraction << "," << cpu_max << "," << rss << ","
-                           << results[0].messages_sent << "\n";
+                           << results[0].messages_sent << "," << sent << "," << received << "," << sent_max << "\n";
     }
     if (!times.empty()) {
       const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();
