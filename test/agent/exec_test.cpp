@@ -726,7 +726,9 @@ TEST(Algorithm7, TheMsCommandDoesNotLoseTheSightingTheCoalitionRestsOn) {
   pair.f.SetAPrioriValue(ParseInstance("F_G(goal)"), {0.2, 1.2, 0.0});
   MsTask beside = task;
   beside.goal = {0.2, 1.2};
-  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, beside, Pair::Params());
+  ExecutionParams params = Pair::Params();
+  params.keep_own_views = true;
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, beside, params);
   ex.Start(pair.t);
   ExecutionStep s;
   for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) s = pair.Step(ex);

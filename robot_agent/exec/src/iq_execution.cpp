@@ -323,8 +323,8 @@ std::vector<TargetView> ProvidedViews(const agent::CoalitionAgent& agent, double
 std::vector<TargetView> OwnCoalitionViews(const agent::CoalitionAgent& agent, const Perception& p,
                                           const ExecutionParams& params, std::mt19937_64& rng) {
   std::vector<TargetView> views;
-  if (params.keep_view_quality <= 0 || agent.state() != agent::CoalitionAgent::State::kExecuting ||
-      !agent.coalition())
+  if (!params.keep_own_views || params.keep_view_quality <= 0 ||
+      agent.state() != agent::CoalitionAgent::State::kExecuting || !agent.coalition())
     return views;
   for (const auto& c : agent.coalition()->constraints) {
     if (c.info.type != "F_R" || c.info.referents.size() < 2 || !c.info.referents[1].IsLocal() ||

@@ -145,7 +145,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     x.CheckKeys({"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples", "seed",
                  "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s", "relax_persist_s",
                  "restart_after_s", "formation_gain", "keep_view_quality", "follow_min_range",
-                 "max_same_coalition", "progress_m", "look_back_s"});
+                 "max_same_coalition", "progress_m", "look_back_s", "keep_own_views"});
     x.Read("rho1", &e.rho1, Range::Closed(0, 1));
     x.Read("rho2", &e.rho2, Range::Closed(0, 1));
     if (!(e.rho2 < e.rho1)) x.Fail("need 0 <= rho2 < rho1 <= 1");
@@ -165,6 +165,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     x.Read("max_same_coalition", &e.max_same_coalition, Range::Closed(1, 100));
     x.Read("progress_m", &e.progress_m, Range::NonNegative());
     x.Read("look_back_s", &e.look_back_s, Range::NonNegative());
+    x.Read("keep_own_views", &e.keep_own_views);
     x.Read("relax_cooldown_s", &e.relax_cooldown_s, Range::NonNegative());
   }
   e.fiducial.max_range = c.fiducial_range;

@@ -75,6 +75,11 @@ struct ExecutionParams {
   /// this long, the robot turns on the spot towards where it last saw the teammate (its bearing
   /// kept up to date with the robot's own turning), so that Alg. 6 can find it again. 0: off.
   double look_back_s{6.0};
+  /// Whether the MS's command also keeps the sightings of the robot's own coalition
+  /// (OwnCoalitionViews), not only those it provides. Off by default: it slowed Fig. 7.11 (a)'s
+  /// followers, which approach their places at the edge of their localiser's view, past the
+  /// scenario's time limit (3 of 3 runs); docs/results/execution/any_solution.md.
+  bool keep_own_views{false};
   uint64_t seed{1};
 };
 
