@@ -29,6 +29,7 @@ add_library(iq_warnings INTERFACE)
 target_compile_options(iq_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                              -Wno-unused-parameter)
 
+include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 
@@ -61,6 +62,8 @@ if(IQ_BUILD_SIMULATION)
   add_subdirectory(sim_ode)
 endif()
 add_subdirectory(test)
+# Install rules, the iq_coalitionConfig.cmake export and the Debian packages (docs/deploy.md).
+include(Install)
 if(IQ_FUZZ)
   add_subdirectory(test/fuzz)
 endif()

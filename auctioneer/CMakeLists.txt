@@ -11,8 +11,9 @@ add_library(iq_alloc STATIC
   src/generators.cpp
   src/stats.cpp
 )
-target_include_directories(iq_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_alloc PUBLIC nlohmann_json::nlohmann_json PRIVATE iq::cbc iq_warnings)
+target_include_directories(iq_alloc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(iq_alloc PUBLIC nlohmann_json::nlohmann_json PRIVATE iq::cbc $<BUILD_INTERFACE:iq_warnings>)
 
 add_executable(iq_alloc_cli tools/iq_alloc.cpp)
 set_target_properties(iq_alloc_cli PROPERTIES OUTPUT_NAME iq_alloc)

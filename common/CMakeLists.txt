@@ -2,5 +2,6 @@
 # shared by every loader. It depends on yaml-cpp only, so iq_core, iq_perception, iq_sim and
 # iq_auction all link it without a cycle.
 add_library(iq_yaml STATIC src/reader.cpp)
-target_include_directories(iq_yaml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_yaml PUBLIC yaml-cpp::yaml-cpp PRIVATE iq_warnings)
+target_include_directories(iq_yaml PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(iq_yaml PUBLIC yaml-cpp::yaml-cpp PRIVATE $<BUILD_INTERFACE:iq_warnings>)

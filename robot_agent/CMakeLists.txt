@@ -14,8 +14,12 @@ add_library(iq_core STATIC
   src/core/conversions.cpp
   src/core/solution_tree.cpp
 )
-target_include_directories(iq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_core PUBLIC Eigen3::Eigen iq_yaml yaml-cpp::yaml-cpp PRIVATE iq_warnings)
+# Parsing stays out of iq_core's public interface: its headers need only iq/yaml/error.hpp (no
+# yaml-cpp), and the YAML reader and yaml-cpp are private (link-only, as iq_core is static).
+target_include_directories(iq_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(iq_core PUBLIC Eigen3::Eigen PRIVATE iq_yaml yaml-cpp::yaml-cpp $<BUILD_INTERFACE:iq_warnings>)
 
 add_executable(iq_reason tools/iq_reason.cpp)
 target_link_libraries(iq_reason PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)
@@ -66,10 +70,10 @@ endif()
 
 # Table 7.17: feasible coalitions from capabilities (and by geometry with --world).
 add_executable(iq_feasible tools/iq_feasible.cpp)
-target_link_libraries(iq_feasible PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp iq_warnings)
+target_link_libraries(iq_feasible PRIVATE iq_core iq_yaml CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp iq_warnings)
 # Table 7.4: possible and executable two-robot coalitions and their costs, by geometry.
 add_executable(iq_table7_4 tools/iq_table7_4.cpp)
-target_link_libraries(iq_table7_4 PRIVATE iq_core CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp iq_warnings)
+target_link_libraries(iq_table7_4 PRIVATE iq_core iq_yaml CLI11::CLI11 nlohmann_json::nlohmann_json yaml-cpp::yaml-cpp iq_warnings)
 # Table 7.17: the table, CSV and bar chart from iq_run reports and iq_feasible outputs.
 add_executable(iq_table7_17_summary tools/iq_table7_17_summary.cpp)
 target_link_libraries(iq_table7_17_summary PRIVATE iq::opencv CLI11::CLI11 nlohmann_json::nlohmann_json iq_warnings)

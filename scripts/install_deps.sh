@@ -24,7 +24,9 @@ PACKAGES=(
   # fuzzing and sanitizer builds (test/fuzz, build-fuzz)
   clang-14 libfuzzer-14-dev
   # tools the tests and scenario runner use
-  procps psmisc iproute2
+  procps psmisc iproute2 python3-yaml
+  # Debian packages of the stack (cpack -G DEB, dpkg-shlibdeps; scripts/package_check.sh)
+  dpkg-dev file
 )
 
 missing=()

@@ -12,3 +12,5 @@ add_subdirectory(agent_core)
 if(IQ_BUILD_SIMULATION)
   add_subdirectory(agent)
 endif()
+# Install tree and Debian packages (cmake/Install.cmake).
+add_subdirectory(deploy)

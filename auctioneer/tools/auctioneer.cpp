@@ -3,6 +3,7 @@
 /// file, announces tasks, collects bids, allocates with iq_alloc, assigns winners, tracks status,
 /// runs the IMS phase (Sec. 6.1.2), and on exit prints (and optionally writes) a JSON summary.
 
+#include <cstring>
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -99,8 +100,13 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "debug logging (every bid)");
   bool check_only = false;
   app.add_flag("--check", check_only, "load and validate the tasks file, print a summary and exit (no LCM)");
+  // roslaunch appends ROS remappings (__name:=, __log:=); the auctioneer is no ROS node and
+  // ignores every NAME:=VALUE argument, so that launch/auctioneer.launch can start it.
+  std::vector<char*> cli_args{argv[0]};
+  for (int i = 1; i < argc; ++i)
+    if (!std::strstr(argv[i], ":=")) cli_args.push_back(argv[i]);
   try {
-    app.parse(argc, argv);
+    app.parse(static_cast<int>(cli_args.size()), cli_args.data());
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;

@@ -1,4 +1,5 @@
 #include "iq/perception/tag_map.h"
+#include "iq/yaml/reader.hpp"
 
 #include <set>
 #include <sstream>

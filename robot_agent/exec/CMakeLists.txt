@@ -10,4 +10,4 @@ add_library(iq_exec STATIC
   src/task_session.cpp
   src/localization.cpp)
 target_include_directories(iq_exec PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_exec PUBLIC iq_agent iq_core Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE yaml-cpp::yaml-cpp iq_warnings)
+target_link_libraries(iq_exec PUBLIC iq_agent iq_core Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE iq_yaml yaml-cpp::yaml-cpp iq_warnings)

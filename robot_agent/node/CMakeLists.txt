@@ -1,7 +1,7 @@
 # The robot_agent roscpp node, and the scenario tools iq_run and iq_replay.
 add_library(iq_node_config STATIC src/robot_config.cpp)
 target_include_directories(iq_node_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(iq_node_config PUBLIC iq_exec iq_agent iq_perception PRIVATE yaml-cpp::yaml-cpp iq_warnings)
+target_link_libraries(iq_node_config PUBLIC iq_exec iq_agent iq_perception iq_yaml PRIVATE yaml-cpp::yaml-cpp iq_warnings)
 
 add_executable(robot_agent src/robot_agent_node.cpp)
 target_link_libraries(robot_agent PRIVATE iq_node_config iq_exec iq_agent iq_perception iq::ros iq::lcm
@@ -13,11 +13,11 @@ target_link_libraries(robot_agent PRIVATE iq_node_config iq_exec iq_agent iq_per
 add_library(iq_run_report STATIC src/run_report.cpp src/report_scene.cpp)
 target_include_directories(iq_run_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json
-                                    PRIVATE iq_sim iq_node_config iq_core iq::lcm iq_lcmtypes iq::opencv
+                                    PRIVATE iq_sim iq_node_config iq_core iq_yaml iq::lcm iq_lcmtypes iq::opencv
                                             yaml-cpp::yaml-cpp iq_warnings)
 
 add_executable(iq_run src/iq_run.cpp)
-target_link_libraries(iq_run PRIVATE iq_run_report iq_core iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11 iq_warnings)
+target_link_libraries(iq_run PRIVATE iq_run_report iq_core iq_yaml iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11 iq_warnings)
 add_dependencies(iq_run robot_agent sim_ode)
 
 add_executable(iq_replay src/iq_replay.cpp)

@@ -36,6 +36,7 @@
 #include "iq/core/instantiation.hpp"
 #include "iq/core/min_iis.hpp"
 #include "iq/core/solution_space.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace fs = std::filesystem;
 using namespace iq;

@@ -1,4 +1,5 @@
 #include "iq/sim/world.h"
+#include "iq/yaml/reader.hpp"
 
 #include <cmath>
 #include <filesystem>

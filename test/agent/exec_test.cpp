@@ -19,6 +19,7 @@
 #include "iq/exec/task_session.hpp"
 #include "iq/exec/localization.hpp"
 #include "iq/exec/motor_schemas.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace iq::exec {
 namespace {

@@ -9,7 +9,7 @@ add_executable(core_tests
   iq_measure_test.cpp
   conversions_test.cpp
 )
-target_link_libraries(core_tests PRIVATE iq_core GTest::gtest_main iq_warnings)
+target_link_libraries(core_tests PRIVATE iq_core iq_yaml GTest::gtest_main iq_warnings)
 target_compile_definitions(core_tests PRIVATE IQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "core." PROPERTIES LABELS core_unit)
 

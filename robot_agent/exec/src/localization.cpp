@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "iq/core/config.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace iq::exec {
 

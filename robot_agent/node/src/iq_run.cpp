@@ -3,6 +3,10 @@
 // and lcm-logger, all on the scenario's LCM URL; waits until every task is done or the timeout;
 // stops everything it started (process groups, SIGINT then SIGKILL); writes DIR/run.lcm,
 // DIR/report.json, DIR/trajectories.png and DIR/timeline.png (and DIR/auction.json).
+// For robots on separate hosts (scripts/netns_hosts.sh) each robot's agent can be started
+// through a prefix command (--robot-prefix, e.g. `ip netns exec HOST env ROS_IP=...`), the
+// master and this host's nodes given an address (--ros-ip), the LCM URL given whole (--lcm-url,
+// e.g. ttl=1), and shell commands run at simulated times (--at, e.g. a link taken down).
 #include <CLI/CLI.hpp>
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -21,6 +25,8 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
+#include <cstdlib>
 #include <thread>
 
 #include "iq_lcm/channels.hpp"
@@ -30,6 +36,7 @@
 #include "iq_lcm/task_status_t.hpp"
 #include "report_scene.hpp"
 #include "run_report.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace fs = std::filesystem;
 
@@ -124,6 +131,14 @@ bool PortOpen(int port) {
   return ok;
 }
 
+/// Splits a command on blanks (no quoting: prefixes are plain words).
+std::vector<std::string> Words(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
 std::string Num(double v) {
   std::ostringstream o;
   o << v;
@@ -145,6 +160,19 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-port", lcm_port_override,
                  "use this LCM multicast port instead of the scenario's (e.g. a test run beside another)");
   app.add_option("--timeout", timeout_override, "simulated seconds before giving up (overrides the scenario)");
+  std::string lcm_url_override, ros_ip;
+  app.add_option("--lcm-url", lcm_url_override,
+                 "use this LCM URL (e.g. udpm://239.255.76.67:7667?ttl=1 across hosts) instead of the scenario's");
+  app.add_option("--ros-ip", ros_ip,
+                 "address of this host: the master's URI and ROS_IP of every process started here "
+                 "(default: 127.0.0.1, no ROS_IP)");
+  std::vector<std::string> robot_prefix_opts, at_opts;
+  app.add_option("--robot-prefix", robot_prefix_opts,
+                 "ROBOT=COMMAND: start ROBOT's robot_agent through COMMAND (blank-separated words, e.g. "
+                 "'r1=ip netns exec iqh_r1 env ROS_IP=10.0.0.11'); repeatable");
+  app.add_option("--at", at_opts,
+                 "T=COMMAND: run the shell command COMMAND at simulated time T s (recorded in the report's "
+                 "events); repeatable");
   bool check_only = false;
   app.add_flag("--check", check_only,
                "validate the scenario, its world (sim_ode --check), every robot config with its task "
@@ -288,6 +316,33 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (timeout_override > 0) timeout = timeout_override;
+  std::map<std::string, std::vector<std::string>> robot_prefix;
+  for (const auto& o : robot_prefix_opts) {
+    const auto eq = o.find('=');
+    const std::string id = o.substr(0, eq);
+    const bool known = std::any_of(robots.begin(), robots.end(), [&](const RobotEntry& r) { return r.id == id; });
+    if (eq == std::string::npos || Words(o.substr(eq + 1)).empty() || !known) {
+      std::cerr << "iq_run: --robot-prefix '" << o << "': give ROBOT=COMMAND with a robot of the scenario\n";
+      return 2;
+    }
+    robot_prefix[id] = Words(o.substr(eq + 1));
+  }
+  struct AtCommand {
+    double at_s;
+    std::string command;
+    bool fired{false};
+  };
+  std::vector<AtCommand> at_commands;
+  for (const auto& o : at_opts) {
+    const auto eq = o.find('=');
+    char* end = nullptr;
+    const double t = eq == std::string::npos ? -1 : std::strtod(o.substr(0, eq).c_str(), &end);
+    if (eq == std::string::npos || !(t >= 0) || *end != '\0' || o.size() == eq + 1) {
+      std::cerr << "iq_run: --at '" << o << "': give T=COMMAND with T >= 0 simulated seconds\n";
+      return 2;
+    }
+    at_commands.push_back({t, o.substr(eq + 1)});
+  }
   if (lcm_port_override > 0) {
     if (lcm_port_override > 65535) {
       std::cerr << "iq_run: --lcm-port must be in 1..65535\n";
@@ -295,6 +350,7 @@ int main(int argc, char** argv) {
     }
     lcm_url = "udpm://239.255.76.67:" + std::to_string(lcm_port_override) + "?ttl=0";
   }
+  if (!lcm_url_override.empty()) lcm_url = lcm_url_override;
   if (check_only) {
     const fs::path bin_dir = fs::canonical("/proc/self/exe").parent_path();
     // Each check with where the scenario names what it checks, for the error.
@@ -336,12 +392,13 @@ int main(int argc, char** argv) {
 
   signal(SIGINT, OnSignal);
   signal(SIGTERM, OnSignal);
-  const std::map<std::string, std::string> env{
-      {"PATH", "/usr/bin:/bin"},
-      {"ROS_MASTER_URI", "http://127.0.0.1:" + std::to_string(ros_port)},
+  std::map<std::string, std::string> env{
+      {"PATH", "/usr/bin:/bin:/usr/sbin:/sbin"},
+      {"ROS_MASTER_URI", "http://" + (ros_ip.empty() ? std::string("127.0.0.1") : ros_ip) + ":" + std::to_string(ros_port)},
       {"ROS_HOME", out_dir + "/ros_home"},
       {"ROS_LOG_DIR", out_dir + "/ros_home/log"},
       {"PYTHONPATH", ""}};
+  if (!ros_ip.empty()) env["ROS_IP"] = ros_ip;
   int rc = 0;
   nlohmann::json fired_events = nlohmann::json::array();
   try {
@@ -356,8 +413,11 @@ int main(int argc, char** argv) {
     Spawn("lcm-logger", {"/usr/bin/lcm-logger", "--lcm-url=" + lcm_url, "-f", out_dir + "/run.lcm"},
           out_dir + "/logs/lcm-logger.log", env);
     for (const auto& r : robots) {
-      std::vector<std::string> args{(bin / "robot_agent").string(), "--config", r.config, "--id", r.id,
-                                    "--lcm-url", lcm_url};
+      std::vector<std::string> args;
+      if (const auto p = robot_prefix.find(r.id); p != robot_prefix.end()) args = p->second;
+      for (const auto& a : {(bin / "robot_agent").string(), std::string("--config"), r.config, std::string("--id"), r.id,
+                            std::string("--lcm-url"), lcm_url})
+        args.push_back(a);
       args.insert(args.end(), r.extra.begin(), r.extra.end());
       Spawn("robot_agent " + r.id, args, out_dir + "/logs/" + r.id + ".log", env);
     }
@@ -460,6 +520,20 @@ int main(int argc, char** argv) {
                                              "data: '" + fault + "'"},
                                 out_dir + "/logs/inject_" + robot + ".log", env);
         (void)pub;
+      }
+      for (auto& c : at_commands) {
+        if (c.fired || sim_t < c.at_s) continue;
+        c.fired = true;
+        std::cerr << "iq_run: t=" << sim_t << " s: run '" << c.command << "'\n";
+        const int n = static_cast<int>(fired_events.size());
+        const pid_t pid = Spawn("at-command", {"/bin/sh", "-c", c.command},
+                                out_dir + "/logs/at_" + std::to_string(n) + ".log", env);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        g_children.pop_back();
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        if (code != 0) std::cerr << "iq_run: the command exited " << code << " (logs/at_" << n << ".log)\n";
+        fired_events.push_back({{"at_s", sim_t}, {"action", "command"}, {"command", c.command}, {"exit", code}});
       }
       std::size_t expected_done = 0;
       for (const auto& t : done) expected_done += task_ids.count(t);

@@ -5,6 +5,7 @@
 #include "iq/core/config.hpp"
 #include "iq/sim/world.h"
 #include "robot_config.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace iq::node {
 namespace {

@@ -1,6 +1,7 @@
 #include "robot_config.hpp"
 
 #include "iq/exec/ms_registry.hpp"
+#include "iq/yaml/reader.hpp"
 
 #include <algorithm>
 #include <cmath>

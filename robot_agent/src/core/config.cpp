@@ -1,5 +1,6 @@
 #include "iq/core/config.hpp"
 #include "iq/core/conversions.hpp"
+#include "iq/yaml/reader.hpp"
 
 #include <algorithm>
 #include <filesystem>

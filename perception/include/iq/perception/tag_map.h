@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "iq/yaml/reader.hpp"
+#include "iq/yaml/error.hpp"
 
 namespace iq::perception {
 

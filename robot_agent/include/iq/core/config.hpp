@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "iq/core/schema.hpp"
-#include "iq/yaml/reader.hpp"
+#include "iq/yaml/error.hpp"
 #include "iq/core/solution_space.hpp"
 
 namespace iq {

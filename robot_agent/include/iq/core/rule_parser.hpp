@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "iq/core/information.hpp"
-#include "iq/yaml/reader.hpp"
+#include "iq/yaml/error.hpp"
 
 namespace iq {
 
