@@ -1,6 +1,6 @@
 <!-- One robot: robot_agent in the robot's namespace with its config (docs/deploy.md).
      roslaunch iq_coalition robot.launch robot:=r1 config:=/usr/share/iq_coalition/config/robots/follower.yaml \
-       task_args:="--task-id t_r1 --ms-class goto-global --goal -2.0 -3.0"
+       task_args:="(robot_agent task options, see its help)"
      The master is the one of ROS_MASTER_URI (the sim host's in a simulated run); set ROS_IP to
      this host's address. LCM crosses hosts by multicast with ttl=1 (one subnet). -->
 <launch>

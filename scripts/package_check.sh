@@ -21,6 +21,9 @@ pkgdir=$tmp/packages
 (cd "$build" && cpack -G DEB -B "$pkgdir" >"$tmp/cpack.log" 2>&1) || { cat "$tmp/cpack.log" >&2; fail "cpack"; }
 version=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$build/CMakeCache.txt")
 root=$tmp/root
+# The installed packages and what they provide (a Depends may name a virtual package).
+dpkg-query -W -f='${db:Status-Abbrev} ${Package} ${Provides}\n' | awk '$1 == "ii" {print $2; for (i = 3; i <= NF; i++) {gsub(/[,]/, "", $i); if ($i !~ /^[(=<>]/ && $i !~ /[)]$/) print $i}}' |
+  sort -u >"$tmp/have.txt"
 mkdir -p "$root"
 for p in config robot auctioneer sim dev; do
   deb=$(ls "$pkgdir"/iq-coalition-${p}_"${version}"_*.deb 2>/dev/null | head -n 1)
@@ -35,19 +38,20 @@ for p in config robot auctioneer sim dev; do
     name=$(sed -E 's/^ *//; s/[ (|].*//' <<<"$it")
     [ -n "$name" ] || continue
     case $name in iq-coalition-*) [ -e "$(ls "$pkgdir"/"$name"_*.deb 2>/dev/null | head -n 1)" ] || fail "$p depends on unbuilt $name"; continue;; esac
-    dpkg-query -W -f='${Status}' "$name" 2>/dev/null | grep -q "install ok installed" ||
-      fail "$p depends on $name, which is not an installed package here"
+    grep -qx "$name" "$tmp/have.txt" ||
+      fail "$p depends on $name, which no installed package here is or provides"
   done
   dpkg -x "$deb" "$root"
 done
 # The robot package holds the agent and its launch file; the sim package the simulator and tools.
+for p in robot sim auctioneer; do dpkg-deb -c "$pkgdir"/iq-coalition-${p}_*.deb >"$tmp/$p.contents"; done
 for f in usr/bin/robot_agent usr/lib/iq_coalition/robot_agent usr/share/iq_coalition/launch/robot.launch; do
-  dpkg-deb -c "$pkgdir"/iq-coalition-robot_*.deb | grep -q "\./$f\b" || fail "iq-coalition-robot lacks $f"
+  grep -q "\./$f\b" "$tmp/robot.contents" || fail "iq-coalition-robot lacks $f"
 done
 for f in usr/bin/sim_ode usr/bin/iq_run usr/bin/iq_reason usr/share/iq_coalition/launch/sim.launch; do
-  dpkg-deb -c "$pkgdir"/iq-coalition-sim_*.deb | grep -q "\./$f\b" || fail "iq-coalition-sim lacks $f"
+  grep -q "\./$f\b" "$tmp/sim.contents" || fail "iq-coalition-sim lacks $f"
 done
-dpkg-deb -c "$pkgdir"/iq-coalition-auctioneer_*.deb | grep -q "\./usr/bin/auctioneer\b" || fail "iq-coalition-auctioneer lacks auctioneer"
+grep -q "\./usr/bin/auctioneer\b" "$tmp/auctioneer.contents" || fail "iq-coalition-auctioneer lacks auctioneer"
 
 # Run from the unpacked root, with nothing of the build on any path.
 unset LD_LIBRARY_PATH
@@ -74,16 +78,19 @@ PY
   { cat "$tmp/check.txt" >&2; fail "iq_run --check fig7_1 from the installed files"; }
 
 # roslaunch resolves the installed launch files: the package from share/, the nodes from lib/.
+# Installed in /usr, Debian's catkin always searches /usr/lib/iq_coalition; for the unpacked root,
+# a prefix on CMAKE_PREFIX_PATH is searched when it holds catkin's marker file.
+touch "$root/usr/.catkin"
 export ROS_PACKAGE_PATH=$root/usr/share CMAKE_PREFIX_PATH=$root/usr ROS_HOME=$tmp/ros_home
 nodes=$(roslaunch --nodes "$root/usr/share/iq_coalition/launch/robot.launch" robot:=r1 2>&1) || fail "roslaunch --nodes robot.launch: $nodes"
 [ "$nodes" = "/r1/robot_agent" ] || fail "robot.launch nodes: $nodes"
 cmd=$(roslaunch --args /r1/robot_agent "$root/usr/share/iq_coalition/launch/robot.launch" robot:=r1 \
         task_args:="--task-id t1 --ms-class goto-global --goal 1 2" 2>&1) || fail "roslaunch --args robot.launch: $cmd"
-grep -q "^$root/usr/lib/iq_coalition/robot_agent --config $root/usr/share/iq_coalition/config/robots/follower.yaml --id r1 " <<<"$cmd" ||
+grep -q "ROS_NAMESPACE=\"/r1\" $root/usr/lib/iq_coalition/robot_agent --config $root/usr/share/iq_coalition/config/robots/follower.yaml --id r1 " <<<"$cmd" ||
   fail "robot.launch command line: $cmd"
 grep -q -- "--ms-class goto-global --goal 1 2" <<<"$cmd" || fail "robot.launch task args: $cmd"
 cmd=$(roslaunch --args /sim_ode "$root/usr/share/iq_coalition/launch/sim.launch" 2>&1) || fail "roslaunch --args sim.launch: $cmd"
-grep -q "^$root/usr/lib/iq_coalition/sim_ode --world $root/usr/share/iq_coalition/config/worlds/navigation_clusters.yaml" <<<"$cmd" ||
+grep -q " $root/usr/lib/iq_coalition/sim_ode --world $root/usr/share/iq_coalition/config/worlds/navigation_clusters.yaml" <<<"$cmd" ||
   fail "sim.launch command line: $cmd"
 # The command roslaunch would run is a working node: sim_ode checks its world through it.
 "$root/usr/lib/iq_coalition/sim_ode" --world "$root/usr/share/iq_coalition/config/worlds/navigation_clusters.yaml" --check >/dev/null ||
