@@ -111,6 +111,10 @@ set(CPACK_PACKAGE_VENDOR "iq_coalition developers")
 set(CPACK_PACKAGE_CONTACT "iq_coalition developers <developers@iq-coalition.org>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Coalition formation and execution in multi-robot tasks (IQ-ASyMTRe)")
 set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/packages)
+# cpack stages share/iq_coalition/package.xml under packages/: keep rospack/roslaunch, which
+# crawl the checkout (ROS_PACKAGE_PATH), from taking it for a second iq_coalition.
+file(WRITE ${CPACK_PACKAGE_DIRECTORY}/CATKIN_IGNORE "")
+file(WRITE ${CPACK_PACKAGE_DIRECTORY}/rospack_nosubdirs "")
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)

@@ -13,7 +13,8 @@ probe=iqprobe$$
 if ! ip netns add "$probe" 2>/dev/null; then echo "netns_check: cannot create network namespaces: skipped"; exit 77; fi
 ip netns del "$probe"
 out=$(mktemp -d /tmp/iq_netns_check.XXXXXX)
-trap 'rm -rf "$out"' EXIT
+# Kept on failure, for its logs.
+trap 'if [ "${ok:-0}" = 1 ]; then rm -rf "$out"; else echo "netns_check: the run is kept in $out" >&2; fi' EXIT
 args=()
 [ -z "$partition" ] || args=(--partition "$partition")
 set +e
@@ -23,6 +24,7 @@ rc=$?
 set -e
 tail -n 15 "$out/log"
 [ $rc = 0 ] || { echo "FAIL: netns_hosts.sh exited $rc" >&2; exit 1; }
+set +e
 /usr/bin/python3 - "$out/run" "$partition" "$task" <<'PY'
 import json, os, subprocess, sys
 run, partition, task = sys.argv[1], sys.argv[2], sys.argv[3]
@@ -63,3 +65,6 @@ for f in fail:
 print("netns_check: %d tasks done across %d hosts" % (len(tasks), len(names)))
 sys.exit(1 if fail else 0)
 PY
+rc=$?
+[ $rc = 0 ] && ok=1
+exit $rc
