@@ -18,7 +18,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root_dir=$PWD
 
-usage() { sed -n '10,18p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; }
 scenario="" out="" partition="" lcm_port=7920 ros_port=11420 timeout_s="" build=build
 while [ $# -gt 0 ]; do
   case $1 in

@@ -7,6 +7,7 @@
 # package this machine has. ctest deploy.package_check runs it.
 #   scripts/package_check.sh [BUILD_DIR]     (default: build)
 set -euo pipefail
+case ${1:-} in -h|--help) awk 'NR > 1 && /^#/ {sub(/^# ?/, ""); print; next} NR > 1 {exit}' "$0"; exit 0;; esac
 cd "$(dirname "$0")/.."
 src=$PWD
 build=$(cd "${1:-build}" && pwd)
