@@ -12,6 +12,7 @@
 #include <typeinfo>
 
 #include "fuzz_support.hpp"
+#include "iq/yaml/reader.hpp"
 
 #if defined(IQ_FUZZ_TOLERATE_LOADER_LEAKS)
 #include <ios>
