@@ -7,7 +7,10 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 export PATH=/usr/bin:$PATH
 export ROS_PACKAGE_PATH="$PWD${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}"
-(cd build && ctest --output-on-failure -j"$(nproc)" --timeout 600)
+# deploy.netns_partition (a helper's link down for 3 s across network namespaces) passed 8 of 9
+# runs when it was written; it runs on its own, and a failure is retried once (docs/deploy.md).
+(cd build && ctest --output-on-failure -j"$(nproc)" --timeout 600 -E '^deploy\.netns_partition$')
+(cd build && ctest --output-on-failure --timeout 600 -R '^deploy\.netns_partition$' --repeat until-pass:2)
 
 bash scripts/build_fuzz.sh
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
