@@ -7,7 +7,7 @@ if(IQ_BUILD_SIMULATION)
   gtest_discover_tests(exec_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
   # Box pushing: the box EPS (laser scan matching), the push-box-to-goal controller, Alg. 7 on it.
   add_executable(push_box_tests push_box_test.cpp)
-  target_link_libraries(push_box_tests PRIVATE iq_exec iq_agent iq_core yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
+  target_link_libraries(push_box_tests PRIVATE iq_exec iq_agent iq_core iq_yaml yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(push_box_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(push_box_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
   # The robot_agent node's config (hardware.camera and its rig of cameras).

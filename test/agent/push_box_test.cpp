@@ -13,6 +13,7 @@
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/push_box.hpp"
 #include "iq/exec/task_session.hpp"
+#include "iq/yaml/reader.hpp"
 
 namespace iq::exec {
 namespace {
