@@ -625,9 +625,11 @@ struct Pair {
   Perception FollowerSensing() const {
     Perception p;
     p.sensed.push_back(Sensed("F_A(local)", "laser", {}));
-    for (auto& v : Sees(f_pose, "r1", l_pose)) p.sensed.push_back(v);
+    if (!follower_blind)
+      for (auto& v : Sees(f_pose, "r1", l_pose)) p.sensed.push_back(v);
     return p;
   }
+  bool follower_blind{false};  ///< the follower's camera has failed
   std::vector<agent::SensedValue> LocaliserSensing() const {
     auto v = localiser_sees ? Sees(l_pose, "r2", f_pose) : std::vector<agent::SensedValue>{};
     v.push_back(Sensed("F_A(local)", "laser", {}));
@@ -788,6 +790,26 @@ TEST(Algorithm7, ALostSightingIsLookedForWhereItWasLastSeen) {
       EXPECT_EQ(seen_again, 0);
     }
   }
+}
+
+// ... but a sighting lost inside the view (the camera failed, Fig. 7.12) is not looked for: turning
+// cannot bring it back, and the robot holds still while Alg. 7 relaxes.
+TEST(Algorithm7, ASightingLostToAFailedCameraIsNotLookedFor) {
+  Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 1.0, 0.0});  // seen 21 degrees left, inside the 30 degree half view
+  const MsTask task = FollowerGoto(pair, 1.0, 0.3);
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, Pair::Params());
+  ex.Start(pair.t);
+  ExecutionStep s;
+  for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) s = pair.Step(ex);
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs);
+  pair.follower_blind = true;
+  const double heading = pair.f_pose.theta;
+  double turned = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    s = pair.Step(ex);
+    turned = std::max(turned, std::abs(pair.f_pose.theta - heading));
+  }
+  EXPECT_LT(turned, 0.05);
 }
 
 // MS^Delta in any geometry: the localiser helps without a task of its own, the follower's goal is

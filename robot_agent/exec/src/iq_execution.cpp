@@ -414,6 +414,7 @@ void IqExecutor::TrackOwnSightings(double now_s, const Perception& p) {
       last_seen_[who] = LastSeen{std::atan2(v->payload[1], v->payload[0]), now_s, -1.0};
     } else if (auto it = last_seen_.find(who); it != last_seen_.end() && it->second.lost_s < 0) {
       it->second.lost_s = now_s;
+      it->second.left_view = std::abs(it->second.bearing) >= 0.8 * params_.fiducial.max_angle;
     }
   }
 }
@@ -422,7 +423,7 @@ std::optional<Command> IqExecutor::LookBack(double now_s) const {
   if (params_.look_back_s <= 0) return std::nullopt;
   const LastSeen* latest = nullptr;
   for (const auto& [who, l] : last_seen_) {
-    if (l.lost_s < 0 || now_s - l.lost_s > params_.look_back_s) continue;
+    if (l.lost_s < 0 || !l.left_view || now_s - l.lost_s > params_.look_back_s) continue;
     if (!latest || l.lost_s > latest->lost_s) latest = &l;
   }
   // Turned back far enough: the teammate is in the middle of the view again, if it is there.

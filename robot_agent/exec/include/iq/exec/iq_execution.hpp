@@ -73,7 +73,9 @@ struct ExecutionParams {
   /// A sighting of its own coalition that this robot lost (its view turned away, faster than
   /// Alg. 4 could act): while the relaxation is pending and while it searches again, for at most
   /// this long, the robot turns on the spot towards where it last saw the teammate (its bearing
-  /// kept up to date with the robot's own turning), so that Alg. 6 can find it again. 0: off.
+  /// kept up to date with the robot's own turning), so that Alg. 6 can find it again. Only a
+  /// sighting that went at the edge of the view (at least 0.8 of the half field of view) is
+  /// looked for: a failed camera or an occluder is not helped by turning. 0: off.
   double look_back_s{6.0};
   /// Whether the MS's command also keeps the sightings of the robot's own coalition
   /// (OwnCoalitionViews), not only those it provides. Off by default: it slowed Fig. 7.11 (a)'s
@@ -351,6 +353,9 @@ class IqExecutor {
     double bearing{0.0};
     double seen_s{-1.0};
     double lost_s{-1.0};  ///< when the sighting went (-1 while seen)
+    /// Whether it went at the edge of the view (the robot turned it out of view): only then is it
+    /// looked for; one lost inside the view (a failed camera, an occluder) is not.
+    bool left_view{false};
   };
   std::map<std::string, LastSeen> last_seen_;
   double last_step_s_{-1.0};
