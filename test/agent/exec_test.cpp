@@ -797,7 +797,9 @@ TEST(Algorithm7, ALostSightingIsLookedForWhereItWasLastSeen) {
 TEST(Algorithm7, ASightingLostToAFailedCameraIsNotLookedFor) {
   Pair pair(Pose2{0, 0, 0}, Pose2{2.6, 1.0, 0.0});  // seen 21 degrees left, inside the 30 degree half view
   const MsTask task = FollowerGoto(pair, 1.0, 0.3);
-  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, Pair::Params());
+  ExecutionParams params = Pair::Params();
+  params.look_back_s = 6.0;
+  IqExecutor ex(pair.f, pair.f_caps, EntityCatalog{}, task, params);
   ex.Start(pair.t);
   ExecutionStep s;
   for (int i = 0; i < 60 && s.action != Alg7Action::kExecuteMs; ++i) s = pair.Step(ex);

@@ -75,8 +75,10 @@ struct ExecutionParams {
   /// this long, the robot turns on the spot towards where it last saw the teammate (its bearing
   /// kept up to date with the robot's own turning), so that Alg. 6 can find it again. Only a
   /// sighting that went at the edge of the view (at least 0.8 of the half field of view) is
-  /// looked for: a failed camera or an occluder is not helped by turning. 0: off.
-  double look_back_s{6.0};
+  /// looked for: a failed camera or an occluder is not helped by turning. 0: off, the default:
+  /// in Fig. 7.12 (a 140 degree camera that fails) it turned r2 away from its place and the
+  /// relaxation found r3 instead of r4 (e2e_fig7_12_relax, 3 of 3 runs).
+  double look_back_s{0.0};
   /// Whether the MS's command also keeps the sightings of the robot's own coalition
   /// (OwnCoalitionViews), not only those it provides. Off by default: it slowed Fig. 7.11 (a)'s
   /// followers, which approach their places at the edge of their localiser's view, past the
