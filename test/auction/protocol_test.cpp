@@ -105,6 +105,15 @@ TEST(Protocol, IdsWithNonAsciiOrControlBytesAreRefused) {
   iq_lcm::task_status_t st{};
   st.task_id = "t0"; st.robot = "r\xe9"; st.status = 1;
   EXPECT_EQ(ValidateStatus(st), "empty id");
+  // A detail that is not UTF-8 would make the summary's JSON throw (found by fuzz.auctioneer_status).
+  st.robot = "r1"; st.detail = "{\"event\":\"done \xb4\"}";
+  EXPECT_EQ(ValidateStatus(st), "utf8");
+  st.detail = "{\"event\":\"done \xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80\"}";
+  EXPECT_EQ(ValidateStatus(st), "");
+  for (const char* bad : {"\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82"}) {
+    st.detail = bad;
+    EXPECT_EQ(ValidateStatus(st), "utf8") << "accepted a malformed sequence";
+  }
 }
 
 CandidateBid B(const std::string& task, std::vector<std::string> members, double expected) {

@@ -149,6 +149,41 @@ std::string ValidateAssign(const iq_lcm::task_assign_t& m) {
   return "members";
 }
 
+namespace {
+/// Whether `s` is well-formed UTF-8 (what JSON output needs: a status detail goes into the
+/// auctioneer's summary and journal as a string).
+bool ValidUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n;
+    unsigned char lo = 0x80, hi = 0xbf;  // the allowed range of the second byte
+    if (c < 0x80) {
+      n = 0;
+    } else if (c >= 0xc2 && c <= 0xdf) {
+      n = 1;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      n = 2;
+      if (c == 0xe0) lo = 0xa0;  // no overlong forms
+      if (c == 0xed) hi = 0x9f;  // no surrogates
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      n = 3;
+      if (c == 0xf0) lo = 0x90;
+      if (c == 0xf4) hi = 0x8f;  // at most U+10FFFF
+    } else {
+      return false;
+    }
+    for (int k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return false;
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b & 0xc0) != 0x80) return false;
+    }
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
+}  // namespace
+
 std::string ValidateStatus(const iq_lcm::task_status_t& m) {
   if (!GoodId(m.task_id) || !GoodId(m.robot)) return "empty id";
   if (m.status < iq_lcm::task_status_t::STARTED || m.status > iq_lcm::task_status_t::RELEASED) {
@@ -156,6 +191,7 @@ std::string ValidateStatus(const iq_lcm::task_status_t& m) {
   }
   if (!Finite(m.progress)) return "nan";
   if (m.detail.size() > 4096) return "range";
+  if (!ValidUtf8(m.detail)) return "utf8";
   return "";
 }
 
