@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
       "(SIGINT/SIGTERM, --exit-when-done, --timeout). Exit codes: 0 ok, 2 bad input, 3 LCM failure."};
   std::string tasks_path, lcm_url = iq::auction::kDefaultLcmUrl, method = "rca", log_json;
   double bid_time = 1.0, retry = 2.0, ims_after = 3.0, opt_limit = 10.0, timeout = 0.0;
-  int max_ims_depth = 2;
+  int max_ims_depth = 2, max_empty_ims = 2, max_unserved = 30, max_failures = 3;
   std::uint64_t seed = 0;
   bool exit_when_done = false, verbose = false;
   app.add_option("--tasks", tasks_path, "tasks file (YAML, see auctioneer/README.md)")->required();
@@ -89,12 +89,21 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--max-ims-depth", max_ims_depth, "levels of IMS tasks")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--max-empty-ims-auctions", max_empty_ims,
+                 "a task whose IMS auctions got no information task request this many times is unallocatable (0: never)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--max-unserved-rounds", max_unserved,
+                 "a task nobody won in this many rounds in a row is unallocatable (0: never)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--max-failures", max_failures, "a task reported FAILED this many times is unallocatable (0: never)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--opt-time-limit", opt_limit, "CBC time limit per round for --method opt (0: none)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--seed", seed, "tie-breaking order of robots: 0 by id, else a seeded shuffle")
       ->capture_default_str();
   app.add_option("--log-json", log_json, "also write the JSON summary to this file");
-  app.add_flag("--exit-when-done", exit_when_done, "exit when every task (IMS tasks included) is DONE");
+  app.add_flag("--exit-when-done", exit_when_done,
+               "exit when every task (IMS tasks included) is DONE or unallocatable");
   app.add_option("--timeout", timeout, "exit after this many seconds (0: run until a signal)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("-v,--verbose", verbose, "debug logging (every bid)");
@@ -133,6 +142,9 @@ int main(int argc, char** argv) {
   options.retry_s = retry;
   options.ims_after_s = ims_after;
   options.max_ims_depth = max_ims_depth;
+  options.max_empty_ims_auctions = max_empty_ims;
+  options.max_unserved_rounds = max_unserved;
+  options.max_failures = max_failures;
   options.allocation.optimum = method == "opt";
   if (!options.allocation.optimum) options.allocation.method = *iq::alloc::ParseMethod(method);
   options.allocation.optimum_time_limit_s = opt_limit;
@@ -162,8 +174,8 @@ int main(int argc, char** argv) {
   while (!g_stop) {
     const double now = Now();
     auctioneer.Step(now);
-    if (exit_when_done && auctioneer.AllDone()) {
-      spdlog::info("all tasks done");
+    if (exit_when_done && auctioneer.Finished()) {
+      spdlog::info(auctioneer.AllDone() ? "all tasks done" : "every task done or unallocatable");
       break;
     }
     if (timeout > 0 && now - start >= timeout) {
@@ -181,7 +193,7 @@ int main(int argc, char** argv) {
   summary["lcm_url"] = lcm_url;
   summary["tasks_file"] = tasks_path;
   summary["messages"]["sent"] = output.sent();
-  summary["stopped_by"] = g_stop ? "signal" : (rc ? "error" : (auctioneer.AllDone() ? "done" : "timeout"));
+  summary["stopped_by"] = g_stop ? "signal" : (rc ? "error" : (auctioneer.AllDone() ? "done" : auctioneer.Finished() ? "finished" : "timeout"));
   std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   if (!log_json.empty()) {
     std::ofstream out(log_json);

@@ -52,7 +52,8 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
                         "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns"
                         "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
-                        "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal")
+                        "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal"
+                        "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)

@@ -329,3 +329,53 @@ TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
 }
 
 }  // namespace
+
+namespace {
+
+// Fig. 7.34 (Sec. 7.5.3) through the auctioneer with real processes, real LCM, rendering and the
+// AprilTag detector: r1 and r3 win their tasks in the Easy Auction; r2 sees no leader, so its task
+// goes to the IMS Auction; r2's information task requests (Fig. 6.1's alternatives) become an IMS
+// task, r2 executes find-entity until it sees a leader, its task is announced again, r2 wins it
+// and navigates. Every task of the file ends done, and the phases come in this order: Easy
+// Auction -> IMS Auction -> find-entity done -> initiating task re-announced -> navigation done.
+TEST(EndToEnd, Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone) {
+  const ScenarioRun run = RunScenario("fig7_34_e2e", 7923);  // this test's own LCM port
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_EQ(run.rc, 0) << "see " << run.out << ".log";
+  EXPECT_TRUE(std::filesystem::exists(run.out + "/trajectories.png"));
+  ASSERT_TRUE(run.report.contains("auction")) << "no auctioneer summary";
+  const auto& auction = run.report["auction"];
+  ASSERT_TRUE(auction.contains("tasks")) << auction.dump();
+  EXPECT_TRUE(auction.value("all_done", false)) << auction.dump(2);
+  std::map<std::string, nlohmann::json> tasks;
+  for (const auto& t : auction["tasks"]) tasks[t["id"].get<std::string>()] = t;
+  for (const char* id : {"nav_r1", "nav_r2", "nav_r3"}) {
+    ASSERT_TRUE(tasks.count(id)) << id;
+    EXPECT_EQ(tasks[id]["outcome"], "done") << tasks[id].dump(2);
+    EXPECT_EQ(tasks[id]["winner"], std::string("r") + (id + 5)) << "the task's target leads it";
+  }
+  ASSERT_TRUE(tasks.count("nav_r2/ims1")) << "no IMS task: " << auction.dump(2);
+  EXPECT_EQ(tasks["nav_r2/ims1"]["ms_class"], "find-entity");
+  EXPECT_EQ(tasks["nav_r2"]["preconditions"], nlohmann::json::array({"nav_r2/ims1"}));
+  EXPECT_EQ(tasks.count("nav_r1/ims1") + tasks.count("nav_r3/ims1"), 0u) << "r1 and r3 had coalitions";
+  // The phases in order.
+  const auto when = [&](const std::string& phase, const std::string& task) {
+    for (const auto& p : auction["phases"])
+      if (p["phase"] == phase && p["task"] == task) return p["t"].get<double>();
+    ADD_FAILURE() << "no phase " << phase << " of " << task;
+    return -1.0;
+  };
+  const double easy = when("easy-auction", "nav_r2"), ims = when("ims-auction", "nav_r2"),
+               found = when("ims-done", "nav_r2/ims1"), again = when("re-announced", "nav_r2"),
+               nav_done = when("done", "nav_r2");
+  EXPECT_LT(easy, ims);
+  EXPECT_LT(ims, found);
+  EXPECT_LE(found, again);
+  EXPECT_LT(again, nav_done);
+  EXPECT_LT(when("done", "nav_r1"), nav_done) << "r1 and r3 were served first";
+  // r2 reached its goal (ground truth).
+  EXPECT_LT(Distance(run.report["robots"]["r2"]["end"], -4.0, -3.0), 0.65);
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
+}  // namespace

@@ -1077,5 +1077,91 @@ TEST(TaskSession, AnMsClassTheRobotLacksCannotBeAssigned) {
   EXPECT_FALSE(session.assigned());
 }
 
+
+// find-entity, the IMS of Sec. 6.1.2: a plug-in of the MS registry whose output is information.
+agent::SensedValue Sighting(const std::string& who, double quality) {
+  return agent::SensedValue{ParseInstance("F_R(" + who + ", local)"), "fiducial", {1.0, 0.0, 0.0}, quality};
+}
+
+MsOutput StepFind(MsController& c, double now, const std::vector<agent::SensedValue>& sensed) {
+  static const EvaluatedInputs kNone;
+  static const std::vector<Eigen::Vector2d> kNoPoints;
+  MsInputs in;
+  in.now_s = now;
+  in.values = &kNone;
+  in.laser_points = &kNoPoints;
+  in.sensed = &sensed;
+  return c.Step(in);
+}
+
+std::unique_ptr<MsController> MakeFind(std::vector<std::string> entities, double search_time = 10.0) {
+  MsTask t;
+  t.task_id = "nav_f3/ims1";
+  t.ms_class = "find-entity";
+  t.find_entities = std::move(entities);
+  t.search_time_s = search_time;
+  t.search_omega = 0.5;
+  return MsRegistry::Default().Make(t, MotorSchemaParams{}, ConversionRegistry::Default());
+}
+
+TEST(FindEntity, IsRegisteredAndTurnsUntilTheEntityIsConfirmedInView) {
+  ASSERT_NE(MsRegistry::Default().Find("find-entity"), nullptr);
+  EXPECT_NO_THROW(CheckMsClass("find-entity"));
+  auto c = MakeFind({"l3"});
+  // Nothing in view: it turns on the spot (no motion goal, no forward speed).
+  MsOutput o = StepFind(*c, 0.0, {});
+  EXPECT_FALSE(o.done);
+  EXPECT_FALSE(o.failed);
+  EXPECT_DOUBLE_EQ(o.command.v, 0.0);
+  EXPECT_DOUBLE_EQ(o.command.omega, 0.5);
+  EXPECT_LT(o.goal_distance, 0.0) << "no motion goal";
+  // Another robot, or l3 with too low a measure, does not count.
+  o = StepFind(*c, 0.1, {Sighting("l1", 0.9), Sighting("l3", 0.1)});
+  EXPECT_FALSE(o.done);
+  EXPECT_DOUBLE_EQ(o.command.omega, 0.5);
+  // l3 in view: it stops while the sighting is confirmed, then is done with the information.
+  o = StepFind(*c, 1.0, {Sighting("l3", 0.8)});
+  EXPECT_FALSE(o.done);
+  EXPECT_DOUBLE_EQ(o.command.omega, 0.0);
+  o = StepFind(*c, 1.3, {Sighting("l3", 0.8)});
+  EXPECT_FALSE(o.done) << "confirmed only after confirm_s";
+  o = StepFind(*c, 1.6, {Sighting("l3", 0.8)});
+  EXPECT_TRUE(o.done);
+  EXPECT_EQ(o.result, "F_R(l3, local)");
+  EXPECT_DOUBLE_EQ(o.command.omega, 0.0);
+}
+
+TEST(FindEntity, ASightingLostBeforeItIsConfirmedResumesTheSearch) {
+  auto c = MakeFind({"l3", "l2"});
+  StepFind(*c, 0.0, {});
+  EXPECT_FALSE(StepFind(*c, 0.2, {Sighting("l3", 0.8)}).done);
+  MsOutput o = StepFind(*c, 0.4, {});
+  EXPECT_DOUBLE_EQ(o.command.omega, 0.5) << "turning again";
+  EXPECT_FALSE(StepFind(*c, 0.5, {Sighting("l2", 0.8)}).done);
+  o = StepFind(*c, 1.1, {Sighting("l2", 0.8)});
+  EXPECT_TRUE(o.done) << "any one of its entities";
+  EXPECT_EQ(o.result, "F_R(l2, local)");
+}
+
+TEST(FindEntity, FailsWithTheReasonWhenTheSearchTimeIsOver) {
+  auto c = MakeFind({"l3"}, 5.0);
+  EXPECT_FALSE(StepFind(*c, 0.0, {}).failed);
+  EXPECT_FALSE(StepFind(*c, 4.9, {}).failed);
+  const MsOutput o = StepFind(*c, 5.0, {});
+  EXPECT_TRUE(o.failed);
+  EXPECT_NE(o.failure.find("l3"), std::string::npos) << o.failure;
+  EXPECT_FALSE(o.done);
+  auto none = MakeFind({});
+  EXPECT_TRUE(StepFind(*none, 0.0, {}).failed) << "nothing to find";
+}
+
+TEST(FindEntity, TheRobotConfigsHaveItAndItNeedsOnlyTheLaser) {
+  for (const char* kind : {"follower", "leader"}) {
+    const RobotCapabilities r = LoadKind(kind);
+    const Iis need = RequiredInformation(r, "find-entity");
+    EXPECT_EQ(need, (Iis{ParseInstance("F_A(local)")})) << kind << ": " << ToString(need);
+  }
+}
+
 }  // namespace
 }  // namespace iq::exec

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <set>
 
 #include "iq/agent/memory_bus.hpp"
 #include "iq/agent/task_bidder.hpp"
@@ -65,11 +68,14 @@ auction::AuctioneerOptions Options(double bid_time, double retry, double ims_aft
 }
 
 struct Robot {
-  Robot(MemoryBus& bus, SimDriver& sim, const std::string& id, bool gps, std::vector<SensedValue> what_it_senses)
+  /// `ims`: the robot also has a laser (F_A(local)), the classes goto-global and find-entity
+  /// (Sec. 6.1.2), and bids for find-entity IMS tasks.
+  Robot(MemoryBus& bus, SimDriver& sim, const std::string& id, bool gps, std::vector<SensedValue> what_it_senses,
+        bool ims = false)
       : transport(bus, id, Types()),
-        agent(Capabilities(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport),
+        agent(Capabilities(id, gps, ims), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport),
         client("", ClientOptions(bus, sim, id)),
-        bidder(agent, client, BidderConfig(sim)),
+        bidder(agent, client, BidderConfig(sim, ims)),
         sensed(std::move(what_it_senses)) {
     transport.SetSink(&agent);
     client_endpoint = bus.Attach(id + "/auction", [this](const std::string& ch, const std::vector<uint8_t>& bytes, double) {
@@ -77,13 +83,19 @@ struct Robot {
     });
     sim.Add([this](double now) { Step(now); });
   }
-  static RobotCapabilities Capabilities(const std::string& id, bool gps) {
+  static RobotCapabilities Capabilities(const std::string& id, bool gps, bool ims = false) {
     RobotCapabilities r;
     r.id = id;
     r.sensors.push_back(SensorSpec{"fiducial", {ParseInstance("F_R(X, local)")}, std::nullopt});
     if (gps) r.sensors.push_back(SensorSpec{"gps", {ParseInstance("F_G(local)")}, std::nullopt});
     r.rules = LoadRulesFile(std::string(IQ_SOURCE_DIR) + "/config/rules/table3_1.rules", Types());
     r.a_priori = {ParseInstance("F_G(goal)")};
+    if (ims) {
+      r.sensors.push_back(SensorSpec{"laser", {ParseInstance("F_A(local)")}, std::nullopt});
+      r.ms_classes.push_back(MsClass{"goto-global", {MotorSchema{"goto-global-any", {ParseInstance("F_G(local)"),
+                                                                                     ParseInstance("F_G(goal)")}}}});
+      r.ms_classes.push_back(MsClass{"find-entity", {MotorSchema{"find-entity-turn", {ParseInstance("F_A(local)")}}}});
+    }
     return r;
   }
   static AgentConfig Config(const std::string& id) {
@@ -103,9 +115,10 @@ struct Robot {
     o.clock_us = [&sim] { return static_cast<std::int64_t>(std::llround(sim.now() * 1e6)); };
     return o;
   }
-  static TaskBidder::Config BidderConfig(SimDriver& sim) {
+  static TaskBidder::Config BidderConfig(SimDriver& sim, bool ims = false) {
     TaskBidder::Config c;
     c.requirements["goto-global"] = {ParseInstance("F_G(local)"), ParseInstance("F_G(goal)")};
+    if (ims) c.requirements["find-entity"] = {ParseInstance("F_A(local)")};
     c.decide_after_s = 0.5;
     c.auctioneer_clock = [&sim] { return sim.now(); };  // the auctioneer runs on the same clock
     return c;
@@ -190,8 +203,14 @@ TEST(TaskAllocationWithExecutableCoalitions, Figure734) {
   // f3's information task request names only what it lacks: its own global position (F_G(local),
   // F_G(f3) on the network), not its a-priori F_G(goal) (it used to list the whole requirement).
   ASSERT_TRUE(tasks.count("nav_f3/ims1")) << j.dump(2);
-  EXPECT_EQ(tasks["nav_f3/ims1"]["provides"], nlohmann::json(std::vector<std::string>{"find-entity:F_G(f3)"}))
-      << tasks["nav_f3/ims1"].dump(2);
+  // Fig. 6.1's alternatives: f3 knows F_G(l1) and F_G(l2) from the leaders' answers, so it is
+  // missing one relative position with either: seen by f3 (f3 runs find-entity) or seen by the
+  // leader (the leader runs it and sends it). Never its own F_G (no IMS makes that available).
+  const auto provides = tasks["nav_f3/ims1"]["provides"].get<std::vector<std::string>>();
+  const std::set<std::string> got(provides.begin(), provides.end());
+  for (const char* e : {"find-entity:F_R(l1,f3)", "find-entity:F_R(f3,l1)", "find-entity:F_R(l2,f3)", "find-entity:F_R(f3,l2)"})
+    EXPECT_TRUE(got.count(e)) << e << " missing from " << tasks["nav_f3/ims1"].dump(2);
+  for (const auto& e : provides) EXPECT_EQ(e.find("F_G"), std::string::npos) << e;
 }
 
 TEST(TaskAllocationWithExecutableCoalitions, AReleasedTaskIsAnnouncedAgainAndWonAgain) {
@@ -285,6 +304,231 @@ TEST(AuctionSession, ATaskTheRobotCannotExecuteEndsFailedWithTheReasonNeverDone)
   for (const auto& e : tasks["nav_f1"]["history"])
     if (e.value("event", "") == "failed" && e.dump().find("cannot execute") != std::string::npos) failed_with_reason = true;
   EXPECT_TRUE(failed_with_reason) << tasks["nav_f1"].dump(2);
+}
+
+}  // namespace
+}  // namespace iq::agent
+
+// ---------------------------------------------------------------------------------------------
+// Sec. 6.1.2, Fig. 6.1, Fig. 7.34: tasks with no executable coalition.
+namespace iq::agent {
+namespace {
+
+/// Fig. 6.1: follower R1 (f3) sees no leader; leader R2 (l3) localises. f3 knows F_G(l3) from
+/// l3's answer to its request, so each potential solution that lacks only one relative position
+/// between them is an alternative: F_R(l3, f3), which f3 would sense itself (find-entity on f3),
+/// and F_R(f3, l3), which l3 would sense and send (find-entity on l3; a CS more, so dearer).
+TEST(ImsReasoning, Figure61AlternativesAreTheRelativePositionEitherWay) {
+  MemoryBus bus;
+  SimDriver sim(bus, 0.01);
+  Robot f3(bus, sim, "f3", false, {});
+  Robot l3(bus, sim, "l3", true, {Gps(2, -4)});
+  f3.step = [](double) {};
+  l3.step = [](double) {};
+  f3.agent.SetAPrioriValue(ParseInstance("F_G(goal)"), {8.0, -4.0, 0.0});
+  f3.agent.Evaluate("goto-global", {ParseInstance("F_G(local)"), ParseInstance("F_G(goal)")}, sim.now(), "nav_f3");
+  sim.Run(1.0);
+  ASSERT_FALSE(f3.agent.Candidate().has_value()) << "f3 sees nobody: no executable coalition";
+  const auto parts = f3.agent.MissingAlternatives(sim.now(), {"F_R"});
+  ASSERT_EQ(parts.size(), 1u) << "one unsolved part: F_G(local)";
+  std::map<std::string, MissingAlternative> by;
+  for (const auto& a : parts[0]) by[a.missing.ToString()] = a;
+  ASSERT_TRUE(by.count("F_R(l3, f3)")) << "f3 finding l3";
+  ASSERT_TRUE(by.count("F_R(f3, l3)")) << "l3 finding f3";
+  EXPECT_EQ(by.size(), 2u) << "nothing else is missing between them";
+  EXPECT_EQ(by["F_R(l3, f3)"].local.ToString(), "F_R(l3, local)");
+  EXPECT_EQ(by["F_R(l3, f3)"].members, (std::set<std::string>{"f3", "l3"}));
+  EXPECT_LT(by["F_R(l3, f3)"].cost, by["F_R(f3, l3)"].cost) << "its own sighting needs no CS (Table 7.2)";
+  EXPECT_EQ(parts[0].front().missing.ToString(), "F_R(l3, f3)") << "in cost order";
+  // No IMS for F_G: asking for F_G alternatives finds none that one instance would complete.
+  const auto only_fg = f3.agent.MissingAlternatives(sim.now(), {"F_G"});
+  ASSERT_EQ(only_fg.size(), 1u);
+  for (const auto& a : only_fg[0]) EXPECT_NE(a.missing.ToString(), "F_G(f3)") << "F_G(local) is the root itself";
+}
+
+/// With nobody to build on (no leader answers), there is no alternative at all.
+TEST(ImsReasoning, NoAlternativeWithoutATeammatesInformation) {
+  MemoryBus bus;
+  SimDriver sim(bus, 0.01);
+  Robot f3(bus, sim, "f3", false, {});
+  f3.step = [](double) {};
+  f3.agent.Evaluate("goto-global", {ParseInstance("F_G(local)"), ParseInstance("F_G(goal)")}, sim.now(), "nav_f3");
+  sim.Run(1.0);
+  const auto parts = f3.agent.MissingAlternatives(sim.now(), {"F_R"});
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_TRUE(parts[0].empty());
+}
+
+/// A tiny kinematic world for f3: it turns with its commands; l3 stands 1.5 m behind it, in view
+/// of its 60 degree camera (4 m) only when f3 faces it.
+struct TurningFollower {
+  double heading{0.0};
+  SensedValue laser{ParseInstance("F_A(local)"), "laser", {}, 1.0};
+  std::vector<SensedValue> Sensed() const {
+    std::vector<SensedValue> out{laser};
+    const double bx = -1.5, by = 0.0;  // l3 in f3's start frame
+    const double x = std::cos(-heading) * bx - std::sin(-heading) * by;
+    const double y = std::sin(-heading) * bx + std::cos(-heading) * by;
+    if (std::abs(std::atan2(y, x)) < 30.0 * M_PI / 180.0) out.push_back(Sees("l3", x, y));
+    return out;
+  }
+};
+
+/// Fig. 7.34 (b)-(d) on the bus, with the node's AuctionSession and TaskSession on f3:
+/// nav_f3 has no executable coalition (Easy Auction: no bid); in the IMS Auction f3 sends its
+/// alternatives; the auctioneer announces one IMS task with them; both f3 and the leader l3 bid;
+/// f3 (cheaper: no CS) wins, turns until l3 is in view and reports DONE with the information it
+/// found; the auctioneer re-announces nav_f3 and f3, now seeing l3, wins it with {f3, l3}.
+TEST(ImsTasks, Figure734FollowerFindsItsLeaderThenWinsItsTask) {
+  MemoryBus bus;
+  SimDriver sim(bus, 0.01);
+  auto options = Options(1.0, 0.5, 2.0);
+  BusAuctioneer auctioneer(bus, sim, kFig734, options);
+  TurningFollower world;
+  Robot f3(bus, sim, "f3", false, world.Sensed(), true);
+  Robot l3(bus, sim, "l3", true, {Gps(-1.5, -4.0)}, true);
+  std::vector<exec::StatusReport> reports;
+  exec::ExecutionParams params;
+  exec::TaskSession session(f3.agent, f3.transport, Robot::Capabilities("f3", false, true), EntityCatalog{}, params,
+                            [&](const exec::StatusReport& r) { reports.push_back(r); }, nullptr);
+  exec::AuctionSession::Options o;
+  o.start_delay_s = 0.0;
+  o.search_time_s = 30.0;
+  o.search_omega = 0.5;
+  exec::AuctionSession auction(f3.bidder, session, o, nullptr);
+  const double t0 = sim.now();
+  std::string nav_session_class;
+  f3.step = [&](double now) {
+    auction.BeforeStep(now, t0);
+    if (session.started()) {
+      exec::Perception p;
+      p.sensed = world.Sensed();
+      const auto s = session.Step(now, p);
+      auction.AfterStep(now, s);
+      if (session.assigned() && session.task()->ms_class == "find-entity") world.heading += s.command.omega * sim.dt();
+      if (session.assigned() && session.task()->task_id == "nav_f3") nav_session_class = session.task()->ms_class;
+    }
+    f3.sensed = world.Sensed();
+  };
+  const bool won = sim.RunUntil(40.0, [&] { return !nav_session_class.empty(); });
+  const auto j = auctioneer.auctioneer.Summary(sim.now());
+  ASSERT_TRUE(won) << "f3 never executed nav_f3: " << j.dump(2);
+  EXPECT_EQ(nav_session_class, "goto-global");
+  std::map<std::string, nlohmann::json> tasks;
+  for (const auto& t : j["tasks"]) tasks[t["id"].get<std::string>()] = t;
+  ASSERT_TRUE(tasks.count("nav_f3/ims1")) << j.dump(2);
+  const auto& ims = tasks["nav_f3/ims1"];
+  // One IMS task whose alternatives are both directions of Fig. 6.1.
+  const auto provides = ims["provides"].get<std::vector<std::string>>();
+  EXPECT_EQ(std::set<std::string>(provides.begin(), provides.end()),
+            (std::set<std::string>{"find-entity:F_R(l3,f3)", "find-entity:F_R(f3,l3)"}))
+      << ims.dump(2);
+  EXPECT_EQ(ims["outcome"], "done") << ims.dump(2);
+  EXPECT_EQ(ims["winner"], "f3") << ims.dump(2);
+  // Both the follower and the leader bid for it (Fig. 7.34 (c)); the follower's is cheaper.
+  EXPECT_GE(f3.bidder.ims_bids_sent(), 1);
+  EXPECT_GE(l3.bidder.ims_bids_sent(), 1);
+  EXPECT_NEAR(ims["expected_cost"].get<double>(), 5.0, 1e-9) << "MS + EPS, F(1, find-entity) = 1";
+  bool found_detail = false;
+  for (const auto& e : ims["history"])
+    if (e.value("event", "") == "done" && e.value("detail", "") == "found: F_R(l3, local)") found_detail = true;
+  EXPECT_TRUE(found_detail) << "the IMS's output is information: " << ims.dump(2);
+  // f3 read the plan: its task waited on the IMS step.
+  const auto* plan = f3.bidder.PlanFor("nav_f3");
+  ASSERT_NE(plan, nullptr);
+  ASSERT_EQ(plan->steps.size(), 2u);
+  EXPECT_EQ(plan->steps[0].task_id, "nav_f3/ims1");
+  EXPECT_EQ(plan->steps[0].robot, "f3");
+  EXPECT_EQ(plan->steps[1].after, (std::vector<std::string>{"nav_f3/ims1"}));
+  // The partial-order plan, in order: Easy Auction, IMS Auction, plan, IMS done, re-announced,
+  // assigned to f3 with l3.
+  const auto& nav = tasks["nav_f3"];
+  EXPECT_EQ(nav["winner"], "f3") << nav.dump(2);
+  EXPECT_EQ(nav["members"].get<std::set<std::string>>(), (std::set<std::string>{"f3", "l3"}));
+  EXPECT_EQ(nav["preconditions"], nlohmann::json::array({"nav_f3/ims1"}));
+  std::vector<std::string> order;
+  for (const auto& e : nav["history"]) {
+    const std::string ev = e["event"];
+    if (order.empty() || order.back() != ev) order.push_back(ev);
+  }
+  const auto at = [&](const std::string& ev) {
+    return std::find(order.begin(), order.end(), ev) - order.begin();
+  };
+  ASSERT_LT(at("announce"), static_cast<long>(order.size())) << nav.dump(2);
+  ASSERT_LT(at("ims-auction"), static_cast<long>(order.size())) << nav.dump(2);
+  ASSERT_LT(at("ims-plan"), static_cast<long>(order.size())) << nav.dump(2);
+  ASSERT_LT(at("preconditions-done"), static_cast<long>(order.size())) << nav.dump(2);
+  EXPECT_LT(at("announce"), at("ims-auction"));
+  EXPECT_LT(at("ims-auction"), at("ims-plan"));
+  EXPECT_LT(at("ims-plan"), at("preconditions-done"));
+  EXPECT_EQ(order.back(), "assigned") << nav.dump(2);
+  EXPECT_GE(ims["done_s"].get<double>(), ims["assigned_s"].get<double>() + 2.0) << "it had to turn first";
+  // The summary's phases, in time order (the labels of Fig. 7.34).
+  const auto when = [&](const std::string& phase, const std::string& task) {
+    for (const auto& p : j["phases"])
+      if (p["phase"] == phase && p["task"] == task) return p["t"].get<double>();
+    ADD_FAILURE() << "no phase " << phase << " of " << task << " in " << j["phases"].dump(2);
+    return -1.0;
+  };
+  const double easy = when("easy-auction", "nav_f3"), ims_auction = when("ims-auction", "nav_f3"),
+               ims_assigned = when("assigned", "nav_f3/ims1"), found = when("ims-done", "nav_f3/ims1"),
+               again = when("re-announced", "nav_f3"), nav_assigned = when("assigned", "nav_f3");
+  EXPECT_LT(easy, ims_auction);
+  EXPECT_LT(ims_auction, ims_assigned);
+  EXPECT_LT(ims_assigned, found);
+  EXPECT_LE(found, again);
+  EXPECT_LT(again, nav_assigned);
+}
+
+/// An unservable task: its robot has no alternative (nobody to build on), so the IMS auctions
+/// get no request; after a bounded number of them the task ends unallocatable with the reason,
+/// and is never announced again.
+TEST(ImsTasks, AnUnservableTaskEndsUnallocatableWithTheReason) {
+  MemoryBus bus;
+  SimDriver sim(bus, 0.01);
+  auto options = Options(1.0, 0.5, 1.0);
+  options.max_empty_ims_auctions = 2;
+  BusAuctioneer auctioneer(bus, sim, kFig734, options);
+  Robot f3(bus, sim, "f3", false, {}, true);
+  sim.RunUntil(60.0, [&] { return auctioneer.auctioneer.Finished(); });
+  const auto j = auctioneer.auctioneer.Summary(sim.now());
+  ASSERT_TRUE(auctioneer.auctioneer.Finished()) << j.dump(2);
+  EXPECT_FALSE(auctioneer.auctioneer.AllDone());
+  std::map<std::string, nlohmann::json> tasks;
+  for (const auto& t : j["tasks"]) tasks[t["id"].get<std::string>()] = t;
+  const auto& nav = tasks["nav_f3"];
+  EXPECT_EQ(nav["outcome"], "unallocatable") << nav.dump(2);
+  EXPECT_NE(nav.value("reason", "").find("no information task request"), std::string::npos) << nav.dump(2);
+  EXPECT_EQ(nav["ims_auctions"], 2) << nav.dump(2);
+  EXPECT_EQ(f3.bidder.information_requests_sent(), 0);
+  const int announcements = nav["announcements"];
+  sim.Run(10.0);
+  const auto later = auctioneer.auctioneer.Summary(sim.now());
+  for (const auto& t : later["tasks"])
+    if (t["id"] == "nav_f3") EXPECT_EQ(t["announcements"], announcements) << "announced again after it ended";
+}
+
+/// An IMS task nobody can execute (no robot is the observer of its alternatives) is bounded too,
+/// and its parent ends with it, naming it.
+TEST(ImsTasks, AnImsTaskNobodyBidsForEndsItsParentUnallocatable) {
+  MemoryBus bus;
+  SimDriver sim(bus, 0.01);
+  auto options = Options(1.0, 0.5, 1.0);
+  options.max_unserved_rounds = 3;
+  options.max_ims_depth = 1;
+  BusAuctioneer auctioneer(bus, sim, kFig734, options);
+  // f3 has no find-entity (plain robot); l3 neither: the requests name them, nobody bids.
+  Robot f3(bus, sim, "f3", false, {});
+  Robot l3(bus, sim, "l3", true, {Gps(-1.5, -4.0)});
+  sim.RunUntil(60.0, [&] { return auctioneer.auctioneer.Finished(); });
+  const auto j = auctioneer.auctioneer.Summary(sim.now());
+  std::map<std::string, nlohmann::json> tasks;
+  for (const auto& t : j["tasks"]) tasks[t["id"].get<std::string>()] = t;
+  ASSERT_TRUE(tasks.count("nav_f3/ims1")) << j.dump(2);
+  EXPECT_EQ(tasks["nav_f3/ims1"]["outcome"], "unallocatable") << tasks["nav_f3/ims1"].dump(2);
+  EXPECT_NE(tasks["nav_f3/ims1"].value("reason", "").find("no winner in 3 rounds"), std::string::npos);
+  EXPECT_EQ(tasks["nav_f3"]["outcome"], "unallocatable");
+  EXPECT_NE(tasks["nav_f3"].value("reason", "").find("nav_f3/ims1"), std::string::npos) << tasks["nav_f3"].dump(2);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace iq::auction {
 
 namespace {
 
-enum class State { kBlocked, kReady, kAnnounced, kAssigned, kDone };
+enum class State { kBlocked, kReady, kAnnounced, kAssigned, kDone, kUnallocatable };
 
 const char* StateName(State s) {
   switch (s) {
@@ -20,6 +20,7 @@ const char* StateName(State s) {
     case State::kAnnounced: return "announced";
     case State::kAssigned: return "assigned";
     case State::kDone: return "done";
+    case State::kUnallocatable: return "unallocatable";
   }
   return "?";
 }
@@ -39,9 +40,11 @@ std::string Join(const std::vector<std::string>& v) {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// An information task request (Sec. 6.1.2).
+/// A robot may send several for one task in one round: they are alternatives.
 struct Request {
   std::string robot;
-  std::vector<MissingInfo> missing;
+  int auction_id{0};
+  std::vector<MissingInfo> missing;  ///< all needed (a conjunction)
 };
 
 struct Task {
@@ -68,6 +71,9 @@ struct Task {
   double expected_cost{0.0};
   double first_announced{-1.0}, assigned_at{-1.0}, started_at{-1.0}, done_at{-1.0};
   int announcements{0}, ims_auctions{0}, failures{0}, plans{0};
+  int unserved_rounds{0};             ///< rounds without a winner since the last assignment
+  int empty_ims_auctions{0};          ///< IMS auctions that got no information task request
+  std::string reason;                 ///< why the task is unallocatable
   std::vector<int> ims_tasks;
   nlohmann::json history = nlohmann::json::array();
 };
@@ -127,12 +133,15 @@ struct Auctioneer::Impl {
     m.parent_task_id = t.parent;
     if (t.round_ims) {
       for (const auto& r : t.requests) {
-        for (const auto& e : r.missing) m.missing.push_back(e.Encode());
+        for (const auto& e : r.missing) {
+          if (std::find(m.missing.begin(), m.missing.end(), e.Encode()) == m.missing.end()) m.missing.push_back(e.Encode());
+        }
       }
-      if (m.missing.size() > static_cast<std::size_t>(kMaxMissing)) m.missing.resize(kMaxMissing);
     } else {
+      // An IMS task: the alternatives, any one of which makes the parent's information available.
       for (const auto& e : t.provides) m.missing.push_back(e.Encode());
     }
+    if (m.missing.size() > static_cast<std::size_t>(kMaxMissing)) m.missing.resize(kMaxMissing);
     FixCounts(m);
     output.Announce(m);
     if (t.first_announced < 0) t.first_announced = now;
@@ -220,6 +229,8 @@ struct Auctioneer::Impl {
     t.started_at = -1.0;
     t.no_coalition_since = -1.0;
     t.requests.clear();
+    t.unserved_rounds = 0;
+    t.empty_ims_auctions = 0;
     for (const auto& r : bid.members) busy[r] = ti;
     PublishAssign(t);
     Event(t, now, "assigned", {{"winner", t.winner}, {"members", t.members}, {"utility", t.utility}});
@@ -229,30 +240,58 @@ struct Auctioneer::Impl {
     if (!t.parent.empty()) PublishPlan(index.at(t.parent), now);
   }
 
-  /// Sec. 6.1.2: the chosen information task request becomes IMS tasks and a partial-order plan.
+  /// Sec. 6.1.2: the information task requests become IMS tasks and a partial-order plan. The
+  /// requests are alternatives (Fig. 6.1: the follower finding its leader, or the leader finding
+  /// the follower). When some request needs one entry only, every such entry is an alternative of
+  /// one IMS task: any robot that can make one of them available may bid for it, and the bids'
+  /// expected costs decide who does (Fig. 7.34 (c): both the follower and the leader bid). Else
+  /// the request with the fewest entries (ties: smaller robot id) wins, one IMS task per entry
+  /// (all are needed).
   void CreateImsTasks(int ti, double now) {
     auto& reqs = tasks[ti].requests;
     const auto best = std::min_element(reqs.begin(), reqs.end(), [](const Request& a, const Request& b) {
       return a.missing.size() != b.missing.size() ? a.missing.size() < b.missing.size() : a.robot < b.robot;
     });
-    const Request chosen = *best;
+    std::vector<std::vector<MissingInfo>> groups;  // one IMS task per group; a group's entries are alternatives
+    std::vector<std::string> requested_by;
+    if (best->missing.size() == 1) {
+      std::vector<MissingInfo> alternatives;
+      std::vector<const Request*> sorted;
+      for (const auto& r : reqs) sorted.push_back(&r);
+      std::stable_sort(sorted.begin(), sorted.end(), [](const Request* a, const Request* b) { return a->robot < b->robot; });
+      for (const Request* r : sorted) {
+        if (r->missing.size() != 1) continue;
+        if (std::find(alternatives.begin(), alternatives.end(), r->missing[0]) != alternatives.end()) continue;
+        if (static_cast<int>(alternatives.size()) >= kMaxMissing) break;
+        alternatives.push_back(r->missing[0]);
+        if (std::find(requested_by.begin(), requested_by.end(), r->robot) == requested_by.end())
+          requested_by.push_back(r->robot);
+      }
+      groups.push_back(std::move(alternatives));
+    } else {
+      for (const auto& e : best->missing) groups.push_back({e});
+      requested_by.push_back(best->robot);
+    }
     std::vector<std::string> ids;
-    for (const auto& e : chosen.missing) {
+    nlohmann::json alternatives_json = nlohmann::json::array();
+    for (auto& g : groups) {
       Task s;
       const Task& p = tasks[ti];
       s.spec.id = p.spec.id + "/ims" + std::to_string(p.ims_tasks.size() + 1);
-      s.spec.type = e.ims_class;
-      s.spec.ms_class = e.ims_class;
+      s.spec.type = g.front().ims_class;
+      s.spec.ms_class = g.front().ims_class;
       s.spec.reward = p.spec.ims_reward;
       s.spec.ims_reward = p.spec.ims_reward / 2.0;
       s.spec.goal_x = p.spec.goal_x;
       s.spec.goal_y = p.spec.goal_y;
-      // Open to every robot that can provide the missing information (Fig. 6.1: the follower
-      // finding its leader, or the leader finding the follower; in Fig. 7.34(c) both bid), not
-      // only to the parent's leader.
+      // Open to every robot that can provide the missing information, not only to the parent's
+      // target (Fig. 7.34 (c): the follower and the leader bid).
       s.spec.target.clear();
       s.parent = p.spec.id;
-      s.provides = {e};
+      std::vector<std::string> texts;
+      for (const auto& e : g) texts.push_back(e.Encode());
+      alternatives_json.push_back(texts);
+      s.provides = std::move(g);
       s.depth = p.depth + 1;
       s.state = State::kReady;
       s.ready_at = now;
@@ -268,11 +307,35 @@ struct Auctioneer::Impl {
     t.next_ims = false;
     t.requests.clear();
     t.no_coalition_since = -1.0;
+    t.unserved_rounds = 0;
+    t.empty_ims_auctions = 0;
     ++t.plans;
-    Event(t, now, "ims-plan", {{"requested_by", chosen.robot}, {"ims_tasks", ids}});
-    spdlog::info("IMS: '{}' has no executable coalition; plan from {}'s request: [{}] before it",
-                 t.spec.id, chosen.robot, Join(ids));
+    Event(t, now, "ims-plan", {{"requested_by", requested_by}, {"ims_tasks", ids}, {"alternatives", alternatives_json}});
+    spdlog::info("IMS: '{}' has no executable coalition; plan from the requests of {}: [{}] before it",
+                 t.spec.id, Join(requested_by), Join(ids));
     PublishPlan(ti, now);
+  }
+
+  /// A task that cannot be served ends here, with the reason; so do the tasks that wait on it
+  /// (their precondition can never be DONE). Its robots are not busy with it.
+  void Unallocatable(int ti, double now, const std::string& reason) {
+    Task& t = tasks[ti];
+    if (t.state == State::kDone || t.state == State::kUnallocatable) return;
+    t.state = State::kUnallocatable;
+    t.reason = reason;
+    t.winner.clear();
+    t.members.clear();
+    Free(ti);
+    Event(t, now, "unallocatable", {{"reason", reason}});
+    spdlog::warn("'{}' is unallocatable: {}", t.spec.id, reason);
+    const std::string id = t.spec.id;
+    for (int j = 0; j < static_cast<int>(tasks.size()); ++j) {
+      if (tasks[j].state != State::kBlocked) continue;
+      const auto& pre = tasks[j].preconditions;
+      if (std::find(pre.begin(), pre.end(), ti) != pre.end()) {
+        Unallocatable(j, now, "its precondition '" + id + "' is unallocatable (" + reason + ")");
+      }
+    }
   }
 
   void CloseRound(double now) {
@@ -321,8 +384,20 @@ struct Auctioneer::Impl {
       t.members.clear();
       PublishAssign(t);
       const bool coalition = had_coalition.count(i) > 0;
+      ++t.unserved_rounds;
       Event(t, now, "no-winner", {{"auction_id", t.auction_id}, {"bids", t.bids.size()},
-                                  {"executable", coalition}});
+                                  {"executable", coalition}, {"requests", t.requests.size()}});
+      if (t.round_ims && t.requests.empty()) ++t.empty_ims_auctions;
+      if (options.max_empty_ims_auctions > 0 && t.empty_ims_auctions >= options.max_empty_ims_auctions) {
+        Unallocatable(i, now, "no executable coalition, and no information task request in " +
+                                  std::to_string(t.empty_ims_auctions) + " IMS auctions (no IMS can help)");
+        continue;
+      }
+      if (options.max_unserved_rounds > 0 && t.unserved_rounds >= options.max_unserved_rounds) {
+        Unallocatable(i, now, "no winner in " + std::to_string(t.unserved_rounds) + " rounds (" +
+                                  (coalition ? "executable coalitions, none allocated" : "no executable coalition") + ")");
+        continue;
+      }
       if (coalition) {
         t.no_coalition_since = -1.0;
       } else if (t.no_coalition_since < 0) {
@@ -452,11 +527,16 @@ void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
   if (bid.num_members == 0) {
     Request r;
     r.robot = bid.robot;
+    r.auction_id = bid.auction_id;
     for (const auto& e : bid.missing) r.missing.push_back(*ParseMissingInfo(e));
-    auto old = std::find_if(t.requests.begin(), t.requests.end(),
-                            [&](const Request& x) { return x.robot == r.robot; });
-    if (old != t.requests.end()) *old = std::move(r);
-    else t.requests.push_back(std::move(r));
+    // A robot's requests of one round are alternatives; a newer round's replace the older ones.
+    t.requests.erase(std::remove_if(t.requests.begin(), t.requests.end(),
+                                    [&](const Request& x) { return x.robot == r.robot && x.auction_id != r.auction_id; }),
+                     t.requests.end());
+    const bool known = std::any_of(t.requests.begin(), t.requests.end(), [&](const Request& x) {
+      return x.robot == r.robot && x.missing == r.missing;
+    });
+    if (!known) t.requests.push_back(std::move(r));
     spdlog::info("auction {}: information task request from {} for '{}'", t.auction_id, bid.robot, t.spec.id);
     return;
   }
@@ -507,6 +587,9 @@ void Auctioneer::OnStatus(const iq_lcm::task_status_t& status, double now_s) {
       t.state = State::kReady;
       t.ready_at = now_s;
       t.next_ims = false;
+      if (a.options.max_failures > 0 && t.failures >= a.options.max_failures) {
+        a.Unallocatable(ti, now_s, "failed " + std::to_string(t.failures) + " times (last: " + status.detail + ")");
+      }
       break;
   }
   a.Wake(now_s);
@@ -519,12 +602,20 @@ bool Auctioneer::AllDone() const {
   return true;
 }
 
+bool Auctioneer::Finished() const {
+  for (const auto& t : impl_->tasks) {
+    if (t.state != State::kDone && t.state != State::kUnallocatable) return false;
+  }
+  return true;
+}
+
 nlohmann::json Auctioneer::Summary(double now_s) const {
   const Impl& a = *impl_;
   nlohmann::json j;
   j["method"] = a.options.allocation.optimum ? "opt" : alloc::MethodName(a.options.allocation.method);
   j["elapsed_s"] = now_s - a.start_s;
   j["all_done"] = AllDone();
+  j["finished"] = Finished();
   j["tasks"] = nlohmann::json::array();
   for (const auto& t : a.tasks) {
     nlohmann::json x = {{"id", t.spec.id},
@@ -544,6 +635,7 @@ nlohmann::json Auctioneer::Summary(double now_s) const {
                         {"ims_auctions", t.ims_auctions},
                         {"failures", t.failures},
                         {"history", t.history}};
+    if (!t.reason.empty()) x["reason"] = t.reason;
     if (!t.parent.empty()) {
       x["parent"] = t.parent;
       std::vector<std::string> provides;
@@ -556,6 +648,41 @@ nlohmann::json Auctioneer::Summary(double now_s) const {
     j["tasks"].push_back(std::move(x));
   }
   j["ims_plans"] = a.plans;
+  // The phases of the run in time order, as the labels of Fig. 7.34: a task's first Easy
+  // Auction, its IMS Auctions and plan, its assignment, an IMS task done (e.g. find-entity), the
+  // initiating task announced again once its IMS tasks are done, a task done or unallocatable.
+  nlohmann::json phases = nlohmann::json::array();
+  for (const auto& t : a.tasks) {
+    bool announced = false, waited = false;
+    for (const auto& e : t.history) {
+      const std::string ev = e.value("event", "");
+      std::string phase;
+      if (ev == "announce") {
+        phase = !announced ? "easy-auction" : waited ? "re-announced" : "";
+        announced = true;
+        waited = false;
+      } else if (ev == "ims-auction") {
+        phase = "ims-auction";
+      } else if (ev == "ims-plan") {
+        phase = "ims-plan";
+      } else if (ev == "preconditions-done") {
+        waited = true;
+      } else if (ev == "assigned" || ev == "unallocatable" || ev == "failed") {
+        phase = ev;
+      } else if (ev == "done") {
+        phase = t.parent.empty() ? "done" : "ims-done";
+      }
+      if (phase.empty()) continue;
+      nlohmann::json x = {{"t", e["t"]}, {"phase", phase}, {"task", t.spec.id}, {"ms_class", t.spec.ms_class}};
+      if (e.contains("winner")) x["robot"] = e["winner"];
+      if (e.contains("detail")) x["detail"] = e["detail"];
+      phases.push_back(std::move(x));
+    }
+  }
+  std::stable_sort(phases.begin(), phases.end(), [](const nlohmann::json& x, const nlohmann::json& y) {
+    return x["t"].get<double>() < y["t"].get<double>();
+  });
+  j["phases"] = phases;
   j["rounds"] = nlohmann::json::array();
   for (const auto& r : a.rounds) {
     j["rounds"].push_back({{"auction_id", r.id}, {"opened_s", r.opened}, {"tasks", r.tasks},

@@ -25,6 +25,13 @@ void AuctionSession::BeforeStep(double now_s, double t0_s) {
   t.goal = Eigen::Vector2d(a->goal_x, a->goal_y);
   t.goal_entity = options_.goal_entity;
   t.tolerance = options_.goal_tolerance;
+  // An IMS task (Sec. 6.1.2): find one of the entities of the alternatives this robot bid for.
+  const bool ims = !a->parent_task_id.empty() && !a->missing.empty();
+  if (ims) {
+    t.find_entities = bidder_.ims_entities();
+    t.search_time_s = options_.search_time_s;
+    t.search_omega = options_.search_omega;
+  }
   try {
     session_.Assign(t);
   } catch (const std::exception& e) {
@@ -43,7 +50,17 @@ void AuctionSession::BeforeStep(double now_s, double t0_s) {
     for (const auto& m : lead->members) *log_ << " " << m;
     *log_ << "\n";
   }
-  session_.StartWithCoalition(now_s, {{"auction_id", lead->auction_id}});
+  if (ims) {
+    // Its coalition is its own sensors: searched for now (no coalition was bid).
+    if (log_) {
+      *log_ << "[" << self << "] executes the IMS " << t.ms_class << " for " << a->parent_task_id << ", looking for";
+      for (const auto& e : t.find_entities) *log_ << " " << e;
+      *log_ << "\n";
+    }
+    session_.Start(now_s, {{"auction_id", lead->auction_id}, {"parent", a->parent_task_id}});
+  } else {
+    session_.StartWithCoalition(now_s, {{"auction_id", lead->auction_id}});
+  }
 }
 
 void AuctionSession::AfterStep(double now_s, const ExecutionStep& s) {
@@ -53,7 +70,7 @@ void AuctionSession::AfterStep(double now_s, const ExecutionStep& s) {
     end_reported_ = true;
     const IqExecutor& x = *session_.executor();
     if (x.failed()) bidder_.ReportFailed(now_s, x.failure());
-    else bidder_.ReportDone(now_s, "at goal");  // frees the robot and its helpers for the next task
+    else bidder_.ReportDone(now_s, x.result().empty() ? "at goal" : "found: " + x.result());  // frees the robot and its helpers for the next task
     session_.Reset();  // the robot helps teammates again (MS^Delta) until it wins another task
     return;
   }

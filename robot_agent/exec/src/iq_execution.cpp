@@ -280,8 +280,14 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, const Evaluated
   in.values = &values;
   in.laser_points = &p.laser_points;
   in.last_command = last_command_;
+  in.sensed = &p.sensed;
   const MsOutput o = controller_->Step(in);
   *goal_distance = o.goal_distance;
+  if (o.failed) {
+    failure_ = o.failure;
+    return Command{};
+  }
+  if (!o.result.empty()) result_ = o.result;
   if (o.goal_distance >= 0) {
     if (formed_distance_ < 0) formed_distance_ = o.goal_distance;
     if (best_distance_ < 0 || o.goal_distance < best_distance_) best_distance_ = o.goal_distance;
@@ -631,6 +637,12 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
     case Alg7Action::kDone:
       if (!leaves_present) break;
       out.command = MsCommand(now_s, p, values, &out.goal_distance);
+      if (!failure_.empty()) {  // the MS gave up (find-entity's search time is over)
+        agent_.Stop(now_s);
+        out.action = Alg7Action::kFailed;
+        out.command = Command{};
+        break;
+      }
       if (done_) {
         agent_.Stop(now_s);
         out.action = Alg7Action::kDone;

@@ -1,5 +1,6 @@
 #include "iq/exec/ms_registry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -103,6 +104,60 @@ class FormationController : public MsController {
 
 }  // namespace
 
+MsOutput FindEntityController::Step(const MsInputs& in) {
+  MsOutput out;
+  out.has_inputs = true;  // it needs nothing but its own sensor
+  if (!found_.empty()) {
+    out.done = true;
+    out.result = "F_R(" + found_ + ", local)";
+    return out;
+  }
+  if (started_s_ < 0) started_s_ = in.now_s;
+  if (task_.find_entities.empty()) {
+    out.failed = true;
+    out.failure = "find-entity: no entity to find";
+    return out;
+  }
+  // The best sighting of one of the entities now.
+  std::string seen;
+  double best = -1.0;
+  if (in.sensed) {
+    for (const auto& v : *in.sensed) {
+      if (v.info.type != "F_R" || v.info.referents.size() != 2 || v.info.referents[1].name != kLocal) continue;
+      const std::string& e = v.info.referents[0].name;
+      if (std::find(task_.find_entities.begin(), task_.find_entities.end(), e) == task_.find_entities.end()) continue;
+      if (v.quality >= task_.find_quality && v.quality > best) {
+        best = v.quality;
+        seen = e;
+      }
+    }
+  }
+  if (seen.empty()) {
+    candidate_.clear();
+  } else if (seen != candidate_) {
+    candidate_ = seen;
+    candidate_since_s_ = in.now_s;
+  }
+  if (!candidate_.empty()) {
+    // In view: stand still while it is confirmed (a single frame may be a false detection).
+    if (in.now_s - candidate_since_s_ >= task_.confirm_s) {
+      found_ = candidate_;
+      out.done = true;
+      out.result = "F_R(" + found_ + ", local)";
+    }
+    return out;
+  }
+  if (in.now_s - started_s_ >= task_.search_time_s) {
+    std::string names;
+    for (const auto& e : task_.find_entities) names += (names.empty() ? "" : ", ") + e;
+    out.failed = true;
+    out.failure = "find-entity: none of {" + names + "} came into view in " + std::to_string(task_.search_time_s) + " s";
+    return out;
+  }
+  out.command = Command{0.0, task_.search_omega};
+  return out;
+}
+
 std::optional<agent::EvaluatedInfo> RelativePose(const std::string& a, const std::string& b,
                                                  const EvaluatedInputs& values,
                                                  const ConversionRegistry& conversions) {
@@ -146,6 +201,12 @@ MsRegistry& MsRegistry::Default() {
                },
                "push the box to the goal from its far side: F_R(box, local) and F_R(goal, local), or the F_G "
                "triple; F_B(box, local) when required");
+    m.Register("find-entity",
+               [](const MsTask& t, const MotorSchemaParams&, const ConversionRegistry&) {
+                 return std::unique_ptr<MsController>(new FindEntityController(t));
+               },
+               "IMS (Sec. 6.1.2): turn on the spot until one of the task's entities is in view of the own "
+               "sensor; its output is F_R(entity, local), or FAILED after the search time");
     return m;
   }();
   return r;

@@ -61,6 +61,7 @@ void TaskSession::StartWithCoalition(double now_s, nlohmann::json detail) { Begi
 
 void TaskSession::Begin(double now_s, nlohmann::json detail, bool with_coalition) {
   if (!executor_) return;
+  agent_.SetStatus("");  // a new task: the heartbeats say the agent's own state again (not "done")
   if (with_coalition) executor_->StartWithCoalition(now_s);
   else executor_->Start(now_s);
   started_ = true;
@@ -125,7 +126,8 @@ ExecutionStep TaskSession::Step(double now_s, const Perception& p, bool referenc
     agent_.SetStatus("done");
     if (log_) *log_ << "[" << self << "] task " << x.task().task_id << " done at t=" << now_s << "\n";
     Report(TaskReport::kDone, s.goal_distance,
-           {{"event", "done"}, {"relaxations", x.relaxations()}, {"livelocks", x.livelocks()}}, now_s);
+           {{"event", "done"}, {"relaxations", x.relaxations()}, {"livelocks", x.livelocks()}, {"result", x.result()}},
+           now_s);
   }
   if (now_s - last_status_s_ >= 1.0) {
     last_status_s_ = now_s;

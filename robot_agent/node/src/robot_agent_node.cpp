@@ -70,6 +70,7 @@ struct Options {
   bool check{false};
   double decide_after{0.6};
   double release_after{12.0};
+  double search_time{30.0};
   double v_max{-1.0};
   double net_loss{0.0}, net_duplicate{0.0}, net_reorder{0.0};
   std::vector<double> net_delay_ms;
@@ -119,6 +120,9 @@ int main(int argc, char** argv) {
   app.add_option("--release-after", o.release_after,
                  "--auction: give a won task back (RELEASED) after this many seconds without a coalition")
       ->capture_default_str();
+  app.add_option("--search-time", o.search_time,
+                 "--auction: a find-entity IMS task fails after this many seconds without its entity in view")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--decide-after", o.decide_after,
                  "--auction: seconds of search before bidding (capped by the bid deadline)")
       ->capture_default_str();
@@ -257,6 +261,8 @@ int main(int argc, char** argv) {
     }
     agent::TaskBidder::Config bc;
     bc.decide_after_s = o.decide_after;
+    bc.ims_cost = cfg.costs.ms + cfg.costs.es_eps;  // find-entity: its MS and its fiducial EPS
+    bc.cs_cost = cfg.costs.cs;
     for (const auto& c : cfg.robot.ms_classes) {
       if (c.name == "maintain-formation") continue;
       try {
@@ -449,6 +455,7 @@ int main(int argc, char** argv) {
     ao.release_after_s = o.release_after;
     ao.goal_entity = o.goal_entity;
     ao.goal_tolerance = cfg.goal_tolerance;
+    ao.search_time_s = o.search_time;
     auction = std::make_unique<exec::AuctionSession>(*bidder, session, ao, &std::cerr);
   }
 #endif

@@ -362,6 +362,55 @@ std::vector<InformationInstance> CoalitionAgent::Unsatisfied(double now_s) const
   return out;
 }
 
+std::vector<std::vector<MissingAlternative>> CoalitionAgent::MissingAlternatives(
+    double now_s, const std::set<std::string>& types) const {
+  const Impl& d = *impl_;
+  std::vector<std::vector<MissingAlternative>> out;
+  const std::vector<Observation> obs = d.store.Observations(now_s, d.search.restrict_to);
+  InstantiationOptions io;
+  io.communication_scale = d.config.communication_scale;
+  for (const auto& p : d.search.problems) {
+    if (p.best) continue;
+    std::map<std::string, MissingAlternative> by_missing;
+    const size_t checked = std::min(p.next, p.pos.size());
+    for (size_t i = 0; i < checked; ++i) {
+      const PotentialSolution& pos = p.pos[i];
+      for (size_t k = 0; k < pos.leaves.size(); ++k) {
+        const SchemaNode& leaf = p.space.nodes()[pos.leaves[k]];
+        if (!types.count(leaf.output.type)) continue;
+        PotentialSolution rest = pos;
+        rest.leaves.erase(rest.leaves.begin() + static_cast<std::ptrdiff_t>(k));
+        if (rest.leaves.empty()) continue;  // nothing would bind its referents
+        for (const auto& s : Instantiate(p.space, rest, obs, d.config.robot_id, io)) {
+          const InformationInstance m = BindVariables(leaf.output, s.binding);
+          bool bound = true;
+          for (const auto& r : m.referents) bound = bound && r.instantiated;
+          if (!bound || !IsInformative(m)) continue;
+          double cost = 0.0;
+          std::set<std::string> members;
+          if (!d.store.CoalitionOf(s, cost, members)) continue;
+          MissingAlternative a;
+          a.local = m;
+          a.missing = d.store.ToNetwork(m);
+          a.cost = cost;
+          a.quality = s.quality;
+          a.members = members;
+          a.leaf = std::string(SchemaKindName(leaf.kind)) + ": " + leaf.output.ToString();
+          const std::string key = a.missing.ToString();
+          const auto it = by_missing.find(key);
+          if (it == by_missing.end() || cost < it->second.cost - 1e-9) by_missing[key] = std::move(a);
+        }
+      }
+    }
+    std::vector<MissingAlternative> alts;
+    for (auto& [k, a] : by_missing) alts.push_back(std::move(a));
+    std::stable_sort(alts.begin(), alts.end(),
+                     [](const MissingAlternative& a, const MissingAlternative& b) { return a.cost < b.cost; });
+    out.push_back(std::move(alts));
+  }
+  return out;
+}
+
 const ConversionRegistry& CoalitionAgent::conversions() const { return *impl_->conversions; }
 
 std::set<std::string> CoalitionAgent::Helping(double now_s) const { return impl_->provisions.Helping(now_s); }

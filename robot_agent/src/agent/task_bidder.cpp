@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <vector>
 
 namespace iq::agent {
@@ -14,14 +15,111 @@ double TaskBidder::AuctioneerNow() const {
 TaskBidder::TaskBidder(CoalitionAgent& agent, auction::AuctionClient& client, Config config)
     : agent_(agent), client_(client), config_(std::move(config)) {}
 
+const auction::ImsPlan* TaskBidder::PlanFor(const std::string& task_id) const {
+  const auto it = plans_.find(task_id);
+  return it == plans_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> TaskBidder::ImsEntities(const auction::Announcement& a) const {
+  std::vector<std::string> out;
+  const std::string& self = agent_.config().robot_id;
+  for (const auto& m : a.missing) {
+    if (m.ims_class != a.ms_class) continue;
+    InformationInstance x;
+    try {
+      x = ParseInstance(m.information);
+    } catch (const std::exception&) {
+      continue;  // not an instance this robot can read
+    }
+    // find-entity makes F_R(e, observer) available: only the observer can execute it.
+    if (x.type != "F_R" || x.referents.size() != 2 || !x.referents[0].instantiated || !x.referents[1].instantiated) continue;
+    if (x.referents[1].name != self || x.referents[0].name == self) continue;
+    if (std::find(out.begin(), out.end(), x.referents[0].name) == out.end()) out.push_back(x.referents[0].name);
+  }
+  return out;
+}
+
+bool TaskBidder::BidForIms(const auction::Announcement& a, double now_s) {
+  const std::vector<std::string> entities = ImsEntities(a);
+  if (entities.empty()) return false;  // none of its entries is for this robot to make available
+  // For whom: the parent task's target (its follower) uses the information; another robot's use
+  // needs a CS to send it (Fig. 6.1: the leader finding the follower sends F_R(R1, R2)).
+  const std::string& self = agent_.config().robot_id;
+  std::string user;
+  if (const auto it = seen_.find(a.parent_task_id); it != seen_.end()) user = it->second.target;
+  double cost = config_.ims_cost + (!user.empty() && user != self ? config_.cs_cost : 0.0);
+  // The chance of finding one: an entity heard from recently is within communication range.
+  double quality = config_.unheard_quality;
+  for (const auto& e : entities) {
+    if (const auto hb = agent_.LastHeartbeat(e); hb && now_s - hb->utime_us * 1e-6 <= 5.0 * agent_.config().heartbeat_period_s + 1.0)
+      quality = 1.0;
+  }
+  if (!client_.Bid(a, {self}, cost, quality)) return false;
+  ++bids_sent_;
+  ++ims_bids_sent_;
+  return true;
+}
+
+void TaskBidder::AnswerWithoutCoalition(const auction::Announcement& a, double now_s) {
+  // No executable coalition: the alternative ways to complete one (Sec. 6.1.2, Fig. 6.1), each a
+  // separate information task request; only what an IMS can make available, in network naming
+  // without spaces (the wire's entries have none).
+  std::set<std::string> types;
+  for (const auto& [type, cls] : config_.ims_for_type) types.insert(type);
+  const auto parts = agent_.MissingAlternatives(now_s, types);
+  const auto entry = [&](const MissingAlternative& x) {
+    std::string text = x.missing.ToString();
+    text.erase(std::remove(text.begin(), text.end(), ' '), text.end());
+    return auction::MissingInfo{config_.ims_for_type.at(x.missing.type), text};
+  };
+  std::vector<std::vector<auction::MissingInfo>> requests;
+  bool every_part = !parts.empty();
+  for (const auto& p : parts) every_part = every_part && !p.empty();
+  if (every_part && parts.size() == 1) {
+    for (const auto& x : parts[0]) {
+      if (static_cast<int>(requests.size()) >= config_.max_alternatives) break;
+      requests.push_back({entry(x)});
+    }
+  } else if (every_part) {
+    std::vector<auction::MissingInfo> all;
+    for (const auto& p : parts) all.push_back(entry(p.front()));
+    requests.push_back(std::move(all));
+  }
+  last_requests_.clear();
+  for (const auto& r : requests) {
+    if (!client_.RequestInformation(a, r)) continue;
+    ++info_requests_sent_;
+    std::string text;
+    for (const auto& e : r) text += (text.empty() ? "" : " & ") + e.Encode();
+    last_requests_.push_back(text);
+  }
+}
+
 void TaskBidder::Step(double now_s) {
   const std::string& self = agent_.config().robot_id;
+  for (auto& p : client_.TakePlans()) plans_[p.task_id] = std::move(p);
   for (const auto& a : client_.TakeAnnouncements()) {
+    seen_[a.task_id] = a;
     // Alg. 12: a robot that executes a task (or searches for one) ignores auctions.
     if (leading_ || pending_ || client_.busy()) continue;
     if (!a.target.empty() && a.target != self) continue;  // the task is someone else's to lead
     auto req = config_.requirements.find(a.ms_class);
     if (req == config_.requirements.end()) continue;  // no MS of that class here
+    const bool ims_task = !a.parent_task_id.empty() && !a.missing.empty() && a.phase == auction::Phase::kEasy;
+    if (ims_task) {
+      // An IMS task: bid if one of its alternatives is this robot's to make available.
+      if (BidForIms(a, now_s)) pending_ = Pending{a, now_s, true, AuctioneerNow()};
+      continue;
+    }
+    // A task on hold for its IMS steps (its plan's steps are not all allocated and done) is not
+    // asked about again in the IMS phase: the auctioneer already has its requests.
+    if (a.phase == auction::Phase::kIms) {
+      if (const auto* plan = PlanFor(a.task_id); plan && plan->steps.size() > 1 && plan->steps.back().robot.empty()) {
+        bool all_assigned = true;
+        for (size_t i = 0; i + 1 < plan->steps.size(); ++i) all_assigned = all_assigned && !plan->steps[i].robot.empty();
+        if (!all_assigned) continue;
+      }
+    }
     agent_.SetAPrioriValue(ParseInstance("F_G(goal)"), {a.goal_x, a.goal_y, 0.0});
     agent_.Evaluate(a.ms_class, req->second, now_s, a.task_id);
     pending_ = Pending{a, now_s, false, AuctioneerNow()};
@@ -40,28 +138,24 @@ void TaskBidder::Step(double now_s) {
         std::vector<std::string> members(c->members.begin(), c->members.end());
         if (a.phase == auction::Phase::kEasy && client_.Bid(a, members, c->cost, c->quality)) ++bids_sent_;
       } else {
-        // No executable coalition: say what information is missing (Sec. 6.1.2).
-        // Only what no executable solution yields and the robot does not have itself (its a-priori
-        // F_G(goal), its own sensing): not the whole requirement.
-        std::vector<auction::MissingInfo> missing;
-        for (const auto& x : agent_.Unsatisfied(now_s)) {
-          std::string text = agent_.ToNetwork(x).ToString();  // network naming, no spaces on the wire
-          text.erase(std::remove(text.begin(), text.end(), ' '), text.end());
-          missing.push_back({config_.ims_class, text});
-        }
-        if (!missing.empty() && client_.RequestInformation(a, missing)) ++info_requests_sent_;
+        if (a.phase == auction::Phase::kIms || config_.request_in_easy_phase) AnswerWithoutCoalition(a, now_s);
         agent_.Stop(now_s);
         pending_.reset();
       }
     }
   }
   for (const auto& w : client_.TakeAssignments()) {
-    if (!pending_ || w.task_id != pending_->announcement.task_id) continue;
+    // The outcome of this round's announcement only: the previous round's "nobody won" for the
+    // same task may come in the same step as its next announcement (the IMS Auction follows at once).
+    if (!pending_ || w.task_id != pending_->announcement.task_id || w.auction_id != pending_->announcement.auction_id)
+      continue;
+    const bool ims_task = !pending_->announcement.parent_task_id.empty() && !pending_->announcement.missing.empty();
     if (w.i_lead) {
-      agent_.Commit(now_s);
+      if (!ims_task) agent_.Commit(now_s);
       leading_ = w;
       leading_announcement_ = pending_->announcement;
-    } else {
+      ims_entities_ = ims_task ? ImsEntities(pending_->announcement) : std::vector<std::string>{};
+    } else if (!ims_task) {
       agent_.Stop(now_s);  // lost the auction: drop the search
     }
     pending_.reset();

@@ -24,6 +24,16 @@
 /// task after all of them) is published, again whenever a step is allocated. A task whose IMS
 /// Auction gets no request returns to the Easy Auction phase and the clock restarts. IMS tasks
 /// may get IMS tasks of their own, up to `max_ims_depth` levels.
+///
+/// Requests are alternatives: a robot may send several for one task in one round (Fig. 6.1: the
+/// leader finds the follower, or the follower finds the leader). When the fewest entries of a
+/// request is one, every single-entry request becomes an alternative of one IMS task (its
+/// announcement's `missing` lists them; whoever can make one of them available bids); otherwise
+/// the request with the fewest entries gives one IMS task per entry.
+///
+/// Bounded: a task whose IMS auctions got no request `max_empty_ims_auctions` times, that
+/// nobody won in `max_unserved_rounds` rounds, or that failed `max_failures` times ends
+/// "unallocatable" with the reason in the summary; so do the tasks waiting on it.
 
 #include <cstdint>
 #include <limits>
@@ -56,6 +66,13 @@ struct AuctioneerOptions {
   double ims_after_s{3.0};   ///< time without an executable coalition before IMS; <= 0: never
   int max_ims_depth{2};      ///< levels of IMS tasks (an IMS task of an IMS task is level 2)
   int max_bids_per_task{1000};  ///< more bids in one round are dropped ("flood")
+  /// A task whose IMS auctions got no information task request this many times (no IMS can
+  /// help) ends unallocatable, with the reason; 0: never.
+  int max_empty_ims_auctions{2};
+  /// A task nobody won in this many rounds in a row ends unallocatable; 0: never.
+  int max_unserved_rounds{30};
+  /// A task reported FAILED this many times ends unallocatable; 0: never.
+  int max_failures{3};
 };
 
 /// Algorithm 11. Not thread-safe; times are seconds on one monotonic clock.
@@ -82,6 +99,8 @@ class Auctioneer {
 
   /// Every task (IMS tasks included) is DONE.
   bool AllDone() const;
+  /// Every task is DONE or unallocatable (nothing more will happen).
+  bool Finished() const;
   /// Per task: outcome, winner, members, utility, times (seconds since start_s), announcements;
   /// the IMS plans, the rounds, the message counters.
   nlohmann::json Summary(double now_s) const;

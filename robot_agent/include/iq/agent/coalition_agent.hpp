@@ -104,6 +104,17 @@ struct AgentStats {
   double coalition_formed_s{-1.0};
 };
 
+/// One way to complete a coalition that lacks exactly one piece of information (Sec. 6.1.2,
+/// Fig. 6.1): a potential solution whose every other leaf is available now.
+struct MissingAlternative {
+  InformationInstance missing;  ///< network naming, e.g. F_R(l3, f3) (l3 seen by f3)
+  InformationInstance local;    ///< the same in local naming, e.g. F_R(l3, local)
+  double cost{0.0};             ///< the coalition's cost once it is there (PoS + providers')
+  double quality{1.0};          ///< the quality of the rest of the coalition (Def. 4.1.1)
+  std::set<std::string> members;  ///< the coalition it completes (without the missing source)
+  std::string leaf;             ///< the PoS leaf it stands for, e.g. "EPS: F_R(X, local)"
+};
+
 class CoalitionAgent : public MessageSink {
  public:
   enum class State { kIdle, kSearching, kSettingUp, kExecuting };
@@ -120,6 +131,14 @@ class CoalitionAgent : public MessageSink {
   /// solution provides now and the robot does not have itself: what an information task request
   /// asks for (Sec. 6.1.2). Empty when every independent part has a solution.
   std::vector<InformationInstance> Unsatisfied(double now_s) const;
+  /// Sec. 6.1.2, Fig. 6.1: for each independent part of the MS being searched for that has no
+  /// executable solution, the alternative ways to complete one: every checked potential solution
+  /// whose leaves are all available now but one, that one a leaf of a type in `types` (what an
+  /// IMS can make available, e.g. F_R for find-entity) fully instantiated by the others' binding
+  /// (R1 knows F_G(R2) from R2: F_R(R2, R1) sensed by R1, or F_R(R1, R2) sensed by R2 and sent).
+  /// One entry per missing instance (the cheapest coalition it completes), in cost order.
+  /// Empty for parts that have a solution.
+  std::vector<std::vector<MissingAlternative>> MissingAlternatives(double now_s, const std::set<std::string>& types) const;
   /// What this robot's own task goal, "goal" in its local naming, is called in messages: by
   /// default "goal-<robot id>", or the marker entity that stands for it (the same physical goal
   /// then has one name for every robot). A teammate's request about another robot's goal is never

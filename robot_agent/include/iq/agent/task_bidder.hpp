@@ -5,11 +5,32 @@
 /// coalition without setting it up, bid it with its coalition quality (the auctioneer's expected
 /// cost is cost / F(quality, task type)), set it up if the robot wins, or answer the IMS auction
 /// with the information it is missing when no coalition is executable (Sec. 6.1.2).
+///
+/// IMS reasoning (Sec. 6.1.2, Fig. 6.1). With no executable coalition, the robot asks its agent
+/// for every potential solution that lacks exactly one instance an IMS can make available
+/// (CoalitionAgent::MissingAlternatives; find-entity makes F_R(a, b) available: b turns until a
+/// is in view): for a follower R1 that knows F_G(R2) from a leader R2 those are F_R(R2, R1) (R1
+/// runs find-entity for R2) and F_R(R1, R2) (R2 runs it for R1, and sends it). Each becomes a
+/// separate information task request (alternatives); with several unsolved parts, one request
+/// with the cheapest alternative of each (all are needed). A robot that has no such alternative
+/// sends no request: no IMS can help.
+///
+/// IMS tasks. An announcement with `parent_task_id` and `missing` entries is an IMS task; a
+/// robot that has the IMS class bids for it when it can make one of the entries available
+/// itself (F_R(a, self): it is the observer). The bid's cost is the IMS's own (MS + its EPS) plus
+/// a CS when the information is for another robot (the parent task's target), and its quality
+/// the chance of finding the entity (1 when the entity is heard from, i.e. within communication
+/// range, else `unheard_quality`): the auctioneer compares expected costs cost / F(q, type).
+///
+/// Plans (ims_plan_t). The bidder keeps the latest plan of every task; a task that has a plan
+/// whose IMS steps are not all done is on hold (Sec. 6.1.2): its announcements in the IMS phase
+/// are not answered again while it waits, and the robot's log says which step it waits on.
 
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/auction/auction_client.hpp"
@@ -30,6 +51,20 @@ class TaskBidder {
     /// 80 % of a round has passed on it; empty: this host's steady clock. A simulation whose
     /// auctioneer runs on the simulated clock passes that clock here.
     std::function<double()> auctioneer_clock;
+    /// Which IMS class makes an information type available (Sec. 6.1.2): F_R through
+    /// find-entity (the observer, the instance's second referent, turns until the first is in view).
+    std::map<std::string, std::string> ims_for_type{{"F_R", "find-entity"}};
+    /// The costs of an IMS bid: its MS and EPS (schema costs, Sec. 7.1.1), and a CS when the
+    /// information it makes available is for another robot.
+    double ims_cost{5.0};
+    double cs_cost{2.0};
+    /// Quality of an IMS bid for an entity this robot does not hear from (not known in range).
+    double unheard_quality{0.5};
+    /// At most this many alternatives are requested for one task.
+    int max_alternatives{8};
+    /// Alg. 12 sends information task requests in the IMS Auction phase; with true, also in the
+    /// Easy Auction phase (the protocol allows it; the auctioneer may then skip the IMS phase).
+    bool request_in_easy_phase{false};
   };
 
   /// Uses `agent` for the search and `client` for the auction; both must outlive the bidder.
@@ -60,6 +95,15 @@ class TaskBidder {
   int failures_reported() const { return failures_; }
   const std::string& robot_id() const { return agent_.config().robot_id; }
   int information_requests_sent() const { return info_requests_sent_; }
+  /// The alternatives of the last information task requests (encoded entries), for logs/tests.
+  const std::vector<std::string>& last_requests() const { return last_requests_; }
+  int ims_bids_sent() const { return ims_bids_sent_; }
+  /// The entities of the IMS task this robot leads (its find-entity targets), empty otherwise.
+  const std::vector<std::string>& ims_entities() const { return ims_entities_; }
+  /// The latest ims_plan_t of `task_id`, if one was received.
+  const auction::ImsPlan* PlanFor(const std::string& task_id) const;
+  /// The entities this robot would find for IMS announcement `a` (F_R(e, self) entries).
+  std::vector<std::string> ImsEntities(const auction::Announcement& a) const;
 
  private:
   struct Pending {
@@ -74,8 +118,15 @@ class TaskBidder {
   std::optional<Pending> pending_;
   std::optional<auction::Assignment> leading_;
   std::optional<auction::Announcement> leading_announcement_;
+  void AnswerWithoutCoalition(const auction::Announcement& a, double now_s);
+  bool BidForIms(const auction::Announcement& a, double now_s);
   int bids_sent_{0};
   int info_requests_sent_{0};
+  int ims_bids_sent_{0};
+  std::vector<std::string> last_requests_;
+  std::vector<std::string> ims_entities_;
+  std::map<std::string, auction::ImsPlan> plans_;
+  std::map<std::string, auction::Announcement> seen_;  ///< last announcement of every task
   int releases_{0};
   int failures_{0};
   double AuctioneerNow() const;

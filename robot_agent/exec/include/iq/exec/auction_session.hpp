@@ -22,6 +22,9 @@ class AuctionSession {
     double release_after_s{12.0};  ///< give a won task back after this long without a coalition
     std::string goal_entity{kGoal};  ///< the marker entity that stands for a task's goal
     double goal_tolerance{0.4};
+    /// find-entity IMS tasks (MsTask::search_time_s, search_omega).
+    double search_time_s{30.0};
+    double search_omega{0.5};
   };
 
   /// `bidder` and `session` must outlive this; `log` may be null.

@@ -300,6 +300,8 @@ class IqExecutor {
   bool failed() const { return !failure_.empty(); }
   /// Why the task failed ("" while it has not).
   const std::string& failure() const { return failure_; }
+  /// What an IMS made available (MsOutput::result, e.g. "F_R(l3, local)"); "" for other MSs.
+  const std::string& result() const { return result_; }
   /// Times the same coalition was re-formed max_same_coalition times without progress.
   int livelocks() const { return livelocks_; }
   /// Constraint relaxations: those of Alg. 7 here and those the agent started itself when a
@@ -348,6 +350,7 @@ class IqExecutor {
   int same_reforms_{0};
   int livelocks_{0};
   std::string failure_;
+  std::string result_;
   Command last_command_;
   /// Alg. 7's look back: where this robot last saw each teammate of its coalition's own
   /// sightings (bearing in base_link, turned with the robot since), and when.

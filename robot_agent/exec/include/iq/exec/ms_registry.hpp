@@ -5,7 +5,8 @@
 /// CoalitionAgent::Evaluate) and produces the command vector of Alg. 7 ("execute the command
 /// vector of the MS class"). The implementations an MS class has (their required IISs) come from
 /// the robot config; what the controller is comes from here. Registered by default: goto-global,
-/// goto-relative, maintain-formation and push-box-to-goal (push_box.hpp). A new class (box pushing, tracking, find-entity) is one
+/// goto-relative, maintain-formation, push-box-to-goal (push_box.hpp) and the IMS find-entity
+/// (Sec. 6.1.2: turn on the spot until one of the task's entities is in view). A new class (box pushing, tracking, find-entity) is one
 /// more Register call: the agent and the executor stay as they are.
 
 #include <Eigen/Core>
@@ -45,6 +46,15 @@ struct MsTask {
   Eigen::Vector2d box_half{Eigen::Vector2d::Zero()};
   double robot_half{0.22};
   double goal_clearance{0.0};
+  /// find-entity (an IMS, Sec. 6.1.2): the entities to bring into view of this robot's own
+  /// sensor (any one of them: F_R(entity, local)), within `search_time_s`, turning on the spot at
+  /// `search_omega` rad/s (the bounded region is the robot's place: it does not drive).
+  std::vector<std::string> find_entities;
+  double search_time_s{30.0};
+  double search_omega{0.5};
+  /// find-entity: a sighting counts when its measure is at least this, for `confirm_s`.
+  double find_quality{0.3};
+  double confirm_s{0.5};
 };
 
 /// The required instances evaluated now, by instance in local naming ("local" is this robot).
@@ -56,6 +66,8 @@ struct MsInputs {
   const EvaluatedInputs* values{nullptr};
   const std::vector<Eigen::Vector2d>* laser_points{nullptr};  ///< F_A, base_link
   Command last_command;                                        ///< what the robot executed last
+  /// What this robot's own EPSs yield now (find-entity looks for its entities among them).
+  const std::vector<agent::SensedValue>* sensed{nullptr};
 };
 
 /// What an MS controller produces.
@@ -64,6 +76,11 @@ struct MsOutput {
   bool has_inputs{false};     ///< its inputs were all available (else the command is zero)
   bool done{false};           ///< the MS reached its end (goal reached)
   double goal_distance{-1.0}; ///< progress measure for reports (-1: none)
+  /// The MS gave up (e.g. find-entity's search time is over): the task fails with `failure`.
+  bool failed{false};
+  std::string failure;
+  /// What an IMS made available when done (e.g. "F_R(l3, local)"): its output is information.
+  std::string result;
 };
 
 class MsController {
@@ -77,7 +94,7 @@ using MsFactory = std::function<std::unique_ptr<MsController>(const MsTask&, con
 
 class MsRegistry {
  public:
-  /// goto-global, goto-relative, maintain-formation, push-box-to-goal.
+  /// goto-global, goto-relative, maintain-formation, push-box-to-goal, find-entity.
   static MsRegistry& Default();
   void Register(const std::string& name, MsFactory factory, std::string description);
   /// nullptr when no such class is registered.
@@ -93,6 +110,26 @@ class MsRegistry {
     std::string description;
   };
   std::map<std::string, Entry> entries_;
+};
+
+/// find-entity, the IMS of Sec. 6.1.2 and Fig. 6.1: the robot turns on the spot (its bounded
+/// region is its place) until its own sensor yields F_R(e, local) for one of the task's
+/// find_entities with a measure of at least find_quality for confirm_s; then it stops and is done,
+/// its output the information F_R(e, local) (MsOutput::result), not a motion goal. It fails when
+/// search_time_s passes first, or when it has no entity to find.
+class FindEntityController : public MsController {
+ public:
+  explicit FindEntityController(const MsTask& task) : task_(task) {}
+  MsOutput Step(const MsInputs& in) override;
+  /// The entity in view when done ("" before).
+  const std::string& found() const { return found_; }
+
+ private:
+  MsTask task_;
+  double started_s_{-1.0};
+  std::string candidate_;
+  double candidate_since_s_{-1.0};
+  std::string found_;
 };
 
 /// The pose of entity `a` in the frame of entity `b` from evaluated values, whichever form the
