@@ -358,6 +358,14 @@ TEST(EndToEnd, Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone) {
   EXPECT_EQ(tasks["nav_r2/ims1"]["ms_class"], "find-entity");
   EXPECT_EQ(tasks["nav_r2"]["preconditions"], nlohmann::json::array({"nav_r2/ims1"}));
   EXPECT_EQ(tasks.count("nav_r1/ims1") + tasks.count("nav_r3/ims1"), 0u) << "r1 and r3 had coalitions";
+  // Both the follower and its potential leader bid for the IMS task (Fig. 7.34 (c)); r2 won it.
+  std::vector<std::string> bidders;
+  for (const auto& e : tasks["nav_r2/ims1"]["history"])
+    if (e["event"] == "assigned") bidders = e["bidders"].get<std::vector<std::string>>();
+  EXPECT_NE(std::find(bidders.begin(), bidders.end(), "r2"), bidders.end()) << tasks["nav_r2/ims1"].dump(2);
+  EXPECT_NE(std::find(bidders.begin(), bidders.end(), "r5"), bidders.end()) << tasks["nav_r2/ims1"].dump(2);
+  EXPECT_EQ(tasks["nav_r2/ims1"]["winner"], "r2");
+  EXPECT_EQ(tasks["nav_r2"]["members"].get<std::set<std::string>>(), (std::set<std::string>{"r2", "r5"}));
   // The phases in order.
   const auto when = [&](const std::string& phase, const std::string& task) {
     for (const auto& p : auction["phases"])

@@ -428,6 +428,10 @@ TEST(ImsTasks, Figure734FollowerFindsItsLeaderThenWinsItsTask) {
   // Both the follower and the leader bid for it (Fig. 7.34 (c)); the follower's is cheaper.
   EXPECT_GE(f3.bidder.ims_bids_sent(), 1);
   EXPECT_GE(l3.bidder.ims_bids_sent(), 1);
+  std::vector<std::string> bidders;
+  for (const auto& e : ims["history"])
+    if (e["event"] == "assigned") bidders = e["bidders"].get<std::vector<std::string>>();
+  EXPECT_EQ(std::set<std::string>(bidders.begin(), bidders.end()), (std::set<std::string>{"f3", "l3"})) << ims.dump(2);
   EXPECT_NEAR(ims["expected_cost"].get<double>(), 5.0, 1e-9) << "MS + EPS, F(1, find-entity) = 1";
   bool found_detail = false;
   for (const auto& e : ims["history"])

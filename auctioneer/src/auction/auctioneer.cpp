@@ -233,7 +233,10 @@ struct Auctioneer::Impl {
     t.empty_ims_auctions = 0;
     for (const auto& r : bid.members) busy[r] = ti;
     PublishAssign(t);
-    Event(t, now, "assigned", {{"winner", t.winner}, {"members", t.members}, {"utility", t.utility}});
+    std::vector<std::string> bidders;  // every robot that bid for it in this round (Fig. 7.34 (c))
+    for (const auto& b : t.bids)
+      if (std::find(bidders.begin(), bidders.end(), b.leader) == bidders.end()) bidders.push_back(b.leader);
+    Event(t, now, "assigned", {{"winner", t.winner}, {"members", t.members}, {"utility", t.utility}, {"bidders", bidders}});
     spdlog::info("auction {}: '{}' -> {} [{}], utility {:.3f} (reward {} - expected cost {:.3f})",
                  t.auction_id, t.spec.id, t.winner, Join(t.members), t.utility, t.spec.reward,
                  t.expected_cost);

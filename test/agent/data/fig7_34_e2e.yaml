@@ -19,7 +19,7 @@ auction:
   bid_time_s: 3.0
   decide_after_s: 1.5
   retry_s: 2.0
-  ims_after_s: 3.0
+  ims_after_s: 6.0
 robots:
   - {id: r1, config: ../../../config/robots/follower.yaml}
   - {id: r2, config: ../../../config/robots/follower.yaml}
