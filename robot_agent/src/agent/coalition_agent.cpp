@@ -343,25 +343,6 @@ double CoalitionAgent::Quality(const InformationInstance& required, double now_s
   return e ? e->quality : 0.0;
 }
 
-std::vector<InformationInstance> CoalitionAgent::Unsatisfied(double now_s) const {
-  const Impl& d = *impl_;
-  std::vector<InformationInstance> out;
-  const std::vector<Observation> obs = d.store.Observations(now_s, {});
-  for (const auto& p : d.search.problems) {
-    if (p.best) continue;  // this independent part has an executable solution
-    for (const auto& r : p.required) {
-      bool direct = false;  // the robot has it itself now (sensed, a priori with a value, received)
-      for (const auto& o : obs) {
-        if (o.info != r) continue;
-        const std::vector<double>* v = d.store.PayloadOf(o, now_s);
-        direct |= o.source != Observation::Source::kAPriori || (v && !v->empty());
-      }
-      if (!direct) out.push_back(r);
-    }
-  }
-  return out;
-}
-
 std::vector<std::vector<MissingAlternative>> CoalitionAgent::MissingAlternatives(
     double now_s, const std::set<std::string>& types) const {
   const Impl& d = *impl_;

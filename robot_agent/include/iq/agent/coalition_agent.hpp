@@ -127,10 +127,6 @@ class CoalitionAgent : public MessageSink {
   void UpdateSensed(std::vector<SensedValue> values, double now_s);
   /// Sets this robot's global pose for heartbeats, when it has one.
   void SetPose(double x, double y, double yaw, bool localized);
-  /// The required instances of the MS being searched for (StartMs / Evaluate) that no executable
-  /// solution provides now and the robot does not have itself: what an information task request
-  /// asks for (Sec. 6.1.2). Empty when every independent part has a solution.
-  std::vector<InformationInstance> Unsatisfied(double now_s) const;
   /// Sec. 6.1.2, Fig. 6.1: for each independent part of the MS being searched for that has no
   /// executable solution, the alternative ways to complete one: every checked potential solution
   /// whose leaves are all available now but one, that one a leaf of a type in `types` (what an
