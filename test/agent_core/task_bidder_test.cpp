@@ -509,7 +509,9 @@ TEST(ImsTasks, AnUnservableTaskEndsUnallocatableWithTheReason) {
   sim.Run(10.0);
   const auto later = auctioneer.auctioneer.Summary(sim.now());
   for (const auto& t : later["tasks"])
-    if (t["id"] == "nav_f3") EXPECT_EQ(t["announcements"], announcements) << "announced again after it ended";
+    if (t["id"] == "nav_f3") {
+      EXPECT_EQ(t["announcements"], announcements) << "announced again after it ended";
+    }
 }
 
 /// An IMS task nobody can execute (no robot is the observer of its alternatives) is bounded too,
