@@ -537,5 +537,55 @@ TEST(ImsTasks, AnImsTaskNobodyBidsForEndsItsParentUnallocatable) {
   EXPECT_NE(tasks["nav_f3"].value("reason", "").find("nav_f3/ims1"), std::string::npos) << tasks["nav_f3"].dump(2);
 }
 
+/// Robots read ims_plan_t: a task whose plan has an IMS step nobody is assigned to yet is on hold,
+/// so its robot does not answer the task's IMS Auction again (the auctioneer has its requests);
+/// without the plan the same announcement gets the robot's requests.
+TEST(ImsPlans, ARobotDoesNotAskAgainForATaskWaitingOnItsPlan) {
+  for (const bool with_plan : {false, true}) {
+    MemoryBus bus;
+    SimDriver sim(bus, 0.01);
+    Robot f3(bus, sim, "f3", false, {});
+    Robot l3(bus, sim, "l3", true, {Gps(-1.5, -4.0)});
+    const int scripted = bus.Attach("auctioneer", [](const std::string&, const std::vector<uint8_t>&, double) {});
+    sim.Run(0.5);
+    if (with_plan) {
+      iq_lcm::ims_plan_t plan{};
+      plan.task_id = "nav_f3";
+      iq_lcm::ims_step_t s1{};
+      s1.step_id = s1.task_id = "nav_f3/ims1";
+      iq_lcm::ims_step_t s2{};
+      s2.step_id = s2.task_id = "nav_f3";
+      s2.after = {"nav_f3/ims1"};
+      plan.steps = {s1, s2};
+      auction::FixCounts(plan);
+      bus.Publish(scripted, auction::kImsPlanChannel, Encode(plan));
+    }
+    iq_lcm::task_announce_t a{};
+    a.auction_id = 3;
+    a.task_id = "nav_f3";
+    a.task_type = "goto";
+    a.ms_class = "goto-global";
+    a.reward = 100.0;
+    a.goal_x = 8.0;
+    a.goal_y = -4.0;
+    a.target = "f3";
+    a.bid_deadline_s = 1.0;
+    a.ims = true;
+    auction::FixCounts(a);
+    bus.Publish(scripted, auction::kAnnounceChannel, Encode(a));
+    sim.Run(1.5);
+    if (with_plan) {
+      ASSERT_NE(f3.bidder.PlanFor("nav_f3"), nullptr);
+      EXPECT_EQ(f3.bidder.PlanFor("nav_f3")->steps.size(), 2u);
+      EXPECT_EQ(f3.bidder.information_requests_sent(), 0) << "on hold for its IMS step";
+    } else {
+      EXPECT_EQ(f3.bidder.PlanFor("nav_f3"), nullptr);
+      EXPECT_EQ(f3.bidder.information_requests_sent(), 2) << "F_R(l3,f3) and F_R(f3,l3)";
+      EXPECT_EQ(std::set<std::string>(f3.bidder.last_requests().begin(), f3.bidder.last_requests().end()),
+                (std::set<std::string>{"find-entity:F_R(l3,f3)", "find-entity:F_R(f3,l3)"}));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace iq::agent
