@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "iq/exec/iq_execution.hpp"
@@ -151,7 +152,9 @@ MsOutput FindEntityController::Step(const MsInputs& in) {
     std::string names;
     for (const auto& e : task_.find_entities) names += (names.empty() ? "" : ", ") + e;
     out.failed = true;
-    out.failure = "find-entity: none of {" + names + "} came into view in " + std::to_string(task_.search_time_s) + " s";
+    char secs[32];
+    std::snprintf(secs, sizeof secs, "%g", task_.search_time_s);
+    out.failure = "find-entity: none of {" + names + "} came into view in " + secs + " s";
     return out;
   }
   out.command = Command{0.0, task_.search_omega};
