@@ -119,11 +119,25 @@ bool CoalitionSearch::AllChecked() const {
   return all_checked;
 }
 
-void CoalitionSearch::Resend(double now_s) {
+bool CoalitionSearch::Asks(const Problem& p, const std::string& key) const {
+  if (p.best) return false;
+  for (size_t i = 0; i < p.next && i < p.pos.size(); ++i)
+    for (int leaf : p.pos[i].leaves) {
+      const SchemaNode& n = p.space.nodes()[leaf];
+      if (n.kind == SchemaKind::kCs && store_.ToNetwork(n.output).ToString() == key) return true;
+    }
+  return false;
+}
+
+void CoalitionSearch::Resend(double now_s, const std::function<bool(const std::string&)>& wanted) {
   for (auto it = outstanding_.begin(); it != outstanding_.end();) {
     OutstandingRequest& o = it->second;
     if (now_s > o.expires_s) {
       it = outstanding_.erase(it);
+      continue;
+    }
+    if (now_s >= o.next_send_s && wanted && !wanted(it->first)) {
+      it = outstanding_.erase(it);  // every problem that asked for it is solved
       continue;
     }
     if (now_s >= o.next_send_s) {

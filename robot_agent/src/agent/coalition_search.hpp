@@ -60,9 +60,14 @@ class CoalitionSearch {
 
   /// Distinct Requests expire so that they can be renewed.
   void ExpireRequests(double now_s) { distinct_.Expire(now_s); }
-  /// Re-sends unanswered requests (doubling back-off up to resend_max_s); drops expired ones.
-  void Resend(double now_s);
-  /// An answer `info` (network naming) stops the re-sending of every request it covers.
+  /// Re-sends unanswered requests (doubling back-off up to resend_max_s); drops expired ones,
+  /// and, when `wanted` is given, those it says no unsolved problem asks for any more (key: the
+  /// request's instance in network naming, ToString).
+  void Resend(double now_s, const std::function<bool(const std::string&)>& wanted = nullptr);
+  /// Whether `p` is unsolved and one of its activated PoSs has a CS leaf for `key`.
+  bool Asks(const Problem& p, const std::string& key) const;
+  /// An answer `info` (network naming) stops the re-sending of the request for exactly that
+  /// instance; requests with variable referents are re-sent until they expire.
   void Answered(const InformationInstance& info);
   size_t outstanding_requests() const { return outstanding_.size(); }
 

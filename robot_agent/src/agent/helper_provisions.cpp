@@ -146,6 +146,12 @@ void HelperProvisions::ReleaseUpstream(const std::string& requester, const Setup
   upstream_.erase(it);
 }
 
+bool HelperProvisions::Wants(const std::string& key) const {
+  for (const auto& [k, v] : provisions_)
+    if (search_.Asks(v.problem, key)) return true;
+  return false;
+}
+
 bool HelperProvisions::UsesUpstream(const std::string& provider) const {
   for (const auto& [requester, robots] : upstream_)
     if (robots.count(provider)) return true;

@@ -72,6 +72,8 @@ class HelperProvisions {
   /// Whether a nested set-up for some teammate uses `provider`: this robot's own release (its
   /// task done or given up) must not release it then.
   bool UsesUpstream(const std::string& provider) const;
+  /// Whether an unsolved provision asks for the request `key` (CoalitionSearch::Asks).
+  bool Wants(const std::string& key) const;
 
   bool empty() const { return provisions_.empty(); }
   /// Robots this one currently provides information to.

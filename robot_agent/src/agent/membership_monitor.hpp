@@ -24,6 +24,12 @@ class MembershipMonitor {
       : robot_id_(std::move(robot_id)), period_s_(heartbeat_period_s), timeout_s_(helper_timeout_s) {}
 
   /// A teammate's heartbeat, heard at `now_s`.
+  /// Any message from `robot` shows it is alive (as a heartbeat does, without its contents):
+  /// under message loss, liveness does not rest on heartbeats alone.
+  void Heard(const std::string& robot, double now_s) {
+    auto& t = last_heard_s_[robot];
+    t = std::max(t, now_s);
+  }
   void OnHeartbeat(const HeartbeatMessage& m, double now_s);
   /// The last heartbeat heard from `robot`, if any.
   std::optional<HeartbeatMessage> LastHeartbeat(const std::string& robot) const;
