@@ -127,6 +127,12 @@ void HelperProvisions::SetUpUpstream(const SetupMessage& m, const std::vector<st
     SetupMessage r = MakeSetup(config_.robot_id, SetupMessage::Kind::kRequest, provider, -1, m.task_id, m.ms_name, now_s);
     r.items = list;
     out_.Send(r);
+    auto& u = upstream_setups_[m.sender];
+    u.requests.erase(std::remove_if(u.requests.begin(), u.requests.end(),
+                                    [&](const SetupMessage& x) { return x.receiver == provider; }),
+                     u.requests.end());
+    u.requests.push_back(r);
+    u.sent_s = now_s;
     upstream_[m.sender].insert(provider);
     detail::Debug(config_.robot_id, "nested set-up: " + provider + " commits to this robot for " + m.sender);
   }
@@ -144,6 +150,7 @@ void HelperProvisions::ReleaseUpstream(const std::string& requester, const Setup
     out_.Send(MakeSetup(config_.robot_id, SetupMessage::Kind::kRelease, provider, 0, m.task_id, m.ms_name, now_s));
   }
   upstream_.erase(it);
+  upstream_setups_.erase(requester);
 }
 
 bool HelperProvisions::Wants(const std::string& key) const {

@@ -106,6 +106,14 @@ class HelperProvisions {
   /// provisions its own provision uses, set up in turn and released with it.
   std::map<std::string, std::set<std::string>> upstream_;
   std::set<std::string> own_providers_;
+  /// The nested set-up requests sent for each requester, re-sent every request_expiry_s / 2
+  /// while they stand: their answers are not awaited, so a lost one would leave the upstream
+  /// provision temporary, and it would end (found with injected loss).
+  struct UpstreamSetups {
+    std::vector<SetupMessage> requests;
+    double sent_s{0.0};
+  };
+  std::map<std::string, UpstreamSetups> upstream_setups_;
 };
 
 }  // namespace iq::agent
