@@ -268,12 +268,9 @@ TEST_P(FaultyColumn, CoalitionsFormWithTheSameMembersAndValue) {
 
 INSTANTIATE_TEST_SUITE_P(
     Radio, FaultyColumn,
-    // Loss (20 %, alone or with the rest) is not here yet: it exposes three protocol bugs
-    // (docs/results/reliability.md) whose fixes, on branch lossfixes, pass it but changed Fig.
-    // 7.12's relaxation (e2e_fig7_12_relax); they are not merged.
-    ::testing::Values(FaultCase{"delay30", Faults(0, 30, 15, 0, 0)}, FaultCase{"duplicate5", Faults(0, 0, 0, 0.05, 0)},
-                      FaultCase{"reorder5", Faults(0, 0, 0, 0, 0.05)},
-                      FaultCase{"delay_duplicate_reorder", Faults(0, 30, 15, 0.05, 0.05)}),
+    ::testing::Values(FaultCase{"loss20", Faults(0.2, 0, 0, 0, 0)}, FaultCase{"delay30", Faults(0, 30, 15, 0, 0)},
+                      FaultCase{"duplicate5", Faults(0, 0, 0, 0.05, 0)}, FaultCase{"reorder5", Faults(0, 0, 0, 0, 0.05)},
+                      FaultCase{"all", Faults(0.2, 30, 15, 0.05, 0.05)}),
     [](const ::testing::TestParamInfo<FaultCase>& i) { return std::string(i.param.name); });
 
 // Fig. 7.30 / 7.31 (Sec. 7.5.1): a line of N followers behind one leader, a fixed 2 m between

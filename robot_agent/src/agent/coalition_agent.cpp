@@ -280,19 +280,26 @@ void CoalitionAgent::Step(double now_s) {
     }
   }
   d.search.ExpireRequests(now_s);
-  d.search.Resend(now_s);
+  d.search.Resend(now_s, [&d](const std::string& key) {
+    for (const auto& p : d.search.problems)
+      if (d.search.Asks(p, key)) return true;
+    return d.provisions.Wants(key);
+  });
   d.provisions.Step(now_s);
   d.StepMs(now_s);
   d.Heartbeat(now_s);
 }
 
 void CoalitionAgent::OnInfo(const InfoMessage& m, double now_s) {
+  if (m.source != impl_->config.robot_id) impl_->members.Heard(m.source, now_s);
   impl_->Dispatch([this, m, now_s] { impl_->HandleInfo(m, now_s); }, now_s);
 }
 void CoalitionAgent::OnRequest(const RequestMessage& m, double now_s) {
+  if (m.requester != impl_->config.robot_id) impl_->members.Heard(m.requester, now_s);
   impl_->Dispatch([this, m, now_s] { impl_->provisions.OnRequest(m, now_s); }, now_s);
 }
 void CoalitionAgent::OnSetup(const SetupMessage& m, double now_s) {
+  if (m.sender != impl_->config.robot_id) impl_->members.Heard(m.sender, now_s);
   impl_->Dispatch([this, m, now_s] { impl_->HandleSetup(m, now_s); }, now_s);
 }
 void CoalitionAgent::OnHeartbeat(const HeartbeatMessage& m, double now_s) {

@@ -151,11 +151,13 @@ void CoalitionSearch::Resend(double now_s, const std::function<bool(const std::s
 }
 
 void CoalitionSearch::Answered(const InformationInstance& info) {
-  // Any covering answer ends the re-sending. Under injected loss this is a bug (an answer from a
-  // robot the requester cannot use ends it for all; docs/results/reliability.md), whose fix on
-  // branch lossfixes changed Fig. 7.12's relaxation; not merged yet.
+  // Only an answer that is the instance asked for ends its re-sending. A request with variable
+  // referents (F_G(X)) is for every robot that can provide it: one robot's answer (F_G(r3))
+  // says nothing of whether the robot this one needs (the one it sees) heard it; lost to that
+  // robot, it would never be asked again (found with 20 % injected loss on the column). Such a
+  // request is re-sent with its back-off until it expires.
   for (auto it = outstanding_.begin(); it != outstanding_.end();) {
-    if (DistinctRequests::Covers(it->second.msg.info, info)) it = outstanding_.erase(it);
+    if (it->second.msg.info == info) it = outstanding_.erase(it);
     else ++it;
   }
 }

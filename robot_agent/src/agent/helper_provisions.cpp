@@ -35,6 +35,14 @@ void HelperProvisions::MarkDirty() {
 }
 
 void HelperProvisions::Step(double now_s) {
+  for (auto& [requester, u] : upstream_setups_) {
+    if (now_s - u.sent_s < 0.5 * config_.request_expiry_s) continue;
+    u.sent_s = now_s;
+    for (auto r : u.requests) {
+      r.utime_us = detail::Micros(now_s);
+      out_.Send(r);
+    }
+  }
   std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
   std::map<std::string, const Provision*> evaluated;
   for (auto it = provisions_.begin(); it != provisions_.end();) {
