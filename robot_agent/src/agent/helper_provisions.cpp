@@ -137,7 +137,7 @@ void HelperProvisions::SetUpUpstream(const SetupMessage& m, const std::vector<st
     out_.Send(r);
     auto& u = upstream_setups_[m.sender];
     u.requests.erase(std::remove_if(u.requests.begin(), u.requests.end(),
-                                    [&](const SetupMessage& x) { return x.receiver == provider; }),
+                                    [&r](const SetupMessage& x) { return x.receiver == r.receiver; }),
                      u.requests.end());
     u.requests.push_back(r);
     u.sent_s = now_s;
