@@ -45,7 +45,7 @@ add_library(iq_auction STATIC
   src/auction/auctioneer.cpp
 )
 target_include_directories(iq_auction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_auction PUBLIC iq_alloc iq_yaml iq_lcmtypes iq::lcm nlohmann_json::nlohmann_json
+target_link_libraries(iq_auction PUBLIC iq_alloc iq_yaml iq_net iq_lcmtypes iq::lcm nlohmann_json::nlohmann_json
                       PRIVATE yaml-cpp::yaml-cpp spdlog::spdlog iq_warnings)
 
 add_executable(auctioneer tools/auctioneer.cpp)

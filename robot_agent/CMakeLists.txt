@@ -39,12 +39,11 @@ add_library(iq_agent STATIC
   src/agent/problem.cpp
   src/agent/setup_negotiation.cpp
   src/agent/lcm_transport.cpp
-  src/agent/net_faults.cpp
   src/agent/wire_codec.cpp
   src/agent/memory_bus.cpp
 )
 target_include_directories(iq_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(iq_agent PUBLIC iq_core iq_lcmtypes PRIVATE iq_warnings)
+target_link_libraries(iq_agent PUBLIC iq_core iq_lcmtypes iq_net PRIVATE iq_warnings)
 
 # Execution layer and the ROS node need the simulator's perception library and ROS.
 if(IQ_BUILD_SIMULATION)

@@ -17,10 +17,12 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "iq/auction/auctioneer.hpp"
 #include "iq/auction/protocol.hpp"
 #include "iq/auction/task_file.hpp"
+#include "iq/net/faults.hpp"
 
 namespace {
 
@@ -50,14 +52,25 @@ class LcmOutput : public iq::auction::AuctionOutput {
   std::int64_t sent_{0};
 };
 
-/// Feeds raw IQ_BID and IQ_TASK_STATUS payloads to the auctioneer.
+/// Feeds raw IQ_BID and IQ_TASK_STATUS payloads to the auctioneer, through the injected message
+/// faults when there are any (--net-*).
 struct Inbox {
   iq::auction::Auctioneer* auctioneer{nullptr};
-  void OnBid(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    auctioneer->HandleBid(rbuf->data, rbuf->data_size, Now());
+  std::unique_ptr<iq::net::FaultyLink> link;
+  void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    if (link) {
+      link->Arrive(channel, static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size, Now());
+      return;
+    }
+    Dispatch(channel, rbuf->data, rbuf->data_size);
   }
-  void OnStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    auctioneer->HandleStatus(rbuf->data, rbuf->data_size, Now());
+  void Dispatch(const std::string& channel, const void* data, std::size_t size) {
+    if (channel == iq::auction::kBidChannel) auctioneer->HandleBid(data, size, Now());
+    else if (channel == iq::auction::kStatusChannel) auctioneer->HandleStatus(data, size, Now());
+  }
+  void DeliverDue() {
+    if (!link) return;
+    for (const auto& d : link->TakeDue(Now())) Dispatch(d.channel, d.bytes.data(), d.bytes.size());
   }
 };
 
@@ -98,6 +111,17 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "exit after this many seconds (0: run until a signal)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("-v,--verbose", verbose, "debug logging (every bid)");
+  iq::net::NetFaults faults;
+  std::vector<double> net_delay_ms;
+  app.add_option("--net-loss", faults.loss, "injected on receive: probability a message is lost")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-delay-ms", net_delay_ms, "injected on receive: delay mean and sd, ms")->expected(2);
+  app.add_option("--net-duplicate", faults.duplicate, "injected on receive: probability a message arrives twice")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-reorder", faults.reorder,
+                 "injected on receive: probability a message is overtaken by later ones")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-seed", faults.seed, "seed of the injected message faults")->capture_default_str();
   bool check_only = false;
   app.add_flag("--check", check_only, "load and validate the tasks file, print a summary and exit (no LCM)");
   // roslaunch appends ROS remappings (__name:=, __log:=); the auctioneer is no ROS node and
@@ -110,6 +134,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
+  }
+
+  if (net_delay_ms.size() == 2) {
+    faults.delay_mean_ms = net_delay_ms[0];
+    faults.delay_sd_ms = net_delay_ms[1];
+  }
+  try {
+    faults.Validate();
+  } catch (const std::exception& e) {
+    std::cerr << "error: --net-*: " << e.what() << "\n";
+    return 2;
   }
 
   auto logger = spdlog::stderr_color_mt("auctioneer");
@@ -152,9 +187,11 @@ int main(int argc, char** argv) {
   LcmOutput output(lcm);
   const double start = Now();
   iq::auction::Auctioneer auctioneer(tasks, options, output, start);
-  Inbox inbox{&auctioneer};
-  lcm.subscribe(iq::auction::kBidChannel, &Inbox::OnBid, &inbox);
-  lcm.subscribe(iq::auction::kStatusChannel, &Inbox::OnStatus, &inbox);
+  Inbox inbox;
+  inbox.auctioneer = &auctioneer;
+  if (faults.active()) inbox.link = std::make_unique<iq::net::FaultyLink>(faults);
+  lcm.subscribe(iq::auction::kBidChannel, &Inbox::OnMessage, &inbox);
+  lcm.subscribe(iq::auction::kStatusChannel, &Inbox::OnMessage, &inbox);
   spdlog::info("{} tasks from {}; method {}, bid time {} s, retry {} s, IMS after {} s; LCM {}",
                tasks.size(), tasks_path, method, bid_time, retry, ims_after, lcm_url);
 
@@ -170,7 +207,9 @@ int main(int argc, char** argv) {
       spdlog::info("timeout after {} s", timeout);
       break;
     }
-    const double wait = std::clamp(auctioneer.NextEventTime() - Now(), 0.0, 0.1);
+    inbox.DeliverDue();
+    const double wait = std::clamp(auctioneer.NextEventTime() - Now(), 0.0,
+                                   inbox.link && inbox.link->pending() > 0 ? 0.005 : 0.1);
     if (lcm.handleTimeout(static_cast<int>(std::ceil(wait * 1000.0))) < 0 && errno != EINTR && !g_stop) {
       spdlog::error("LCM receive failed");
       rc = 3;
@@ -181,6 +220,11 @@ int main(int argc, char** argv) {
   summary["lcm_url"] = lcm_url;
   summary["tasks_file"] = tasks_path;
   summary["messages"]["sent"] = output.sent();
+  if (inbox.link) {
+    const auto& c = inbox.link->counts();
+    summary["net_faults"] = {{"arrived", c.arrived}, {"lost", c.lost}, {"duplicated", c.duplicated},
+                             {"reordered", c.reordered}, {"delivered", c.delivered}};
+  }
   summary["stopped_by"] = g_stop ? "signal" : (rc ? "error" : (auctioneer.AllDone() ? "done" : "timeout"));
   std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   if (!log_json.empty()) {

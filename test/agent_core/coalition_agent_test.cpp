@@ -201,12 +201,12 @@ TEST(CoalitionAgent, AFinishedRobotDoesNotReleaseWhatItsTeammatesStillUseThrough
 // really happened.
 struct FaultCase {
   const char* name;
-  NetFaults faults;
+  net::NetFaults faults;
 };
 class FaultyColumn : public ::testing::TestWithParam<FaultCase> {};
 
-NetFaults Faults(double loss, double delay, double sd, double duplicate, double reorder) {
-  NetFaults f;
+net::NetFaults Faults(double loss, double delay, double sd, double duplicate, double reorder) {
+  net::NetFaults f;
   f.loss = loss;
   f.delay_mean_ms = delay;
   f.delay_sd_ms = sd;
@@ -223,7 +223,7 @@ TEST_P(FaultyColumn, CoalitionsFormWithTheSameMembersAndValue) {
     Node a(net, "c1", false, 2.0), b(net, "c2", false, 2.0), f(net, "c3", true, 2.0);
     uint64_t k = 0;
     for (Node* n : {&a, &b, &f}) {
-      NetFaults faults = GetParam().faults;
+      net::NetFaults faults = GetParam().faults;
       faults.seed = seed * 10 + k++;
       n->transport.SetFaults(faults);
     }
@@ -257,12 +257,15 @@ TEST_P(FaultyColumn, CoalitionsFormWithTheSameMembersAndValue) {
     const auto g = a.agent.Value(ParseInstance("F_G(local)"), net.Now());
     ASSERT_TRUE(g.has_value()) << "seed " << seed;
     EXPECT_NEAR((*g)[0], 0.0, 1e-9);
-    const NetFaultCounts c = a.transport.fault_counts();
-    const NetFaults& asked = GetParam().faults;
+    const net::NetFaultCounts c = a.transport.fault_counts();
+    const net::NetFaults& asked = GetParam().faults;
     EXPECT_EQ(c.lost > 0, asked.loss > 0);
     EXPECT_EQ(c.duplicated > 0, asked.duplicate > 0);
     EXPECT_EQ(c.reordered > 0, asked.reorder > 0);
     EXPECT_EQ(a.transport.dropped(), 0) << "a duplicate or a late datagram is not a bad one";
+    // What was lost was asked for again (report.json's messages_resent, from the heartbeats).
+    const int64_t resent = a.agent.stats().messages_resent + b.agent.stats().messages_resent;
+    if (asked.loss > 0) EXPECT_GT(resent, 0) << "seed " << seed;
   }
 }
 

@@ -76,6 +76,7 @@ TEST(MemoryBus, EveryMessageTypeRoundTripsThroughTheWireCodec) {
   h.messages_sent = 11;
   h.messages_received = 12;
   h.messages_dropped = 1;
+  h.messages_resent = 5;
   a.Send(h);
   EXPECT_EQ(a.sent(), 4);
   EXPECT_EQ(bus.Deliver(10.0), 8);  // to b, and back to a (loopback)
@@ -105,6 +106,7 @@ TEST(MemoryBus, EveryMessageTypeRoundTripsThroughTheWireCodec) {
   EXPECT_EQ(rb.heartbeats[0].state, "executing");
   EXPECT_TRUE(rb.heartbeats[0].localized);
   EXPECT_EQ(rb.heartbeats[0].messages_received, 12);
+  EXPECT_EQ(rb.heartbeats[0].messages_resent, 5);
   // The sender hears its own messages, as on LCM, and ignores them (counted, not dispatched).
   EXPECT_EQ(a.received(), 4);
   EXPECT_EQ(b.received(), 4);
@@ -366,16 +368,16 @@ TEST(WireCodec, NamesWithControlOrNonAsciiBytesAreDropped) {
 
 // The injected faults (NetFaults, FaultyLink) in simulated time.
 std::vector<uint8_t> Bytes(int i) { return {static_cast<uint8_t>(i & 0xff), static_cast<uint8_t>(i >> 8)}; }
-int Index(const FaultyLink::Datagram& d) { return d.bytes[0] | (d.bytes[1] << 8); }
+int Index(const net::FaultyLink::Datagram& d) { return d.bytes[0] | (d.bytes[1] << 8); }
 
 TEST(FaultyLink, LossRateDuplicatesAndDelayAreThoseAsked) {
-  NetFaults f;
+  net::NetFaults f;
   f.loss = 0.2;
   f.duplicate = 0.1;
   f.delay_mean_ms = 40;
   f.delay_sd_ms = 10;
   f.seed = 5;
-  FaultyLink link(f);
+  net::FaultyLink link(f);
   const int n = 20000;
   for (int i = 0; i < n; ++i) {
     const auto b = Bytes(i);
@@ -383,7 +385,7 @@ TEST(FaultyLink, LossRateDuplicatesAndDelayAreThoseAsked) {
   }
   EXPECT_TRUE(link.TakeDue(n * 0.001 - 0.2).size() > 0);
   link.TakeDue(1e9);
-  const NetFaultCounts& c = link.counts();
+  const net::NetFaultCounts& c = link.counts();
   EXPECT_EQ(c.arrived, n);
   EXPECT_NEAR(static_cast<double>(c.lost) / n, 0.2, 0.015);
   EXPECT_NEAR(static_cast<double>(c.duplicated) / (n - c.lost), 0.1, 0.015);
@@ -392,24 +394,24 @@ TEST(FaultyLink, LossRateDuplicatesAndDelayAreThoseAsked) {
 }
 
 TEST(FaultyLink, NothingIsDeliveredBeforeItsDelayAndTheSameSeedGivesTheSameRun) {
-  NetFaults f;
+  net::NetFaults f;
   f.delay_mean_ms = 50;
   f.seed = 9;
-  FaultyLink link(f);
+  net::FaultyLink link(f);
   const auto b = Bytes(1);
   link.Arrive("ch", b.data(), b.size(), 1.0);
   EXPECT_TRUE(link.TakeDue(1.049).empty());
   ASSERT_EQ(link.TakeDue(1.050).size(), 1u);
   // Same seed, same faults: the same datagrams lost, duplicated and delivered in the same order.
   auto run = [](uint64_t seed) {
-    NetFaults g;
+    net::NetFaults g;
     g.loss = 0.3;
     g.duplicate = 0.2;
     g.reorder = 0.2;
     g.delay_mean_ms = 5;
     g.delay_sd_ms = 5;
     g.seed = seed;
-    FaultyLink l(g);
+    net::FaultyLink l(g);
     std::vector<int> order;
     for (int i = 0; i < 300; ++i) {
       const auto x = Bytes(i);
@@ -424,13 +426,13 @@ TEST(FaultyLink, NothingIsDeliveredBeforeItsDelayAndTheSameSeedGivesTheSameRun) 
 }
 
 TEST(FaultyLink, AReorderedDatagramIsOvertakenByLaterOnes) {
-  NetFaults f;
+  net::NetFaults f;
   f.reorder = 1.0;  // every datagram is held: none is overtaken by a later one that is also held
-  FaultyLink all(f);
-  NetFaults g;
+  net::FaultyLink all(f);
+  net::NetFaults g;
   g.reorder = 0.3;
   g.seed = 2;
-  FaultyLink some(g);
+  net::FaultyLink some(g);
   int overtaken = 0;
   int last = -1;
   for (int i = 0; i < 200; ++i) {
@@ -451,18 +453,18 @@ TEST(FaultyLink, AReorderedDatagramIsOvertakenByLaterOnes) {
 }
 
 TEST(FaultyLink, BadParametersAreNamed) {
-  NetFaults f;
+  net::NetFaults f;
   f.loss = 1.5;
   try {
-    FaultyLink link(f);
+    net::FaultyLink link(f);
     FAIL() << "accepted loss 1.5";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("loss"), std::string::npos) << e.what();
   }
-  NetFaults g;
+  net::NetFaults g;
   g.delay_sd_ms = -1;
-  EXPECT_THROW(FaultyLink{g}, std::invalid_argument);
-  EXPECT_FALSE(NetFaults{}.active());
+  EXPECT_THROW(net::FaultyLink{g}, std::invalid_argument);
+  EXPECT_FALSE(net::NetFaults{}.active());
 }
 
 }  // namespace

@@ -219,6 +219,58 @@ void PublishRaw(Raw& raw, const char* channel, const T& m) {
   raw.publish(channel, bytes.data(), bytes.size());
 }
 
+// Message faults on the client's receive path (the robot's radio in Alg. 12), in simulated time:
+// a delayed announcement is handled only once its delay has passed, a lost one never, and the
+// same seed loses the same messages.
+TEST(AuctionClient, InjectedFaultsDelayAndLoseWhatArrives) {
+  std::int64_t now_us = 0;
+  auto run = [&now_us](double loss, double delay_ms, std::uint64_t seed) {
+    Outbox out;
+    AuctionClient::Options o = out.Options("r1");
+    o.clock_us = [&now_us] { return now_us; };
+    o.faults.loss = loss;
+    o.faults.delay_mean_ms = delay_ms;
+    o.faults.seed = seed;
+    AuctionClient client("", o);
+    Raw raw{client};
+    iq_lcm::task_announce_t a;
+    a.utime = 0; a.task_type = "goto"; a.ms_class = "goto-global"; a.reward = 10; a.goal_x = 1;
+    a.goal_y = 2; a.target = "goal"; a.bid_deadline_s = 1; a.ims = false; a.parent_task_id = "";
+    a.num_missing = 0;
+    now_us = 0;
+    std::vector<std::int64_t> got;
+    for (int i = 0; i < 200; ++i) {
+      a.auction_id = i;
+      a.task_id = "t" + std::to_string(i);
+      PublishRaw(raw, kAnnounceChannel, a);
+    }
+    const auto before = client.TakeAnnouncements().size();
+    now_us = static_cast<std::int64_t>(delay_ms * 1000.0) + 1000;  // past every delay (sd 0)
+    client.Handle(0);
+    for (const auto& e : client.TakeAnnouncements()) got.push_back(e.auction_id);
+    EXPECT_EQ(client.fault_counts().arrived, 200);
+    EXPECT_EQ(client.fault_counts().lost + client.fault_counts().delivered, 200);
+    return std::make_pair(before, got);
+  };
+  const auto [before, delivered] = run(0.0, 50.0, 1);
+  EXPECT_EQ(before, 0u) << "a delayed message was handled before its delay";
+  EXPECT_EQ(delivered.size(), 200u);
+  const auto [b1, lossy1] = run(0.3, 10.0, 7);
+  const auto [b2, lossy2] = run(0.3, 10.0, 7);
+  EXPECT_EQ(lossy1, lossy2) << "the same seed must lose the same messages";
+  EXPECT_GT(lossy1.size(), 110u);
+  EXPECT_LT(lossy1.size(), 170u);
+  const auto [b3, lossy3] = run(0.3, 10.0, 8);
+  EXPECT_NE(lossy1, lossy3);
+}
+
+TEST(AuctionClient, BadInjectedFaultsAreRefused) {
+  Outbox out;
+  AuctionClient::Options o = out.Options("r1");
+  o.faults.loss = 1.5;
+  EXPECT_THROW(AuctionClient("", o), std::invalid_argument);
+}
+
 TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   Outbox out;
   AuctionClient client("", out.Options("r1"));

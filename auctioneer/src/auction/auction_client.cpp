@@ -23,6 +23,8 @@ std::int64_t NowMicros() {
 
 struct AuctionClient::Impl {
   Impl(const std::string& url, Options o) : options(std::move(o)) {
+    options.faults.Validate();
+    if (options.faults.active()) link = std::make_unique<net::FaultyLink>(options.faults);
     if (!options.publish) lcm = std::make_unique<lcm::LCM>(url);
   }
 
@@ -38,6 +40,37 @@ struct AuctionClient::Impl {
   std::int64_t received{0};
   std::int64_t sent{0};
   DropCounter dropped;
+  std::unique_ptr<net::FaultyLink> link;  ///< injected faults on receive, if any
+
+  double NowS() const { return static_cast<double>(Utime()) * 1e-6; }
+  /// Everything received comes here: through the faulty link when there is one, else handled.
+  void Route(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+    if (link) {
+      link->Arrive(channel, static_cast<const std::uint8_t*>(rbuf->data), rbuf->data_size, NowS());
+      return;
+    }
+    Dispatch(channel, rbuf);
+  }
+  void Dispatch(const std::string& channel, const lcm::ReceiveBuffer* rbuf) {
+    if (channel == kAnnounceChannel) OnAnnounceMsg(rbuf, channel);
+    else if (channel == kAssignChannel) OnAssignMsg(rbuf, channel);
+    else if (channel == kStatusChannel) OnStatusMsg(rbuf, channel);
+    else if (channel == kImsPlanChannel) OnPlanMsg(rbuf, channel);
+  }
+  /// Hands on what the faulty link holds that is due now; returns how many.
+  int DeliverDue() {
+    if (!link) return 0;
+    int n = 0;
+    for (auto& d : link->TakeDue(NowS())) {
+      lcm::ReceiveBuffer rbuf{};
+      rbuf.data = d.bytes.data();
+      rbuf.data_size = static_cast<std::uint32_t>(d.bytes.size());
+      rbuf.recv_utime = Utime();
+      Dispatch(d.channel, &rbuf);
+      ++n;
+    }
+    return n;
+  }
 
   template <typename T>
   bool Decode(const lcm::ReceiveBuffer* rbuf, const char* channel, T& msg) {
@@ -137,10 +170,8 @@ AuctionClient::AuctionClient(const std::string& lcm_url, Options options) {
   if (options.robot_id.empty()) throw std::invalid_argument("AuctionClient: empty robot id");
   impl_ = std::make_unique<Impl>(lcm_url, std::move(options));
   if (!impl_->lcm || !impl_->lcm->good()) return;
-  impl_->lcm->subscribe(kAnnounceChannel, &Impl::OnAnnounceMsg, impl_.get());
-  impl_->lcm->subscribe(kAssignChannel, &Impl::OnAssignMsg, impl_.get());
-  impl_->lcm->subscribe(kStatusChannel, &Impl::OnStatusMsg, impl_.get());
-  impl_->lcm->subscribe(kImsPlanChannel, &Impl::OnPlanMsg, impl_.get());
+  for (const char* channel : {kAnnounceChannel, kAssignChannel, kStatusChannel, kImsPlanChannel})
+    impl_->lcm->subscribe(channel, &Impl::Route, impl_.get());
 }
 
 AuctionClient::~AuctionClient() = default;
@@ -150,13 +181,16 @@ const std::string& AuctionClient::robot_id() const { return impl_->options.robot
 
 int AuctionClient::Handle(int timeout_ms) {
   if (!good()) return -1;
-  if (!impl_->lcm) return 0;  // Options::publish: messages come through Deliver()
+  if (!impl_->lcm) return impl_->DeliverDue();  // Options::publish: messages come through Deliver()
   int n = 0;
-  // handleTimeout dispatches one message; drain what is already there.
-  for (int r = impl_->lcm->handleTimeout(std::max(0, timeout_ms)); r > 0;
-       r = impl_->lcm->handleTimeout(0)) {
+  // handleTimeout dispatches one message; drain what is already there. With injected faults the
+  // wait is short, so that held messages are handed on when due.
+  const int wait = impl_->link && impl_->link->pending() > 0 ? std::min(std::max(0, timeout_ms), 5)
+                                                             : std::max(0, timeout_ms);
+  for (int r = impl_->lcm->handleTimeout(wait); r > 0; r = impl_->lcm->handleTimeout(0)) {
     ++n;
   }
+  impl_->DeliverDue();
   return n;
 }
 
@@ -173,10 +207,12 @@ void AuctionClient::Deliver(const std::string& channel, const void* data, std::s
   rbuf.data = const_cast<void*>(data);
   rbuf.data_size = static_cast<std::uint32_t>(size);
   rbuf.recv_utime = impl_->Utime();
-  if (channel == kAnnounceChannel) impl_->OnAnnounceMsg(&rbuf, channel);
-  else if (channel == kAssignChannel) impl_->OnAssignMsg(&rbuf, channel);
-  else if (channel == kStatusChannel) impl_->OnStatusMsg(&rbuf, channel);
-  else if (channel == kImsPlanChannel) impl_->OnPlanMsg(&rbuf, channel);
+  impl_->Route(&rbuf, channel);
+  impl_->DeliverDue();
+}
+
+net::NetFaultCounts AuctionClient::fault_counts() const {
+  return impl_->link ? impl_->link->counts() : net::NetFaultCounts{};
 }
 
 void AuctionClient::OnAnnounce(std::function<void(const Announcement&)> cb) { impl_->on_announce = std::move(cb); }

@@ -210,6 +210,10 @@ int main(int argc, char** argv) {
   // `auction:` block: tasks come from the auctioneer (Alg. 11) and robots bid (Alg. 12).
   std::string auction_tasks;
   std::vector<std::string> auction_args;
+  // Message faults injected on receive in every robot and the auctioneer (--net-*), seeded per
+  // process.
+  std::vector<std::string> network_args;
+  uint64_t network_seed = 1;
   try {
     using iq::yaml::Range;
     const iq::yaml::Node s = iq::yaml::LoadFile(scenario_path);
@@ -217,9 +221,6 @@ int main(int argc, char** argv) {
     s.CheckKeys({"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s", "rate_factor",
                  "robots", "events", "auction", "network"},
                 "scenario");
-    // Message faults injected on receive in every robot (robot_agent --net-*), seeded per robot.
-    std::vector<std::string> network_args;
-    uint64_t network_seed = 1;
     if (const auto n = s["network"]) {
       n.CheckKeys({"loss", "delay_ms", "duplicate", "reorder", "seed"}, "network");
       if (const auto v = n.Opt<double>("loss", Range::Closed(0, 1))) network_args.insert(network_args.end(), {"--net-loss", Num(*v)});
@@ -491,6 +492,12 @@ int main(int argc, char** argv) {
       std::vector<std::string> args{(bin / "auctioneer").string(), "--tasks", auction_tasks, "--lcm", lcm_url,
                                     "--log-json", out_dir + "/auction.json"};
       args.insert(args.end(), auction_args.begin(), auction_args.end());
+      // The auctioneer's radio has the same faults as the robots' (the scenario's network:), its
+      // own random stream after the robots' (seed * 1000 + 999).
+      if (!network_args.empty()) {
+        args.insert(args.end(), network_args.begin(), network_args.end());
+        args.insert(args.end(), {"--net-seed", std::to_string(network_seed * 1000 + 999)});
+      }
       Spawn("auctioneer", args, out_dir + "/logs/auctioneer.log", env);
     }
 

@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
     std::cerr << "robot_agent: cannot open LCM at " << o.lcm_url << "\n";
     return 3;
   }
-  agent::NetFaults faults;
+  iq::net::NetFaults faults;
   faults.loss = o.net_loss;
   faults.duplicate = o.net_duplicate;
   faults.reorder = o.net_reorder;
@@ -250,6 +250,8 @@ int main(int argc, char** argv) {
   if (o.auction) {
     iq::auction::AuctionClient::Options ao;
     ao.robot_id = self;
+    ao.faults = faults;  // the same radio; a random stream of its own
+    ao.faults.seed = faults.seed * 2654435761u + 1;
     auction_client = std::make_unique<iq::auction::AuctionClient>(o.lcm_url, ao);
     if (!auction_client->good()) {
       std::cerr << "robot_agent: cannot open the auction's LCM at " << o.lcm_url << "\n";

@@ -660,6 +660,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       r["messages_sent"] = h.messages_sent;
       r["messages_received"] = h.messages_received;
       r["messages_dropped"] = h.messages_dropped;
+      r["messages_resent"] = h.messages_resent;
     }
     report["robots"][robot] = r;
   }

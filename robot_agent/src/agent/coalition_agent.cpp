@@ -33,7 +33,7 @@ struct CoalitionAgent::Impl {
         search(config, builder, store, out, counters,
                [this](const std::set<std::string>& m, double now_s) { return negotiation.RefusedAny(m, now_s); }),
         members(config.robot_id, config.heartbeat_period_s, config.helper_timeout_s),
-        provisions(config, robot.rules, *conversions, store, search, members, out) {}
+        provisions(config, robot.rules, *conversions, store, search, members, out, counters.stats()) {}
 
   RobotCapabilities robot;
   SchemaCosts costs;

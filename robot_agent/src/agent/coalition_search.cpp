@@ -143,6 +143,7 @@ void CoalitionSearch::Resend(double now_s, const std::function<bool(const std::s
     if (now_s >= o.next_send_s) {
       o.msg.utime_us = detail::Micros(now_s);
       out_.Send(o.msg);
+      ++counters_.stats().messages_resent;  // the first send is ActivateCs's
       o.backoff_s = std::min(o.backoff_s * 2.0, config_.resend_max_s);
       o.next_send_s = now_s + o.backoff_s;
     }

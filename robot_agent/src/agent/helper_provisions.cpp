@@ -41,6 +41,7 @@ void HelperProvisions::Step(double now_s) {
     for (auto r : u.requests) {
       r.utime_us = detail::Micros(now_s);
       out_.Send(r);
+      ++stats_.messages_resent;
     }
   }
   std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance

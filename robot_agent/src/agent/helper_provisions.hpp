@@ -49,9 +49,9 @@ class HelperProvisions {
  public:
   HelperProvisions(const AgentConfig& config, const std::vector<Rps>& rules, const ConversionRegistry& conversions,
                    const InfoStore& store, CoalitionSearch& search, const MembershipMonitor& members,
-                   Transport& out)
+                   Transport& out, AgentStats& stats)
       : config_(config), rules_(rules), conversions_(conversions), store_(store), search_(search),
-        members_(members), out_(out) {}
+        members_(members), out_(out), stats_(stats) {}
 
   /// A teammate's request: starts or renews a provision for each localised instance of it that
   /// involves this robot. Requests from this robot or targeted at others are ignored.
@@ -101,6 +101,7 @@ class HelperProvisions {
   CoalitionSearch& search_;
   const MembershipMonitor& members_;
   Transport& out_;
+  AgentStats& stats_;  ///< messages_resent
   std::map<std::string, Provision> provisions_;  // key: requester + "|" + asked (local naming)
   /// Nested set-up (Def. 3.2.9): for each robot this one is committed to, the robots whose
   /// provisions its own provision uses, set up in turn and released with it.

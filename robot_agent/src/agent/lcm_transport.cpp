@@ -11,7 +11,7 @@ struct LcmTransport::Impl {
   double now_s{0.0};
   int64_t sent{0};
 
-  std::unique_ptr<FaultyLink> link;  ///< message faults on receive, if any
+  std::unique_ptr<net::FaultyLink> link;  ///< message faults on receive, if any
 
   void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     if (link) {
@@ -59,11 +59,11 @@ int LcmTransport::Handle(int timeout_ms, double now_s) {
   return handled;
 }
 
-void LcmTransport::SetFaults(const NetFaults& faults) {
-  impl_->link = faults.active() ? std::make_unique<FaultyLink>(faults) : nullptr;
+void LcmTransport::SetFaults(const net::NetFaults& faults) {
+  impl_->link = faults.active() ? std::make_unique<net::FaultyLink>(faults) : nullptr;
 }
 
-NetFaultCounts LcmTransport::fault_counts() const { return impl_->link ? impl_->link->counts() : NetFaultCounts{}; }
+net::NetFaultCounts LcmTransport::fault_counts() const { return impl_->link ? impl_->link->counts() : net::NetFaultCounts{}; }
 
 void LcmTransport::Send(const InfoMessage& m) { impl_->Publish(WireCodec::Encode(m)); }
 void LcmTransport::Send(const RequestMessage& m) { impl_->Publish(WireCodec::Encode(m)); }

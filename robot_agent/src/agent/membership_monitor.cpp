@@ -64,6 +64,7 @@ std::optional<HeartbeatMessage> MembershipMonitor::Heartbeat(double now_s, const
   h.messages_sent = static_cast<int32_t>(stats.messages_sent + 1);
   h.messages_received = static_cast<int32_t>(stats.messages_received);
   h.messages_dropped = static_cast<int32_t>(stats.messages_dropped);
+  h.messages_resent = static_cast<int32_t>(stats.messages_resent);
   return h;
 }
 

@@ -73,8 +73,8 @@ BusTransport::BusTransport(MemoryBus& bus, std::string self_id, TypeRegistry typ
   });
 }
 
-void BusTransport::SetFaults(const NetFaults& faults) {
-  link_ = faults.active() ? std::make_unique<FaultyLink>(faults) : nullptr;
+void BusTransport::SetFaults(const net::NetFaults& faults) {
+  link_ = faults.active() ? std::make_unique<net::FaultyLink>(faults) : nullptr;
 }
 
 void BusTransport::Poll(double now_s) {

@@ -290,6 +290,7 @@ bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
   m.messages_sent = w.messages_sent;
   m.messages_received = w.messages_received;
   m.messages_dropped = w.messages_dropped;
+  m.messages_resent = w.messages_resent;
   if (!sink_) return false;
   sink_->OnHeartbeat(m, now_s);
   return true;
@@ -361,6 +362,7 @@ WireMessage WireCodec::Encode(const HeartbeatMessage& m) {
   w.messages_sent = m.messages_sent;
   w.messages_received = m.messages_received;
   w.messages_dropped = m.messages_dropped;
+  w.messages_resent = m.messages_resent;
   return Bytes(kHeartbeatChannel, w);
 }
 

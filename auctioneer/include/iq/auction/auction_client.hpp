@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "iq/auction/protocol.hpp"
+#include "iq/net/faults.hpp"
 
 namespace iq::auction {
 
@@ -106,6 +107,10 @@ class AuctionClient {
     std::function<void(const std::string& channel, const std::vector<std::uint8_t>& bytes)> publish;
     /// The clock of the utime of what it sends (microseconds); empty: the system clock.
     std::function<std::int64_t()> clock_us;
+    /// Message faults injected on receive (loss, delay, duplication, reordering; seeded), as in
+    /// the robots' transport: what LCM delivers passes through a net::FaultyLink and is handled
+    /// when due, in Handle(). Also applied to Deliver(). Validated by the constructor.
+    net::NetFaults faults{};
   };
 
   /// Connects to `lcm_url` and subscribes to IQ_TASK_ANNOUNCE, IQ_TASK_ASSIGN, IQ_TASK_STATUS and
@@ -129,6 +134,8 @@ class AuctionClient {
   /// Handles `size` bytes received on `channel` (one of the four above; others are ignored) as
   /// if LCM had delivered them: decoded, validated, dispatched. For Options::publish clients.
   void Deliver(const std::string& channel, const void* data, std::size_t size);
+  /// What the injected faults did (all zero without faults).
+  net::NetFaultCounts fault_counts() const;
 
   void OnAnnounce(std::function<void(const Announcement&)> cb);
   void OnAssign(std::function<void(const Assignment&)> cb);

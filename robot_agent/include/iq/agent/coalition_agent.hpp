@@ -89,6 +89,9 @@ struct AgentStats {
   int64_t messages_sent{0};
   int64_t messages_received{0};
   int64_t messages_dropped{0};   ///< set by the transport
+  /// Requests and nested set-ups sent again because no answer came (their back-off re-sends;
+  /// the first send is not counted).
+  int64_t messages_resent{0};
   int64_t potential_solutions_checked{0};
   int64_t feasible_coalitions{0};   ///< distinct member sets of feasible LCSs found
   int64_t executable_coalitions{0}; ///< feasible ones that could be set up

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "iq/agent/messages.hpp"
-#include "iq/agent/net_faults.hpp"
+#include "iq/net/faults.hpp"
 #include "iq/agent/wire_codec.hpp"
 #include "iq/core/information.hpp"
 
@@ -32,9 +32,9 @@ class LcmTransport : public Transport {
   void SetSink(MessageSink* sink);
   /// Injects message faults on receive (loss, delay, duplication, reordering; NetFaults), in
   /// the time of Handle's `now_s`. Inactive faults (all zero) deliver at once, as without.
-  void SetFaults(const NetFaults& faults);
+  void SetFaults(const net::NetFaults& faults);
   /// What the injected faults did (all zero without them).
-  NetFaultCounts fault_counts() const;
+  net::NetFaultCounts fault_counts() const;
   /// Waits up to `timeout_ms` for messages and dispatches them to the sink with `now_s`.
   /// Returns the number handled (>= 0), or -1 on an LCM error.
   int Handle(int timeout_ms, double now_s);

@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "iq/agent/messages.hpp"
-#include "iq/agent/net_faults.hpp"
+#include "iq/net/faults.hpp"
 #include "iq/agent/wire_codec.hpp"
 
 namespace iq::agent {
@@ -103,10 +103,10 @@ class BusTransport : public Transport {
   int endpoint() const { return endpoint_; }
   /// Injects message faults on receive, as LcmTransport::SetFaults: what the bus delivers goes
   /// through a FaultyLink, and Poll hands on what is due.
-  void SetFaults(const NetFaults& faults);
+  void SetFaults(const net::NetFaults& faults);
   /// Dispatches the delayed datagrams due at `now_s` (nothing without faults).
   void Poll(double now_s);
-  NetFaultCounts fault_counts() const { return link_ ? link_->counts() : NetFaultCounts{}; }
+  net::NetFaultCounts fault_counts() const { return link_ ? link_->counts() : net::NetFaultCounts{}; }
 
   void Send(const InfoMessage& m) override { Publish(WireCodec::Encode(m)); }
   void Send(const RequestMessage& m) override { Publish(WireCodec::Encode(m)); }
@@ -125,7 +125,7 @@ class BusTransport : public Transport {
   void Publish(WireMessage w);
   MemoryBus& bus_;
   WireCodec codec_;
-  std::unique_ptr<FaultyLink> link_;
+  std::unique_ptr<net::FaultyLink> link_;
   int endpoint_{-1};
   int64_t sent_{0};
 };

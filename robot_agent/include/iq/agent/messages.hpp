@@ -70,6 +70,7 @@ struct HeartbeatMessage {
   int32_t messages_sent{0};
   int32_t messages_received{0};
   int32_t messages_dropped{0};
+  int32_t messages_resent{0};
 };
 
 /// Where an agent sends its messages. Implementations: LcmTransport; tests may use the same.

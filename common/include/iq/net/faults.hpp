@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace iq::agent {
+namespace iq::net {
 
 struct NetFaults {
   double loss{0.0};            ///< probability a datagram is lost, [0, 1]
@@ -73,4 +73,4 @@ class FaultyLink {
   NetFaultCounts counts_;
 };
 
-}  // namespace iq::agent
+}  // namespace iq::net

@@ -1,10 +1,10 @@
-#include "iq/agent/net_faults.hpp"
+#include "iq/net/faults.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace iq::agent {
+namespace iq::net {
 
 void NetFaults::Validate() const {
   auto probability = [](const char* name, double p) {
@@ -59,4 +59,4 @@ std::vector<FaultyLink::Datagram> FaultyLink::TakeDue(double now_s) {
   return out;
 }
 
-}  // namespace iq::agent
+}  // namespace iq::net
