@@ -28,6 +28,8 @@ target_link_libraries(iq_replay PRIVATE iq_run_report CLI11::CLI11 iq_warnings)
 if(IQ_BUILD_ALLOCATION)  # the PNG uses the shared plotting code in auctioneer/tools
   add_executable(iq_column_summary src/iq_column_summary.cpp)
   target_link_libraries(iq_column_summary PRIVATE iq_plot nlohmann_json::nlohmann_json CLI11::CLI11 iq_warnings)
+  add_executable(iq_loss_summary src/iq_loss_summary.cpp)
+  target_link_libraries(iq_loss_summary PRIVATE iq_plot nlohmann_json::nlohmann_json CLI11::CLI11 iq_warnings)
   add_executable(iq_formation_summary src/iq_formation_summary.cpp)
   target_link_libraries(iq_formation_summary PRIVATE iq_plot iq::lcm iq_lcmtypes iq_yaml
                                                      nlohmann_json::nlohmann_json CLI11::CLI11 iq_warnings)

@@ -175,6 +175,13 @@ int main(int argc, char** argv) {
   app.add_option("--at", at_opts,
                  "T=COMMAND: run the shell command COMMAND at simulated time T s (recorded in the report's "
                  "events); repeatable");
+  double net_loss_override = -1;
+  int64_t net_seed_override = -1;
+  app.add_option("--net-loss", net_loss_override,
+                 "inject this message loss on receive in every process (overrides the scenario's network.loss)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--net-seed", net_seed_override, "seed of the injected message faults (overrides network.seed)")
+      ->check(CLI::NonNegativeNumber);
   bool check_only = false;
   app.add_flag("--check", check_only,
                "validate the scenario, its world (sim_ode --check), every robot config with its task "
@@ -214,6 +221,7 @@ int main(int argc, char** argv) {
   // process.
   std::vector<std::string> network_args;
   uint64_t network_seed = 1;
+  nlohmann::json network_json;  ///< what was injected, for the report
   try {
     using iq::yaml::Range;
     const iq::yaml::Node s = iq::yaml::LoadFile(scenario_path);
@@ -223,18 +231,33 @@ int main(int argc, char** argv) {
                 "scenario");
     if (const auto n = s["network"]) {
       n.CheckKeys({"loss", "delay_ms", "duplicate", "reorder", "seed"}, "network");
-      if (const auto v = n.Opt<double>("loss", Range::Closed(0, 1))) network_args.insert(network_args.end(), {"--net-loss", Num(*v)});
+      if (net_loss_override < 0)
+        if (const auto v = n.Opt<double>("loss", Range::Closed(0, 1))) {
+          network_args.insert(network_args.end(), {"--net-loss", Num(*v)});
+          network_json["loss"] = *v;
+        }
       if (const auto d = n["delay_ms"]) {
         const auto ms = d.Numbers<2>("[mean, sd]");
         if (ms[0] < 0 || ms[1] < 0) d.Fail("delay_ms [mean, sd] must be >= 0");
         network_args.insert(network_args.end(), {"--net-delay-ms", Num(ms[0]), Num(ms[1])});
+        network_json["delay_ms"] = {ms[0], ms[1]};
       }
-      if (const auto v = n.Opt<double>("duplicate", Range::Closed(0, 1)))
+      if (const auto v = n.Opt<double>("duplicate", Range::Closed(0, 1))) {
         network_args.insert(network_args.end(), {"--net-duplicate", Num(*v)});
-      if (const auto v = n.Opt<double>("reorder", Range::Closed(0, 1)))
+        network_json["duplicate"] = *v;
+      }
+      if (const auto v = n.Opt<double>("reorder", Range::Closed(0, 1))) {
         network_args.insert(network_args.end(), {"--net-reorder", Num(*v)});
+        network_json["reorder"] = *v;
+      }
       if (const auto v = n.Opt<unsigned>("seed")) network_seed = *v;
     }
+    if (net_loss_override >= 0) {
+      network_args.insert(network_args.end(), {"--net-loss", Num(net_loss_override)});
+      network_json["loss"] = net_loss_override;
+    }
+    if (net_seed_override >= 0) network_seed = static_cast<uint64_t>(net_seed_override);
+    if (!network_args.empty()) network_json["seed"] = network_seed;
     std::string decide_after;
     if (const auto a = s["auction"]) {
       a.CheckKeys({"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s"});
@@ -647,6 +670,10 @@ int main(int argc, char** argv) {
       report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
     }
     bool rewrite = false;
+    if (!network_json.is_null()) {
+      report["network"] = network_json;
+      rewrite = true;
+    }
     if (!fired_events.empty()) {
       report["events"] = fired_events;
       rewrite = true;
