@@ -177,8 +177,14 @@ TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
 }
 
 // Fig. 7.12, second stage: r2's fiducial camera stops (t = 9 s) while its coalition is {r2}. It
-// must relax to {r2, r4} (r4 sends F_R(r1, r4) and F_R(r2, r4), r2's RPS combines them into
-// F_R(r1, r2)) within a few seconds, and keep its place in the diamond behind r1 to the end.
+// must relax to a two-robot coalition whose helper sees both r1 and r2 (the helper X sends
+// F_R(r1, X) and F_R(r2, X), r2's RPS combines them into F_R(r1, r2)) within a few seconds, and
+// keep its place in the diamond behind r1 to the end. In the dissertation (140 degree cameras)
+// only r4, behind, sees both. With the 190 degree rig this test uses, r3 (beside r2, 1.3 m away
+// at 90 degrees) sees both too: r2 rates {r2, r3} executable at the same cost (16.5) and a
+// quality in the same range (0.07-0.15 against 0.07-0.17 for r4 over 47 logged runs), and takes
+// whichever answers first. So either is right here; fig7_12.yaml (140 degrees) is where only r4
+// is, and docs/results/execution.md counts which it was.
 // Returns what went wrong in one run, empty if nothing did.
 std::string Fig712RelaxationProblem(const ScenarioRun& run) {
   const nlohmann::json* r2 = nullptr;
@@ -192,8 +198,15 @@ std::string Fig712RelaxationProblem(const ScenarioRun& run) {
   for (const auto& c : (*r2)["coalitions"])
     if (!relaxed && c["formed_at_s"].get<double>() > fault_at) relaxed = &c;
   if (!relaxed) return "no coalition after the fault; see " + run.out + "/logs/r2.log and r4.log";
-  if ((*relaxed)["members"].get<std::set<std::string>>() != std::set<std::string>{"r2", "r4"})
-    return "the coalition after the fault is " + (*relaxed)["members"].dump() + ", not {r2, r4}";
+  const auto members = (*relaxed)["members"].get<std::set<std::string>>();
+  if (members != std::set<std::string>{"r2", "r4"} && members != std::set<std::string>{"r2", "r3"})
+    return "the coalition after the fault is " + (*relaxed)["members"].dump() + ", not {r2, r4} or {r2, r3}";
+  // The helper provides both sightings: the leaves are its CSs F_R(r1, X) and F_R(local, X).
+  const std::string helper = *members.begin() == "r2" ? *members.rbegin() : *members.begin();
+  const auto leaves = (*relaxed)["leaves"].dump();
+  if (leaves.find("CS: F_R(r1, " + helper + ")") == std::string::npos ||
+      leaves.find("CS: F_R(local, " + helper + ")") == std::string::npos)
+    return "the relaxed coalition does not rest on " + helper + "'s sightings of r1 and r2: " + leaves;
   if ((*relaxed)["formed_at_s"].get<double>() - fault_at >= 7.0) return "relaxed 7 s or more after the fault";
   if ((*r2)["relaxations"].get<int>() < 1) return "no relaxation counted";
   // Still in its place at the end: 1.1 m behind r1 and 0.65 m to its left (r1 drives along +x).
@@ -229,13 +242,13 @@ TEST(EndToEnd, Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns) {
     EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(5))), 0) << "a process on the test's LCM port is left";
     const std::string problem = Fig712RelaxationProblem(run);
     if (problem.empty()) {
-      std::cout << "relaxed to {r2, r4} in run " << attempt << "\n";
+      std::cout << "relaxed to a helper that sees r1 and r2 in run " << attempt << "\n";
       return;
     }
     std::cout << "run " << attempt << ": " << problem << "\n";
     problems.push_back(problem);
   }
-  ADD_FAILURE() << "no relaxation to {r2, r4} in three runs; last: " << problems.back();
+  ADD_FAILURE() << "no relaxation to {r2, r4} or {r2, r3} in three runs; last: " << problems.back();
 }
 
 TEST(EndToEnd, AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid) {
