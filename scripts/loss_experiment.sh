@@ -19,9 +19,10 @@ bin=${IQ_BIN:-build/bin}
 export PATH=/usr/bin:$PATH ROS_PACKAGE_PATH=${ROS_PACKAGE_PATH:-$PWD}
 dirs=()
 total=$(( ${#scenarios[@]} * $(echo $losses | wc -w) * runs )); n=0
-for s in "${scenarios[@]}"; do
-  for loss in $losses; do
-    for seed in $(seq 1 "$runs"); do
+# Loss-major, then seed, then scenario: stopped early, what is there covers every scenario.
+for loss in $losses; do
+  for seed in $(seq 1 "$runs"); do
+    for s in "${scenarios[@]}"; do
       n=$((n + 1))
       d=$out/$s/loss$loss/run$seed
       rm -rf "$d"; mkdir -p "$d"
