@@ -52,6 +52,7 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
                         "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns"
                         "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
+                        "e2e_localiser_behind_swapped:FollowerSeenFromBehindByTheLocaliserReachesItsGoal"
                         "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
@@ -64,7 +65,8 @@ endif()
 # Every scenario shipped in config/scenarios validates: its world loads (sim_ode --check), every
 # robot config and task parses (robot_agent --check), the auction's tasks load (auctioneer --check).
 if(IQ_BUILD_SIMULATION)
-  file(GLOB iq_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
+  file(GLOB iq_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml
+                                           ${PROJECT_SOURCE_DIR}/config/scenarios/variants/*.yaml)
   foreach(scenario IN LISTS iq_scenarios)
     get_filename_component(stem ${scenario} NAME_WE)
     add_test(NAME scenario_check_${stem} COMMAND iq_run --check ${scenario})

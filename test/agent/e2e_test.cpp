@@ -43,7 +43,7 @@ struct ScenarioRun {
 };
 /// A multicast port of its own for this test process, so that the same test run from another
 /// build tree at the same time does not hear this one (the scenario files' ports are defaults).
-int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 7000) * 6 + k; }
+int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 4000) * 10 + k; }  // k < 10
 std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
 
 ScenarioRun RunScenario(const std::string& scenario, int port, const std::string& tag = "") {
@@ -316,6 +316,27 @@ TEST(EndToEnd, FollowerLocalisedByARobotBesideItReachesItsGoal) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// The first failing case with the roles swapped and the pair off the centre line (a
+// variant not tuned on): the localiser behind sees the follower's back.
+TEST(EndToEnd, FollowerSeenFromBehindByTheLocaliserReachesItsGoal) {
+  const ScenarioRun run = RunScenario("behind_swapped_e2e", TestLcmPort(8));
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_EQ(run.report["tasks"].size(), 2u);
+  for (const auto& task : run.report["tasks"]) {
+    EXPECT_EQ(task["outcome"], "done") << task["robot"];
+    EXPECT_LT(task["end_distance_m"].get<double>(), 0.4) << task["robot"] << ", ground truth";
+    if (task["robot"] != "r1") continue;
+    ASSERT_GE(task["coalitions"].size(), 1u);
+    const auto& c = task["coalitions"][0];
+    EXPECT_EQ(c["members"].get<std::set<std::string>>(), (std::set<std::string>{"r1", "r2"}));
+    const auto leaves = c["leaves"].get<std::vector<std::string>>();
+    EXPECT_NE(std::find(leaves.begin(), leaves.end(), "CS: F_R(local, r2)"), leaves.end()) << c.dump();
+  }
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(8))), 0) << "a process on the test's LCM port is left";
+}
+
 }  // namespace
 
 namespace {
@@ -324,8 +345,7 @@ namespace {
 // box and the goal marker, the box EPS and the bumper. The box must end within 0.3 m of its goal
 // by ground truth, moved by the pusher (not left where it was), and the run leaves nothing behind.
 TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
-  // The scenario's own port (7941, of the box-pushing range 7940-7959).
-  const ScenarioRun run = RunScenario("fig7_9_a_e2e", 7941);
+  const ScenarioRun run = RunScenario("fig7_9_a_e2e", TestLcmPort(7));
   EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
   ASSERT_TRUE(run.report.is_object()) << run.out;
   ASSERT_EQ(run.report["tasks"].size(), 1u);

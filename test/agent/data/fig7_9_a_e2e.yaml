@@ -4,8 +4,7 @@
 # matching) and the bumper.
 name: fig7_9_a_e2e
 world: ../../../config/scenarios/worlds/fig7_9_a.yaml
-lcm_port: 7941
-ros_port: 11441
+lcm_port: 7744  # the test runs it on its own port (--lcm-port)
 timeout_s: 60
 robots:
   - id: r1
