@@ -43,7 +43,7 @@ struct ScenarioRun {
 };
 /// A multicast port of its own for this test process, so that the same test run from another
 /// build tree at the same time does not hear this one (the scenario files' ports are defaults).
-int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 7000) * 6 + k; }
+int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 4000) * 10 + k; }  // k < 10
 std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
 
 ScenarioRun RunScenario(const std::string& scenario, int port, const std::string& tag = "") {
@@ -177,8 +177,14 @@ TEST(EndToEnd, Fig71EveryFollowerReachesItsGoal) {
 }
 
 // Fig. 7.12, second stage: r2's fiducial camera stops (t = 9 s) while its coalition is {r2}. It
-// must relax to {r2, r4} (r4 sends F_R(r1, r4) and F_R(r2, r4), r2's RPS combines them into
-// F_R(r1, r2)) within a few seconds, and keep its place in the diamond behind r1 to the end.
+// must relax to a two-robot coalition whose helper sees both r1 and r2 (the helper X sends
+// F_R(r1, X) and F_R(r2, X), r2's RPS combines them into F_R(r1, r2)) within a few seconds, and
+// keep its place in the diamond behind r1 to the end. In the dissertation (140 degree cameras)
+// only r4, behind, sees both. With the 190 degree rig this test uses, r3 (beside r2, 1.3 m away
+// at 90 degrees) sees both too: r2 rates {r2, r3} executable at the same cost (16.5) and a
+// quality in the same range (0.07-0.15 against 0.07-0.17 for r4 over 47 logged runs), and takes
+// whichever answers first. So either is right here; fig7_12.yaml (140 degrees) is where only r4
+// is, and docs/results/execution.md counts which it was.
 // Returns what went wrong in one run, empty if nothing did.
 std::string Fig712RelaxationProblem(const ScenarioRun& run) {
   const nlohmann::json* r2 = nullptr;
@@ -192,8 +198,15 @@ std::string Fig712RelaxationProblem(const ScenarioRun& run) {
   for (const auto& c : (*r2)["coalitions"])
     if (!relaxed && c["formed_at_s"].get<double>() > fault_at) relaxed = &c;
   if (!relaxed) return "no coalition after the fault; see " + run.out + "/logs/r2.log and r4.log";
-  if ((*relaxed)["members"].get<std::set<std::string>>() != std::set<std::string>{"r2", "r4"})
-    return "the coalition after the fault is " + (*relaxed)["members"].dump() + ", not {r2, r4}";
+  const auto members = (*relaxed)["members"].get<std::set<std::string>>();
+  if (members != std::set<std::string>{"r2", "r4"} && members != std::set<std::string>{"r2", "r3"})
+    return "the coalition after the fault is " + (*relaxed)["members"].dump() + ", not {r2, r4} or {r2, r3}";
+  // The helper provides both sightings: the leaves are its CSs F_R(r1, X) and F_R(local, X).
+  const std::string helper = *members.begin() == "r2" ? *members.rbegin() : *members.begin();
+  const auto leaves = (*relaxed)["leaves"].dump();
+  if (leaves.find("CS: F_R(r1, " + helper + ")") == std::string::npos ||
+      leaves.find("CS: F_R(local, " + helper + ")") == std::string::npos)
+    return "the relaxed coalition does not rest on " + helper + "'s sightings of r1 and r2: " + leaves;
   if ((*relaxed)["formed_at_s"].get<double>() - fault_at >= 7.0) return "relaxed 7 s or more after the fault";
   if ((*r2)["relaxations"].get<int>() < 1) return "no relaxation counted";
   // Still in its place at the end: 1.1 m behind r1 and 0.65 m to its left (r1 drives along +x).
@@ -229,13 +242,13 @@ TEST(EndToEnd, Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns) {
     EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(5))), 0) << "a process on the test's LCM port is left";
     const std::string problem = Fig712RelaxationProblem(run);
     if (problem.empty()) {
-      std::cout << "relaxed to {r2, r4} in run " << attempt << "\n";
+      std::cout << "relaxed to a helper that sees r1 and r2 in run " << attempt << "\n";
       return;
     }
     std::cout << "run " << attempt << ": " << problem << "\n";
     problems.push_back(problem);
   }
-  ADD_FAILURE() << "no relaxation to {r2, r4} in three runs; last: " << problems.back();
+  ADD_FAILURE() << "no relaxation to {r2, r4} or {r2, r3} in three runs; last: " << problems.back();
 }
 
 TEST(EndToEnd, AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid) {
@@ -303,6 +316,27 @@ TEST(EndToEnd, FollowerLocalisedByARobotBesideItReachesItsGoal) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// The first failing case with the roles swapped and the pair off the centre line (a
+// variant not tuned on): the localiser behind sees the follower's back.
+TEST(EndToEnd, FollowerSeenFromBehindByTheLocaliserReachesItsGoal) {
+  const ScenarioRun run = RunScenario("behind_swapped_e2e", TestLcmPort(8));
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_EQ(run.report["tasks"].size(), 2u);
+  for (const auto& task : run.report["tasks"]) {
+    EXPECT_EQ(task["outcome"], "done") << task["robot"];
+    EXPECT_LT(task["end_distance_m"].get<double>(), 0.4) << task["robot"] << ", ground truth";
+    if (task["robot"] != "r1") continue;
+    ASSERT_GE(task["coalitions"].size(), 1u);
+    const auto& c = task["coalitions"][0];
+    EXPECT_EQ(c["members"].get<std::set<std::string>>(), (std::set<std::string>{"r1", "r2"}));
+    const auto leaves = c["leaves"].get<std::vector<std::string>>();
+    EXPECT_NE(std::find(leaves.begin(), leaves.end(), "CS: F_R(local, r2)"), leaves.end()) << c.dump();
+  }
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(8))), 0) << "a process on the test's LCM port is left";
+}
+
 }  // namespace
 
 namespace {
@@ -311,8 +345,7 @@ namespace {
 // box and the goal marker, the box EPS and the bumper. The box must end within 0.3 m of its goal
 // by ground truth, moved by the pusher (not left where it was), and the run leaves nothing behind.
 TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
-  // The scenario's own port (7941, of the box-pushing range 7940-7959).
-  const ScenarioRun run = RunScenario("fig7_9_a_e2e", 7941);
+  const ScenarioRun run = RunScenario("fig7_9_a_e2e", TestLcmPort(7));
   EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
   ASSERT_TRUE(run.report.is_object()) << run.out;
   ASSERT_EQ(run.report["tasks"].size(), 1u);
@@ -339,7 +372,7 @@ namespace {
 // and navigates. Every task of the file ends done, and the phases come in this order: Easy
 // Auction -> IMS Auction -> find-entity done -> initiating task re-announced -> navigation done.
 TEST(EndToEnd, Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone) {
-  const ScenarioRun run = RunScenario("fig7_34_e2e", 7923);  // this test's own LCM port
+  const ScenarioRun run = RunScenario("fig7_34_e2e", TestLcmPort(9));
   ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
   EXPECT_EQ(run.rc, 0) << "see " << run.out << ".log";
   EXPECT_TRUE(std::filesystem::exists(run.out + "/trajectories.png"));

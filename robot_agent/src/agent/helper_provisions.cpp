@@ -35,6 +35,15 @@ void HelperProvisions::MarkDirty() {
 }
 
 void HelperProvisions::Step(double now_s) {
+  for (auto& [requester, u] : upstream_setups_) {
+    if (now_s - u.sent_s < 0.5 * config_.request_expiry_s) continue;
+    u.sent_s = now_s;
+    for (auto r : u.requests) {
+      r.utime_us = detail::Micros(now_s);
+      out_.Send(r);
+      ++stats_.messages_resent;
+    }
+  }
   std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
   std::map<std::string, const Provision*> evaluated;
   for (auto it = provisions_.begin(); it != provisions_.end();) {
@@ -127,6 +136,12 @@ void HelperProvisions::SetUpUpstream(const SetupMessage& m, const std::vector<st
     SetupMessage r = MakeSetup(config_.robot_id, SetupMessage::Kind::kRequest, provider, -1, m.task_id, m.ms_name, now_s);
     r.items = list;
     out_.Send(r);
+    auto& u = upstream_setups_[m.sender];
+    u.requests.erase(std::remove_if(u.requests.begin(), u.requests.end(),
+                                    [&r](const SetupMessage& x) { return x.receiver == r.receiver; }),
+                     u.requests.end());
+    u.requests.push_back(r);
+    u.sent_s = now_s;
     upstream_[m.sender].insert(provider);
     detail::Debug(config_.robot_id, "nested set-up: " + provider + " commits to this robot for " + m.sender);
   }
@@ -144,6 +159,13 @@ void HelperProvisions::ReleaseUpstream(const std::string& requester, const Setup
     out_.Send(MakeSetup(config_.robot_id, SetupMessage::Kind::kRelease, provider, 0, m.task_id, m.ms_name, now_s));
   }
   upstream_.erase(it);
+  upstream_setups_.erase(requester);
+}
+
+bool HelperProvisions::Wants(const std::string& key) const {
+  for (const auto& [k, v] : provisions_)
+    if (search_.Asks(v.problem, key)) return true;
+  return false;
 }
 
 bool HelperProvisions::UsesUpstream(const std::string& provider) const {

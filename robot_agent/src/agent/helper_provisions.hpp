@@ -49,9 +49,9 @@ class HelperProvisions {
  public:
   HelperProvisions(const AgentConfig& config, const std::vector<Rps>& rules, const ConversionRegistry& conversions,
                    const InfoStore& store, CoalitionSearch& search, const MembershipMonitor& members,
-                   Transport& out)
+                   Transport& out, AgentStats& stats)
       : config_(config), rules_(rules), conversions_(conversions), store_(store), search_(search),
-        members_(members), out_(out) {}
+        members_(members), out_(out), stats_(stats) {}
 
   /// A teammate's request: starts or renews a provision for each localised instance of it that
   /// involves this robot. Requests from this robot or targeted at others are ignored.
@@ -72,6 +72,8 @@ class HelperProvisions {
   /// Whether a nested set-up for some teammate uses `provider`: this robot's own release (its
   /// task done or given up) must not release it then.
   bool UsesUpstream(const std::string& provider) const;
+  /// Whether an unsolved provision asks for the request `key` (CoalitionSearch::Asks).
+  bool Wants(const std::string& key) const;
 
   bool empty() const { return provisions_.empty(); }
   /// Robots this one currently provides information to.
@@ -99,11 +101,20 @@ class HelperProvisions {
   CoalitionSearch& search_;
   const MembershipMonitor& members_;
   Transport& out_;
+  AgentStats& stats_;  ///< messages_resent
   std::map<std::string, Provision> provisions_;  // key: requester + "|" + asked (local naming)
   /// Nested set-up (Def. 3.2.9): for each robot this one is committed to, the robots whose
   /// provisions its own provision uses, set up in turn and released with it.
   std::map<std::string, std::set<std::string>> upstream_;
   std::set<std::string> own_providers_;
+  /// The nested set-up requests sent for each requester, re-sent every request_expiry_s / 2
+  /// while they stand: their answers are not awaited, so a lost one would leave the upstream
+  /// provision temporary, and it would end (found with injected loss).
+  struct UpstreamSetups {
+    std::vector<SetupMessage> requests;
+    double sent_s{0.0};
+  };
+  std::map<std::string, UpstreamSetups> upstream_setups_;
 };
 
 }  // namespace iq::agent

@@ -1,4 +1,4 @@
-# End-to-end test copy of config/scenarios/fig7_34.yaml on its own ports (LCM 7923, roscore 11423).
+# End-to-end test copy of config/scenarios/fig7_34.yaml (the test runs it on its own LCM port, a free roscore port).
 # Fig. 7.34 of Zhang 2012 (Sec. 7.5.3): task allocation with a task that has no executable
 # coalition. Three followers (r1, r2, r3) without localisation and three GPS leaders (r4, r5,
 # r6); the auctioneer (Alg. 11) announces the three tasks of config/tasks/fig7_34.yaml. r1 and r3
@@ -11,7 +11,6 @@
 name: fig7_34_e2e
 world: ../../../config/worlds/fig7_34.yaml
 lcm_port: 7923
-ros_port: 11423
 timeout_s: 150
 auction:
   tasks: ../../../config/tasks/fig7_34.yaml
