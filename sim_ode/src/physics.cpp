@@ -240,6 +240,15 @@ void Physics::Step() {
   dJointGroupEmpty(m.contacts);
   for (auto& r : m.robots) Impl::Upright(r);
   time_ += step_;
+  // Moving targets are kinematic: placed on their scripted path at the new time.
+  for (auto& st : m.statics) {
+    if (!st->spec.path) continue;
+    const Pose2 p = TargetPoseAt(st->spec.pose, *st->spec.path, time_);
+    dGeomSetPosition(st->geom, p.x, p.y, st->spec.size[2] / 2);
+    dMatrix3 r;
+    YawMatrix(p.yaw, r);
+    dGeomSetRotation(st->geom, r);
+  }
 }
 
 int Physics::num_robots() const { return static_cast<int>(impl_->robots.size()); }
@@ -308,6 +317,11 @@ std::vector<BodyState> Physics::Bodies() const {
     dQuaternion q;
     dGeomGetQuaternion(s->geom, q);
     b.pose = ToIsometry(dGeomGetPosition(s->geom), q);
+    if (s->spec.path) {
+      std::array<double, 2> v{};
+      TargetPoseAt(s->spec.pose, *s->spec.path, time_, &v);
+      b.linear_velocity = {v[0], v[1], 0.0};
+    }
     out.push_back(std::move(b));
   }
   for (const auto& x : m.boxes) {

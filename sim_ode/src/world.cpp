@@ -36,6 +36,61 @@ std::string RobotSpec::CameraName(int i) const {
 
 namespace {
 
+/// The legs of a path: from the start point through every waypoint (and back to the start for
+/// a loop).
+struct Leg {
+  double x0, y0, x1, y1, speed, wait_s;
+};
+std::vector<Leg> LegsOf(const Pose2& start, const TargetPath& path) {
+  std::vector<Leg> legs;
+  double x = start.x, y = start.y;
+  for (const auto& w : path.waypoints) {
+    legs.push_back({x, y, w.x, w.y, w.speed, w.wait_s});
+    x = w.x, y = w.y;
+  }
+  if (path.loop && !path.waypoints.empty()) {
+    legs.push_back({x, y, start.x, start.y, path.waypoints.front().speed, 0.0});
+  }
+  return legs;
+}
+
+}  // namespace
+
+double TargetPathDuration(const Pose2& start, const TargetPath& path) {
+  double t = path.loop ? 0.0 : path.start_s;
+  for (const auto& l : LegsOf(start, path)) t += std::hypot(l.x1 - l.x0, l.y1 - l.y0) / l.speed + l.wait_s;
+  return t;
+}
+
+Pose2 TargetPoseAt(const Pose2& start, const TargetPath& path, double t, std::array<double, 2>* velocity) {
+  if (velocity) *velocity = {0.0, 0.0};
+  const auto legs = LegsOf(start, path);
+  if (t <= path.start_s || legs.empty()) return start;
+  double rest = t - path.start_s;
+  if (path.loop) {
+    const double round = TargetPathDuration(start, path);
+    if (round > 0) rest = std::fmod(rest, round);
+  }
+  double yaw = start.yaw;
+  for (const auto& l : legs) {
+    const double len = std::hypot(l.x1 - l.x0, l.y1 - l.y0);
+    if (len > 1e-9) yaw = std::atan2(l.y1 - l.y0, l.x1 - l.x0);
+    const double travel = len / l.speed;
+    if (rest < travel) {
+      const double f = rest / travel;
+      if (velocity) *velocity = {(l.x1 - l.x0) / travel, (l.y1 - l.y0) / travel};
+      return {l.x0 + f * (l.x1 - l.x0), l.y0 + f * (l.y1 - l.y0), yaw};
+    }
+    rest -= travel;
+    if (rest < l.wait_s) return {l.x1, l.y1, yaw};
+    rest -= l.wait_s;
+  }
+  const Leg& last = legs.back();
+  return {last.x1, last.y1, yaw};
+}
+
+namespace {
+
 constexpr double kDeg = M_PI / 180.0;
 constexpr size_t kMaxRigCameras = 8;
 
@@ -132,6 +187,52 @@ StaticSpec ParseStatic(const Node& node, const std::string& kind, const std::str
   s.tags = Tags(n);
   if (!s.tags.empty() && s.shape != Shape::kBox) n["tags"].Fail(w + ": tags need a box shape");
   return s;
+}
+
+/// The half diagonal of a body's footprint: the farthest its floor outline reaches from its centre.
+double Reach(const StaticSpec& s) {
+  return s.shape == Shape::kCylinder ? s.size[0] / 2 : std::hypot(s.size[0], s.size[1]) / 2;
+}
+
+/// `path:` of a target: {start_s, loop, waypoints: [{x, y, speed, wait_s}, ...]}. Every point
+/// of the path (straight legs between the waypoints, so its corners) keeps the target's whole
+/// footprint on the floor (centred on the origin, `floor` long).
+TargetPath ParsePath(const Node& n, const StaticSpec& s, const std::array<double, 2>& floor) {
+  n.CheckKeys({"start_s", "loop", "waypoints"});
+  TargetPath p;
+  p.line = n.line();
+  p.start_s = n.Get<double>("start_s", 0.0, Range::NonNegative());
+  p.loop = n.Get<bool>("loop", false);
+  const Node ws = n.Required("waypoints");
+  if (!ws.IsSequence() || ws.size() == 0) ws.Fail("target '" + s.name + "': path.waypoints must be a non-empty list");
+  const double reach = Reach(s);
+  auto on_floor = [&](double x, double y) {
+    return std::abs(x) + reach <= floor[0] / 2 + 1e-9 && std::abs(y) + reach <= floor[1] / 2 + 1e-9;
+  };
+  if (!on_floor(s.pose.x, s.pose.y)) {
+    n.Fail("target '" + s.name + "': its start pose leaves the floor");
+  }
+  for (size_t i = 0; i < ws.size(); ++i) {
+    const Node w = ws[i];
+    w.CheckKeys({"x", "y", "speed", "wait_s"});
+    Waypoint wp;
+    wp.line = w.line();
+    wp.x = w.Get<double>("x");
+    wp.y = w.Get<double>("y");
+    wp.speed = w.Get<double>("speed", Range::Positive());
+    wp.wait_s = w.Get<double>("wait_s", 0.0, Range::NonNegative());
+    // The legs are straight and the floor is a rectangle: on the floor at both ends, on the
+    // floor all along.
+    if (!on_floor(wp.x, wp.y)) {
+      std::ostringstream m;
+      m << "target '" << s.name << "': path waypoint " << i << " (" << wp.x << ", " << wp.y
+        << ") leaves the floor (" << floor[0] << " x " << floor[1] << " m, centred on the origin; the target reaches "
+        << reach << " m from its centre)";
+      w.Fail(m.str());
+    }
+    p.waypoints.push_back(wp);
+  }
+  return p;
 }
 
 CameraSpec ParseCamera(const Node& n) {
@@ -400,9 +501,17 @@ World LoadWorld(const std::string& path) {
     w.statics.push_back(ParseStatic(n, "obstacle", "obstacle"));
   }
   for (const Node& n : root["markers"].Items()) {
-    n.CheckKeys({"name", "kind", "shape", "size", "radius", "height", "pose", "color", "tags"}, "marker");
+    n.CheckKeys({"name", "kind", "shape", "size", "radius", "height", "pose", "color", "tags", "path"}, "marker");
     const auto kind = n.Required("kind").OneOf({"goal", "target"});
-    w.statics.push_back(ParseStatic(n, kind, "marker"));
+    StaticSpec s = ParseStatic(n, kind, "marker");
+    if (const Node path_node = n["path"]) {
+      if (kind != "target") path_node.Fail("marker '" + s.name + "': only a target moves ('path' needs kind: target)");
+      s.path = ParsePath(path_node, s, w.floor_size);
+    }
+    if (kind == "target" && s.tags.empty()) {
+      n.Fail("target '" + s.name + "' has no tag: a target carries AprilTags (key 'tags') to be tracked");
+    }
+    w.statics.push_back(s);
   }
   for (const Node& node : root["boxes"].Items()) {
     node.CheckKeys({"name", "size", "mass", "friction", "pose", "color", "tags"}, "box");

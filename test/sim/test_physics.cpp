@@ -151,6 +151,44 @@ TEST(PhysicsTest, WallStopsTheRobot) {
   EXPECT_NEAR(sim.physics().RobotPose(0).translation().x(), 0.95 - 0.22, 0.02);
 }
 
+/// The range of the laser beam nearest straight ahead.
+struct AheadRecorder : SensorSink {
+  float ahead = -1;
+  void OnScan(int, const Scan& s) override {
+    const int i = static_cast<int>(std::lround(-s.angle_min / s.angle_increment));
+    ahead = s.ranges.at(i);
+  }
+};
+
+TEST(PhysicsTest, MovingTargetFollowsItsPathAndTheLaserSeesIt) {
+  World w = NoCameraWorld();
+  StaticSpec t = StaticBox("target1", 3.0, 2.0, 0.0, 0.32, 0.32, 0.6);
+  t.kind = "target";
+  TargetPath path;
+  path.waypoints = {{3.0, -2.0, 0.5, 0.0, 0}};  // crosses the robot's line of sight at t = 4 s
+  t.path = path;
+  w.statics.push_back(t);
+  Simulator sim(w);
+  AheadRecorder rec;
+  RunFor(sim, 2.0, &rec);
+  const auto at = [&] {
+    for (const auto& b : sim.GroundTruth()) {
+      if (b.name == "target1") return b;
+    }
+    return BodyState{};
+  };
+  EXPECT_NEAR(at().pose.translation().y(), 1.0, 0.01);
+  EXPECT_NEAR(at().linear_velocity.y(), -0.5, 1e-9);
+  EXPECT_TRUE(std::isinf(rec.ahead)) << rec.ahead;  // nothing ahead yet
+  RunFor(sim, 2.0, &rec);
+  EXPECT_NEAR(at().pose.translation().y(), 0.0, 0.01);
+  // The laser (at x = 0.15) sees the target's near face, 3.0 - 0.16 - 0.15 m ahead.
+  EXPECT_NEAR(rec.ahead, 2.69, 0.03);
+  RunFor(sim, 6.0, &rec);
+  EXPECT_NEAR(at().pose.translation().y(), -2.0, 0.01);
+  EXPECT_NEAR(at().pose.translation().x(), 3.0, 1e-9);
+}
+
 TEST(FaultTest, StoppedSensorStopsAndDeadRobotStops) {
   World w = NoCameraWorld();
   FaultSpec stop;

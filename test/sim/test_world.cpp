@@ -228,5 +228,87 @@ TEST(TagMapTest, DuplicateIdInMapIsRejected) {
   }
 }
 
+
+// --- moving targets ---------------------------------------------------------------------
+
+TEST(TargetPathTest, PoseFollowsTheLegsAtTheirSpeedsAndWaits) {
+  TargetPath p;
+  p.start_s = 1.0;
+  p.waypoints = {{2.0, 0.0, 0.5, 1.0, 0}, {2.0, 1.0, 0.25, 0.0, 0}};
+  const Pose2 start{0.0, 0.0, 0.3};
+  // Before start_s: the start pose, heading included.
+  Pose2 q = TargetPoseAt(start, p, 0.5);
+  EXPECT_DOUBLE_EQ(q.x, 0.0);
+  EXPECT_DOUBLE_EQ(q.yaw, 0.3);
+  // Half way along the first leg (4 s long at 0.5 m/s), facing +x, moving at 0.5 m/s.
+  std::array<double, 2> v{};
+  q = TargetPoseAt(start, p, 3.0, &v);
+  EXPECT_NEAR(q.x, 1.0, 1e-12);
+  EXPECT_NEAR(q.y, 0.0, 1e-12);
+  EXPECT_NEAR(q.yaw, 0.0, 1e-12);
+  EXPECT_NEAR(v[0], 0.5, 1e-12);
+  // Waiting 1 s at the first waypoint: still, there.
+  q = TargetPoseAt(start, p, 5.5, &v);
+  EXPECT_NEAR(q.x, 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(v[0], 0.0);
+  // Second leg: 1 m at 0.25 m/s from t = 6, facing +y.
+  q = TargetPoseAt(start, p, 8.0, &v);
+  EXPECT_NEAR(q.x, 2.0, 1e-12);
+  EXPECT_NEAR(q.y, 0.5, 1e-12);
+  EXPECT_NEAR(q.yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(v[1], 0.25, 1e-12);
+  // Ends at the last waypoint and stays there.
+  EXPECT_NEAR(TargetPathDuration(start, p), 10.0, 1e-12);
+  q = TargetPoseAt(start, p, 100.0, &v);
+  EXPECT_NEAR(q.y, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(v[1], 0.0);
+}
+
+TEST(TargetPathTest, LoopGoesBackToTheStartAndRoundAgain) {
+  TargetPath p;
+  p.loop = true;
+  p.waypoints = {{1.0, 0.0, 0.5, 0.0, 0}};
+  const Pose2 start{0.0, 0.0, 0.0};
+  EXPECT_NEAR(TargetPathDuration(start, p), 4.0, 1e-12);  // out 2 s, back 2 s
+  EXPECT_NEAR(TargetPoseAt(start, p, 1.0).x, 0.5, 1e-12);
+  EXPECT_NEAR(TargetPoseAt(start, p, 3.0).x, 0.5, 1e-12);   // on the way back
+  EXPECT_NEAR(TargetPoseAt(start, p, 3.0).yaw, M_PI, 1e-12);
+  EXPECT_NEAR(TargetPoseAt(start, p, 5.0).x, 0.5, 1e-12);   // second round
+}
+
+TEST(TargetPathTest, ShippedTrackingWorldsHaveMovingTaggedTargets) {
+  for (int k = 1; k <= 5; ++k) {
+    const std::string name = "table7_7_config" + std::to_string(k);
+    SCOPED_TRACE(name);
+    const World w = LoadWorld(kWorlds + "/../scenarios/worlds/" + name + ".yaml");
+    int moving = 0;
+    for (const auto& s : w.statics) {
+      if (s.kind != "target" || !s.path) continue;
+      ++moving;
+      EXPECT_FALSE(s.tags.empty());
+      EXPECT_GT(TargetPathDuration(s.pose, *s.path), 20.0);
+    }
+    EXPECT_EQ(moving, 1);
+  }
+}
+
+TEST(TargetPathTest, PathLeavingTheFloorNamesFileLineAndWaypoint) {
+  const std::string e = ErrorOf("bad_target_off_floor.yaml");
+  EXPECT_NE(e.find("bad_target_off_floor.yaml:13:"), std::string::npos) << e;
+  EXPECT_NE(e.find("path waypoint 1 (3.9, 1) leaves the floor"), std::string::npos) << e;
+}
+
+TEST(TargetPathTest, TargetWithoutTagIsRejected) {
+  const std::string e = ErrorOf("bad_target_no_tag.yaml");
+  EXPECT_NE(e.find("bad_target_no_tag.yaml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("target 'target1' has no tag"), std::string::npos) << e;
+}
+
+TEST(TargetPathTest, OnlyATargetMoves) {
+  const std::string e = ErrorOf("bad_goal_path.yaml");
+  EXPECT_NE(e.find("bad_goal_path.yaml:10:"), std::string::npos) << e;
+  EXPECT_NE(e.find("only a target moves"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace iq::sim

@@ -121,6 +121,36 @@ struct RobotSpec {
 /// Shape of a static obstacle or marker.
 enum class Shape { kBox, kCylinder };
 
+/// One waypoint of a moving target's path: the target goes there in a straight line from the
+/// previous point (the start pose for the first) at `speed`, facing where it goes, then waits.
+struct Waypoint {
+  double x{0.0};
+  double y{0.0};
+  double speed{0.2};   ///< m/s, > 0
+  double wait_s{0.0};  ///< pause at the waypoint, seconds
+  int line{0};
+};
+
+/// A scripted path of a moving target (`path:` of a marker of kind target).
+struct TargetPath {
+  double start_s{0.0};  ///< the target stands at its start pose until then
+  /// After the last waypoint it goes back to its start point and round again, for ever
+  /// (otherwise it stops at the last waypoint).
+  bool loop{false};
+  std::vector<Waypoint> waypoints;  ///< at least one
+  int line{0};
+};
+
+/// Where a target on `path` from `start` is at simulated time `t` (seconds), and its velocity
+/// (m/s, map frame). The heading is the direction of the current (or last) leg; before start_s
+/// it is the start pose. O(waypoints).
+Pose2 TargetPoseAt(const Pose2& start, const TargetPath& path, double t,
+                   std::array<double, 2>* velocity = nullptr);
+
+/// The time (s) a non-looping path ends at its last waypoint (start_s + legs + waits); for a loop
+/// the time of one round.
+double TargetPathDuration(const Pose2& start, const TargetPath& path);
+
 /// A static body: wall segment, obstacle, goal marker or target.
 struct StaticSpec {
   std::string name;
@@ -130,6 +160,9 @@ struct StaticSpec {
   std::array<double, 3> size{{1.0, 1.0, 1.0}};  ///< box: l, w, h; cylinder: 2r, 2r, h
   Color color{{0.5, 0.5, 0.55}};
   std::vector<TagPlacement> tags;
+  /// A moving target (kind "target" only): its scripted path. The body is kinematic: it goes
+  /// through its path whatever it meets (robots are pushed aside by its contacts).
+  std::optional<TargetPath> path;
   int line{0};
 };
 
