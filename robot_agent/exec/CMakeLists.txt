@@ -7,6 +7,7 @@ add_library(iq_exec STATIC
   src/iq_execution.cpp
   src/ms_registry.cpp
   src/push_box.cpp
+  src/track.cpp
   src/robot_io.cpp
   src/task_session.cpp
   src/localization.cpp)

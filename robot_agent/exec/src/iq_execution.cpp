@@ -30,8 +30,21 @@ const char* Alg7ActionName(Alg7Action a) {
   return "?";
 }
 
+MsTask WithExecutionParams(MsTask task, const ExecutionParams& params) {
+  TrackParams& t = task.track;
+  t.model = params.fiducial;
+  t.risk = params.risk;
+  t.sampling = params.sampling;
+  t.uncertainty_samples = params.uncertainty_samples;
+  t.command_speeds = params.command_speeds;
+  t.command_turns = params.command_turns;
+  t.predict_dt = params.predict_dt;
+  t.seed = params.seed + 41;
+  return task;
+}
+
 Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
-                        const std::string& reference, const std::string& box) {
+                        const std::string& reference, const std::string& box, const std::string& target) {
   const MsClass* cls = nullptr;
   for (const auto& c : robot.ms_classes) {
     if (c.name == ms_class) cls = &c;
@@ -50,6 +63,7 @@ Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_cl
       if (!r.instantiated) continue;
       if (!reference.empty() && r.name == "leader") r.name = reference;
       if (!box.empty() && r.name == "box") r.name = box;
+      if (!target.empty() && r.name == "target") r.name = target;
     }
   }
   return kernel;
@@ -227,10 +241,10 @@ IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& ro
       helper_losses_before_(agent.stats().helper_lost_relaxations),
       robot_(robot),
       entities_(std::move(entities)),
-      task_(std::move(task)),
+      task_(WithExecutionParams(std::move(task), params)),
       params_(params),
       controller_(MsRegistry::Default().Make(task_, params_.schemas, agent.conversions())),
-      required_(RequiredInformation(robot_, task_.ms_class, task_.reference, task_.box)),
+      required_(RequiredInformation(robot_, task_.ms_class, task_.reference, task_.box, task_.track.target)),
       rng_(params.seed),
       commands_(SampleCommands(params.schemas.v_max, params.schemas.omega_max,
                                params.command_speeds, params.command_turns)) {}
@@ -602,6 +616,11 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
       break;
     }
     case Alg7Action::kImproveIq: {
+      if (controller_->ImprovesItself()) {
+        // The MS's command is Algorithm 4's own (the track MS): executed as it is.
+        if (leaves_present) out.command = MsCommand(now_s, p, values, &out.goal_distance);
+        break;
+      }
       const auto& q = out.qualities[d.constraint];
       const auto samples = PrepareTargetSamples(params_.fiducial, *q.target_local,
                                                 params_.target_radius, p.env_samples,

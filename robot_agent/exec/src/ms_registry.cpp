@@ -5,6 +5,7 @@
 
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/push_box.hpp"
+#include "iq/exec/track.hpp"
 
 namespace iq::exec {
 
@@ -146,6 +147,12 @@ MsRegistry& MsRegistry::Default() {
                },
                "push the box to the goal from its far side: F_R(box, local) and F_R(goal, local), or the F_G "
                "triple; F_B(box, local) when required");
+    m.Register("track",
+               [](const MsTask& t, const MotorSchemaParams& p, const ConversionRegistry& c) {
+                 return std::unique_ptr<MsController>(new TrackController(t, p, c));
+               },
+               "keep the target in the camera's view (Table 7.7): F_R(target, local) and F_A(local); the task's "
+               "tracker: iq (Algorithm 4) or vfh (the baseline)");
     return m;
   }();
   return r;

@@ -33,6 +33,7 @@
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
+#include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
@@ -175,6 +176,10 @@ int main(int argc, char** argv) {
   app.add_option("--at", at_opts,
                  "T=COMMAND: run the shell command COMMAND at simulated time T s (recorded in the report's "
                  "events); repeatable");
+  std::string tracker_override;
+  app.add_option("--tracker", tracker_override,
+                 "the tracker of every track task: iq (Algorithm 4, the default) or vfh (the VFH baseline); "
+                 "overrides the tasks' 'tracker'");
   bool check_only = false;
   app.add_flag("--check", check_only,
                "validate the scenario, its world (sim_ode --check), every robot config with its task "
@@ -183,6 +188,14 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  if (!tracker_override.empty()) {
+    try {
+      iq::exec::CheckTracker(tracker_override);
+    } catch (const std::exception& e) {
+      std::cerr << "iq_run: --tracker: " << e.what() << "\n";
+      return 2;
+    }
   }
 
   // --- scenario --------------------------------------------------------------------------
@@ -273,7 +286,7 @@ int main(int argc, char** argv) {
       const int port = s.Get<int>("ros_port", Range::Closed(1, 65535));
       if (ros_port < 0) ros_port = port;
     }
-    std::optional<iq::sim::World> push_world;  // loaded for the first push-box-to-goal task
+    std::optional<iq::sim::World> push_world;  // loaded for the first push-box-to-goal or track task
     for (const auto& r : s["robots"].Items()) {
       r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
       RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {},
@@ -293,7 +306,7 @@ int main(int argc, char** argv) {
       }
       if (const auto t = r["task"]) {
         t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset", "box",
-                     "goal_clearance"},
+                     "goal_clearance", "target", "tracker"},
                     "task");
         const auto tid = t.Get<std::string>("id");
         if (!task_ids.insert(tid).second) t["id"].Fail("task id used twice");
@@ -341,6 +354,33 @@ int main(int argc, char** argv) {
             (t.Has("goal_entity") ? t["goal_entity"] : t).Fail(
                 "the goal '" + goal_entity + "' is not a tagged marker of world " + world +
                 " (markers: " + (markers.empty() ? "none" : markers) + ")");
+        }
+        if (ms_class == "track") {
+          // The target must be a target of the world carrying AprilTags; the tracker registered.
+          if (!t.Has("target")) t.Fail("track needs 'target' (a target of the world)");
+          if (!push_world) push_world = iq::sim::LoadWorld(world);
+          const std::string target = t.Get<std::string>("target");
+          const iq::sim::StaticSpec* spec = nullptr;
+          std::string targets;
+          for (const auto& st : push_world->statics) {
+            if (st.kind != "target") continue;
+            targets += (targets.empty() ? "" : ", ") + st.name;
+            if (st.name == target) spec = &st;
+          }
+          if (!spec)
+            t["target"].Fail("no target '" + target + "' in world " + world + " (targets: " + (targets.empty() ? "none" : targets) + ")");
+          std::string tracker = t.Get<std::string>("tracker", "iq");
+          try {
+            iq::exec::CheckTracker(tracker);
+          } catch (const std::exception& ex) {
+            t["tracker"].Fail(ex.what());
+          }
+          if (!tracker_override.empty()) tracker = tracker_override;
+          e.extra.insert(e.extra.end(), {"--target", target, "--tracker", tracker});
+          task["target"] = target;
+          task["tracker"] = tracker;
+        } else if (t.Has("target") || t.Has("tracker")) {
+          t.Fail("'target' and 'tracker' are for ms_class track");
         }
         if (const auto v = t.Opt<std::string>("box")) {
           e.extra.insert(e.extra.end(), {"--box", *v});

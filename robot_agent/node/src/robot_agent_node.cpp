@@ -34,6 +34,7 @@
 #include "iq/exec/push_box.hpp"
 #include "iq/exec/robot_io.hpp"
 #include "iq/exec/task_session.hpp"
+#include "iq/exec/track.hpp"
 #ifdef IQ_HAVE_BIDDER
 #include "iq/exec/auction_session.hpp"
 #endif
@@ -63,6 +64,9 @@ struct Options {
   std::vector<double> offset;
   std::string box;
   double goal_clearance{0.0};
+  std::string target;
+  std::string tracker{"iq"};
+  double target_memory_s{20.0};
   double start_yaw_deg{0.0};
   double start_delay{2.0};
   double rate{20.0};
@@ -97,6 +101,13 @@ int main(int argc, char** argv) {
   app.add_option("--box", o.box, "push-box-to-goal: the box entity to push (a body of the marker file)");
   app.add_option("--goal-clearance", o.goal_clearance,
                  "push-box-to-goal: the box stops this far short of the goal, on the line from the box, m")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--target", o.target, "track: the target entity to keep in view (a tagged marker)");
+  app.add_option("--tracker", o.tracker, "track: the tracker, iq (Algorithm 4) or vfh (the VFH baseline)")
+      ->capture_default_str();
+  app.add_option("--target-memory", o.target_memory_s,
+                 "track: seconds the last seen position of a lost target is gone to")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--start-yaw-deg", o.start_yaw_deg,
                  "start heading prior of a GPS robot (operator-supplied; refined from the GPS track)")
@@ -176,6 +187,23 @@ int main(int argc, char** argv) {
       std::cerr << "robot_agent: --box is for push-box-to-goal\n";
       return 2;
     }
+    if (t.ms_class == "track") {
+      if (o.target.empty()) {
+        std::cerr << "robot_agent: track needs --target naming the target entity\n";
+        return 2;
+      }
+      try {
+        exec::CheckTracker(o.tracker);
+      } catch (const std::exception& e) {
+        std::cerr << "robot_agent: --tracker: " << e.what() << "\n";
+        return 2;
+      }
+      t.track.target = o.target;
+      t.track.tracker = o.tracker;
+    } else if (!o.target.empty()) {
+      std::cerr << "robot_agent: --target is for track\n";
+      return 2;
+    }
     try {
       exec::CheckMsClass(t.ms_class);
     } catch (const std::exception& e) {
@@ -190,7 +218,7 @@ int main(int argc, char** argv) {
       std::cerr << "robot_agent: --goal-offset is for goto-* (maintain-formation has --offset)\n";
       return 2;
     }
-    if (t.ms_class != "maintain-formation" && o.goal.size() != 2) {
+    if (t.ms_class != "maintain-formation" && t.ms_class != "track" && o.goal.size() != 2) {
       std::cerr << "robot_agent: " << t.ms_class << " needs --goal X Y\n";
       return 2;
     }
@@ -199,7 +227,7 @@ int main(int argc, char** argv) {
 
   if (o.check) {
     try {
-      if (task) exec::RequiredInformation(cfg.robot, task->ms_class, task->reference, task->box);
+      if (task) exec::RequiredInformation(cfg.robot, task->ms_class, task->reference, task->box, task->track.target);
     } catch (const std::exception& e) {
       std::cerr << "robot_agent: " << o.config << ": " << e.what() << "\n";
       return 2;
@@ -300,6 +328,9 @@ int main(int argc, char** argv) {
   if (task && !task->box.empty()) box_tracker.emplace(task->box_half);
   bool has_bumper = false;
   for (const auto& s : cfg.robot.sensors) has_bumper |= s.name == "bumper";
+  // track: the last seen position of the target, carried by odometry (track.hpp).
+  std::optional<exec::TargetMemory> target_memory;
+  if (task && task->ms_class == "track") target_memory.emplace(o.target_memory_s);
   double bumper_at = -1e9;
   bool bumper_contact = false;
 
@@ -489,7 +520,13 @@ int main(int argc, char** argv) {
       p.sensed.push_back(agent::SensedValue{ParseInstance("F_G(local)"), "gps", {g.x, g.y, g.theta}, 1.0});
     }
     std::optional<Pose2> box_seen;
+    std::optional<agent::SensedValue> target_seen;
     for (auto& v : sightings.Current(now)) {
+      if (target_memory && v.info.type == "F_R" && v.info.referents[0].name == task->track.target &&
+          v.payload.size() >= 2) {
+        target_seen = v;
+        continue;
+      }
       // The camera's sighting of the box seeds the box EPS, which yields F_R(box, local).
       if (box_tracker && v.info.type == "F_R" && v.info.referents[0].name == task->box && v.payload.size() >= 3) {
         box_seen = Pose2{v.payload[0], v.payload[1], v.payload[2]};
@@ -505,6 +542,20 @@ int main(int argc, char** argv) {
         p.sensed.push_back(agent::SensedValue{ParseInstance("F_R(" + task->box + ", local)"), "fiducial",
                                               {b->x, b->y, b->theta}, box_tracker->laser_fitted() || box_seen ? 1.0 : 0.5});
       }
+    }
+    if (target_memory && have_odom) {
+      target_memory->Update(now, odom_pose,
+                            target_seen ? std::optional<Eigen::Vector2d>(Eigen::Vector2d(target_seen->payload[0], target_seen->payload[1]))
+                                        : std::nullopt);
+      if (target_seen) {
+        p.sensed.push_back(*target_seen);
+      } else if (const auto m = target_memory->Remembered(now, odom_pose)) {
+        // The fiducial EPS's last sighting, where the target was last seen (track.hpp).
+        p.sensed.push_back(agent::SensedValue{ParseInstance("F_R(" + task->track.target + ", local)"), "fiducial",
+                                              {m->x(), m->y(), 0.0}, exec::TargetMemory::kQuality});
+      }
+    } else if (target_seen) {
+      p.sensed.push_back(*target_seen);
     }
     // The bumper EPS: F_B(box, local), contact anywhere on the body (sim_ode's ODE contacts),
     // taken as contact with the box being pushed; the contact point is the robot's front.

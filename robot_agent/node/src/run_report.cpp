@@ -1,6 +1,7 @@
 #include "run_report.hpp"
 
 #include "report_scene.hpp"
+#include "tracking_metrics.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -494,6 +495,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   std::map<std::string, std::string> kind_of;
   std::map<std::string, Sample> statics;
   std::map<std::string, std::vector<Sample>> box_traj;  ///< movable boxes, every 0.2 s
+  std::map<std::string, std::vector<Sample>> target_traj;  ///< targets (moving or not), every sample
   std::map<std::string, nlohmann::json> tasks;
   std::map<std::string, iq_lcm::heartbeat_t> last_hb;
   std::map<std::string, std::vector<std::pair<double, int>>> sent_series, recv_series;
@@ -520,6 +522,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
           if (v.empty() || t - v.back().t >= 0.2) v.push_back({t, g.x[i], g.y[i], g.yaw[i]});
         } else {
           statics[g.name[i]] = {t, g.x[i], g.y[i], g.yaw[i]};
+          if (g.kind[i] == "target") target_traj[g.name[i]].push_back({t, g.x[i], g.y[i], g.yaw[i]});
           if (g.kind[i] == "box") {
             auto& v = box_traj[g.name[i]];
             if (v.empty() || t - v.back().t >= 0.2) v.push_back({t, g.x[i], g.y[i], g.yaw[i]});
@@ -630,6 +633,8 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       if (!t.contains("ms_class")) t["ms_class"] = e["ms_class"];
       if (e.contains("goal")) t["goal"] = e["goal"];
       if (e.contains("box")) t["box"] = e["box"];
+      if (e.contains("target")) t["target"] = e["target"];
+      if (e.contains("tracker")) t["tracker"] = e["tracker"];
     }
   }
   for (auto& [id, t] : tasks) {
@@ -710,6 +715,53 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
     }
     report["boxes"].push_back(b);
+  }
+  // Table 7.7: a track task's measures by ground truth (tracking_metrics.hpp), with both paths.
+  if (report.contains("tasks")) {
+    for (auto& t : report["tasks"]) {
+      if (t.value("ms_class", "") != "track" || !t.contains("target")) continue;
+      const std::string robot = t.value("robot", ""), target = t.value("target", "");
+      if (!traj.count(robot) || !target_traj.count(target)) continue;
+      SceneCamera cam;
+      std::vector<SceneBody> occluders;
+      if (scene) {
+        if (scene->robots.count(robot) && !scene->robots.at(robot).cameras.empty())
+          cam = scene->robots.at(robot).cameras.front();
+        for (const auto& b : scene->bodies)
+          if (b.kind == "wall" || b.kind == "obstacle" || b.kind == "box") occluders.push_back(b);
+      }
+      std::vector<TimedPose> rp, tp;
+      for (const auto& q : traj[robot]) rp.push_back({q.t, q.x, q.y, q.yaw});
+      for (const auto& q : target_traj[target]) tp.push_back({q.t, q.x, q.y, q.yaw});
+      constexpr double kGoalRadius = 1.5;
+      const TrackingMetrics m = ComputeTracking(rp, tp, cam, occluders, t.value("started_s", 0.0), kGoalRadius);
+      nlohmann::json j{{"robot", robot},
+                       {"target", target},
+                       {"tracker", t.value("tracker", "iq")},
+                       {"start_s", m.start_s},
+                       {"track_time_s", m.track_time_s},
+                       {"time_in_track_s", m.time_in_track_s},
+                       {"time_in_track_fraction", m.time_in_track_fraction},
+                       {"reached_goal", m.reached_goal},
+                       {"goal", {tp.back().x, tp.back().y}},
+                       {"goal_radius_m", kGoalRadius},
+                       {"target_stopped_s", m.target_stopped_s}};
+      nlohmann::json path = nlohmann::json::array(), tpath = nlohmann::json::array();
+      for (size_t i = 0; i < m.in_track.size(); ++i) {
+        const auto& q = *std::find_if(rp.begin(), rp.end(), [&](const TimedPose& p) { return p.t == m.in_track[i].first; });
+        path.push_back({q.t, q.x, q.y, m.in_track[i].second ? 1 : 0});
+      }
+      double last = -1e9;
+      for (const auto& q : tp) {
+        if (q.t - last < 0.2) continue;
+        last = q.t;
+        tpath.push_back({q.t, q.x, q.y});
+      }
+      j["robot_path"] = path;  // [t, x, y, in track (0/1)]
+      j["target_path"] = tpath;
+      t["tracking"] = j;
+      if (!report.contains("tracking")) report["tracking"] = j;
+    }
   }
   std::filesystem::create_directories(out_dir);
 

@@ -32,8 +32,15 @@ void CheckMsClass(const std::string& ms_class);
 /// entity `leader` replaced by `reference` (maintain-formation names its reference robot that way
 /// in robot configs), and the placeholder `box` by `box` (push-box-to-goal names the task's box
 /// that way). Throws std::invalid_argument if the robot has no such class or the MinIIS is empty.
+/// The placeholder `target` (the track MS) is replaced by `target`.
 Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
-                        const std::string& reference = "", const std::string& box = "");
+                        const std::string& reference = "", const std::string& box = "",
+                        const std::string& target = "");
+
+struct ExecutionParams;
+/// `task` with what its controller takes from the robot's execution parameters (the track MS's
+/// sensor model, sampling and command grid for Algorithm 4).
+MsTask WithExecutionParams(MsTask task, const ExecutionParams& params);
 
 /// Parameters of Algorithm 7.
 struct ExecutionParams {

@@ -18,10 +18,29 @@
 
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/core/conversions.hpp"
+#include "iq/core/iq_measure.hpp"
 #include "iq/core/motion.hpp"
 #include "iq/exec/motor_schemas.hpp"
 
 namespace iq::exec {
+
+/// track: the target, the tracker (TrackerRegistry, track.hpp) and what Algorithm 4 needs, taken
+/// from the robot's ExecutionParams when the executor is built (WithExecutionParams).
+struct TrackParams {
+  std::string target;        ///< the target entity (standing for the placeholder `target`)
+  std::string tracker{"iq"}; ///< a registered tracker: iq (Algorithm 4) or vfh (the baseline)
+  SensorModel model;         ///< the camera's sensor quality and uncertainty model
+  LineOfSightRisk risk;
+  EnvironmentSampling sampling;
+  int uncertainty_samples{6};
+  int command_speeds{3};
+  int command_turns{9};
+  double predict_dt{1.0};
+  double target_radius{0.2};
+  double min_range{0.8};     ///< closer than this the camera no longer sees the target's tags, m
+  double clearance{0.33};    ///< a predicted arc this close to a laser point collides, m
+  uint64_t seed{1};
+};
 
 /// An MS class assigned to this robot (by the scenario or by the auctioneer).
 struct MsTask {
@@ -45,6 +64,7 @@ struct MsTask {
   Eigen::Vector2d box_half{Eigen::Vector2d::Zero()};
   double robot_half{0.22};
   double goal_clearance{0.0};
+  TrackParams track;  ///< track: the target and the tracker
 };
 
 /// The required instances evaluated now, by instance in local naming ("local" is this robot).
@@ -70,6 +90,9 @@ class MsController {
  public:
   virtual ~MsController() = default;
   virtual MsOutput Step(const MsInputs& in) = 0;
+  /// Whether the controller improves the IQ measure itself (the track MS's Algorithm 4): then
+  /// Algorithm 7 executes it also when a measure is in [rho2, rho1), instead of its own Alg. 4.
+  virtual bool ImprovesItself() const { return false; }
 };
 
 using MsFactory = std::function<std::unique_ptr<MsController>(const MsTask&, const MotorSchemaParams&,
