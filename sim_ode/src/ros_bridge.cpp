@@ -221,6 +221,8 @@ int Main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url, "LCM URL for ground truth");
   app.add_option("--lcm-channel", lcm_channel, "LCM channel for ground truth");
   app.add_flag("--no-lcm", no_lcm, "do not publish ground truth on LCM");
+  long long seed = -1;
+  app.add_option("--seed", seed, "seed of the sensor noise instead of the world's")->check(CLI::NonNegativeNumber);
   try {
     app.parse(static_cast<int>(cli_args.size()), cli_args.data());
   } catch (const CLI::ParseError& e) {
@@ -229,6 +231,7 @@ int Main(int argc, char** argv) {
   World world;
   try {
     world = LoadWorld(world_path);
+    if (seed >= 0) world.seed = static_cast<unsigned>(seed);
   } catch (const WorldError& e) {
     std::cerr << e.what() << "\n";
     return 2;

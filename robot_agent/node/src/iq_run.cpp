@@ -176,6 +176,11 @@ int main(int argc, char** argv) {
   app.add_option("--at", at_opts,
                  "T=COMMAND: run the shell command COMMAND at simulated time T s (recorded in the report's "
                  "events); repeatable");
+  long long seed_override = -1;
+  app.add_option("--seed", seed_override,
+                 "seed of the run: the world's (sensor noise) and every robot's execution seed (robot k gets "
+                 "SEED * 100 + k) instead of the files' (repeated runs of one scenario)")
+      ->check(CLI::NonNegativeNumber);
   std::string tracker_override;
   app.add_option("--tracker", tracker_override,
                  "the tracker of every track task: iq (Algorithm 4, the default) or vfh (the VFH baseline); "
@@ -521,11 +526,16 @@ int main(int argc, char** argv) {
                             std::string("--lcm-url"), lcm_url})
         args.push_back(a);
       args.insert(args.end(), r.extra.begin(), r.extra.end());
+      if (seed_override >= 0) {
+        const auto k = static_cast<long long>(&r - robots.data());
+        args.insert(args.end(), {"--seed", std::to_string(seed_override * 100 + k)});
+      }
       Spawn("robot_agent " + r.id, args, out_dir + "/logs/" + r.id + ".log", env);
     }
-    Spawn("sim_ode", {(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
-                      "--duration", Num(timeout + 10), "--lcm-url", lcm_url},
-          out_dir + "/logs/sim_ode.log", env);
+    std::vector<std::string> sim_args{(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
+                                      "--duration", Num(timeout + 10), "--lcm-url", lcm_url};
+    if (seed_override >= 0) sim_args.insert(sim_args.end(), {"--seed", std::to_string(seed_override)});
+    Spawn("sim_ode", sim_args, out_dir + "/logs/sim_ode.log", env);
     if (!auction_tasks.empty()) {
       fs::remove(out_dir + "/auction.json");
       std::vector<std::string> args{(bin / "auctioneer").string(), "--tasks", auction_tasks, "--lcm", lcm_url,

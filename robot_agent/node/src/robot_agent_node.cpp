@@ -67,6 +67,7 @@ struct Options {
   std::string target;
   std::string tracker{"iq"};
   double target_memory_s{20.0};
+  long long seed{-1};
   double start_yaw_deg{0.0};
   double start_delay{2.0};
   double rate{20.0};
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
                  "track: seconds the last seen position of a lost target is gone to")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", o.seed, "execution seed instead of the config's execution.seed (repeated runs)");
   app.add_option("--start-yaw-deg", o.start_yaw_deg,
                  "start heading prior of a GPS robot (operator-supplied; refined from the GPS track)")
       ->capture_default_str();
@@ -148,6 +150,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string self = cfg.robot.id;
+  if (o.seed >= 0) cfg.execution.seed = static_cast<uint64_t>(o.seed);
   if (o.v_max > 0) cfg.execution.schemas.v_max = o.v_max;
   std::optional<exec::MsTask> task;
   if (o.auction && !o.ms_class.empty()) {
