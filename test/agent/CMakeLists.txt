@@ -10,6 +10,11 @@ if(IQ_BUILD_SIMULATION)
   target_link_libraries(push_box_tests PRIVATE iq_exec iq_agent iq_core iq_yaml yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(push_box_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(push_box_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
+  # The track MS (Table 7.7): target memory, VFH on scans of sim_ode's laser, Algorithm 4's tracker.
+  add_executable(track_tests track_test.cpp)
+  target_link_libraries(track_tests PRIVATE iq_exec iq_agent iq_core iq_sim iq_yaml yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
+  target_compile_definitions(track_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(track_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
   # The robot_agent node's config (hardware.camera and its rig of cameras).
   add_executable(robot_config_tests robot_config_test.cpp)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)

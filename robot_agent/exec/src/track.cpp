@@ -71,7 +71,7 @@ std::vector<double> PolarHistogram(const std::vector<Eigen::Vector2d>& points, c
     for (int i = 0; i <= span; ++i) {
       const int k = Wrap(k0 + i, n);
       const double centre = BearingOf(k, params);
-      if (std::abs(std::remainder(centre - bearing, 2 * M_PI)) <= half + sector / 2) h[k] += m;
+      if (std::abs(std::remainder(centre - bearing, 2 * M_PI)) < half + sector / 2) h[k] += m;
     }
   }
   return h;
