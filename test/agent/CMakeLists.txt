@@ -57,7 +57,8 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
                         "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns"
                         "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
-                        "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal")
+                        "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal"
+                        "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)
@@ -113,6 +114,24 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_unknown_ms.yaml --check 2>&1; echo exit=$?")
   set_tests_properties(robot_check_rejects_unknown_ms_class PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_robot_unknown_ms.yaml:18:.*MS class 'push-box-to-nowhere' has no registered controller.*exit=2")
+  # track: a tracker that is not registered (in the scenario, and on the command line), a target
+  # path that leaves the floor and a target with no tag (the world's line).
+  add_test(NAME scenario_check_rejects_unknown_tracker
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_tracker.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_unknown_tracker PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_tracker.yaml:9: no tracker 'potential-fields' is registered \\(registered: iq, vfh\\).*exit=2")
+  add_test(NAME iq_run_rejects_unknown_tracker_option
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${PROJECT_SOURCE_DIR}/config/scenarios/table7_7_config1.yaml --tracker nope 2>&1; echo exit=$?")
+  set_tests_properties(iq_run_rejects_unknown_tracker_option PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--tracker: no tracker 'nope' is registered \\(registered: iq, vfh\\).*exit=2")
+  add_test(NAME scenario_check_rejects_target_path_off_floor
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_target_off_floor.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_target_path_off_floor PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_target_off_floor.yaml:13: target 'target1': path waypoint 1 .* leaves the floor.*exit=2")
+  add_test(NAME scenario_check_rejects_target_without_tag
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_target_no_tag.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_target_without_tag PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_target_no_tag.yaml:5: target 'target1' has no tag.*exit=2")
   # push-box-to-goal: a box without a tag, and a goal marker the world does not contain.
   add_test(NAME scenario_check_rejects_box_without_tag
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_box_no_tag.yaml 2>&1; echo exit=$?")

@@ -328,4 +328,22 @@ TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// Tracking (Table 7.7, config 1): the IQ tracker (the track MS executing Algorithm 4's command)
+// keeps the moving target in its camera's view, by ground truth, for at least half of the track
+// time; real rendering, AprilTag detection and ray-cast laser, and nothing left behind.
+TEST(EndToEnd, Table77IqTrackerKeepsTheTargetInViewHalfTheTime) {
+  // Its own ports (LCM 7950, ROS 11450 in the scenario) in the tracking range 7940-7959.
+  const ScenarioRun run = RunScenario("table7_7_config1_e2e", 7950);
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_TRUE(run.report.contains("tracking")) << run.report.dump();
+  const auto& t = run.report["tracking"];
+  EXPECT_EQ(t["tracker"], "iq");
+  EXPECT_EQ(t["target"], "target1");
+  // The target moves for 31 s from t = 4 s: a track time of more than 20 s means it was followed.
+  EXPECT_GT(t["track_time_s"].get<double>(), 20.0) << t.dump();
+  EXPECT_GE(t["time_in_track_fraction"].get<double>(), 0.5) << t.dump();
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
 }  // namespace

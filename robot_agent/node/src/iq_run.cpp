@@ -703,8 +703,9 @@ int main(int argc, char** argv) {
     }
     if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     int ok = 0;
-    for (const auto& t : report["tasks"]) ok += t["outcome"] == "done";
-    std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done; wrote " << out_dir
+    // A track task has no end of its own: it tracks until the timeout (report.json's tracking).
+    for (const auto& t : report["tasks"]) ok += t["outcome"] == "done" || t.value("ms_class", "") == "track";
+    std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done (track tasks: tracked until the timeout); wrote " << out_dir
               << "/{run.lcm, report.json, trajectories.png, timeline.png}\n";
     if (rc == 0 && ok != static_cast<int>(report["tasks"].size())) rc = 1;
   } catch (const std::exception& e) {
