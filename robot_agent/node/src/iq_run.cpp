@@ -225,6 +225,7 @@ int main(int argc, char** argv) {
   std::vector<Event> events;
   nlohmann::json expected = nlohmann::json::array();
   std::set<std::string> task_ids;
+  std::set<std::string> track_tasks;  ///< tasks of ms_class track: they run until the timeout
   // `auction:` block: tasks come from the auctioneer (Alg. 11) and robots bid (Alg. 12).
   std::string auction_tasks;
   std::vector<std::string> auction_args;
@@ -384,6 +385,7 @@ int main(int argc, char** argv) {
           e.extra.insert(e.extra.end(), {"--target", target, "--tracker", tracker});
           task["target"] = target;
           task["tracker"] = tracker;
+          track_tasks.insert(tid);
         } else if (t.Has("target") || t.Has("tracker")) {
           t.Fail("'target' and 'tracker' are for ms_class track");
         }
@@ -656,8 +658,11 @@ int main(int argc, char** argv) {
         break;
       }
       if (sim_t >= timeout) {
-        std::cerr << "iq_run: timeout at t=" << sim_t << " s\n";
-        rc = 1;
+        // Track tasks have no end of their own: they end at the timeout, and that is no failure.
+        bool only_tracking = !track_tasks.empty();
+        for (const auto& id : task_ids) only_tracking &= done.count(id) > 0 || track_tasks.count(id) > 0;
+        std::cerr << "iq_run: timeout at t=" << sim_t << " s" << (only_tracking ? " (the end of the track tasks)" : "") << "\n";
+        if (!only_tracking) rc = 1;
         break;
       }
       if (wall > 4 * timeout + 60) {
