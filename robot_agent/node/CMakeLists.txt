@@ -22,6 +22,10 @@ target_link_libraries(iq_run PRIVATE iq_run_report iq_sim iq_exec iq_core iq_yam
                              iq_warnings)
 add_dependencies(iq_run robot_agent sim_ode)
 
+# Table 7.7 and Fig. 7.16 from tracking runs' report.json (docs/results/tracking.md).
+add_executable(iq_tracking_summary src/iq_tracking_summary.cpp)
+target_link_libraries(iq_tracking_summary PRIVATE iq_run_report nlohmann_json::nlohmann_json iq::opencv CLI11::CLI11 iq_warnings)
+
 add_executable(iq_replay src/iq_replay.cpp)
 target_link_libraries(iq_replay PRIVATE iq_run_report CLI11::CLI11 iq_warnings)
 
