@@ -27,6 +27,8 @@ if(IQ_BUILD_SIMULATION)
   target_compile_definitions(report_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(report_tests DISCOVERY_MODE PRE_TEST)
   # iq_replay answers --help, and refuses a scenario whose world does not parse, naming the file.
+  add_test(NAME iq_tracking_summary_help COMMAND iq_tracking_summary --help)
+  set_tests_properties(iq_tracking_summary_help PROPERTIES PASS_REGULAR_EXPRESSION "--figure")
   add_test(NAME iq_replay_help COMMAND iq_replay --help)
   set_tests_properties(iq_replay_help PROPERTIES PASS_REGULAR_EXPRESSION "--scenario")
   add_test(NAME iq_replay_rejects_bad_world
