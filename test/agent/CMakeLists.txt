@@ -10,6 +10,11 @@ if(IQ_BUILD_SIMULATION)
   target_link_libraries(push_box_tests PRIVATE iq_exec iq_agent iq_core iq_yaml yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(push_box_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(push_box_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
+  # The track MS (Table 7.7): target memory, VFH on scans of sim_ode's laser, Algorithm 4's tracker.
+  add_executable(track_tests track_test.cpp)
+  target_link_libraries(track_tests PRIVATE iq_exec iq_agent iq_core iq_sim iq_yaml yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
+  target_compile_definitions(track_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  gtest_discover_tests(track_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
   # The robot_agent node's config (hardware.camera and its rig of cameras).
   add_executable(robot_config_tests robot_config_test.cpp)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
@@ -22,6 +27,8 @@ if(IQ_BUILD_SIMULATION)
   target_compile_definitions(report_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(report_tests DISCOVERY_MODE PRE_TEST)
   # iq_replay answers --help, and refuses a scenario whose world does not parse, naming the file.
+  add_test(NAME iq_tracking_summary_help COMMAND iq_tracking_summary --help)
+  set_tests_properties(iq_tracking_summary_help PROPERTIES PASS_REGULAR_EXPRESSION "--figure")
   add_test(NAME iq_replay_help COMMAND iq_replay --help)
   set_tests_properties(iq_replay_help PROPERTIES PASS_REGULAR_EXPRESSION "--scenario")
   add_test(NAME iq_replay_rejects_bad_world
@@ -54,7 +61,8 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
                         "e2e_localiser_behind_swapped:FollowerSeenFromBehindByTheLocaliserReachesItsGoal"
                         "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal"
-                        "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone")
+                        "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone"
+                        "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)
@@ -111,6 +119,24 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robot_unknown_ms.yaml --check 2>&1; echo exit=$?")
   set_tests_properties(robot_check_rejects_unknown_ms_class PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_robot_unknown_ms.yaml:18:.*MS class 'push-box-to-nowhere' has no registered controller.*exit=2")
+  # track: a tracker that is not registered (in the scenario, and on the command line), a target
+  # path that leaves the floor and a target with no tag (the world's line).
+  add_test(NAME scenario_check_rejects_unknown_tracker
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_tracker.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_unknown_tracker PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_tracker.yaml:9: no tracker 'potential-fields' is registered \\(registered: iq, vfh\\).*exit=2")
+  add_test(NAME iq_run_rejects_unknown_tracker_option
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${PROJECT_SOURCE_DIR}/config/scenarios/table7_7_config1.yaml --tracker nope 2>&1; echo exit=$?")
+  set_tests_properties(iq_run_rejects_unknown_tracker_option PROPERTIES
+                       PASS_REGULAR_EXPRESSION "--tracker: no tracker 'nope' is registered \\(registered: iq, vfh\\).*exit=2")
+  add_test(NAME scenario_check_rejects_target_path_off_floor
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_target_off_floor.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_target_path_off_floor PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_target_off_floor.yaml:13: target 'target1': path waypoint 1 .* leaves the floor.*exit=2")
+  add_test(NAME scenario_check_rejects_target_without_tag
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_target_no_tag.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_target_without_tag PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_target_no_tag.yaml:5: target 'target1' has no tag.*exit=2")
   # push-box-to-goal: a box without a tag, and a goal marker the world does not contain.
   add_test(NAME scenario_check_rejects_box_without_tag
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_box_no_tag.yaml 2>&1; echo exit=$?")

@@ -43,7 +43,7 @@ struct ScenarioRun {
 };
 /// A multicast port of its own for this test process, so that the same test run from another
 /// build tree at the same time does not hear this one (the scenario files' ports are defaults).
-int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 4000) * 10 + k; }  // k < 10
+int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 2500) * 16 + k; }  // k < 16
 std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
 
 ScenarioRun RunScenario(const std::string& scenario, int port, const std::string& tag = "") {
@@ -358,6 +358,23 @@ TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
   EXPECT_NEAR(Distance(box["goal"], -1.0, 0.0), 0.0, 1e-3) << box.dump();
   EXPECT_LT(box["final_distance_m"].get<double>(), 0.3) << box.dump();
   EXPECT_GT(box["path_length_m"].get<double>(), 0.7) << box.dump();
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
+// Tracking (Table 7.7, config 1): the IQ tracker (the track MS executing Algorithm 4's command)
+// keeps the moving target in its camera's view, by ground truth, for at least half of the track
+// time; real rendering, AprilTag detection and ray-cast laser, and nothing left behind.
+TEST(EndToEnd, Table77IqTrackerKeepsTheTargetInViewHalfTheTime) {
+  const ScenarioRun run = RunScenario("table7_7_config1_e2e", TestLcmPort(10));
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_TRUE(run.report.contains("tracking")) << run.report.dump();
+  const auto& t = run.report["tracking"];
+  EXPECT_EQ(t["tracker"], "iq");
+  EXPECT_EQ(t["target"], "target1");
+  // The target moves for 31 s from t = 4 s: a track time of more than 20 s means it was followed.
+  EXPECT_GT(t["track_time_s"].get<double>(), 20.0) << t.dump();
+  EXPECT_GE(t["time_in_track_fraction"].get<double>(), 0.5) << t.dump();
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 

@@ -7,6 +7,7 @@
 
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/push_box.hpp"
+#include "iq/exec/track.hpp"
 
 namespace iq::exec {
 
@@ -210,6 +211,12 @@ MsRegistry& MsRegistry::Default() {
                },
                "IMS (Sec. 6.1.2): turn on the spot until one of the task's entities is in view of the own "
                "sensor; its output is F_R(entity, local), or FAILED after the search time");
+    m.Register("track",
+               [](const MsTask& t, const MotorSchemaParams& p, const ConversionRegistry& c) {
+                 return std::unique_ptr<MsController>(new TrackController(t, p, c));
+               },
+               "keep the target in the camera's view (Table 7.7): F_R(target, local) and F_A(local); the task's "
+               "tracker: iq (Algorithm 4) or vfh (the baseline)");
     return m;
   }();
   return r;

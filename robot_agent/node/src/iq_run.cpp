@@ -33,6 +33,7 @@
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
+#include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
@@ -182,6 +183,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--net-seed", net_seed_override, "seed of the injected message faults (overrides network.seed)")
       ->check(CLI::NonNegativeNumber);
+  long long seed_override = -1;
+  app.add_option("--seed", seed_override,
+                 "seed of the run: the world's (sensor noise) and every robot's execution seed (robot k gets "
+                 "SEED * 100 + k) instead of the files' (repeated runs of one scenario)")
+      ->check(CLI::NonNegativeNumber);
+  std::string tracker_override;
+  app.add_option("--tracker", tracker_override,
+                 "the tracker of every track task: iq (Algorithm 4, the default) or vfh (the VFH baseline); "
+                 "overrides the tasks' 'tracker'");
   bool check_only = false;
   app.add_flag("--check", check_only,
                "validate the scenario, its world (sim_ode --check), every robot config with its task "
@@ -190,6 +200,14 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  }
+  if (!tracker_override.empty()) {
+    try {
+      iq::exec::CheckTracker(tracker_override);
+    } catch (const std::exception& e) {
+      std::cerr << "iq_run: --tracker: " << e.what() << "\n";
+      return 2;
+    }
   }
 
   // --- scenario --------------------------------------------------------------------------
@@ -214,6 +232,7 @@ int main(int argc, char** argv) {
   std::vector<Event> events;
   nlohmann::json expected = nlohmann::json::array();
   std::set<std::string> task_ids;
+  std::set<std::string> track_tasks;  ///< tasks of ms_class track: they run until the timeout
   // `auction:` block: tasks come from the auctioneer (Alg. 11) and robots bid (Alg. 12).
   std::string auction_tasks;
   std::vector<std::string> auction_args;
@@ -297,7 +316,7 @@ int main(int argc, char** argv) {
       const int port = s.Get<int>("ros_port", Range::Closed(1, 65535));
       if (ros_port < 0) ros_port = port;
     }
-    std::optional<iq::sim::World> push_world;  // loaded for the first push-box-to-goal task
+    std::optional<iq::sim::World> push_world;  // loaded for the first push-box-to-goal or track task
     for (const auto& r : s["robots"].Items()) {
       r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
       RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {},
@@ -317,7 +336,7 @@ int main(int argc, char** argv) {
       }
       if (const auto t = r["task"]) {
         t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset", "box",
-                     "goal_clearance"},
+                     "goal_clearance", "target", "tracker"},
                     "task");
         const auto tid = t.Get<std::string>("id");
         if (!task_ids.insert(tid).second) t["id"].Fail("task id used twice");
@@ -365,6 +384,34 @@ int main(int argc, char** argv) {
             (t.Has("goal_entity") ? t["goal_entity"] : t).Fail(
                 "the goal '" + goal_entity + "' is not a tagged marker of world " + world +
                 " (markers: " + (markers.empty() ? "none" : markers) + ")");
+        }
+        if (ms_class == "track") {
+          // The target must be a target of the world carrying AprilTags; the tracker registered.
+          if (!t.Has("target")) t.Fail("track needs 'target' (a target of the world)");
+          if (!push_world) push_world = iq::sim::LoadWorld(world);
+          const std::string target = t.Get<std::string>("target");
+          const iq::sim::StaticSpec* spec = nullptr;
+          std::string targets;
+          for (const auto& st : push_world->statics) {
+            if (st.kind != "target") continue;
+            targets += (targets.empty() ? "" : ", ") + st.name;
+            if (st.name == target) spec = &st;
+          }
+          if (!spec)
+            t["target"].Fail("no target '" + target + "' in world " + world + " (targets: " + (targets.empty() ? "none" : targets) + ")");
+          std::string tracker = t.Get<std::string>("tracker", "iq");
+          try {
+            iq::exec::CheckTracker(tracker);
+          } catch (const std::exception& ex) {
+            t["tracker"].Fail(ex.what());
+          }
+          if (!tracker_override.empty()) tracker = tracker_override;
+          e.extra.insert(e.extra.end(), {"--target", target, "--tracker", tracker});
+          task["target"] = target;
+          task["tracker"] = tracker;
+          track_tasks.insert(tid);
+        } else if (t.Has("target") || t.Has("tracker")) {
+          t.Fail("'target' and 'tracker' are for ms_class track");
         }
         if (const auto v = t.Opt<std::string>("box")) {
           e.extra.insert(e.extra.end(), {"--box", *v});
@@ -505,11 +552,16 @@ int main(int argc, char** argv) {
                             std::string("--lcm-url"), lcm_url})
         args.push_back(a);
       args.insert(args.end(), r.extra.begin(), r.extra.end());
+      if (seed_override >= 0) {
+        const auto k = static_cast<long long>(&r - robots.data());
+        args.insert(args.end(), {"--seed", std::to_string(seed_override * 100 + k)});
+      }
       Spawn("robot_agent " + r.id, args, out_dir + "/logs/" + r.id + ".log", env);
     }
-    Spawn("sim_ode", {(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
-                      "--duration", Num(timeout + 10), "--lcm-url", lcm_url},
-          out_dir + "/logs/sim_ode.log", env);
+    std::vector<std::string> sim_args{(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
+                                      "--duration", Num(timeout + 10), "--lcm-url", lcm_url};
+    if (seed_override >= 0) sim_args.insert(sim_args.end(), {"--seed", std::to_string(seed_override)});
+    Spawn("sim_ode", sim_args, out_dir + "/logs/sim_ode.log", env);
     if (!auction_tasks.empty()) {
       fs::remove(out_dir + "/auction.json");
       std::vector<std::string> args{(bin / "auctioneer").string(), "--tasks", auction_tasks, "--lcm", lcm_url,
@@ -636,8 +688,11 @@ int main(int argc, char** argv) {
         break;
       }
       if (sim_t >= timeout) {
-        std::cerr << "iq_run: timeout at t=" << sim_t << " s\n";
-        rc = 1;
+        // Track tasks have no end of their own: they end at the timeout, and that is no failure.
+        bool only_tracking = !track_tasks.empty();
+        for (const auto& id : task_ids) only_tracking &= done.count(id) > 0 || track_tasks.count(id) > 0;
+        std::cerr << "iq_run: timeout at t=" << sim_t << " s" << (only_tracking ? " (the end of the track tasks)" : "") << "\n";
+        if (!only_tracking) rc = 1;
         break;
       }
       if (wall > 4 * timeout + 60) {
@@ -687,8 +742,9 @@ int main(int argc, char** argv) {
     }
     if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     int ok = 0;
-    for (const auto& t : report["tasks"]) ok += t["outcome"] == "done";
-    std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done; wrote " << out_dir
+    // A track task has no end of its own: it tracks until the timeout (report.json's tracking).
+    for (const auto& t : report["tasks"]) ok += t["outcome"] == "done" || t.value("ms_class", "") == "track";
+    std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done (track tasks: tracked until the timeout); wrote " << out_dir
               << "/{run.lcm, report.json, trajectories.png, timeline.png}\n";
     if (rc == 0 && ok != static_cast<int>(report["tasks"].size())) rc = 1;
   } catch (const std::exception& e) {
