@@ -29,6 +29,13 @@ if(IQ_BUILD_SIMULATION)
   # iq_replay answers --help, and refuses a scenario whose world does not parse, naming the file.
   add_test(NAME iq_tracking_summary_help COMMAND iq_tracking_summary --help)
   set_tests_properties(iq_tracking_summary_help PROPERTIES PASS_REGULAR_EXPRESSION "--figure")
+  # iq_loss_summary answers --help and names a run folder without a report (exit 2).
+  add_test(NAME iq_loss_summary_help COMMAND iq_loss_summary --help)
+  set_tests_properties(iq_loss_summary_help PROPERTIES PASS_REGULAR_EXPRESSION "--out")
+  add_test(NAME iq_loss_summary_rejects_missing_report
+           COMMAND sh -c "$<TARGET_FILE:iq_loss_summary> /nonexistent/run1 2>&1; echo exit=$?")
+  set_tests_properties(iq_loss_summary_rejects_missing_report PROPERTIES
+                       PASS_REGULAR_EXPRESSION "/nonexistent/run1/report.json: cannot open.*exit=2")
   add_test(NAME iq_replay_help COMMAND iq_replay --help)
   set_tests_properties(iq_replay_help PROPERTIES PASS_REGULAR_EXPRESSION "--scenario")
   add_test(NAME iq_replay_rejects_bad_world

@@ -89,6 +89,7 @@ int main(int argc, char** argv) {
                "last coalition vs lossless | messages sent, median | re-sent, median |\n"
                "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   iq::alloc::plot::Panel time_panel{"Time to coalition", "injected loss (%)", "median time to coalition (s)", {}};
+  time_panel.y_min = 0;
   iq::alloc::plot::Panel done_panel{"Tasks done", "injected loss (%)", "tasks done (%)", {}};
   done_panel.y_min = 0;
   done_panel.y_max = 105;
