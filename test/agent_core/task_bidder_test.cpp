@@ -70,11 +70,12 @@ auction::AuctioneerOptions Options(double bid_time, double retry, double ims_aft
 struct Robot {
   /// `ims`: the robot also has a laser (F_A(local)), the classes goto-global and find-entity
   /// (Sec. 6.1.2), and bids for find-entity IMS tasks.
+  /// `faults`: injected on the robot's auction client's receive path (announcements, assignments).
   Robot(MemoryBus& bus, SimDriver& sim, const std::string& id, bool gps, std::vector<SensedValue> what_it_senses,
-        bool ims = false)
+        bool ims = false, net::NetFaults faults = {})
       : transport(bus, id, Types()),
         agent(Capabilities(id, gps, ims), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id), transport),
-        client("", ClientOptions(bus, sim, id)),
+        client("", ClientOptions(bus, sim, id, faults)),
         bidder(agent, client, BidderConfig(sim, ims)),
         sensed(std::move(what_it_senses)) {
     transport.SetSink(&agent);
@@ -105,9 +106,11 @@ struct Robot {
     return c;
   }
   /// The client publishes on the bus from its own endpoint (attached right after it is made).
-  auction::AuctionClient::Options ClientOptions(MemoryBus& bus, SimDriver& sim, const std::string& id) {
+  auction::AuctionClient::Options ClientOptions(MemoryBus& bus, SimDriver& sim, const std::string& id,
+                                                net::NetFaults faults = {}) {
     auction::AuctionClient::Options o;
     o.robot_id = id;
+    o.faults = faults;
     o.success = auction::SuccessModel::Standard();
     o.publish = [this, &bus](const std::string& ch, const std::vector<uint8_t>& bytes) {
       bus.Publish(client_endpoint, ch, bytes);
@@ -211,6 +214,92 @@ TEST(TaskAllocationWithExecutableCoalitions, Figure734) {
   for (const char* e : {"find-entity:F_R(l1,f3)", "find-entity:F_R(f3,l1)", "find-entity:F_R(l2,f3)", "find-entity:F_R(f3,l2)"})
     EXPECT_TRUE(got.count(e)) << e << " missing from " << tasks["nav_f3/ims1"].dump(2);
   for (const auto& e : provides) EXPECT_EQ(e.find("F_G"), std::string::npos) << e;
+}
+
+// Under message loss an assignment may not reach its winner: the auctioneer sends it again every
+// assign_resend_s until the winner reports STARTED (at most max_assign_resends times).
+struct RecordingOutput : auction::AuctionOutput {
+  std::vector<iq_lcm::task_announce_t> announced;
+  std::vector<iq_lcm::task_assign_t> assigned;
+  void Announce(const iq_lcm::task_announce_t& m) override { announced.push_back(m); }
+  void Assign(const iq_lcm::task_assign_t& m) override { assigned.push_back(m); }
+  void Plan(const iq_lcm::ims_plan_t&) override {}
+};
+
+TEST(TaskAllocationUnderLoss, AnAssignmentIsSentAgainUntilTheWinnerStarts) {
+  RecordingOutput out;
+  auction::AuctioneerOptions o = Options(1.0, 2.0, 0.0);
+  o.assign_resend_s = 1.0;
+  o.max_assign_resends = 3;
+  auction::Auctioneer a(auction::LoadTasks(kFig734), o, out, 0.0);
+  a.Step(0.0);
+  ASSERT_FALSE(out.announced.empty());
+  const iq_lcm::task_announce_t ann = out.announced.front();
+  iq_lcm::bid_t b;
+  b.utime = 0;
+  b.auction_id = ann.auction_id;
+  b.task_id = ann.task_id;
+  b.robot = ann.target.empty() ? "f1" : ann.target;
+  b.members = {b.robot, "r4"};
+  b.num_members = 2;
+  b.cost = 10;
+  b.quality = 0.9;
+  b.expected_cost = auction::SuccessModel::Standard().ExpectedCost(b.cost, b.quality, ann.task_type);
+  b.reward = ann.reward;
+  b.num_missing = 0;
+  a.OnBid(b, 0.5);
+  auto to_winner = [&] {
+    return std::count_if(out.assigned.begin(), out.assigned.end(),
+                         [&](const iq_lcm::task_assign_t& m) { return m.task_id == ann.task_id && m.winner == b.robot; });
+  };
+  a.Step(1.1);
+  ASSERT_EQ(to_winner(), 1) << "the round did not assign the task to its only bidder";
+  a.Step(1.5);
+  EXPECT_EQ(to_winner(), 1) << "sent again before assign_resend_s";
+  a.Step(2.2);
+  EXPECT_EQ(to_winner(), 2) << "no STARTED yet: sent again";
+  iq_lcm::task_status_t st;
+  st.utime = 0;
+  st.task_id = ann.task_id;
+  st.robot = b.robot;
+  st.status = iq_lcm::task_status_t::STARTED;
+  st.progress = 0;
+  st.detail = "";
+  a.OnStatus(st, 2.5);
+  for (double t = 3.0; t < 10.0; t += 0.5) a.Step(t);
+  EXPECT_EQ(to_winner(), 2) << "sent again after the winner started";
+  // Without a STARTED it stops after max_assign_resends.
+  RecordingOutput out2;
+  auction::Auctioneer a2(auction::LoadTasks(kFig734), o, out2, 0.0);
+  a2.Step(0.0);
+  a2.OnBid(b, 0.5);
+  for (double t = 1.1; t < 20.0; t += 0.5) a2.Step(t);
+  EXPECT_EQ(std::count_if(out2.assigned.begin(), out2.assigned.end(),
+                          [&](const iq_lcm::task_assign_t& m) { return m.task_id == ann.task_id && m.winner == b.robot; }),
+            1 + o.max_assign_resends);
+}
+
+// Alg. 11 and 12 through a lossy radio: 40 % of what reaches the follower's auction client
+// (announcements, assignments, "nobody won") is lost. A lost assignment is sent again until the
+// winner starts, and a robot whose round's outcome was lost takes part in the next round of the
+// task; before, either loss left the follower waiting for ever.
+TEST(TaskAllocationUnderLoss, TheFollowerWinsItsTaskThroughALossyRadio) {
+  for (const uint64_t seed : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u}) {
+    MemoryBus bus;
+    SimDriver sim(bus, 0.01);
+    BusAuctioneer auctioneer(bus, sim, kFig734, Options(1.0, 1.0, 0.0));
+    net::NetFaults lossy;
+    lossy.loss = 0.4;
+    lossy.seed = seed;
+    Robot f1(bus, sim, "f1", false, {Sees("l1", 1, 0)}, false, lossy);
+    Robot l1(bus, sim, "l1", true, {Gps(1, 4)});
+    const bool won = sim.RunUntil(40.0, [&] {
+      return f1.bidder.leading() && f1.agent.state() == CoalitionAgent::State::kExecuting;
+    });
+    EXPECT_TRUE(won) << "seed " << seed << ": f1 never led nav_f1; its client lost "
+                     << f1.client.fault_counts().lost << " of " << f1.client.fault_counts().arrived;
+    EXPECT_GT(f1.client.fault_counts().lost, 0) << "seed " << seed;
+  }
 }
 
 TEST(TaskAllocationWithExecutableCoalitions, AReleasedTaskIsAnnouncedAgainAndWonAgain) {

@@ -72,6 +72,8 @@ struct Task {
   double first_announced{-1.0}, assigned_at{-1.0}, started_at{-1.0}, done_at{-1.0};
   int announcements{0}, ims_auctions{0}, failures{0}, plans{0};
   int unserved_rounds{0};             ///< rounds without a winner since the last assignment
+  double assign_sent_at{-1.0};        ///< when the assignment was last sent
+  int assign_resends{0};              ///< sent again for want of a STARTED
   int empty_ims_auctions{0};          ///< IMS auctions that got no information task request
   std::string reason;                 ///< why the task is unallocatable
   std::vector<int> ims_tasks;
@@ -227,6 +229,8 @@ struct Auctioneer::Impl {
     t.expected_cost = bid.expected_cost;
     t.assigned_at = now;
     t.started_at = -1.0;
+    t.assign_sent_at = now;
+    t.assign_resends = 0;
     t.no_coalition_since = -1.0;
     t.requests.clear();
     t.unserved_rounds = 0;
@@ -469,16 +473,30 @@ Auctioneer::Auctioneer(std::vector<TaskSpec> tasks, AuctioneerOptions options, A
 
 Auctioneer::~Auctioneer() = default;
 
+namespace {
+bool AwaitsStart(const Task& t, const AuctioneerOptions& o) {
+  return t.state == State::kAssigned && t.started_at < 0 && o.assign_resend_s > 0 &&
+         t.assign_resends < o.max_assign_resends;
+}
+}  // namespace
+
 void Auctioneer::Step(double now_s) {
   if (impl_->round_open && now_s >= impl_->round_deadline) impl_->CloseRound(now_s);
   if (!impl_->round_open) impl_->OpenRound(now_s);
+  for (auto& t : impl_->tasks) {
+    if (!AwaitsStart(t, impl_->options) || now_s < t.assign_sent_at + impl_->options.assign_resend_s) continue;
+    impl_->PublishAssign(t);  // the winner has not said STARTED: the assignment may be lost
+    t.assign_sent_at = now_s;
+    ++t.assign_resends;
+    spdlog::debug("'{}': assignment to {} sent again ({})", t.spec.id, t.winner, t.assign_resends);
+  }
 }
 
 double Auctioneer::NextEventTime() const {
-  if (impl_->round_open) return impl_->round_deadline;
-  double next = kInf;
+  double next = impl_->round_open ? impl_->round_deadline : kInf;
   for (const auto& t : impl_->tasks) {
-    if (t.state == State::kReady) next = std::min(next, t.ready_at);
+    if (!impl_->round_open && t.state == State::kReady) next = std::min(next, t.ready_at);
+    if (AwaitsStart(t, impl_->options)) next = std::min(next, t.assign_sent_at + impl_->options.assign_resend_s);
   }
   return next;
 }
@@ -633,6 +651,7 @@ nlohmann::json Auctioneer::Summary(double now_s) const {
                         {"first_announced_s", a.Time(t.first_announced)},
                         {"assigned_s", a.Time(t.assigned_at)},
                         {"started_s", a.Time(t.started_at)},
+                        {"assign_resends", t.assign_resends},
                         {"done_s", a.Time(t.done_at)},
                         {"announcements", t.announcements},
                         {"ims_auctions", t.ims_auctions},

@@ -100,6 +100,13 @@ void TaskBidder::Step(double now_s) {
   for (auto& p : client_.TakePlans()) plans_[p.task_id] = std::move(p);
   for (const auto& a : client_.TakeAnnouncements()) {
     seen_[a.task_id] = a;
+    // A new round of the task this robot bid for: the round it bid in is over, and its outcome
+    // was lost (under message loss); waiting for it would ignore every auction from now on.
+    if (pending_ && pending_->answered && a.task_id == pending_->announcement.task_id &&
+        a.auction_id != pending_->announcement.auction_id) {
+      agent_.Stop(now_s);
+      pending_.reset();
+    }
     // Alg. 12: a robot that executes a task (or searches for one) ignores auctions.
     if (leading_ || pending_ || client_.busy()) continue;
     if (!a.target.empty() && a.target != self) continue;  // the task is someone else's to lead

@@ -73,6 +73,11 @@ struct AuctioneerOptions {
   int max_unserved_rounds{30};
   /// A task reported FAILED this many times ends unallocatable; 0: never.
   int max_failures{3};
+  /// An assignment whose winner has not reported STARTED is sent again this often (it may have
+  /// been lost; a robot ignores an assignment it has already taken), at most max_assign_resends
+  /// times; <= 0: never.
+  double assign_resend_s{1.0};
+  int max_assign_resends{10};
 };
 
 /// Algorithm 11. Not thread-safe; times are seconds on one monotonic clock.
