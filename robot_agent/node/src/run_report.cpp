@@ -206,15 +206,19 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
   const cv::Rect map_rect(0, top, map_w, map_h);
 
   // --- grid, one line a metre, numbered along the bottom and left ---
-  const int every = scale >= 40 ? 1 : (scale >= 15 ? 2 : 5);
-  for (double gx = std::ceil(x0); gx <= x1; gx += 1) {
+  // A log with poses far out (a corrupt one) would make a line a metre a million lines: the grid
+  // step grows by tens until at most 200 lines span the picture (found by fuzz.replay_log).
+  double step = 1.0;
+  while (std::max(x1 - x0, y1 - y0) / step > 200.0) step *= 10.0;
+  const int every = step > 1.0 ? 1 : (scale >= 40 ? 1 : (scale >= 15 ? 2 : 5));
+  for (double gx = std::ceil(x0 / step) * step; gx <= x1; gx += step) {
     cv::line(img, f.Px(gx, y0), f.Px(gx, y1), {235, 235, 235}, 1);
-    if (static_cast<long>(gx) % every == 0)
+    if (std::llround(gx / step) % every == 0)
       cv::putText(img, Fixed(gx, 0), f.Px(gx, y0) + cv::Point(2, 14), cv::FONT_HERSHEY_SIMPLEX, 0.38, {150, 150, 150}, 1);
   }
-  for (double gy = std::ceil(y0); gy <= y1; gy += 1) {
+  for (double gy = std::ceil(y0 / step) * step; gy <= y1; gy += step) {
     cv::line(img, f.Px(x0, gy), f.Px(x1, gy), {235, 235, 235}, 1);
-    if (static_cast<long>(gy) % every == 0)
+    if (std::llround(gy / step) % every == 0)
       cv::putText(img, Fixed(gy, 0), f.Px(x0, gy) + cv::Point(3, -3), cv::FONT_HERSHEY_SIMPLEX, 0.38, {150, 150, 150}, 1);
   }
 
