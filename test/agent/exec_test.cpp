@@ -41,6 +41,32 @@ TEST(MotorSchemas, GotoRelativeTurnsTowardsGoalAndStopsThere) {
   EXPECT_EQ(there.omega, 0.0);
 }
 
+// A goal close behind (an overshoot: the robot's estimate lagged while it drove) is reached by
+// backing up, heading kept, so that whatever its camera sees ahead stays in view; a goal far
+// behind, or behind and well to the side, is still turned to first.
+TEST(MotorSchemas, GotoRelativeBacksUpToAGoalCloseBehind) {
+  MotorSchemaParams p;
+  const Command back = GotoRelative({-0.45, 0.0}, {}, 0.1, p);
+  EXPECT_LT(back.v, 0.0);
+  EXPECT_GE(back.v, -p.reverse_speed_fraction * p.v_max - 1e-9);
+  EXPECT_NEAR(back.omega, 0.0, 1e-9);
+  // Behind and a little to the left: the tail turns towards it (the robot turns right).
+  const Command back_left = GotoRelative({-0.6, 0.15}, {}, 0.1, p);
+  EXPECT_LT(back_left.v, 0.0);
+  EXPECT_LT(back_left.omega, 0.0);
+  // Executed, the backing-up command brings the robot closer.
+  const Pose2 after = PredictDiffDrive(Pose2{0, 0, 0}, back_left, 0.5);
+  EXPECT_LT((Eigen::Vector2d(-0.6, 0.15) - Eigen::Vector2d(after.x, after.y)).norm(),
+            Eigen::Vector2d(-0.6, 0.15).norm());
+  // Beyond the reverse radius, or behind at the side: turn on the spot as before.
+  EXPECT_EQ(GotoRelative({-p.reverse_radius - 0.2, 0.0}, {}, 0.1, p).v, 0.0);
+  EXPECT_EQ(GotoRelative({-0.3, -0.5}, {}, 0.1, p).v, 0.0);
+  // With reversing off (reverse_radius 0), never backwards.
+  MotorSchemaParams no_reverse = p;
+  no_reverse.reverse_radius = 0.0;
+  EXPECT_EQ(GotoRelative({-0.45, 0.0}, {}, 0.1, no_reverse).v, 0.0);
+}
+
 TEST(MotorSchemas, ObstacleOnTheWayIsAvoided) {
   MotorSchemaParams p;
   // A wall segment straight ahead, slightly to the right: the robot must veer left and slow down.
@@ -1077,6 +1103,56 @@ TEST(TaskSession, AnMsClassTheRobotLacksCannotBeAssigned) {
   EXPECT_FALSE(session.assigned());
 }
 
+
+// goto inside its tolerance but held still (the executed command zero: Alg. 7's view guard or an
+// obstacle stops it) is done after kStallS, even though a noisy estimate keeps reaching new
+// minima; driving, or outside the tolerance, it is not.
+TEST(GotoController, HeldStillInsideTheToleranceIsDone) {
+  MsTask t;
+  t.ms_class = "goto-relative";
+  t.tolerance = 0.4;
+  const auto c = MsRegistry::Default().Make(t, MotorSchemaParams{}, ConversionRegistry::Default());
+  EvaluatedInputs values;
+  const std::vector<Eigen::Vector2d> none;
+  MsInputs in;
+  in.values = &values;
+  in.laser_points = &none;
+  const auto goal = ParseInstance("F_R(goal, local)");
+  bool done = false;
+  // 0.3 m from the goal (outside half the tolerance), the estimate jittering down 3 cm every
+  // 0.5 s: with the robot driving it never counts as stalled.
+  int k = 0;
+  for (double now = 0.0; now < 4.0; now += 0.1, ++k) {
+    in.now_s = now;
+    in.last_command = Command{0.1, 0.0};
+    values[goal] = agent::EvaluatedInfo{InfoValue::Pose(Pose2{0.36 - 0.03 * (k / 5), 0.0, 0.0}), 0.8};
+    if (0.36 - 0.03 * (k / 5) < 0.21) break;
+    done = done || c->Step(in).done;
+  }
+  EXPECT_FALSE(done) << "driving and getting closer";
+  // Held still 0.3-0.4 m from the goal: done after 2 s.
+  const auto held = MsRegistry::Default().Make(t, MotorSchemaParams{}, ConversionRegistry::Default());
+  double done_at = -1.0;
+  for (double now = 0.0; now < 5.0 && done_at < 0; now += 0.1) {
+    in.now_s = now;
+    in.last_command = Command{};
+    // A new minimum 2.5 cm lower every 1.5 s: the "no longer getting closer" rule alone waits.
+    values[goal] = agent::EvaluatedInfo{InfoValue::Pose(Pose2{0.39 - 0.025 * std::floor(now / 1.5 + 1e-9), 0.0, 0.0}), 0.8};
+    if (held->Step(in).done) done_at = now;
+  }
+  EXPECT_GE(done_at, 1.9);
+  EXPECT_LE(done_at, 2.3);
+  // Held still outside the tolerance: not done.
+  const auto far = MsRegistry::Default().Make(t, MotorSchemaParams{}, ConversionRegistry::Default());
+  values[goal] = agent::EvaluatedInfo{InfoValue::Pose(Pose2{0.6, 0.0, 0.0}), 0.8};
+  bool far_done = false;
+  for (double now = 0.0; now < 5.0; now += 0.1) {
+    in.now_s = now;
+    in.last_command = Command{};
+    far_done = far_done || far->Step(in).done;
+  }
+  EXPECT_FALSE(far_done);
+}
 
 // find-entity, the IMS of Sec. 6.1.2: a plug-in of the MS registry whose output is information.
 agent::SensedValue Sighting(const std::string& who, double quality) {

@@ -37,6 +37,16 @@ Command GotoRelative(const Eigen::Vector2d& goal_local,
                      const MotorSchemaParams& params) {
   const double d = goal_local.norm();
   if (d <= tolerance) return Command{};
+  // Close behind: back up, turning the tail towards the goal (reversing, a turn to the right
+  // swings the tail to the left).
+  const double tail_bearing = std::atan2(-goal_local.y(), -goal_local.x());
+  if (d < params.reverse_radius && goal_local.x() < 0.0 && std::abs(tail_bearing) <= params.reverse_cone) {
+    Command u;
+    u.omega = std::clamp(params.heading_gain * tail_bearing, -params.omega_max, params.omega_max);
+    const double speed = std::min(1.0, d / std::max(1e-6, params.slow_radius)) * std::cos(tail_bearing);
+    u.v = -params.reverse_speed_fraction * params.v_max * std::min(1.0, speed * params.goal_gain);
+    return u;
+  }
   const double scale = params.goal_gain * std::min(1.0, d / std::max(1e-6, params.slow_radius));
   Eigen::Vector2d v = goal_local / d * scale;
   // Points near the goal itself (a goal marker) do not repel.

@@ -41,7 +41,7 @@ std::optional<Pose2> PoseOf(const std::optional<agent::EvaluatedInfo>& e) {
 
 /// goto-global and goto-relative: to this robot's place at the goal (goal_offset in the goal's
 /// frame), avoiding the obstacles of F_A; done within half the tolerance, or within the
-/// tolerance once it stops getting closer for kStallS.
+/// tolerance once it stops getting closer, or is held still, for kStallS.
 class GotoController : public MsController {
  public:
   GotoController(const MsTask& task, const MotorSchemaParams& params, const ConversionRegistry& conv)
@@ -61,8 +61,18 @@ class GotoController : public MsController {
       best_ = d;
       best_at_s_ = in.now_s;
     }
+    // Held still inside the tolerance: the command the robot executed was (nearly) zero for
+    // kStallS, e.g. a teammate's view or an obstacle keeps it there. A noisy estimate keeps
+    // setting new minima and need not stop the first rule from ending it.
+    const bool still = std::abs(in.last_command.v) < kStillV && std::abs(in.last_command.omega) < kStillOmega;
+    if (d <= task_.tolerance && still) {
+      if (held_since_s_ < 0) held_since_s_ = in.now_s;
+    } else {
+      held_since_s_ = -1.0;
+    }
     if (d <= kArriveFraction * task_.tolerance ||
-        (d <= task_.tolerance && in.now_s - best_at_s_ >= kStallS)) {
+        (d <= task_.tolerance && in.now_s - best_at_s_ >= kStallS) ||
+        (held_since_s_ >= 0 && in.now_s - held_since_s_ >= kStallS)) {
       out.done = true;
       return out;
     }
@@ -73,10 +83,13 @@ class GotoController : public MsController {
  private:
   static constexpr double kArriveFraction = 0.5;
   static constexpr double kStallS = 2.0;
+  static constexpr double kStillV = 0.02;      ///< m/s
+  static constexpr double kStillOmega = 0.05;  ///< rad/s
   MsTask task_;
   MotorSchemaParams params_;
   const ConversionRegistry& conv_;
   double best_{1e9}, best_at_s_{0.0};
+  double held_since_s_{-1.0};
 };
 
 /// maintain-formation: hold `offset` in the reference robot's frame; the reference's heading is

@@ -539,9 +539,23 @@ int main(int argc, char** argv) {
     Spawn("roscore", {"/usr/bin/roscore", "-p", std::to_string(ros_port)}, out_dir + "/logs/roscore.log", env);
     for (int i = 0; i < 200 && !PortOpen(ros_port) && !g_stop; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (!PortOpen(ros_port)) throw std::runtime_error("roscore did not come up (see logs/roscore.log)");
-    const pid_t ps = Spawn("rosparam", {"/usr/bin/rosparam", "set", "/use_sim_time", "true"}, out_dir + "/logs/rosparam.log", env);
-    waitpid(ps, nullptr, 0);
-    g_children.pop_back();
+    // The port can be open before the master answers (or be another process's): every node needs
+    // /use_sim_time, so setting it is the check that the master works. A few tries, then an error
+    // (a run without a master forms nothing and would look like a protocol failure).
+    bool sim_time_set = false;
+    for (int attempt = 0; attempt < 5 && !sim_time_set && !g_stop; ++attempt) {
+      if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      const pid_t ps = Spawn("rosparam", {"/usr/bin/rosparam", "set", "/use_sim_time", "true"},
+                             out_dir + "/logs/rosparam.log", env);
+      int status = 0;
+      waitpid(ps, &status, 0);
+      g_children.pop_back();
+      sim_time_set = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    }
+    if (!sim_time_set)
+      throw std::runtime_error("the ROS master on port " + std::to_string(ros_port) +
+                               " does not answer: `rosparam set /use_sim_time true` failed 5 times (see logs/rosparam.log, "
+                               "logs/roscore.log)");
     fs::remove(out_dir + "/run.lcm");
     Spawn("lcm-logger", {"/usr/bin/lcm-logger", "--lcm-url=" + lcm_url, "-f", out_dir + "/run.lcm"},
           out_dir + "/logs/lcm-logger.log", env);

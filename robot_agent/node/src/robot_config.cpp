@@ -146,7 +146,8 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     x.CheckKeys({"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples", "seed",
                  "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s", "relax_persist_s",
                  "restart_after_s", "formation_gain", "keep_view_quality", "follow_min_range",
-                 "max_same_coalition", "progress_m", "look_back_s", "keep_own_views"});
+                 "max_same_coalition", "progress_m", "look_back_s", "keep_own_views", "reverse_radius",
+                 "reverse_speed_fraction"});
     x.Read("rho1", &e.rho1, Range::Closed(0, 1));
     x.Read("rho2", &e.rho2, Range::Closed(0, 1));
     if (!(e.rho2 < e.rho1)) x.Fail("need 0 <= rho2 < rho1 <= 1");
@@ -154,6 +155,8 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     x.Read("omega_max", &e.schemas.omega_max, Range::Positive());
     x.Read("avoid_radius", &e.schemas.avoid_radius, Range::NonNegative());
     x.Read("formation_gain", &e.schemas.formation_gain, Range::Positive());
+    x.Read("reverse_radius", &e.schemas.reverse_radius, Range::NonNegative());
+    x.Read("reverse_speed_fraction", &e.schemas.reverse_speed_fraction, Range::Closed(0, 1));
     x.Read("goal_tolerance", &c.goal_tolerance, Range::Positive());
     x.Read("uncertainty_samples", &e.uncertainty_samples, Range::Closed(1, 1000));
     x.Read("seed", &e.seed);

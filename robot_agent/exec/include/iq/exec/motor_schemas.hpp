@@ -25,6 +25,12 @@ struct MotorSchemaParams {
   double formation_gain{0.9};   ///< maintain-formation: speed per metre of position error
   double formation_turn_radius{0.3};  ///< maintain-formation: closer than this, turn less (omega * err / radius)
   double formation_deadband{0.08};  ///< position error below which only the heading is aligned, m
+  /// goto: a goal behind the robot closer than this (and within reverse_cone of straight behind)
+  /// is reached by backing up instead of turning round, m; 0 turns it off. An overshoot is the
+  /// usual case: turning round would lose what the camera sees ahead (a teammate it localises by).
+  double reverse_radius{1.0};
+  double reverse_cone{0.7};            ///< rad, half angle behind the robot in which it backs up
+  double reverse_speed_fraction{0.5};  ///< backing-up speed limit, a fraction of v_max
 };
 
 /// The avoid-obstacle schema: sum over the points p within avoid_radius of
@@ -38,7 +44,9 @@ Eigen::Vector2d AvoidObstacles(const std::vector<Eigen::Vector2d>& points_local,
 Command VectorToCommand(const Eigen::Vector2d& vector, const MotorSchemaParams& params);
 
 /// goto-relative: move to a goal given relative to the robot (F_R(goal, local)), avoiding the
-/// obstacles of F_A. Returns zero velocity once the goal is within `tolerance`.
+/// obstacles of F_A. Returns zero velocity once the goal is within `tolerance`. A goal close
+/// behind (params.reverse_radius, reverse_cone) is backed up to, slowly and nearly straight; the
+/// laser looks ahead, so the backing up is short and slow by design.
 Command GotoRelative(const Eigen::Vector2d& goal_local,
                      const std::vector<Eigen::Vector2d>& points_local, double tolerance,
                      const MotorSchemaParams& params);
