@@ -8,6 +8,7 @@ add_library(iq_exec STATIC
   src/ms_registry.cpp
   src/push_box.cpp
   src/track.cpp
+  src/explore.cpp
   src/robot_io.cpp
   src/task_session.cpp
   src/localization.cpp)

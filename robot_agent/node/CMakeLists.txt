@@ -10,7 +10,7 @@ target_link_libraries(robot_agent PRIVATE iq_node_config iq_exec iq_agent iq_per
 # The report of a run (report.json, trajectories.png, timeline.png) from its LCM log, with the
 # world and the robots' cameras from the scenario (report_scene.cpp: the world and robot-config
 # parsers; run_report.hpp and report_scene.hpp include standard headers and nlohmann only).
-add_library(iq_run_report STATIC src/run_report.cpp src/report_scene.cpp src/tracking_metrics.cpp)
+add_library(iq_run_report STATIC src/run_report.cpp src/report_scene.cpp src/tracking_metrics.cpp src/monitoring_metrics.cpp)
 target_include_directories(iq_run_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json
                                     PRIVATE iq_sim iq_node_config iq_core iq_yaml iq::lcm iq_lcmtypes iq::opencv

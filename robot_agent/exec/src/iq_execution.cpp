@@ -40,6 +40,11 @@ MsTask WithExecutionParams(MsTask task, const ExecutionParams& params) {
   t.command_turns = params.command_turns;
   t.predict_dt = params.predict_dt;
   t.seed = params.seed + 41;
+  ExploreParams& e = task.explore;
+  e.model = params.fiducial;
+  e.v_max = params.schemas.v_max;
+  e.omega_max = params.schemas.omega_max;
+  e.seed = params.seed + 43;
   return task;
 }
 
@@ -297,6 +302,7 @@ Command IqExecutor::MsCommand(double now_s, const Perception& p, const Evaluated
   in.sensed = &p.sensed;
   const MsOutput o = controller_->Step(in);
   *goal_distance = o.goal_distance;
+  provided_ = o.provided;
   if (o.failed) {
     failure_ = o.failure;
     return Command{};
@@ -417,7 +423,9 @@ ExecutionStep IqExecutor::Step(double now_s, const Perception& p) {
   }
   last_step_s_ = now_s;
   TrackOwnSightings(now_s, p);
+  provided_.clear();
   ExecutionStep out = Decide(now_s, p);
+  out.provided = provided_;
   last_command_ = out.command;
   return out;
 }
@@ -473,6 +481,14 @@ ExecutionStep IqExecutor::Decide(double now_s, const Perception& p) {
     out.action = Alg7Action::kWaiting;
     low_since_s_ = -1.0;
     if (const auto back = LookBack(now_s)) out.command = *back;
+    if (controller_->ActsWithoutCoalition()) {
+      // An MS on the robot's own sensing (explore, monitor) runs while the coalition is searched
+      // for, with what the coalition would provide missing; the sightings this robot provides
+      // to teammates are kept (Alg. 3).
+      const EvaluatedInputs none;
+      out.command = MsCommand(now_s, p, none, &out.goal_distance);
+      out.command = KeepProvidedViews(out.command, agent_, now_s, p, params_, commands_, rng_, nullptr);
+    }
     // A search that ended without a coalition (idle), or a relaxation that found nothing among
     // the coalition's robots for twice as long, starts again among all robots (Alg. 6 anew).
     if (started_s_ >= 0) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "iq/exec/explore.hpp"
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/push_box.hpp"
 #include "iq/exec/track.hpp"
@@ -216,14 +217,33 @@ MsRegistry& MsRegistry::Default() {
                  return std::unique_ptr<MsController>(new TrackController(t, p, c));
                },
                "keep the target in the camera's view (Table 7.7): F_R(target, local) and F_A(local); the task's "
-               "tracker: iq (Algorithm 4) or vfh (the baseline)");
+               "tracker: iq (Algorithm 4) or vfh (the baseline)",
+               true);
+    m.Register("explore",
+               [](const MsTask& t, const MotorSchemaParams&, const ConversionRegistry&) {
+                 return std::unique_ptr<MsController>(new ExploreController(t));
+               },
+               "search the space while keeping a teammate in the own sensor's view (Fig. 7.2): F_A(local) and "
+               "the own fiducial sightings",
+               true);
+    m.Register("monitor",
+               [](const MsTask& t, const MotorSchemaParams&, const ConversionRegistry& c) {
+                 return std::unique_ptr<MsController>(new MonitorController(t, c));
+               },
+               "explore, and provide the target's global position F_G(target) through the coalition (Fig. 7.2)",
+               true);
     return m;
   }();
   return r;
 }
 
-void MsRegistry::Register(const std::string& name, MsFactory factory, std::string description) {
-  entries_[name] = Entry{std::move(factory), std::move(description)};
+void MsRegistry::Register(const std::string& name, MsFactory factory, std::string description, bool continuous) {
+  entries_[name] = Entry{std::move(factory), std::move(description), continuous};
+}
+
+bool MsRegistry::Continuous(const std::string& name) const {
+  const auto it = entries_.find(name);
+  return it != entries_.end() && it->second.continuous;
 }
 
 const MsFactory* MsRegistry::Find(const std::string& name) const {

@@ -129,6 +129,14 @@ ExecutionStep TaskSession::Step(double now_s, const Perception& p, bool referenc
            {{"event", "done"}, {"relaxations", x.relaxations()}, {"livelocks", x.livelocks()}, {"result", x.result()}},
            now_s);
   }
+  if (!s.provided.empty() && now_s - last_provided_s_ >= 0.5) {
+    // What the MS provides (monitor: F_G(target)), twice a second, for report.json's monitoring.
+    last_provided_s_ = now_s;
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& v : s.provided)
+      list.push_back({{"info", v.info}, {"x", v.x}, {"y", v.y}, {"theta", v.theta}, {"quality", v.quality}});
+    Report(TaskReport::kStarted, s.goal_distance, {{"event", "provided"}, {"provided", list}}, now_s);
+  }
   if (now_s - last_status_s_ >= 1.0) {
     last_status_s_ = now_s;
     if (debug_ && log_) {

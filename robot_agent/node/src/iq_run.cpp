@@ -33,6 +33,7 @@
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
+#include "iq/exec/ms_registry.hpp"
 #include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
@@ -385,7 +386,27 @@ int main(int argc, char** argv) {
                 "the goal '" + goal_entity + "' is not a tagged marker of world " + world +
                 " (markers: " + (markers.empty() ? "none" : markers) + ")");
         }
-        if (ms_class == "track") {
+        if (ms_class == "monitor") {
+          // Fig. 7.2: the target whose global position the task provides, a target of the world.
+          if (!t.Has("target")) t.Fail("monitor needs 'target' (a target of the world)");
+          if (t.Has("tracker")) t["tracker"].Fail("'tracker' is for ms_class track");
+          if (!push_world) push_world = iq::sim::LoadWorld(world);
+          const std::string target = t.Get<std::string>("target");
+          std::string targets;
+          bool found = false;
+          for (const auto& st : push_world->statics) {
+            if (st.kind != "target") continue;
+            targets += (targets.empty() ? "" : ", ") + st.name;
+            found |= st.name == target;
+          }
+          if (!found)
+            t["target"].Fail("no target '" + target + "' in world " + world + " (targets: " + (targets.empty() ? "none" : targets) + ")");
+          e.extra.insert(e.extra.end(), {"--target", target});
+          task["target"] = target;
+        }
+        if (iq::exec::MsRegistry::Default().Continuous(ms_class)) track_tasks.insert(tid);
+        if (ms_class == "monitor") {
+        } else if (ms_class == "track") {
           // The target must be a target of the world carrying AprilTags; the tracker registered.
           if (!t.Has("target")) t.Fail("track needs 'target' (a target of the world)");
           if (!push_world) push_world = iq::sim::LoadWorld(world);

@@ -207,10 +207,18 @@ int main(int argc, char** argv) {
       }
       t.track.target = o.target;
       t.track.tracker = o.tracker;
+    } else if (t.ms_class == "monitor") {
+      if (o.target.empty()) {
+        std::cerr << "robot_agent: monitor needs --target naming the target entity\n";
+        return 2;
+      }
+      t.track.target = o.target;  // the placeholder `target` of the robot config's implementations
     } else if (!o.target.empty()) {
-      std::cerr << "robot_agent: --target is for track\n";
+      std::cerr << "robot_agent: --target is for track and monitor\n";
       return 2;
     }
+    // explore and monitor: the sensed entities that are not teammates.
+    t.explore.objects = cfg.entities.objects;
     try {
       exec::CheckMsClass(t.ms_class);
     } catch (const std::exception& e) {
@@ -225,7 +233,8 @@ int main(int argc, char** argv) {
       std::cerr << "robot_agent: --goal-offset is for goto-* (maintain-formation has --offset)\n";
       return 2;
     }
-    if (t.ms_class != "maintain-formation" && t.ms_class != "track" && o.goal.size() != 2) {
+    if (t.ms_class != "maintain-formation" && t.ms_class != "track" && t.ms_class != "explore" &&
+        t.ms_class != "monitor" && o.goal.size() != 2) {
       std::cerr << "robot_agent: " << t.ms_class << " needs --goal X Y\n";
       return 2;
     }

@@ -2,6 +2,7 @@
 
 #include "report_scene.hpp"
 #include "tracking_metrics.hpp"
+#include "monitoring_metrics.hpp"
 
 #include <lcm/lcm-cpp.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -22,6 +23,8 @@
 #include "iq_lcm/safe_decode.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/heartbeat_t.hpp"
+#include "iq_lcm/info_instance_t.hpp"
+#include "iq_lcm/info_request_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
 
 namespace iq::node {
@@ -508,7 +511,55 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   int64_t undecodable = 0;
   std::map<std::string, int64_t> undecodable_by_channel;
   std::string world_in_log;
+  // The monitoring task (Fig. 7.2): what monitor tasks provided, and the information sent
+  // between robots (an IQ_INFO answering an IQ_REQUEST goes from its source to the requester).
+  std::vector<ProvidedSample> provided_samples;
+  struct LoggedRequest {
+    double t;
+    std::string requester, type;
+    std::vector<std::pair<bool, std::string>> referents;
+  };
+  std::map<int32_t, std::vector<LoggedRequest>> requests_by_id;
+  std::vector<InfoFlow> info_flows;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    if (ev->channel == iq::kRequestChannel) {
+      iq_lcm::info_request_t r;
+      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), r)) {
+        ++undecodable;
+        ++undecodable_by_channel[ev->channel];
+        continue;
+      }
+      LoggedRequest lr{static_cast<double>(r.utime) * 1e-6, r.requester, r.type_label, {}};
+      for (const auto& ref : r.referents) lr.referents.push_back({ref.instantiated, ref.name});
+      requests_by_id[r.request_id].push_back(std::move(lr));
+      continue;
+    }
+    if (ev->channel == iq::kInfoChannel) {
+      iq_lcm::info_instance_t m;
+      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), m)) {
+        ++undecodable;
+        ++undecodable_by_channel[ev->channel];
+        continue;
+      }
+      if (m.request_id < 0) continue;  // unsolicited (Alg. 3): no addressee
+      const auto it = requests_by_id.find(m.request_id);
+      if (it == requests_by_id.end()) continue;
+      const double t = static_cast<double>(m.utime) * 1e-6;
+      // The latest request with this id whose type and instantiated referents match.
+      const LoggedRequest* match = nullptr;
+      for (const auto& r : it->second) {
+        if (r.type != m.type_label || r.referents.size() != m.referents.size() || r.requester == m.source_robot) continue;
+        bool ok = true;
+        for (size_t i = 0; i < r.referents.size(); ++i)
+          ok &= !r.referents[i].first || r.referents[i].second == m.referents[i].name;
+        if (ok && (!match || r.t > match->t)) match = &r;
+      }
+      if (!match) continue;
+      std::string label = m.type_label + "(";
+      for (size_t i = 0; i < m.referents.size(); ++i) label += (i ? ", " : "") + m.referents[i].name;
+      info_flows.push_back({t, m.source_robot, match->requester, label + ")"});
+      continue;
+    }
     if (ev->channel == iq::kGroundTruthChannel) {
       iq_lcm::ground_truth_t g;
       if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) {
@@ -561,6 +612,14 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         task["coalitions"].push_back(c);
       } else if (event == "progress") {
         task["relaxations"] = d["relaxations"];
+      } else if (event == "provided" && d.contains("provided") && d["provided"].is_array()) {
+        for (const auto& v : d["provided"]) {
+          const std::string info = v.value("info", "");
+          if (info.rfind("F_G(", 0) != 0 || info.back() != ')') continue;
+          provided_samples.push_back({t, s.robot, s.task_id, info.substr(4, info.size() - 5), v.value("x", 0.0),
+                                      v.value("y", 0.0), v.value("quality", 0.0)});
+        }
+        continue;  // not a status change
       }
       if (d.contains("livelocks")) task["livelocks"] = d["livelocks"];
       if (event == "coalition" || event == "progress") {
@@ -769,6 +828,60 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     }
   }
   std::filesystem::create_directories(out_dir);
+
+  // Fig. 7.2: the monitoring task's measures (monitoring_metrics.hpp), when monitor tasks ran.
+  bool monitoring = false;
+  for (const auto& [id, t] : tasks) monitoring |= t.value("ms_class", "") == "monitor";
+  if (monitoring) {
+    std::map<std::string, std::vector<TimedPose>> rp, tp;
+    for (const auto& [id, v] : traj)
+      for (const auto& q : v) rp[id].push_back({q.t, q.x, q.y, q.yaw});
+    for (const auto& [id, v] : target_traj)
+      for (const auto& q : v) tp[id].push_back({q.t, q.x, q.y, q.yaw});
+    std::map<std::string, std::vector<SceneCamera>> cams;
+    std::vector<SceneBody> occluders, bodies;
+    if (scene) {
+      for (const auto& [id, r] : scene->robots) cams[id] = r.cameras;
+      bodies = scene->bodies;
+      for (const auto& b : scene->bodies)
+        if (b.kind == "wall" || b.kind == "obstacle" || b.kind == "box") occluders.push_back(b);
+    }
+    const MonitoringMetrics mm = ComputeMonitoring(rp, cams, occluders, tp, provided_samples);
+    nlohmann::json j{{"connected_fraction", mm.connected_fraction}, {"graph_samples", mm.graph_samples},
+                     {"graph_period_s", 0.5}, {"targets", nlohmann::json::object()}};
+    if (!scene) j["warning"] = "no scenario: no cameras, the sensing graph has no edges";
+    double picture_at = -1;
+    for (const auto& tm : mm.targets) {
+      std::vector<std::string> tasks_of;
+      for (const auto& [id, t] : tasks)
+        if (t.value("ms_class", "") == "monitor" && t.value("target", "") == tm.target) tasks_of.push_back(id);
+      j["targets"][tm.target] = {{"moving_since_s", tm.moving_since_s},
+                                 {"first_provided_s", tm.first_provided_s},
+                                 {"first_provided_after_moving_s", tm.first_provided_s >= 0 && tm.moving_since_s >= 0
+                                                                       ? tm.first_provided_s - tm.moving_since_s
+                                                                       : -1.0},
+                                 {"mean_error_m", tm.mean_error_m},
+                                 {"max_error_m", tm.max_error_m},
+                                 {"samples", tm.samples},
+                                 {"provided_fraction", tm.provided_fraction},
+                                 {"providers", tm.providers},
+                                 {"tasks", tasks_of}};
+      picture_at = std::max(picture_at, tm.first_provided_s);
+    }
+    // The picture when both targets' positions have been provided (the later first provision),
+    // a little after so that the coalitions' information is flowing; else at the end.
+    if (picture_at < 0) picture_at = t_end;
+    else picture_at = std::min(t_end, picture_at + 1.0);
+    nlohmann::json flows_by_pair = nlohmann::json::object();
+    std::map<std::string, int> flow_count;
+    for (const auto& f : info_flows) ++flow_count[f.from + " -> " + f.to + ": " + f.info];
+    for (const auto& [k, n] : flow_count) flows_by_pair[k] = n;
+    j["info_flows"] = flows_by_pair;  // every answered request's information, counted
+    j["picture"] = DrawMonitoring(out_dir + "/monitoring.png", picture_at, rp, cams, bodies, tp, provided_samples,
+                                  info_flows, 1.0);
+    j["picture"]["png"] = out_dir + "/monitoring.png";
+    report["monitoring"] = j;
+  }
 
   // --- trajectories.png ---------------------------------------------------------------------
   std::vector<Snapshot> snaps;

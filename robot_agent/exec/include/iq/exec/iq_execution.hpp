@@ -276,6 +276,8 @@ struct ExecutionStep {
   /// The MS's or Alg. 4's command was changed so that a sighting this robot provides to a
   /// teammate stays in view (KeepViews).
   bool kept_views{false};
+  /// What the MS provided this step (MsOutput::provided: monitor's F_G(target)).
+  std::vector<MsOutput::Provided> provided;
 };
 
 /// Algorithm 7 for one MS class on one robot: invokes Alg. 6 (CoalitionAgent::StartMs on the
@@ -342,6 +344,7 @@ class IqExecutor {
   ExecutionParams params_;
   std::unique_ptr<MsController> controller_;
   Iis required_;
+  std::vector<MsOutput::Provided> provided_;  ///< what the MS provided in this step
   std::mt19937_64 rng_;
   std::vector<Command> commands_;
   double started_s_{-1.0};

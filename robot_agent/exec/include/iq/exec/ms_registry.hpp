@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,27 @@ struct TrackParams {
   double min_range{0.8};     ///< closer than this the camera no longer sees the target's tags, m
   double clearance{0.33};    ///< a predicted arc this close to a laser point collides, m
   uint64_t seed{1};
+};
+
+/// explore and monitor (explore.hpp): the robot's own sensing only. The sensor's range and half
+/// field of view come from the robot's fiducial model (WithExecutionParams), the speeds from its
+/// motor schemas.
+struct ExploreParams {
+  SensorModel model;              ///< the fiducial sensor (range, half field of view)
+  double v_max{0.3};
+  double omega_max{1.0};
+  double separation_m{1.2};       ///< teammates closer than this push the robot away
+  double obstacle_m{0.7};         ///< obstacles closer than this to the predicted path are penalised
+  double clearance_m{0.35};       ///< a predicted path this close to a laser point is not taken
+  double keep_range_fraction{0.8};  ///< a kept teammate stays within this fraction of the range
+  double keep_angle_fraction{0.85}; ///< and of the half field of view
+  double wander_period_s{6.0};    ///< a new wander heading this often
+  double search_omega{0.6};       ///< turning on the spot with no teammate ever seen, rad/s
+  double predict_dt{1.0};         ///< the candidates' prediction horizon, s
+  int speeds{3};
+  int turns{7};
+  uint64_t seed{1};
+  std::set<std::string> objects;  ///< sensed entities that are not teammates (the robot config's objects)
 };
 
 /// An MS class assigned to this robot (by the scenario or by the auctioneer).
@@ -74,7 +96,8 @@ struct MsTask {
   /// find-entity: a sighting counts when its measure is at least this, for `confirm_s`.
   double find_quality{0.3};
   double confirm_s{0.5};
-  TrackParams track;  ///< track: the target and the tracker
+  TrackParams track;  ///< track: the target and the tracker (monitor: track.target is its target)
+  ExploreParams explore;  ///< explore and monitor
 };
 
 /// The required instances evaluated now, by instance in local naming ("local" is this robot).
@@ -101,6 +124,13 @@ struct MsOutput {
   std::string failure;
   /// What an IMS made available when done (e.g. "F_R(l3, local)"): its output is information.
   std::string result;
+  /// Information the MS provides while it runs (monitor: F_G(target)), for reports.
+  struct Provided {
+    std::string info;       ///< e.g. "F_G(target1)"
+    double x{0}, y{0}, theta{0};
+    double quality{0};
+  };
+  std::vector<Provided> provided;
 };
 
 class MsController {
@@ -110,6 +140,10 @@ class MsController {
   /// Whether the controller improves the IQ measure itself (the track MS's Algorithm 4): then
   /// Algorithm 7 executes it also when a measure is in [rho2, rho1), instead of its own Alg. 4.
   virtual bool ImprovesItself() const { return false; }
+  /// Whether its command needs nothing from a coalition (explore, monitor: the robot's own
+  /// sensing): then Algorithm 7 executes it also while it waits for one (Alg. 6 searching, or
+  /// no solution yet), with the values the coalition does not provide missing.
+  virtual bool ActsWithoutCoalition() const { return false; }
 };
 
 using MsFactory = std::function<std::unique_ptr<MsController>(const MsTask&, const MotorSchemaParams&,
@@ -119,7 +153,11 @@ class MsRegistry {
  public:
   /// goto-global, goto-relative, maintain-formation, push-box-to-goal, find-entity.
   static MsRegistry& Default();
-  void Register(const std::string& name, MsFactory factory, std::string description);
+  /// `continuous`: the MS has no end of its own (track, explore, monitor): its task runs until
+  /// the scenario's timeout, which is no failure.
+  void Register(const std::string& name, MsFactory factory, std::string description, bool continuous = false);
+  /// Whether `name` is registered as continuous.
+  bool Continuous(const std::string& name) const;
   /// nullptr when no such class is registered.
   const MsFactory* Find(const std::string& name) const;
   /// Throws std::invalid_argument naming the registered classes when `name` is not one.
@@ -131,6 +169,7 @@ class MsRegistry {
   struct Entry {
     MsFactory factory;
     std::string description;
+    bool continuous{false};
   };
   std::map<std::string, Entry> entries_;
 };

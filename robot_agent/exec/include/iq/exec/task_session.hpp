@@ -92,6 +92,7 @@ class TaskSession {
   double last_formed_{-1.0};
   double last_status_s_{-1e9};
   double last_alg3_send_s_{-1e9};
+  double last_provided_s_{-1e9};
   int64_t kept_view_steps_{0};
 };
 
