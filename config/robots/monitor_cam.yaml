@@ -23,7 +23,7 @@ robot:
 hardware:
   camera: {mount: [0.2, 0.0, 0.3], range: 3.5, fov_deg: 60}
   laser: {mount: [0.15, 0.0, 0.12], max_range: 8.0}
-agent: {t_g: 0.0, t_c: 0.0, search_time_s: 0.5, info_ttl_s: 1.0, heartbeat_period_s: 0.5,
+agent: {t_g: 0.0, t_c: 0.0, search_time_s: 0.5, info_ttl_s: 2.0, heartbeat_period_s: 0.5,
         helper_timeout_s: 2.0, request_expiry_s: 5.0}
 execution:
   rho1: 0.3

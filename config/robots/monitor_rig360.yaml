@@ -33,7 +33,7 @@ hardware:
       - {mount: [0.0, 0.0, 0.45], yaw_deg: 72, fov_deg: 72}
       - {mount: [0.0, 0.0, 0.45], yaw_deg: 144, fov_deg: 72}
   laser: {mount: [0.15, 0.0, 0.12], max_range: 8.0}
-agent: {t_g: 0.0, t_c: 0.0, search_time_s: 0.5, info_ttl_s: 1.0, heartbeat_period_s: 0.5,
+agent: {t_g: 0.0, t_c: 0.0, search_time_s: 0.5, info_ttl_s: 2.0, heartbeat_period_s: 0.5,
         helper_timeout_s: 2.0, request_expiry_s: 5.0}
 execution:
   rho1: 0.3

@@ -15,6 +15,14 @@ if(IQ_BUILD_SIMULATION)
   target_link_libraries(track_tests PRIVATE iq_exec iq_agent iq_core iq_sim iq_yaml yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
   target_compile_definitions(track_tests PRIVATE IQ_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   gtest_discover_tests(track_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
+  # The explore and monitor MS classes (Fig. 7.2) on constructed sightings and laser points.
+  add_executable(explore_tests explore_test.cpp)
+  target_link_libraries(explore_tests PRIVATE iq_exec iq_agent iq_core GTest::gtest_main iq_warnings)
+  gtest_discover_tests(explore_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
+  # The monitoring measures (sensing graph, connectivity, provided positions' error) and picture.
+  add_executable(monitoring_tests monitoring_test.cpp)
+  target_link_libraries(monitoring_tests PRIVATE iq_run_report iq::opencv GTest::gtest_main iq_warnings)
+  gtest_discover_tests(monitoring_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS agent_unit)
   # The robot_agent node's config (hardware.camera and its rig of cameras).
   add_executable(robot_config_tests robot_config_test.cpp)
   target_link_libraries(robot_config_tests PRIVATE iq_node_config yaml-cpp::yaml-cpp GTest::gtest_main iq_warnings)
@@ -69,7 +77,8 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_localiser_behind_swapped:FollowerSeenFromBehindByTheLocaliserReachesItsGoal"
                         "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal"
                         "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone"
-                        "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime")
+                        "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime"
+                        "e2e_fig7_2_monitoring:Fig72BothTargetsGetAGlobalPositionThroughCoalitions")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)
@@ -88,6 +97,16 @@ if(IQ_BUILD_SIMULATION)
     add_test(NAME scenario_check_${stem} COMMAND iq_run --check ${scenario})
     set_tests_properties(scenario_check_${stem} PROPERTIES TIMEOUT 60 LABELS scenario_check)
   endforeach()
+  # The monitoring scenario (Fig. 7.2): a monitor target that is not a target of the world, and a
+  # misspelt MS class, each refused with its file and line.
+  add_test(NAME scenario_check_rejects_monitor_unknown_target
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_monitor_target.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_monitor_unknown_target PROPERTIES LABELS scenario_check
+                       PASS_REGULAR_EXPRESSION "bad_scenario_monitor_target.yaml:10: no target 'target9' in world.*exit=2")
+  add_test(NAME scenario_check_rejects_monitor_unknown_ms_class
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_monitor_class.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_monitor_unknown_ms_class PROPERTIES LABELS scenario_check
+                       PASS_REGULAR_EXPRESSION "unknown MS class 'explorer'.*bad_scenario_monitor_class.yaml:10: robot r4.*exit=2")
   # A broken scenario is refused with its file and line and exit code 2.
   add_test(NAME scenario_check_rejects_unknown_key
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_key.yaml 2>&1; echo exit=$?")

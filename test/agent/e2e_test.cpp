@@ -378,6 +378,41 @@ TEST(EndToEnd, Table77IqTrackerKeepsTheTargetInViewHalfTheTime) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// The dynamic monitoring task (Fig. 7.2): 8 robots explore (their own sensing only), two targets
+// enter at 8 s and 12 s, and r1's and r2's monitor tasks each get their target's global position
+// through a coalition (Alg. 1/5) that chains fiducial sightings to r4, the only robot that
+// localises. Real rendering (two 360 degree rigs of five cameras), AprilTag detection, LCM.
+// Both targets are provided, with a mean error against ground truth below kMaxMeanErrorM (see
+// docs/results/monitoring.md for why that bound), and nothing is left behind.
+TEST(EndToEnd, Fig72BothTargetsGetAGlobalPositionThroughCoalitions) {
+  constexpr double kMaxMeanErrorM = 1.0;
+  const ScenarioRun run = RunScenario("fig7_2_monitoring_e2e", TestLcmPort(13));
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_TRUE(run.report.contains("monitoring")) << run.report.dump();
+  const auto& m = run.report["monitoring"];
+  EXPECT_TRUE(std::filesystem::exists(run.out + "/monitoring.png"));
+  EXPECT_GT(m["graph_samples"].get<int>(), 0) << m.dump();
+  for (const char* target : {"target1", "target2"}) {
+    ASSERT_TRUE(m["targets"].contains(target)) << m.dump(2);
+    const auto& t = m["targets"][target];
+    EXPECT_GE(t["first_provided_s"].get<double>(), t["moving_since_s"].get<double>()) << t.dump();
+    EXPECT_GT(t["samples"].get<int>(), 0) << target << " never provided: " << t.dump();
+    EXPECT_GE(t["mean_error_m"].get<double>(), 0.0) << t.dump();
+    EXPECT_LT(t["mean_error_m"].get<double>(), kMaxMeanErrorM) << t.dump();
+  }
+  // Every provision went through a coalition with the robot that localises.
+  for (const auto& task : run.report["tasks"]) {
+    if (task.value("ms_class", "") != "monitor") continue;
+    ASSERT_TRUE(task.contains("coalitions")) << task.dump();
+    bool with_r4 = false;
+    for (const auto& c : task["coalitions"])
+      for (const auto& member : c["members"]) with_r4 |= member == "r4";
+    EXPECT_TRUE(with_r4) << task.dump(2);
+  }
+  EXPECT_EQ(ProcessesMentioning(PortText(TestLcmPort(13))), 0) << "a process on the test's LCM port is left";
+}
+
 }  // namespace
 
 namespace {

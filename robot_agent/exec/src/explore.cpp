@@ -98,7 +98,7 @@ ExploreChoice ExploreController::Choose(const ExploreParams& p, const std::vecto
         const Eigen::Vector2d after = InFrame(q, t.at);
         keeps |= InKeepRegion(p, after);
         const double d = after.norm();
-        if (d < p.separation_m) score -= 2.0 * (p.separation_m - d) / p.separation_m;
+        if (d < p.separation_m) score -= 6.0 * (p.separation_m - d) / p.separation_m;
       }
       const double scale = std::max(1e-6, p.v_max * p.predict_dt);
       if (any_kept) {

@@ -868,17 +868,57 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
                                  {"tasks", tasks_of}};
       picture_at = std::max(picture_at, tm.first_provided_s);
     }
-    // The picture when both targets' positions have been provided (the later first provision),
-    // a little after so that the coalitions' information is flowing; else at the end.
-    if (picture_at < 0) picture_at = t_end;
-    else picture_at = std::min(t_end, picture_at + 1.0);
-    nlohmann::json flows_by_pair = nlohmann::json::object();
+    // The picture at the first time every target's position was provided within the last second
+    // (both coalitions at work); else a second after the last first provision; else at the end.
+    {
+      std::set<std::string> names;
+      for (const auto& tm : mm.targets) names.insert(tm.target);
+      std::vector<double> times;
+      for (const auto& p : provided_samples) times.push_back(p.t);
+      std::sort(times.begin(), times.end());
+      double both = -1;
+      for (const double t : times) {
+        std::set<std::string> recent;
+        for (const auto& p : provided_samples)
+          if (p.t <= t && p.t >= t - 1.0) recent.insert(p.target);
+        if (recent == names) {
+          both = t;
+          break;
+        }
+      }
+      picture_at = both >= 0 ? both : picture_at >= 0 ? std::min(t_end, picture_at + 1.0) : t_end;
+    }
+    // The coalitions' information: a flow between two members of a monitor task's coalition
+    // while it held (from its forming to the task's next coalition).
+    struct Held {
+      double from, to;
+      std::set<std::string> members;
+    };
+    std::vector<Held> held;
+    for (const auto& [id, t] : tasks) {
+      if (t.value("ms_class", "") != "monitor" || !t.contains("coalitions")) continue;
+      const auto& cs = t["coalitions"];
+      for (size_t i = 0; i < cs.size(); ++i) {
+        Held h{cs[i].value("formed_at_s", 0.0), i + 1 < cs.size() ? cs[i + 1].value("formed_at_s", 0.0) : t_end, {}};
+        if (cs[i].contains("members") && cs[i]["members"].is_array())
+          for (const auto& m : cs[i]["members"])
+            if (m.is_string()) h.members.insert(m.get<std::string>());
+        held.push_back(std::move(h));
+      }
+    }
+    std::vector<InfoFlow> coalition_flows;
+    for (const auto& f : info_flows)
+      for (const auto& h : held)
+        if (f.t >= h.from && f.t <= h.to && h.members.count(f.from) && h.members.count(f.to)) {
+          coalition_flows.push_back(f);
+          break;
+        }
     std::map<std::string, int> flow_count;
-    for (const auto& f : info_flows) ++flow_count[f.from + " -> " + f.to + ": " + f.info];
-    for (const auto& [k, n] : flow_count) flows_by_pair[k] = n;
-    j["info_flows"] = flows_by_pair;  // every answered request's information, counted
+    for (const auto& f : coalition_flows) ++flow_count[f.from + " -> " + f.to + ": " + f.info];
+    j["coalition_info_flows"] = flow_count;  // messages between coalition members, counted
+    j["info_messages_answering_requests"] = info_flows.size();
     j["picture"] = DrawMonitoring(out_dir + "/monitoring.png", picture_at, rp, cams, bodies, tp, provided_samples,
-                                  info_flows, 1.0);
+                                  coalition_flows, 1.0);
     j["picture"]["png"] = out_dir + "/monitoring.png";
     report["monitoring"] = j;
   }

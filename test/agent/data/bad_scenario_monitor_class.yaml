@@ -1,0 +1,12 @@
+# A misspelt MS class of the monitoring scenario: iq_run --check refuses it with the file and line.
+name: bad_scenario_monitor_class
+world: ../../../config/scenarios/worlds/fig7_2_monitoring.yaml
+lcm_port: 7965
+timeout_s: 10
+robots:
+  - id: r1
+    config: ../../../config/robots/monitor_rig360.yaml
+    task: {id: t_monitor, ms_class: monitor, target: target1}
+  - id: r4
+    config: ../../../config/robots/monitor_gps.yaml
+    task: {id: t_explore_r4, ms_class: explorer}
