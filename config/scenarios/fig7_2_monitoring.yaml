@@ -1,7 +1,7 @@
 # Fig. 7.2 of Zhang 2012, the dynamic monitoring task (Sec. 7.1): 8 heterogeneous robots explore
 # while keeping a connected sensor network (the `explore` MS class: their own sensing only); r1
 # and r2 have 360 degree fiducial rigs of range 5 m, only r4 localises (GPS). Two targets enter
-# (8 s and 12 s). r1's `monitor` task needs F_G(target1) and r2's F_G(target2): each explores
+# (6 s and 9 s). r1's `monitor` task needs F_G(target1) and r2's F_G(target2): each explores
 # and, once a target is in sight of the team, forms a coalition (Alg. 1/5) that chains sightings
 # (F_R) to r4's F_G; r4 (and others) may serve in both. docs/results/monitoring.md.
 name: fig7_2_monitoring

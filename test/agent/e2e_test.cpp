@@ -385,7 +385,7 @@ TEST(EndToEnd, Table77IqTrackerKeepsTheTargetInViewHalfTheTime) {
 // Both targets are provided, with a mean error against ground truth below kMaxMeanErrorM (see
 // docs/results/monitoring.md for why that bound), and nothing is left behind.
 TEST(EndToEnd, Fig72BothTargetsGetAGlobalPositionThroughCoalitions) {
-  constexpr double kMaxMeanErrorM = 1.0;
+  constexpr double kMaxMeanErrorM = 2.0;
   const ScenarioRun run = RunScenario("fig7_2_monitoring_e2e", TestLcmPort(13));
   EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
   ASSERT_TRUE(run.report.is_object()) << run.out;

@@ -1,6 +1,6 @@
 # Fig. 7.2 of Zhang 2012, the dynamic monitoring task: 8 robots in a 10 x 8 m arena with two
 # pillars and a crate; two targets (AprilTags 216-223) wait outside, then enter through gaps in
-# the west and east walls (target1 at 8 s, target2 at 12 s) and cross the arena slowly.
+# the west and east walls (target1 at 6 s, target2 at 9 s) and come slowly towards the middle.
 # r1 and r2: a 360 degree rig of five 72 degree cameras (400x300, 5 Hz) above the body; r4: GPS
 # and one 60 degree camera; the others one 60 degree camera. Every robot has a 180 degree laser.
 # config/scenarios/fig7_2_monitoring.yaml; docs/results/monitoring.md.
@@ -27,20 +27,20 @@ markers:
     pose: {x: -6.5, y: 1.5, yaw_deg: 0}
     tags: {front: 216, back: 217, left: 218, right: 219}
     path:
-      start_s: 8.0
+      start_s: 6.0
       waypoints:
         - {x: -3.8, y: 1.5, speed: 0.3}
-        - {x: -3.0, y: -1.8, speed: 0.15}
+        - {x: -1.8, y: -0.6, speed: 0.12}
   - name: target2
     kind: target
     size: [0.32, 0.32, 0.6]
     pose: {x: 6.5, y: -1.5, yaw_deg: 180}
     tags: {front: 220, back: 221, left: 222, right: 223}
     path:
-      start_s: 12.0
+      start_s: 9.0
       waypoints:
         - {x: 3.8, y: -1.5, speed: 0.3}
-        - {x: 3.2, y: 1.6, speed: 0.15}
+        - {x: 1.9, y: 0.8, speed: 0.12}
 robots:
   - id: r1
     pose: {x: -1.5, y: 0.8, yaw_deg: 0}

@@ -762,15 +762,20 @@ int main(int argc, char** argv) {
       rewrite = true;
     }
     if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    int ok = 0, tracking = 0;
+    int ok = 0, tracking = 0, running = 0;
     // A track task has no end of its own: it tracks until the timeout (report.json's tracking).
     for (const auto& t : report["tasks"]) {
       const bool track = t.value("ms_class", "") == "track";
       tracking += track;
-      ok += t["outcome"] == "done" || track;
+      // explore and monitor (Fig. 7.2) have no end either: they run until the timeout unless they fail.
+      const bool continuous = iq::exec::MsRegistry::Default().Continuous(t.value("ms_class", "")) &&
+                              t.value("outcome", "") != "failed";
+      running += continuous && !track;
+      ok += t["outcome"] == "done" || track || continuous;
     }
     std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done"
-              << (tracking ? " (track tasks: tracked until the timeout)" : "") << "; wrote " << out_dir
+              << (tracking ? " (track tasks: tracked until the timeout)" : "")
+              << (running ? " (explore/monitor tasks: ran until the timeout)" : "") << "; wrote " << out_dir
               << "/{run.lcm, report.json, trajectories.png, timeline.png}\n";
     if (rc == 0 && ok != static_cast<int>(report["tasks"].size())) rc = 1;
   } catch (const std::exception& e) {

@@ -77,7 +77,7 @@ struct InfoFlow {
   std::string from, to, info;
 };
 
-/// Fig. 7.2(b) at time `at_s`: the scene's walls and obstacles, every robot (its id and its
+/// Fig. 7.2(b) at time `at_s` (the caller chooses which flows to show): the scene's walls and obstacles, every robot (its id and its
 /// cameras' views faint), the sensing edges (thin red arrows from the sensing robot), the targets
 /// (black squares) with the position last provided for each (a cross), and the information sent
 /// in [at_s - window_s, at_s] (wide blue arrows labelled with the instance). Writes a PNG.

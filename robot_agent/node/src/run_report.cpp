@@ -917,8 +917,16 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     for (const auto& f : coalition_flows) ++flow_count[f.from + " -> " + f.to + ": " + f.info];
     j["coalition_info_flows"] = flow_count;  // messages between coalition members, counted
     j["info_messages_answering_requests"] = info_flows.size();
+    // The picture labels what builds a target's global position: global positions (F_G) and
+    // sightings of a target (F_R(target, X)) sent between members (the rest: coalition_info_flows).
+    std::vector<InfoFlow> drawn_flows;
+    for (const auto& f : coalition_flows) {
+      bool of_target = f.info.rfind("F_G(", 0) == 0;
+      for (const auto& [name, v] : tp) of_target |= f.info.rfind("F_R(" + name + ",", 0) == 0;
+      if (of_target) drawn_flows.push_back(f);
+    }
     j["picture"] = DrawMonitoring(out_dir + "/monitoring.png", picture_at, rp, cams, bodies, tp, provided_samples,
-                                  coalition_flows, 1.0);
+                                  drawn_flows, 1.0);
     j["picture"]["png"] = out_dir + "/monitoring.png";
     report["monitoring"] = j;
   }

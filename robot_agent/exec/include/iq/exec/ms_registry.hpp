@@ -51,7 +51,7 @@ struct ExploreParams {
   SensorModel model;              ///< the fiducial sensor (range, half field of view)
   double v_max{0.3};
   double omega_max{1.0};
-  double separation_m{1.2};       ///< teammates closer than this push the robot away
+  double separation_m{1.6};       ///< teammates closer than this push the robot away
   double obstacle_m{0.7};         ///< obstacles closer than this to the predicted path are penalised
   double clearance_m{0.35};       ///< a predicted path this close to a laser point is not taken
   double keep_range_fraction{0.8};  ///< a kept teammate stays within this fraction of the range
