@@ -5,7 +5,8 @@
 /// CoalitionAgent::Evaluate) and produces the command vector of Alg. 7 ("execute the command
 /// vector of the MS class"). The implementations an MS class has (their required IISs) come from
 /// the robot config; what the controller is comes from here. Registered by default: goto-global,
-/// goto-relative, maintain-formation, push-box-to-goal (push_box.hpp) and the IMS find-entity
+/// goto-relative, maintain-formation, push-box-to-goal (push_box.hpp), track (track.hpp), explore
+/// and monitor (explore.hpp) and the IMS find-entity
 /// (Sec. 6.1.2: turn on the spot until one of the task's entities is in view). A new class (box pushing, tracking, find-entity) is one
 /// more Register call: the agent and the executor stay as they are.
 
