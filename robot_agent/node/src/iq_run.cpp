@@ -33,6 +33,7 @@
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
+#include "iq/exec/ms_registry.hpp"
 #include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
@@ -385,7 +386,27 @@ int main(int argc, char** argv) {
                 "the goal '" + goal_entity + "' is not a tagged marker of world " + world +
                 " (markers: " + (markers.empty() ? "none" : markers) + ")");
         }
-        if (ms_class == "track") {
+        if (ms_class == "monitor") {
+          // Fig. 7.2: the target whose global position the task provides, a target of the world.
+          if (!t.Has("target")) t.Fail("monitor needs 'target' (a target of the world)");
+          if (t.Has("tracker")) t["tracker"].Fail("'tracker' is for ms_class track");
+          if (!push_world) push_world = iq::sim::LoadWorld(world);
+          const std::string target = t.Get<std::string>("target");
+          std::string targets;
+          bool found = false;
+          for (const auto& st : push_world->statics) {
+            if (st.kind != "target") continue;
+            targets += (targets.empty() ? "" : ", ") + st.name;
+            found |= st.name == target;
+          }
+          if (!found)
+            t["target"].Fail("no target '" + target + "' in world " + world + " (targets: " + (targets.empty() ? "none" : targets) + ")");
+          e.extra.insert(e.extra.end(), {"--target", target});
+          task["target"] = target;
+        }
+        if (iq::exec::MsRegistry::Default().Continuous(ms_class)) track_tasks.insert(tid);
+        if (ms_class == "monitor") {
+        } else if (ms_class == "track") {
           // The target must be a target of the world carrying AprilTags; the tracker registered.
           if (!t.Has("target")) t.Fail("track needs 'target' (a target of the world)");
           if (!push_world) push_world = iq::sim::LoadWorld(world);
@@ -755,15 +776,20 @@ int main(int argc, char** argv) {
       rewrite = true;
     }
     if (rewrite) std::ofstream(out_dir + "/report.json") << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    int ok = 0, tracking = 0;
+    int ok = 0, tracking = 0, running = 0;
     // A track task has no end of its own: it tracks until the timeout (report.json's tracking).
     for (const auto& t : report["tasks"]) {
       const bool track = t.value("ms_class", "") == "track";
       tracking += track;
-      ok += t["outcome"] == "done" || track;
+      // explore and monitor (Fig. 7.2) have no end either: they run until the timeout unless they fail.
+      const bool continuous = iq::exec::MsRegistry::Default().Continuous(t.value("ms_class", "")) &&
+                              t.value("outcome", "") != "failed";
+      running += continuous && !track;
+      ok += t["outcome"] == "done" || track || continuous;
     }
     std::cerr << "iq_run: " << ok << "/" << report["tasks"].size() << " tasks done"
-              << (tracking ? " (track tasks: tracked until the timeout)" : "") << "; wrote " << out_dir
+              << (tracking ? " (track tasks: tracked until the timeout)" : "")
+              << (running ? " (explore/monitor tasks: ran until the timeout)" : "") << "; wrote " << out_dir
               << "/{run.lcm, report.json, trajectories.png, timeline.png}\n";
     if (rc == 0 && ok != static_cast<int>(report["tasks"].size())) rc = 1;
   } catch (const std::exception& e) {
