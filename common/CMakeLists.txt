@@ -6,8 +6,9 @@ target_include_directories(iq_yaml PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(iq_yaml PUBLIC yaml-cpp::yaml-cpp PRIVATE $<BUILD_INTERFACE:iq_warnings>)
 
-# iq_net: seeded message-fault injection on receive (loss, delay, duplication, reordering), used by
-# the robots' transport, the auction client and the auctioneer. No dependencies.
-add_library(iq_net STATIC src/net_faults.cpp)
+# iq_net: seeded message-fault injection on receive (loss, delay, duplication, reordering) and the
+# authenticated envelope of every inter-robot and auction message (libsodium crypto_auth), used by
+# the robots' transport, the auction client, the auctioneer and the run's readers.
+add_library(iq_net STATIC src/net_faults.cpp src/net_auth.cpp)
 target_include_directories(iq_net PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(iq_net PRIVATE $<BUILD_INTERFACE:iq_warnings>)
+target_link_libraries(iq_net PRIVATE iq::sodium $<BUILD_INTERFACE:iq_warnings>)

@@ -13,6 +13,8 @@ PACKAGES=(
   libros-rosgraph-msgs-dev libtf2-ros-dev libtf2-msgs-dev libtf2-dev
   # inter-robot bus
   liblcm-dev liblcm-bin libglib2.0-dev
+  # authenticated messages (libsodium crypto_auth; common/include/iq/net/auth.hpp)
+  libsodium-dev
   # maths, vision, point clouds, physics, rendering
   libeigen3-dev libopencv-dev libapriltag-dev libpcl-dev libode-dev libosmesa6-dev
   # optimisation

@@ -1,6 +1,7 @@
 # Test suites, one folder per layer. Every suite registers with CTest; `ctest` runs them all.
 add_subdirectory(yaml)
 add_subdirectory(core)
+add_subdirectory(net)
 if(IQ_BUILD_ALLOCATION)
   add_subdirectory(alloc)
   add_subdirectory(auction)
