@@ -18,10 +18,12 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "iq/auction/auctioneer.hpp"
 #include "iq/auction/protocol.hpp"
 #include "iq/auction/task_file.hpp"
+#include "iq/net/auth.hpp"
 #include "iq/net/faults.hpp"
 
 namespace {
@@ -36,7 +38,7 @@ double Now() {
 /// Publishes the auctioneer's messages on their LCM channels.
 class LcmOutput : public iq::auction::AuctionOutput {
  public:
-  explicit LcmOutput(lcm::LCM& lcm) : lcm_(lcm) {}
+  LcmOutput(lcm::LCM& lcm, iq::net::Authenticator& auth) : lcm_(lcm), auth_(auth) {}
   void Announce(const iq_lcm::task_announce_t& m) override { Publish(iq::auction::kAnnounceChannel, m); }
   void Assign(const iq_lcm::task_assign_t& m) override { Publish(iq::auction::kAssignChannel, m); }
   void Plan(const iq_lcm::ims_plan_t& m) override { Publish(iq::auction::kImsPlanChannel, m); }
@@ -45,17 +47,23 @@ class LcmOutput : public iq::auction::AuctionOutput {
  private:
   template <typename T>
   void Publish(const char* channel, const T& m) {
-    if (lcm_.publish(channel, &m) != 0) spdlog::error("LCM publish on {} failed", channel);
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    if (auth_.keyed()) bytes = auth_.Wrap(channel, bytes.data(), bytes.size());
+    if (lcm_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size())) != 0)
+      spdlog::error("LCM publish on {} failed", channel);
     ++sent_;
   }
   lcm::LCM& lcm_;
+  iq::net::Authenticator& auth_;
   std::int64_t sent_{0};
 };
 
 /// Feeds raw IQ_BID and IQ_TASK_STATUS payloads to the auctioneer, through the injected message
-/// faults when there are any (--net-*).
+/// faults when there are any (--net-*), then the authentication (--auth-key).
 struct Inbox {
   iq::auction::Auctioneer* auctioneer{nullptr};
+  iq::net::Authenticator* auth{nullptr};
   std::unique_ptr<iq::net::FaultyLink> link;
   void OnMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     if (link) {
@@ -64,7 +72,15 @@ struct Inbox {
     }
     Dispatch(channel, rbuf->data, rbuf->data_size);
   }
-  void Dispatch(const std::string& channel, const void* data, std::size_t size) {
+  void Dispatch(const std::string& channel, const void* raw, std::size_t raw_size) {
+    if (channel != iq::auction::kBidChannel && channel != iq::auction::kStatusChannel) return;
+    const iq::net::Opened o = auth->Unwrap(channel, raw, raw_size);
+    if (!o.ok) {
+      spdlog::debug("dropped a message on {}: {}", channel, o.reason);
+      return;
+    }
+    const void* data = o.payload;
+    const std::size_t size = o.size;
     if (channel == iq::auction::kBidChannel) auctioneer->HandleBid(data, size, Now());
     else if (channel == iq::auction::kStatusChannel) auctioneer->HandleStatus(data, size, Now());
   }
@@ -131,6 +147,12 @@ int main(int argc, char** argv) {
                  "injected on receive: probability a message is overtaken by later ones")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--net-seed", faults.seed, "seed of the injected message faults")->capture_default_str();
+  std::string auth_key_path;
+  double auth_window = 30.0;
+  app.add_option("--auth-key", auth_key_path,
+                 "team key file (64 hex digits): seal what is sent, accept only what verifies (docs/deploy.md)");
+  app.add_option("--auth-window", auth_window, "with --auth-key: seconds a message's timestamp may differ from now")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   bool check_only = false;
   app.add_flag("--check", check_only, "load and validate the tasks file, print a summary and exit (no LCM)");
   // roslaunch appends ROS remappings (__name:=, __log:=); the auctioneer is no ROS node and
@@ -167,6 +189,15 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
+  std::optional<iq::net::AuthKey> auth_key;
+  if (!auth_key_path.empty()) {
+    try {
+      auth_key = iq::net::LoadAuthKey(auth_key_path);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --auth-key: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if (check_only) {
     std::cout << tasks_path << ": " << tasks.size() << " tasks ok\n";
     return 0;
@@ -196,11 +227,17 @@ int main(int argc, char** argv) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
-  LcmOutput output(lcm);
+  iq::net::Authenticator auth({auth_key, "auctioneer", auth_window});
+  if (!auth_key)
+    spdlog::warn("no --auth-key: messages are sent bare and accepted unverified (anyone on the LCM port can forge them)");
+  else
+    spdlog::info("authenticated messages: team key {}, window {} s", auth_key_path, auth_window);
+  LcmOutput output(lcm, auth);
   const double start = Now();
   iq::auction::Auctioneer auctioneer(tasks, options, output, start);
   Inbox inbox;
   inbox.auctioneer = &auctioneer;
+  inbox.auth = &auth;
   if (faults.active()) inbox.link = std::make_unique<iq::net::FaultyLink>(faults);
   lcm.subscribe(iq::auction::kBidChannel, &Inbox::OnMessage, &inbox);
   lcm.subscribe(iq::auction::kStatusChannel, &Inbox::OnMessage, &inbox);
@@ -232,6 +269,17 @@ int main(int argc, char** argv) {
   summary["lcm_url"] = lcm_url;
   summary["tasks_file"] = tasks_path;
   summary["messages"]["sent"] = output.sent();
+  // Authentication rejections are drops like the decoder's, per channel and reason.
+  {
+    const auto& c = auth.counts();
+    summary["auth"] = nlohmann::json::parse(iq::net::AuthCountsJson(c, auth.keyed()));
+    auto& m = summary["messages"];
+    m["received"] = m.value("received", std::int64_t{0}) + c.rejected;
+    m["dropped"] = m.value("dropped", std::int64_t{0}) + c.rejected;
+    for (const auto& [reason, n] : c.by_reason) m["dropped_by_reason"][reason] = n;
+    for (const auto& [channel, reasons] : c.by_channel)
+      for (const auto& [reason, n] : reasons) m["dropped_by_channel"][channel][reason] = n;
+  }
   if (inbox.link) {
     const auto& c = inbox.link->counts();
     summary["net_faults"] = {{"arrived", c.arrived}, {"lost", c.lost}, {"duplicated", c.duplicated},

@@ -197,6 +197,8 @@ std::vector<uint8_t> AuthSender::Seal(const std::string& channel, const uint8_t*
 AuthReceiver::AuthReceiver(Options options) : options_(std::move(options)) {
   if (!(std::isfinite(options_.window_s) && options_.window_s > 0))
     throw std::invalid_argument("auth window must be > 0 s (got " + std::to_string(options_.window_s) + ")");
+  if (!(std::isfinite(options_.reorder_s) && options_.reorder_s >= 0))
+    throw std::invalid_argument("auth reorder_s must be >= 0 (got " + std::to_string(options_.reorder_s) + ")");
 }
 
 Opened AuthReceiver::Reject(const std::string& channel, const char* reason) {
@@ -216,12 +218,18 @@ Opened AuthReceiver::Open(const std::string& channel, const uint8_t* data, std::
     return o;
   }
   const double age_s = std::abs(static_cast<double>(now_us) - static_cast<double>(o.header.time_us)) * 1e-6;
-  if (!(age_s <= options_.window_s)) return Reject(channel, kRejectStale);
-  auto& seen = seen_[{o.header.sender, channel}];
-  if (seen.count(o.header.counter) || (seen.size() >= kReorderWindow && o.header.counter < *seen.begin()))
-    return Reject(channel, kRejectReplay);
-  seen.insert(o.header.counter);
-  if (seen.size() > kReorderWindow) seen.erase(seen.begin());
+  if (!(age_s <= options_.window_s) || o.header.time_us < options_.not_before_us) return Reject(channel, kRejectStale);
+  Stream& st = streams_[{o.header.sender, channel}];
+  const uint64_t c = o.header.counter;
+  if (c <= st.floor || st.seen.count(c)) return Reject(channel, kRejectReplay);
+  st.seen.insert(c);
+  const uint64_t allow = static_cast<uint64_t>(options_.reorder_s * 1e9);
+  const uint64_t top = *st.seen.rbegin();
+  if (top > allow) st.floor = std::max(st.floor, top - allow);
+  while (!st.seen.empty() && (*st.seen.begin() <= st.floor || st.seen.size() > kMaxSeen)) {
+    st.floor = std::max(st.floor, *st.seen.begin());
+    st.seen.erase(st.seen.begin());
+  }
   ++counts_.accepted;
   return o;
 }
@@ -232,7 +240,8 @@ int64_t WallNs() {
 }
 
 Authenticator::Authenticator(Options options)
-    : receiver_(AuthReceiver::Options{options.key, options.window_s}) {
+    : receiver_(AuthReceiver::Options{options.key, options.window_s,
+                                      options.not_before_us < 0 ? WallNs() / 1000 : options.not_before_us}) {
   if (options.key) sender_.emplace(*options.key, options.sender);
 }
 

@@ -12,7 +12,7 @@ target_link_libraries(robot_agent PRIVATE iq_node_config iq_exec iq_agent iq_per
 # parsers; run_report.hpp and report_scene.hpp include standard headers and nlohmann only).
 add_library(iq_run_report STATIC src/run_report.cpp src/report_scene.cpp src/tracking_metrics.cpp)
 target_include_directories(iq_run_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json
+target_link_libraries(iq_run_report PUBLIC nlohmann_json::nlohmann_json iq_net
                                     PRIVATE iq_sim iq_node_config iq_core iq_yaml iq::lcm iq_lcmtypes iq::opencv
                                             yaml-cpp::yaml-cpp iq_warnings)
 
@@ -21,6 +21,11 @@ add_executable(iq_run src/iq_run.cpp)
 target_link_libraries(iq_run PRIVATE iq_run_report iq_sim iq_exec iq_core iq_yaml iq::lcm iq_lcmtypes yaml-cpp::yaml-cpp CLI11::CLI11
                              iq_warnings)
 add_dependencies(iq_run robot_agent sim_ode)
+
+# The attacker of the authentication test (test/agent/auth_e2e_test.cpp): replays a captured LCM
+# log into a live run and forges set-ups, assignments and status with a wrong key.
+add_executable(iq_lcm_attack src/iq_lcm_attack.cpp)
+target_link_libraries(iq_lcm_attack PRIVATE iq_net iq_agent iq::lcm iq_lcmtypes CLI11::CLI11 iq_warnings)
 
 # Table 7.7 and Fig. 7.16 from tracking runs' report.json (docs/results/tracking.md).
 add_executable(iq_tracking_summary src/iq_tracking_summary.cpp)

@@ -98,13 +98,12 @@ TEST(Envelope, ReplayedSameOrLowerCounterIsRejected) {
   ASSERT_TRUE(rx.Open("IQ_SETUP", a.data(), a.size(), kT0).ok);
   const Opened again = rx.Open("IQ_SETUP", a.data(), a.size(), kT0 + 10);
   EXPECT_STREQ(again.reason, kRejectReplay);
-  // Fill the reorder window with higher counters: a lower one is then a replay.
-  for (uint64_t c = 101; c < 101 + AuthReceiver::kReorderWindow; ++c) {
-    const auto m = SealAt(k, "IQ_SETUP", c, kT0);
-    ASSERT_TRUE(rx.Open("IQ_SETUP", m.data(), m.size(), kT0).ok) << c;
-  }
-  const auto low = SealAt(k, "IQ_SETUP", 99, kT0);
-  EXPECT_STREQ(rx.Open("IQ_SETUP", low.data(), low.size(), kT0).reason, kRejectReplay);
+  // Counters are wall-clock ns: once one 2 s newer is accepted, an unseen counter more than
+  // reorder_s (1 s) below it is a replay too.
+  const auto newer = SealAt(k, "IQ_SETUP", 100 + 2'000'000'000ull, kT0 + 2'000'000);
+  ASSERT_TRUE(rx.Open("IQ_SETUP", newer.data(), newer.size(), kT0 + 2'000'000).ok);
+  const auto low = SealAt(k, "IQ_SETUP", 101, kT0);
+  EXPECT_STREQ(rx.Open("IQ_SETUP", low.data(), low.size(), kT0 + 2'000'000).reason, kRejectReplay);
   EXPECT_EQ(rx.counts().by_reason.at(kRejectReplay), 2);
   // Another sender, or the same sender on another channel, has its own counters.
   const auto other = SealAt(k, "IQ_SETUP", 99, kT0, "r2");
@@ -120,6 +119,30 @@ TEST(Envelope, ReorderedWithinTheWindowIsAccepted) {
     const auto m = SealAt(k, "IQ_INFO", c, kT0);
     EXPECT_TRUE(rx.Open("IQ_INFO", m.data(), m.size(), kT0).ok) << c;
   }
+}
+
+TEST(Envelope, SentBeforeTheReceiverStartedIsStale) {
+  const AuthKey k = KeyOf(1);
+  AuthReceiver rx({k, 30.0, kT0});
+  const auto before = SealAt(k, "IQ_TASK_ASSIGN", 5, kT0 - 1);
+  EXPECT_STREQ(rx.Open("IQ_TASK_ASSIGN", before.data(), before.size(), kT0 + 10).reason, kRejectStale);
+  const auto after = SealAt(k, "IQ_TASK_ASSIGN", 6, kT0);
+  EXPECT_TRUE(rx.Open("IQ_TASK_ASSIGN", after.data(), after.size(), kT0 + 10).ok);
+}
+
+TEST(Envelope, ManyInOneBurstAreAllAccepted) {
+  // More than kMaxSeen messages within reorder_s: every one is new, so every one is accepted,
+  // and each again is a replay.
+  const AuthKey k = KeyOf(1);
+  auto rx = Keyed(k);
+  AuthSender tx(k, "r1");
+  std::vector<std::vector<uint8_t>> sent;
+  for (std::size_t i = 0; i < AuthReceiver::kMaxSeen + 100; ++i) {
+    sent.push_back(tx.Seal("IQ_INFO", kPayload.data(), kPayload.size(), kT0 * 1000 + static_cast<int64_t>(i)));
+    ASSERT_TRUE(rx.Open("IQ_INFO", sent.back().data(), sent.back().size(), kT0).ok) << i;
+  }
+  for (const auto& m : sent) EXPECT_FALSE(rx.Open("IQ_INFO", m.data(), m.size(), kT0).ok);
+  EXPECT_EQ(rx.counts().by_reason.at(kRejectReplay), static_cast<int64_t>(sent.size()));
 }
 
 TEST(Envelope, OutOfTheTimeWindowIsRejectedBothWays) {
@@ -166,9 +189,9 @@ TEST(Envelope, WithoutAKeyEverythingPassesUnverified) {
 }
 
 TEST(Envelope, AuthenticatorWrapsOnlyWithAKey) {
-  Authenticator bare({std::nullopt, "r1", 30});
+  Authenticator bare({std::nullopt, "r1", 30, 0});
   EXPECT_EQ(bare.Wrap("IQ_INFO", kPayload.data(), kPayload.size(), 5), kPayload);
-  Authenticator a({KeyOf(1), "r1", 30}), b({KeyOf(1), "r2", 30});
+  Authenticator a({KeyOf(1), "r1", 30, 0}), b({KeyOf(1), "r2", 30, 0});
   const auto w = a.Wrap("IQ_INFO", kPayload.data(), kPayload.size(), kT0 * 1000);
   EXPECT_TRUE(LooksLikeEnvelope(w.data(), w.size()));
   EXPECT_TRUE(b.Unwrap("IQ_INFO", w.data(), w.size(), kT0).ok);

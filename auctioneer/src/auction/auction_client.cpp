@@ -22,7 +22,10 @@ std::int64_t NowMicros() {
 }  // namespace
 
 struct AuctionClient::Impl {
-  Impl(const std::string& url, Options o) : options(std::move(o)) {
+  Impl(const std::string& url, Options o)
+      : options(std::move(o)),
+        auth(net::Authenticator::Options{options.auth_key, options.robot_id, options.auth_window_s,
+                                         options.clock_us ? options.clock_us() : -1}) {
     options.faults.Validate();
     if (options.faults.active()) link = std::make_unique<net::FaultyLink>(options.faults);
     if (!options.publish) lcm = std::make_unique<lcm::LCM>(url);
@@ -41,6 +44,8 @@ struct AuctionClient::Impl {
   std::int64_t sent{0};
   DropCounter dropped;
   std::unique_ptr<net::FaultyLink> link;  ///< injected faults on receive, if any
+  net::Authenticator auth;
+  std::int64_t AuthNowNs() const { return options.clock_us ? options.clock_us() * 1000 : net::WallNs(); }
 
   double NowS() const { return static_cast<double>(Utime()) * 1e-6; }
   /// Everything received comes here: through the faulty link when there is one, else handled.
@@ -51,7 +56,24 @@ struct AuctionClient::Impl {
     }
     Dispatch(channel, rbuf);
   }
-  void Dispatch(const std::string& channel, const lcm::ReceiveBuffer* rbuf) {
+  void Dispatch(const std::string& channel, const lcm::ReceiveBuffer* raw) {
+    const char* ours = channel == kAnnounceChannel ? kAnnounceChannel
+                       : channel == kAssignChannel ? kAssignChannel
+                       : channel == kStatusChannel ? kStatusChannel
+                       : channel == kImsPlanChannel ? kImsPlanChannel
+                                                    : nullptr;
+    if (!ours) return;
+    // Authentication after the injected faults (the radio), before decoding.
+    const net::Opened o = auth.Unwrap(channel, raw->data, raw->data_size, AuthNowNs() / 1000);
+    if (!o.ok) {
+      ++received;
+      dropped.Drop(ours, o.reason);
+      return;
+    }
+    lcm::ReceiveBuffer opened = *raw;
+    opened.data = const_cast<std::uint8_t*>(o.payload);
+    opened.data_size = static_cast<std::uint32_t>(o.size);
+    const lcm::ReceiveBuffer* rbuf = &opened;
     if (channel == kAnnounceChannel) OnAnnounceMsg(rbuf, channel);
     else if (channel == kAssignChannel) OnAssignMsg(rbuf, channel);
     else if (channel == kStatusChannel) OnStatusMsg(rbuf, channel);
@@ -150,13 +172,11 @@ struct AuctionClient::Impl {
 
   template <typename T>
   void Send(const char* channel, const T& m) {
-    if (options.publish) {
-      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
-      m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-      options.publish(channel, bytes);
-    } else {
-      lcm->publish(channel, &m);
-    }
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    if (auth.keyed()) bytes = auth.Wrap(channel, bytes.data(), bytes.size(), AuthNowNs());
+    if (options.publish) options.publish(channel, bytes);
+    else lcm->publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
     ++sent;
   }
 
@@ -210,6 +230,9 @@ void AuctionClient::Deliver(const std::string& channel, const void* data, std::s
   impl_->Route(&rbuf, channel);
   impl_->DeliverDue();
 }
+
+const net::AuthCounts& AuctionClient::auth_counts() const { return impl_->auth.counts(); }
+bool AuctionClient::authenticated() const { return impl_->auth.keyed(); }
 
 net::NetFaultCounts AuctionClient::fault_counts() const {
   return impl_->link ? impl_->link->counts() : net::NetFaultCounts{};

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -25,6 +26,13 @@ int main(int argc, char** argv) {
                  "the run's scenario YAML (or its world YAML): trajectories.png then draws the walls and obstacles "
                  "and each robot's camera view (default: the scenario recorded in report.json beside the log, if any)");
   app.add_flag("--no-scenario", no_scenario, "do not look for the scenario in report.json beside the log");
+  std::string key_path;
+  double window = 30.0;
+  app.add_option("--key", key_path,
+                 "team key file: verify every robot and auction message of the log (tag, counter, time window) "
+                 "and leave out what fails; the counts go to report.json's auth and stderr");
+  app.add_option("--auth-window", window, "with --key: seconds a message's timestamp may differ from its log time")
+      ->check(CLI::PositiveNumber)->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +41,15 @@ int main(int argc, char** argv) {
   if (!fs::exists(log)) {
     std::cerr << "iq_replay: no such LCM log " << log << "\n";
     return 2;
+  }
+  std::optional<iq::net::AuthKey> key;
+  if (!key_path.empty()) {
+    try {
+      key = iq::net::LoadAuthKey(key_path);
+    } catch (const std::exception& e) {
+      std::cerr << "iq_replay: --key: " << e.what() << "\n";
+      return 2;
+    }
   }
   bool guessed = false;
   if (scenario.empty() && !no_scenario) {
@@ -54,11 +71,21 @@ int main(int argc, char** argv) {
   try {
     nlohmann::json r;
     try {
-      r = iq::node::BuildReport(log, out, nullptr, scenario);
+      r = iq::node::BuildReport(log, out, nullptr, scenario, key, window);
     } catch (const iq::node::SceneError& e) {
       if (!guessed) throw;
       std::cerr << "iq_replay: " << e.what() << "\niq_replay: the report without the world (give --scenario)\n";
-      r = iq::node::BuildReport(log, out, nullptr, "");
+      r = iq::node::BuildReport(log, out, nullptr, "", key, window);
+    }
+    const auto& a = r["auth"];
+    if (key) {
+      std::cerr << "iq_replay: verified with " << key_path << ": " << a.value("accepted", 0) << " messages good, "
+                << a.value("rejected", 0) << " rejected";
+      for (const auto& [reason, n] : a["rejected_by_reason"].items()) std::cerr << "; " << reason << " " << n;
+      std::cerr << "\n";
+    } else {
+      std::cerr << "iq_replay: warning: no --key: " << a.value("unverified", 0)
+                << " robot and auction messages read unverified\n";
     }
     std::cout << r.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } catch (const std::exception& e) {

@@ -183,6 +183,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--net-seed", net_seed_override, "seed of the injected message faults (overrides network.seed)")
       ->check(CLI::NonNegativeNumber);
+  std::string auth_key_override;
+  app.add_option("--auth-key", auth_key_override,
+                 "team key file of authenticated messages for every process (overrides the scenario's auth.key)");
   long long seed_override = -1;
   app.add_option("--seed", seed_override,
                  "seed of the run: the world's (sensor noise) and every robot's execution seed (robot k gets "
@@ -241,13 +244,28 @@ int main(int argc, char** argv) {
   std::vector<std::string> network_args;
   uint64_t network_seed = 1;
   nlohmann::json network_json;  ///< what was injected, for the report
+  // `auth: {key: FILE, window_s: S}`: the team key every process seals and verifies with.
+  std::string auth_key_path;
+  double auth_window = 30.0;
+  std::optional<iq::net::AuthKey> auth_key;
   try {
     using iq::yaml::Range;
     const iq::yaml::Node s = iq::yaml::LoadFile(scenario_path);
     const fs::path base = fs::absolute(scenario_path).parent_path();
     s.CheckKeys({"name", "description", "world", "lcm_port", "lcm_url", "ros_port", "timeout_s", "rate_factor",
-                 "robots", "events", "auction", "network"},
+                 "robots", "events", "auction", "network", "auth"},
                 "scenario");
+    if (const auto a = s["auth"]) {
+      a.CheckKeys({"key", "window_s"}, "auth");
+      const auto k = a.Required("key");
+      auth_key_path = (base / k.As<std::string>()).lexically_normal().string();
+      try {
+        auth_key = iq::net::LoadAuthKey(auth_key_path);
+      } catch (const std::runtime_error& e) {
+        k.Fail(std::string("auth.key: ") + e.what());
+      }
+      a.Read("window_s", &auth_window, Range::Positive());
+    }
     if (const auto n = s["network"]) {
       n.CheckKeys({"loss", "delay_ms", "duplicate", "reorder", "seed"}, "network");
       if (net_loss_override < 0)
@@ -448,6 +466,18 @@ int main(int argc, char** argv) {
     std::cerr << "iq_run: " << e.what() << "\n";
     return 2;
   }
+  if (!auth_key_override.empty()) {
+    auth_key_path = fs::absolute(auth_key_override).lexically_normal().string();
+    try {
+      auth_key = iq::net::LoadAuthKey(auth_key_path);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "iq_run: --auth-key: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  // Every robot and the auctioneer get the key file (its path only; the key is never logged).
+  std::vector<std::string> auth_args;
+  if (auth_key) auth_args = {"--auth-key", auth_key_path, "--auth-window", Num(auth_window)};
   if (timeout_override > 0) timeout = timeout_override;
   std::map<std::string, std::vector<std::string>> robot_prefix;
   for (const auto& o : robot_prefix_opts) {
@@ -535,6 +565,10 @@ int main(int argc, char** argv) {
   int rc = 0;
   nlohmann::json fired_events = nlohmann::json::array();
   try {
+    if (auth_key)
+      std::cerr << "iq_run: authenticated messages, team key " << auth_key_path << ", window " << auth_window << " s\n";
+    else
+      std::cerr << "iq_run: warning: no auth.key: robot and auction messages are neither sealed nor verified\n";
     std::cerr << "iq_run: scenario " << name << ", roscore on port " << ros_port << ", LCM " << lcm_url << "\n";
     Spawn("roscore", {"/usr/bin/roscore", "-p", std::to_string(ros_port)}, out_dir + "/logs/roscore.log", env);
     for (int i = 0; i < 200 && !PortOpen(ros_port) && !g_stop; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -552,6 +586,7 @@ int main(int argc, char** argv) {
                             std::string("--lcm-url"), lcm_url})
         args.push_back(a);
       args.insert(args.end(), r.extra.begin(), r.extra.end());
+      args.insert(args.end(), auth_args.begin(), auth_args.end());
       if (seed_override >= 0) {
         const auto k = static_cast<long long>(&r - robots.data());
         args.insert(args.end(), {"--seed", std::to_string(seed_override * 100 + k)});
@@ -567,6 +602,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> args{(bin / "auctioneer").string(), "--tasks", auction_tasks, "--lcm", lcm_url,
                                     "--log-json", out_dir + "/auction.json"};
       args.insert(args.end(), auction_args.begin(), auction_args.end());
+      args.insert(args.end(), auth_args.begin(), auth_args.end());
       // The auctioneer's radio has the same faults as the robots' (the scenario's network:), its
       // own random stream after the robots' (seed * 1000 + 999).
       if (!network_args.empty()) {
@@ -589,14 +625,18 @@ int main(int argc, char** argv) {
         }, &sim_t);
     // Tasks that ended: done, or failed (with the robot's reason); a failed task ends the wait
     // for it, and the run exits non-zero.
+    // Each handler verifies on its own (its own replay state: both see every datagram).
+    const iq::net::Authenticator::Options auth_options{auth_key, "iq_run", auth_window};
     struct Ended {
       std::set<std::string>* done;
       std::set<std::string> failed;
-    } ended{&done, {}};
+      iq::net::Authenticator auth;
+    } ended{&done, {}, iq::net::Authenticator(auth_options)};
     lcm.subscribeFunction(
-        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, Ended* e) {
+        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, Ended* e) {
+          const iq::net::Opened o = e->auth.Unwrap(channel, rb->data, rb->data_size);
           iq_lcm::task_status_t msg;
-          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, msg)) return;
+          if (!o.ok || !iq_lcm::SafeDecode(o.payload, o.size, msg)) return;
           const iq_lcm::task_status_t* s = &msg;
           if (s->status == iq_lcm::task_status_t::DONE && e->done->insert(s->task_id).second)
             std::cerr << "iq_run: task " << s->task_id << " (" << s->robot << ") done at t=" << s->utime * 1e-6 << " s\n";
@@ -611,11 +651,13 @@ int main(int argc, char** argv) {
     // The last coalition each task's robot reported (for events aimed at a task's helper).
     struct LastCoalition {
       std::map<std::string, std::pair<std::string, std::vector<std::string>>> by_task;  // task -> (robot, members)
-    } last;
+      iq::net::Authenticator auth;
+    } last{{}, iq::net::Authenticator(auth_options)};
     lcm.subscribeFunction(
-        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, LastCoalition* l) {
+        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, LastCoalition* l) {
+          const iq::net::Opened o = l->auth.Unwrap(channel, rb->data, rb->data_size);
           iq_lcm::task_status_t s;
-          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, s)) return;
+          if (!o.ok || !iq_lcm::SafeDecode(o.payload, o.size, s)) return;
           const auto d = nlohmann::json::parse(s.detail, nullptr, false);
           if (!d.is_object() || d.value("event", "") != "coalition" || !d.contains("members") || !d["members"].is_array())
             return;
@@ -719,10 +761,10 @@ int main(int argc, char** argv) {
     // (it was read above, so hardly), the report is still written, without them.
     nlohmann::json report;
     try {
-      report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected, scenario_path);
+      report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected, scenario_path, auth_key, auth_window);
     } catch (const iq::node::SceneError& e) {
       std::cerr << "iq_run: report without the world: " << e.what() << "\n";
-      report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected);
+      report = iq::node::BuildReport(out_dir + "/run.lcm", out_dir, &expected, "", auth_key, auth_window);
     }
     bool rewrite = false;
     if (!network_json.is_null()) {

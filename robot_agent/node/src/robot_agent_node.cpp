@@ -80,6 +80,8 @@ struct Options {
   double net_loss{0.0}, net_duplicate{0.0}, net_reorder{0.0};
   std::vector<double> net_delay_ms;
   uint64_t net_seed{1};
+  std::string auth_key;
+  double auth_window{-1};
 };
 
 }  // namespace
@@ -127,6 +129,11 @@ int main(int argc, char** argv) {
   app.add_option("--net-reorder", o.net_reorder, "injected on receive: probability a message is overtaken by later ones")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--net-seed", o.net_seed, "seed of the injected message faults")->capture_default_str();
+  app.add_option("--auth-key", o.auth_key,
+                 "team key file of authenticated messages (instead of the config's auth.key; docs/robot_config.md)");
+  app.add_option("--auth-window", o.auth_window,
+                 "seconds a message's timestamp may differ from now (instead of the config's auth.window_s, 30)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--check", o.check, "load and validate the robot config and the task options, then exit (no ROS, no LCM)");
   app.add_option("--v-max", o.v_max, "top speed of this robot's own MS, m/s (overrides execution.v_max of the config)")
       ->check(CLI::PositiveNumber);
@@ -154,6 +161,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string self = cfg.robot.id;
+  if (!o.auth_key.empty()) {
+    try {
+      cfg.auth_key = iq::net::LoadAuthKey(o.auth_key);
+      cfg.auth_key_file = o.auth_key;
+    } catch (const std::exception& e) {
+      std::cerr << "robot_agent: --auth-key: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (o.auth_window > 0) cfg.auth_window_s = o.auth_window;
+  const iq::net::Authenticator::Options auth_options{cfg.auth_key, self, cfg.auth_window_s};
   if (o.seed >= 0) cfg.execution.seed = static_cast<uint64_t>(o.seed);
   if (o.v_max > 0) cfg.execution.schemas.v_max = o.v_max;
   std::optional<exec::MsTask> task;
@@ -272,7 +290,20 @@ int main(int argc, char** argv) {
     std::cerr << "robot_agent: injecting message faults on receive: loss " << faults.loss << ", delay "
               << faults.delay_mean_ms << " +- " << faults.delay_sd_ms << " ms, duplicate " << faults.duplicate
               << ", reorder " << faults.reorder << ", seed " << faults.seed << "\n";
+  try {
+    transport.SetAuth(auth_options);
+  } catch (const std::exception& e) {
+    std::cerr << "robot_agent: authentication: " << e.what() << "\n";
+    return 2;
+  }
+  if (cfg.auth_key)
+    std::cerr << "robot_agent: authenticated messages: team key " << cfg.auth_key_file << ", window "
+              << cfg.auth_window_s << " s\n";
+  else
+    std::cerr << "robot_agent: warning: no team key (auth.key / --auth-key): messages are sent bare and "
+                 "accepted unverified\n";
   lcm::LCM status_lcm(o.lcm_url);
+  iq::net::Authenticator status_auth(auth_options);  // the task status this node sends itself
   agent::CoalitionAgent ag(cfg.robot, cfg.costs, cfg.entities, cfg.options, cfg.agent, transport);
   exec::TeammateRelay tee(ag, self);
   transport.SetSink(&tee);
@@ -287,6 +318,8 @@ int main(int argc, char** argv) {
     ao.robot_id = self;
     ao.faults = faults;  // the same radio; a random stream of its own
     ao.faults.seed = faults.seed * 2654435761u + 1;
+    ao.auth_key = cfg.auth_key;
+    ao.auth_window_s = cfg.auth_window_s;
     auction_client = std::make_unique<iq::auction::AuctionClient>(o.lcm_url, ao);
     if (!auction_client->good()) {
       std::cerr << "robot_agent: cannot open the auction's LCM at " << o.lcm_url << "\n";
@@ -454,7 +487,10 @@ int main(int argc, char** argv) {
     s.status = status;
     s.progress = progress;
     s.detail = detail.dump();
-    status_lcm.publish(iq::kStatusChannel, &s);
+    std::vector<uint8_t> bytes(static_cast<std::size_t>(s.getEncodedSize()));
+    s.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    if (status_auth.keyed()) bytes = status_auth.Wrap(iq::kStatusChannel, bytes.data(), bytes.size());
+    status_lcm.publish(iq::kStatusChannel, bytes.data(), static_cast<unsigned int>(bytes.size()));
   };
   // The task this robot executes, from assignment to its end (Alg. 7, its status reports).
   const bool debug = std::getenv("IQ_AGENT_DEBUG") != nullptr;
@@ -466,6 +502,7 @@ int main(int argc, char** argv) {
         nlohmann::json d = r.detail;
         if (d.value("event", "") == "progress") {
           d["dropped"] = transport.dropped();
+          if (transport.authenticated()) d["auth_rejected"] = transport.auth_counts().rejected;
           if (faults.active()) {
             const auto c = transport.fault_counts();
             d["net_faults"] = {{"arrived", c.arrived}, {"lost", c.lost}, {"duplicated", c.duplicated},

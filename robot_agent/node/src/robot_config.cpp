@@ -80,7 +80,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   const std::string base = std::filesystem::path(path).parent_path().string();
   const yaml::Node root = yaml::LoadFile(path);
   root.CheckKeys({"types", "costs", "objects", "tag_map", "markers", "robot", "hardware", "agent", "execution",
-                  "reasoning"},
+                  "reasoning", "auth"},
                  "robot config");
   for (const char* k : {"types", "tag_map", "markers", "robot"}) root.Required(k);
   c.types = LoadTypes(yaml::LoadFile(ResolvePath(base, root.Get<std::string>("types"))));
@@ -171,6 +171,17 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   }
   e.fiducial.max_range = c.fiducial_range;
   e.fiducial.max_angle = c.fiducial_fov / 2;
+  if (const auto a = root["auth"]) {
+    a.CheckKeys({"key", "window_s"}, "auth");
+    const auto k = a.Required("key");
+    c.auth_key_file = ResolvePath(base, k.As<std::string>());
+    try {
+      c.auth_key = net::LoadAuthKey(c.auth_key_file);
+    } catch (const std::runtime_error& err) {
+      k.Fail(std::string("auth.key: ") + err.what());
+    }
+    a.Read("window_s", &c.auth_window_s, Range::Positive());
+  }
   return c;
 }
 

@@ -5,9 +5,11 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "iq/net/auth.hpp"
 #include "iq/agent/coalition_agent.hpp"
 #include "iq/core/config.hpp"
 #include "iq/exec/iq_execution.hpp"
@@ -47,6 +49,11 @@ struct RobotConfig {
   double goal_tolerance{0.4};
   double helper_v_max{0.55};      ///< MS^Delta on a helper may drive faster than the helped robot
   double quality_filter_s{0.4};   ///< time constant of the IQ measure's low-pass filter
+  /// `auth: {key: FILE, window_s: S}`: the team key of authenticated messages (loaded, never
+  /// printed) and its file, relative to the config; none: messages are bare (a warning).
+  std::optional<net::AuthKey> auth_key;
+  std::string auth_key_file;
+  double auth_window_s{30.0};
 };
 
 /// Loads a robot config; `id` (if non-empty) replaces robot.id. Throws ConfigError.

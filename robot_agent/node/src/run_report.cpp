@@ -488,7 +488,8 @@ nlohmann::json DrawTrajectories(const std::map<std::string, std::vector<Sample>>
 }  // namespace
 
 nlohmann::json BuildReport(const std::string& log_path, const std::string& out_dir,
-                           const nlohmann::json* expected, const std::string& scenario_path) {
+                           const nlohmann::json* expected, const std::string& scenario_path,
+                           const std::optional<net::AuthKey>& auth_key, double auth_window_s) {
   // The scene first: a scenario or world that does not parse stops here, before anything is written.
   std::optional<ReportScene> scene;
   if (!scenario_path.empty()) scene = LoadReportScene(scenario_path);
@@ -508,7 +509,17 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   int64_t undecodable = 0;
   std::map<std::string, int64_t> undecodable_by_channel;
   std::string world_in_log;
+  // One receiver for the whole log (the replay state spans it); it never sends.
+  net::AuthReceiver auth({auth_key, auth_window_s});
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    const void* data = ev->data;
+    std::size_t size = ev->datalen > 0 ? static_cast<std::size_t>(ev->datalen) : 0;
+    if (ev->channel != iq::kGroundTruthChannel && ev->channel.rfind("IQ_", 0) == 0) {
+      const net::Opened o = auth.Open(ev->channel, static_cast<const uint8_t*>(ev->data), size, ev->timestamp);
+      if (!o.ok) continue;  // counted by reason and channel in report["auth"]
+      data = o.payload;
+      size = o.size;
+    }
     if (ev->channel == iq::kGroundTruthChannel) {
       iq_lcm::ground_truth_t g;
       if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) {
@@ -535,7 +546,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
     } else if (ev->channel == iq::kStatusChannel) {
       iq_lcm::task_status_t s;
-      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), s)) {
+      if (!iq_lcm::SafeDecode(data, size, s)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];
         continue;
@@ -592,7 +603,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       }
     } else if (ev->channel == iq::kHeartbeatChannel) {
       iq_lcm::heartbeat_t h;
-      if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), h)) {
+      if (!iq_lcm::SafeDecode(data, size, h)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];
         continue;
@@ -608,6 +619,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   nlohmann::json report;
   report["log"] = log_path;
   report["duration_s"] = t_end;
+  report["auth"] = nlohmann::json::parse(net::AuthCountsJson(auth.counts(), auth.keyed()));
   report["undecodable_log_events"] = undecodable;
   report["undecodable_log_events_by_channel"] = undecodable_by_channel;
   if (scene) {

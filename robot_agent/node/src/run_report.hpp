@@ -5,7 +5,10 @@
 /// (IQ_HEARTBEAT). Used by iq_run after a run and by iq_replay.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+
+#include "iq/net/auth.hpp"
 
 namespace iq::node {
 
@@ -19,7 +22,14 @@ namespace iq::node {
 /// Returns the report. Throws std::runtime_error if the log cannot be read, and SceneError
 /// (a std::runtime_error naming the file) if the scenario or its world or robot configs do not
 /// parse; then nothing is written.
+///
+/// Authenticated messages: every event on a robot or auction channel (all but SIM_GROUND_TRUTH)
+/// is opened as a receiver would at the logger's receive time. With `auth_key`, only envelopes
+/// that verify, fresh within `auth_window_s` of that time and not replayed count; the rest are
+/// left out of the report (a forged DONE does not end a task) and counted in report["auth"].
+/// Without, envelopes are unwrapped unverified and bare messages read as before.
 nlohmann::json BuildReport(const std::string& log_path, const std::string& out_dir,
-                           const nlohmann::json* expected = nullptr, const std::string& scenario_path = "");
+                           const nlohmann::json* expected = nullptr, const std::string& scenario_path = "",
+                           const std::optional<net::AuthKey>& auth_key = std::nullopt, double auth_window_s = 30.0);
 
 }  // namespace iq::node

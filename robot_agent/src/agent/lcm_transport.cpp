@@ -30,7 +30,8 @@ struct LcmTransport::Impl {
     return n;
   }
   void Publish(const WireMessage& w) {
-    lcm.publish(w.channel, w.bytes.data(), static_cast<unsigned int>(w.bytes.size()));
+    const std::vector<uint8_t> bytes = codec.Seal(w);  // the envelope with a key, else w.bytes
+    lcm.publish(w.channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
     ++sent;
   }
 };
@@ -62,6 +63,10 @@ int LcmTransport::Handle(int timeout_ms, double now_s) {
 void LcmTransport::SetFaults(const net::NetFaults& faults) {
   impl_->link = faults.active() ? std::make_unique<net::FaultyLink>(faults) : nullptr;
 }
+
+void LcmTransport::SetAuth(const net::Authenticator::Options& options) { impl_->codec.SetAuth(options); }
+const net::AuthCounts& LcmTransport::auth_counts() const { return impl_->codec.auth_counts(); }
+bool LcmTransport::authenticated() const { return impl_->codec.authenticated(); }
 
 net::NetFaultCounts LcmTransport::fault_counts() const { return impl_->link ? impl_->link->counts() : net::NetFaultCounts{}; }
 

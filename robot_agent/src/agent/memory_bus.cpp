@@ -84,8 +84,13 @@ void BusTransport::Poll(double now_s) {
 
 BusTransport::~BusTransport() { bus_.Detach(endpoint_); }
 
+void BusTransport::SetAuth(const net::Authenticator::Options& options, int64_t epoch_ns) {
+  MemoryBus* bus = &bus_;
+  codec_.SetAuth(options, [bus, epoch_ns] { return epoch_ns + static_cast<int64_t>(bus->now() * 1e9); });
+}
+
 void BusTransport::Publish(WireMessage w) {
-  bus_.Publish(endpoint_, w.channel, std::move(w.bytes));
+  bus_.Publish(endpoint_, w.channel, codec_.Seal(w));
   ++sent_;
 }
 

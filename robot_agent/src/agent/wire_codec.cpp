@@ -147,7 +147,20 @@ std::string SolutionFromWire(const TypeRegistry& types, const std::vector<iq_lcm
 }  // namespace
 
 WireCodec::WireCodec(std::string self_id, TypeRegistry types)
-    : self_id_(std::move(self_id)), types_(std::move(types)) {}
+    : self_id_(std::move(self_id)), types_(std::move(types)),
+      auth_(std::make_unique<net::Authenticator>(net::Authenticator::Options{std::nullopt, self_id_, 30.0})) {}
+
+void WireCodec::SetAuth(const net::Authenticator::Options& options, std::function<int64_t()> clock_ns) {
+  net::Authenticator::Options o = options;
+  if (clock_ns && o.not_before_us < 0) o.not_before_us = clock_ns() / 1000;  // started now, on that clock
+  auth_ = std::make_unique<net::Authenticator>(o);
+  clock_ns_ = std::move(clock_ns);
+}
+
+std::vector<uint8_t> WireCodec::Seal(const WireMessage& w) {
+  if (!auth_->keyed()) return w.bytes;
+  return auth_->Wrap(w.channel, w.bytes.data(), w.bytes.size(), clock_ns_ ? clock_ns_() : net::WallNs());
+}
 
 void WireCodec::Drop(const char* channel, const std::string& why) {
   ++dropped_;
@@ -156,6 +169,20 @@ void WireCodec::Drop(const char* channel, const std::string& why) {
 }
 
 bool WireCodec::Dispatch(const std::string& channel, const void* data, std::size_t size, double now_s) {
+  const char* ours = channel == kInfoChannel      ? kInfoChannel
+                     : channel == kRequestChannel ? kRequestChannel
+                     : channel == kSetupChannel   ? kSetupChannel
+                     : channel == kHeartbeatChannel ? kHeartbeatChannel
+                                                    : nullptr;
+  if (!ours) return false;
+  const net::Opened o = auth_->Unwrap(channel, data, size, (clock_ns_ ? clock_ns_() : net::WallNs()) / 1000);
+  if (!o.ok) {
+    ++received_;
+    Drop(ours, o.reason);
+    return false;
+  }
+  data = o.payload;
+  size = o.size;
   if (channel == kInfoChannel) return OnInfo(data, size, now_s);
   if (channel == kRequestChannel) return OnRequest(data, size, now_s);
   if (channel == kSetupChannel) return OnSetup(data, size, now_s);

@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "iq/auction/protocol.hpp"
+#include "iq/net/auth.hpp"
 #include "iq/net/faults.hpp"
 
 namespace iq::auction {
@@ -111,6 +112,12 @@ class AuctionClient {
     /// the robots' transport: what LCM delivers passes through a net::FaultyLink and is handled
     /// when due, in Handle(). Also applied to Deliver(). Validated by the constructor.
     net::NetFaults faults{};
+    /// Authenticated messages (iq/net/auth.hpp): with a team key what it sends is sealed (sender
+    /// robot_id) and what it receives must verify, be fresh and not replayed; rejections are
+    /// dropped with an "auth: ..." reason. The clock of the counters and the window is clock_us
+    /// when set, else the system clock. None: bare payloads, envelopes unwrapped unverified.
+    std::optional<net::AuthKey> auth_key;
+    double auth_window_s{30.0};
   };
 
   /// Connects to `lcm_url` and subscribes to IQ_TASK_ANNOUNCE, IQ_TASK_ASSIGN, IQ_TASK_STATUS and
@@ -123,6 +130,10 @@ class AuctionClient {
   /// False if LCM could not be initialised (always true with Options::publish).
   bool good() const;
   const std::string& robot_id() const;
+
+  /// What the authentication accepted and rejected.
+  const net::AuthCounts& auth_counts() const;
+  bool authenticated() const;
 
   /// Waits up to `timeout_ms` (0: do not wait) for messages and handles them. Returns the number
   /// of LCM messages handled, or -1 on an LCM error (0 at once with Options::publish).

@@ -14,11 +14,14 @@
 /// The tag covers the channel name (length-prefixed) and every byte before it, so a message is
 /// not accepted on another channel than the one it was sealed for.
 ///
-/// Seal and OpenEnvelope are pure: no clock, no network. AuthReceiver keeps the replay state:
-/// per (sender, channel) the highest kReorderWindow counters it accepted; a counter already
-/// accepted, or lower than all of them once the window is full, is a replay. A message whose
-/// timestamp is more than window_s from the receiver's `now` is stale. AuthSender's counter is
-/// max(previous + 1, wall-clock ns), so it keeps increasing across a restart after kill -9.
+/// Seal and OpenEnvelope are pure: no clock, no network. AuthReceiver keeps the replay state per
+/// (sender, channel): the counters it accepted within reorder_s (as ns) of the highest; a counter
+/// already accepted, or at or below that floor, is a replay. Counters are wall-clock ns, so a
+/// message overtaken by later ones for less than reorder_s is still accepted. A message whose
+/// timestamp is more than window_s from the receiver's `now`, or before the receiver started
+/// (not_before_us: it cannot have been sent to it, and it would have no replay state for it), is
+/// stale. AuthSender's counter is max(previous + 1, wall-clock ns), so it keeps increasing
+/// across a restart after kill -9.
 
 #include <array>
 #include <cstddef>
@@ -114,10 +117,12 @@ struct AuthCounts {
 /// The receiving side: verification, replay and time-window checks, counts.
 class AuthReceiver {
  public:
-  static constexpr std::size_t kReorderWindow = 64;
+  static constexpr std::size_t kMaxSeen = 4096;  ///< per stream; beyond, the floor rises
   struct Options {
     std::optional<AuthKey> key;  ///< none: everything is accepted unverified
     double window_s{30.0};       ///< |now - timestamp| above this is stale
+    int64_t not_before_us{0};    ///< timestamps before this are stale (0: no bound)
+    double reorder_s{1.0};       ///< how far behind the newest counter a message may arrive
   };
   explicit AuthReceiver(Options options);
   /// Opens a datagram that arrived on `channel` at `now_us` (µs since the Unix epoch). A
@@ -131,7 +136,11 @@ class AuthReceiver {
  private:
   Opened Reject(const std::string& channel, const char* reason);
   Options options_;
-  std::map<std::pair<std::string, std::string>, std::set<uint64_t>> seen_;  ///< (sender, channel)
+  struct Stream {
+    uint64_t floor{0};         ///< counters <= floor are replays
+    std::set<uint64_t> seen;   ///< accepted counters above the floor
+  };
+  std::map<std::pair<std::string, std::string>, Stream> streams_;  ///< (sender, channel)
   AuthCounts counts_;
 };
 
@@ -146,6 +155,9 @@ class Authenticator {
     std::optional<AuthKey> key;
     std::string sender;
     double window_s{30.0};
+    /// Messages stamped before this are stale; -1: the wall clock at construction (a process's
+    /// start), 0: no bound (a log reader).
+    int64_t not_before_us{-1};
   };
   explicit Authenticator(Options options);
   bool keyed() const { return sender_.has_value(); }

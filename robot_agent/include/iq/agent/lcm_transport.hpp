@@ -33,6 +33,12 @@ class LcmTransport : public Transport {
   /// Injects message faults on receive (loss, delay, duplication, reordering; NetFaults), in
   /// the time of Handle's `now_s`. Inactive faults (all zero) deliver at once, as without.
   void SetFaults(const net::NetFaults& faults);
+  /// Authenticated messages (WireCodec::SetAuth, wall clock): with a key every message sent is
+  /// sealed, and what arrives must verify (after the injected faults, as on a real radio);
+  /// rejections count as drops with an "auth: ..." reason.
+  void SetAuth(const net::Authenticator::Options& options);
+  const net::AuthCounts& auth_counts() const;
+  bool authenticated() const;
   /// What the injected faults did (all zero without them).
   net::NetFaultCounts fault_counts() const;
   /// Waits up to `timeout_ms` for messages and dispatches them to the sink with `now_s`.

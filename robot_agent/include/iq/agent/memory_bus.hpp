@@ -104,6 +104,10 @@ class BusTransport : public Transport {
   /// Injects message faults on receive, as LcmTransport::SetFaults: what the bus delivers goes
   /// through a FaultyLink, and Poll hands on what is due.
   void SetFaults(const net::NetFaults& faults);
+  /// Authenticated messages over the bus (WireCodec::SetAuth), with the bus's clock: the
+  /// simulated time as wall-clock ns (now_s * 1e9, plus `epoch_ns`).
+  void SetAuth(const net::Authenticator::Options& options, int64_t epoch_ns = 0);
+  const net::AuthCounts& auth_counts() const { return codec_.auth_counts(); }
   /// Dispatches the delayed datagrams due at `now_s` (nothing without faults).
   void Poll(double now_s);
   net::NetFaultCounts fault_counts() const { return link_ ? link_->counts() : net::NetFaultCounts{}; }

@@ -11,10 +11,13 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "iq/agent/messages.hpp"
 #include "iq/core/information.hpp"
+#include "iq/net/auth.hpp"
 #include "iq_lcm/channels.hpp"
 
 namespace iq::agent {
@@ -42,6 +45,16 @@ class WireCodec {
   static WireMessage Encode(const HeartbeatMessage& m);
 
   void SetSink(MessageSink* sink) { sink_ = sink; }
+  /// Authenticated messages (iq/net/auth.hpp): with a key, what Seal returns is an envelope
+  /// sealed with it, and Dispatch accepts only envelopes that verify, are fresh and not replayed
+  /// (the rest is dropped with an "auth: ..." reason). Without (the default), Seal returns the
+  /// bare payload and Dispatch unwraps envelopes unverified. `clock_ns` is the wall clock of the
+  /// counters and the time window (a simulated one in tests); null: net::WallNs.
+  void SetAuth(const net::Authenticator::Options& options, std::function<int64_t()> clock_ns = nullptr);
+  /// The bytes to publish for `w`.
+  std::vector<uint8_t> Seal(const WireMessage& w);
+  const net::AuthCounts& auth_counts() const { return auth_->counts(); }
+  bool authenticated() const { return auth_->keyed(); }
   /// Decodes and validates `size` bytes received on `channel` and hands the message to the sink
   /// with `now_s`. Returns whether it reached the sink. Channels not of this layer are ignored
   /// (not counted); everything else counts as received, and as dropped when it fails validation.
@@ -66,6 +79,8 @@ class WireCodec {
   std::string self_id_;
   TypeRegistry types_;
   MessageSink* sink_{nullptr};
+  std::unique_ptr<net::Authenticator> auth_;
+  std::function<int64_t()> clock_ns_;
   int64_t received_{0}, dropped_{0};
   std::map<std::string, int64_t> dropped_by_reason_;
   std::map<std::string, std::map<std::string, int64_t>> dropped_by_channel_;
