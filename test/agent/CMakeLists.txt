@@ -158,3 +158,15 @@ if(IQ_BUILD_SIMULATION)
   set_tests_properties(scenario_check_rejects_unknown_ms_class PROPERTIES
                        PASS_REGULAR_EXPRESSION "unknown MS class 'fly-to-the-moon'.*bad_scenario_unknown_ms.yaml:9: robot r2.*exit=2")
 endif()
+
+if(IQ_BUILD_SIMULATION AND IQ_BUILD_ALLOCATION)
+  # Authenticated messages with the real components: an attacker replays a capture of the run and
+  # forges set-ups and assignments with a wrong key; all rejected, the outcome unchanged.
+  add_executable(auth_e2e_tests auth_e2e_test.cpp)
+  target_link_libraries(auth_e2e_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main iq_warnings)
+  target_compile_definitions(auth_e2e_tests PRIVATE IQ_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                                                    IQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_dependencies(auth_e2e_tests iq_run iq_replay iq_lcm_attack robot_agent sim_ode auctioneer)
+  add_test(NAME e2e_auth_attack COMMAND auth_e2e_tests)
+  set_tests_properties(e2e_auth_attack PROPERTIES TIMEOUT 240 LABELS e2e RUN_SERIAL TRUE)
+endif()

@@ -495,3 +495,83 @@ TEST(CoalitionAgent, RunsAreReproducible) {
 
 }  // namespace
 }  // namespace iq::agent
+
+namespace iq::agent {
+namespace {
+
+net::AuthKey TestKey(uint8_t fill) {
+  net::AuthKey k;
+  k.bytes.fill(fill);
+  return k;
+}
+
+/// Fig. 3.5's pair (r1 sees r2, r2 has GPS) forms {r1, r2}; then an intruder on the bus forges
+/// r1's release of r2 (bare, and sealed with a wrong key) and replays every datagram it heard.
+/// Returns whether r2 still helps r1 afterwards; `keyed`: the robots use a team key.
+struct IntruderRun {
+  bool still_helping{false};
+  bool executing{false};
+  net::AuthCounts r2_counts;
+};
+IntruderRun RunIntruder(bool keyed) {
+  Net net;
+  Node r1(net, "r1", false), r2(net, "r2", true);
+  if (keyed) {
+    r1.transport.SetAuth({TestKey(7), "r1", 30.0});
+    r2.transport.SetAuth({TestKey(7), "r2", 30.0});
+  }
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> heard;
+  net.bus.Attach("tap", [&](const std::string& ch, const std::vector<uint8_t>& b, double) { heard.emplace_back(ch, b); });
+  BusTransport forger(net.bus, "r1", NavTypes());  // claims to be r1, with the wrong key
+  forger.SetAuth({TestKey(8), "r1", 30.0});
+  auto sense = [&] {
+    r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, net.Now());
+    r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, net.Now());
+  };
+  sense();
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+  EXPECT_TRUE(net.RunUntil(5.0, [&] {
+    sense();
+    return r1.agent.state() == CoalitionAgent::State::kExecuting && r2.agent.Helping(net.Now()).count("r1");
+  }));
+  SetupMessage release;
+  release.utime_us = static_cast<int64_t>(net.Now() * 1e6);
+  release.sender = "r1";
+  release.receiver = "r2";
+  release.kind = SetupMessage::Kind::kRelease;
+  release.task_id = "goto";
+  release.ms_name = "goto";
+  const auto replay = heard;
+  for (const auto& [ch, b] : replay) net.bus.Publish(-1, ch, b);         // replayed
+  net.bus.Publish(-1, kSetupChannel, WireCodec::Encode(release).bytes);  // bare
+  forger.Send(release);                                                  // wrong key
+  net.RunUntil(0.05, [&] {
+    sense();
+    return false;
+  });
+  IntruderRun r;
+  r.still_helping = r2.agent.Helping(net.Now()).count("r1") > 0;
+  r.executing = r1.agent.state() == CoalitionAgent::State::kExecuting;
+  r.r2_counts = r2.transport.auth_counts();
+  return r;
+}
+
+TEST(AuthenticatedBus, AForgedReleaseEndsTheHelpWithoutAKey) {
+  // The control: the attack works on an unauthenticated bus, so the test below can fail.
+  const IntruderRun r = RunIntruder(false);
+  EXPECT_FALSE(r.still_helping);
+  EXPECT_EQ(r.r2_counts.rejected, 0);
+}
+
+TEST(AuthenticatedBus, WithATeamKeyForgedAndReplayedMessagesAreRejectedAndTheCoalitionStands) {
+  const IntruderRun r = RunIntruder(true);
+  EXPECT_TRUE(r.still_helping);
+  EXPECT_TRUE(r.executing);
+  EXPECT_EQ(r.r2_counts.by_reason.at(net::kRejectUnauthenticated), 1);
+  EXPECT_EQ(r.r2_counts.by_reason.at(net::kRejectForged), 1);
+  EXPECT_GT(r.r2_counts.by_reason.at(net::kRejectReplay), 10);
+  EXPECT_GT(r.r2_counts.accepted, 10);
+}
+
+}  // namespace
+}  // namespace iq::agent

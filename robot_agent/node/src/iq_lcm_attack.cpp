@@ -8,7 +8,7 @@
 // set-ups (request, accept, reject, release between the robots), task assignments (each task to
 // each robot), task status (DONE, FAILED, RELEASED for each task and robot), announcements, bids
 // and heartbeats, each sealed with a wrong key and each also sent bare, every --period-ms, until
-// --duration. On exit (also on SIGINT/SIGTERM) it writes what it sent as JSON to --summary.
+// --duration; (4) with --replay-capture-again, replays the capture once more. On exit (also on SIGINT/SIGTERM) it writes what it sent as JSON to --summary.
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
@@ -126,6 +126,9 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "seconds of forging (after the capture and replays)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--summary", summary_path, "write what was sent as JSON here (also printed)");
+  bool replay_again = false;
+  app.add_flag("--replay-capture-again", replay_again,
+               "after the forgeries, replay the capture once more (older than a short time window by then)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -262,6 +265,7 @@ int main(int argc, char** argv) {
     }
     lcm.handleTimeout(static_cast<int>(period_ms));  // also drains what we hear
   }
+  if (replay_again && capture_s > 0 && !g_stop) a.ReplayLog(capture_log, replay_rate);
   if (g_stop) status = "signal";
 
   auto map_json = [](const std::map<std::string, int64_t>& m, int64_t* total) {
