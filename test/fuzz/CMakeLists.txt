@@ -53,6 +53,9 @@ foreach(ch info request setup heartbeat)
                 iq_agent "${IQ_FUZZ_CORPUS}/agent_${ch}")
 endforeach()
 
+# The envelope of authenticated messages: AuthReceiver::Open, OpenEnvelope, ParseAuthKey.
+iq_add_fuzzer(auth_open fuzz_auth_open.cpp IQ_FUZZ_AUTH iq_net "${IQ_FUZZ_CORPUS}/auth_open")
+
 if(IQ_BUILD_ALLOCATION)
   # What the auctioneer receives: Auctioneer::HandleBid / HandleStatus.
   iq_add_fuzzer(auctioneer_bid fuzz_auctioneer.cpp IQ_FUZZ_BID iq_auction "${IQ_FUZZ_CORPUS}/auctioneer_bid")

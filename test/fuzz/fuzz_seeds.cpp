@@ -14,6 +14,7 @@
 
 #include "fuzz_auction.hpp"
 #include "iq/agent/wire_codec.hpp"
+#include "iq/net/auth.hpp"
 #include "iq_lcm/ground_truth_t.hpp"
 #include "iq_lcm/heartbeat_t.hpp"
 
@@ -198,6 +199,23 @@ void ReplayLog(const fs::path& root) {
   put(iq::kStatusChannel, fuzz::Encode(fuzz::Status("t1", "r1", S::DONE, 0.2, "{\"relaxations\":0}")), 1000000);
 }
 
+/// fuzz_auth_open: envelopes sealed with its key (0x42 * 32) at time 1000 µs, and a bare payload.
+void Auth(const fs::path& root) {
+  using namespace iq::agent;
+  net::AuthKey key;
+  key.bytes.fill(0x42);
+  SetupMessage s;
+  s.sender = "r2";
+  s.receiver = "r1";
+  s.setup_id = 7;
+  s.task_id = "t_r2";
+  s.ms_name = "goto-global";
+  const auto payload = WireCodec::Encode(s).bytes;
+  Put(root / "auth_open", "setup.bin", net::Seal(key, "IQ_SETUP", {"r2", 1000000, 1000}, payload.data(), payload.size()));
+  Put(root / "auth_open", "empty_payload.bin", net::Seal(key, "IQ_SETUP", {"auctioneer", 1, 1000}, nullptr, 0));
+  Put(root / "auth_open", "bare.bin", payload);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -205,11 +223,12 @@ int main(int argc, char** argv) {
   if (argc != 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::printf("usage: fuzz_seeds OUT_DIR\n"
                 "Writes the seed corpora of the LCM fuzz targets (valid messages, utime 0), one\n"
-                "directory per target: agent_*, auctioneer_*, client_*, replay_log. test/fuzz/corpus/ holds them.\n");
+                "directory per target: agent_*, auctioneer_*, client_*, replay_log, auth_open. test/fuzz/corpus/ holds them.\n");
     return argc == 2 ? 0 : 2;
   }
   Agent(argv[1]);
   Auction(argv[1]);
   ReplayLog(argv[1]);
+  Auth(argv[1]);
   return 0;
 }
