@@ -170,3 +170,17 @@ if(IQ_BUILD_SIMULATION AND IQ_BUILD_ALLOCATION)
   add_test(NAME e2e_auth_attack COMMAND auth_e2e_tests)
   set_tests_properties(e2e_auth_attack PROPERTIES TIMEOUT 240 LABELS e2e RUN_SERIAL TRUE)
 endif()
+
+if(IQ_BUILD_SIMULATION)
+  # A malformed team key file is refused with its file and line, exit code 2, and its text is
+  # not shown (robot_agent --auth-key; iq_replay --key).
+  add_test(NAME robot_check_rejects_bad_auth_key
+           COMMAND sh -c "$<TARGET_FILE:robot_agent> --config ${PROJECT_SOURCE_DIR}/config/robots/follower.yaml --auth-key ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_auth.key --check 2>&1; echo exit=$?")
+  set_tests_properties(robot_check_rejects_bad_auth_key PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_auth.key:2: the key must be 64 hex digits \\(32 bytes\\), this line has 63 characters.*exit=2"
+                       FAIL_REGULAR_EXPRESSION "ababab")
+  add_test(NAME iq_replay_rejects_bad_auth_key
+           COMMAND sh -c "$<TARGET_FILE:iq_replay> /dev/null --key ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_auth.key 2>&1; echo exit=$?")
+  set_tests_properties(iq_replay_rejects_bad_auth_key PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_auth.key:2: the key must be 64 hex digits.*exit=2")
+endif()
