@@ -5,8 +5,9 @@
 // captures 6 s of the run's own traffic into an LCM log and replays it (inside the time window:
 // counters already seen), forges coalition set-ups, task assignments, status (DONE, FAILED,
 // RELEASED), bids, announcements and heartbeats with a wrong key and bare for 15 s, then replays
-// the capture again (outside the 10 s window by then). Every datagram it sent must be rejected,
-// by the run's log verification (report.json auth) and by the auctioneer (auction.json auth), and
+// the capture again (outside the 10 s window by then). Every datagram it sent must be rejected
+// by every robot and the auctioneer (their counts on exit, exact) and in the run's verified log,
+// and
 // the outcome must be the attack-free one: r2 wins t_r2 with {r1, r2}, is DONE, and no forged
 // task or assignment appears.
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <string>
 
@@ -60,31 +62,65 @@ TEST(Authentication, AttackerReplaysAndForgesEverythingIsRejectedAndTheOutcomeIs
   }
   const int64_t total = attacked["total"].get<int64_t>();
 
-  // 100 % rejected: in the run's log (lcm-logger records all traffic; the report verifies it)
-  // exactly the attacker's datagrams fail, each for its reason, and every genuine one passes.
+  auto sent_on = [&](std::initializer_list<const char*> channels) {
+    int64_t n = 0;
+    for (const char* ch : channels) {
+      n += attacked["forged_wrong_key_by_channel"].value(ch, 0) + attacked["forged_bare_by_channel"].value(ch, 0) +
+           attacked["replayed_by_channel"].value(ch, 0);
+    }
+    return n;
+  };
+
+  // 100 % rejected by every robot: each counts, on exit, what its transport (IQ_INFO, IQ_REQUEST,
+  // IQ_SETUP, IQ_HEARTBEAT) and its auction client (IQ_TASK_ANNOUNCE, IQ_TASK_ASSIGN,
+  // IQ_TASK_STATUS, IQ_IMS_PLAN) rejected: exactly the attacker's datagrams on those channels.
+  for (const std::string robot : {"r1", "r2"}) {
+    std::ifstream f(out + "/run/logs/" + robot + ".log");
+    std::string line, counts;
+    while (std::getline(f, line))
+      if (line.rfind("robot_agent: auth transport ", 0) == 0) counts = line;
+    ASSERT_FALSE(counts.empty()) << robot << " printed no auth counts on exit";
+    const auto a = counts.find(" auction ");
+    ASSERT_NE(a, std::string::npos) << counts;
+    const auto transport = nlohmann::json::parse(counts.substr(28, a - 28), nullptr, false);
+    const auto client = nlohmann::json::parse(counts.substr(a + 9), nullptr, false);
+    ASSERT_TRUE(transport.is_object() && client.is_object()) << counts;
+    EXPECT_EQ(transport["rejected"].get<int64_t>(), sent_on({"IQ_INFO", "IQ_REQUEST", "IQ_SETUP", "IQ_HEARTBEAT"}))
+        << robot << ": " << counts;
+    EXPECT_EQ(client["rejected"].get<int64_t>(),
+              sent_on({"IQ_TASK_ANNOUNCE", "IQ_TASK_ASSIGN", "IQ_TASK_STATUS", "IQ_IMS_PLAN"}))
+        << robot << ": " << counts;
+    EXPECT_GT(transport["accepted"].get<int64_t>(), 50) << robot;
+    EXPECT_GT(client["accepted"].get<int64_t>(), 0) << robot;
+  }
+
+  // The run's log (lcm-logger records the traffic; the report verifies it as a receiver would):
+  // every rejection is one of the attacker's, for its reason, and every replay is rejected. The
+  // logger does not keep every datagram of the attacker's bursts (7-8 % were missing in the first
+  // runs), so the forgeries are counted at least 80 % here; the robots and the auctioneer above
+  // and below count them exactly.
   const auto& auth = report["auth"];
   ASSERT_TRUE(auth.is_object()) << report.dump();
   EXPECT_TRUE(auth["keyed"].get<bool>());
-  EXPECT_EQ(auth["rejected"].get<int64_t>(), total) << auth.dump();
   EXPECT_GT(auth["accepted"].get<int64_t>(), 100);
   EXPECT_EQ(auth["unverified"].get<int64_t>(), 0);
   const auto& why = auth["rejected_by_reason"];
-  EXPECT_EQ(Count(why, "auth: bad tag"), attacked["forged_wrong_key"].get<int64_t>()) << why.dump();
-  EXPECT_EQ(Count(why, "auth: unauthenticated"), attacked["forged_bare"].get<int64_t>()) << why.dump();
+  const int64_t wrong_key = attacked["forged_wrong_key"].get<int64_t>(), bare = attacked["forged_bare"].get<int64_t>();
+  EXPECT_LE(Count(why, "auth: bad tag"), wrong_key) << why.dump();
+  EXPECT_GE(Count(why, "auth: bad tag"), wrong_key * 8 / 10) << why.dump();
+  EXPECT_LE(Count(why, "auth: unauthenticated"), bare) << why.dump();
+  EXPECT_GE(Count(why, "auth: unauthenticated"), bare * 8 / 10) << why.dump();
   EXPECT_EQ(Count(why, "auth: replay") + Count(why, "auth: out of window"), attacked["replayed"].get<int64_t>())
       << why.dump();
   EXPECT_GT(Count(why, "auth: replay"), 0) << "the in-window replay";
   EXPECT_GT(Count(why, "auth: out of window"), 0) << "the replay after the window";
+  EXPECT_EQ(Count(why, "auth: malformed"), 0);
 
   // The auctioneer (IQ_BID, IQ_TASK_STATUS) rejected every attacker datagram on its channels.
   ASSERT_TRUE(report.contains("auction")) << report.dump();
   const auto& auction = report["auction"];
   ASSERT_TRUE(auction.contains("auth")) << auction.dump();
-  int64_t to_auctioneer = 0;
-  for (const char* ch : {"IQ_BID", "IQ_TASK_STATUS"}) {
-    to_auctioneer += attacked["forged_wrong_key_by_channel"].value(ch, 0) + attacked["forged_bare_by_channel"].value(ch, 0);
-  }
-  EXPECT_GE(auction["auth"]["rejected"].get<int64_t>(), to_auctioneer) << auction["auth"].dump();
+  EXPECT_EQ(auction["auth"]["rejected"].get<int64_t>(), sent_on({"IQ_BID", "IQ_TASK_STATUS"})) << auction["auth"].dump();
   EXPECT_GT(auction["auth"]["accepted"].get<int64_t>(), 0);
 
   // The outcome of the attack-free run: r2 wins t_r2 with {r1, r2} and is done; no forged task.
@@ -109,7 +145,8 @@ TEST(Authentication, AttackerReplaysAndForgesEverythingIsRejectedAndTheOutcomeIs
   ASSERT_EQ(std::system(replay.c_str()), 0) << "see " << out << "/replay.log";
   std::ifstream log(out + "/replay.log");
   const std::string said((std::istreambuf_iterator<char>(log)), {});
-  EXPECT_NE(said.find(std::to_string(total) + " rejected"), std::string::npos) << said;
+  EXPECT_NE(said.find(std::to_string(auth["rejected"].get<int64_t>()) + " rejected"), std::string::npos) << said;
+  EXPECT_GT(total, 0);
 }
 
 }  // namespace

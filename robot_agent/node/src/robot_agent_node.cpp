@@ -660,5 +660,12 @@ int main(int argc, char** argv) {
   }
   geometry_msgs::Twist stop;
   cmd_pub.publish(stop);
+  // What the authentication accepted and rejected, on exit (for logs and the e2e test).
+  std::cerr << "robot_agent: auth transport " << iq::net::AuthCountsJson(transport.auth_counts(), transport.authenticated());
+#ifdef IQ_HAVE_BIDDER
+  if (auction_client)
+    std::cerr << " auction " << iq::net::AuthCountsJson(auction_client->auth_counts(), auction_client->authenticated());
+#endif
+  std::cerr << "\n";
   return 0;
 }
