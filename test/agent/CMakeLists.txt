@@ -184,3 +184,7 @@ if(IQ_BUILD_SIMULATION)
   set_tests_properties(iq_replay_rejects_bad_auth_key PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_auth.key:2: the key must be 64 hex digits.*exit=2")
 endif()
+if(IQ_BUILD_SIMULATION)
+  add_test(NAME iq_lcm_attack_help COMMAND iq_lcm_attack --help)
+  set_tests_properties(iq_lcm_attack_help PROPERTIES PASS_REGULAR_EXPRESSION "--replay-capture-again")
+endif()
