@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
   if (capture_log.empty()) capture_log = "/tmp/iq_lcm_attack_capture.lcm";
   const auto robots = Split(robots_csv), tasks = Split(tasks_csv);
   if (robots.size() < 2 || tasks.empty()) {
-    std::cerr << "iq_lcm_attack: give at least two --robots and one --task\n";
+    std::cerr << "iq_lcm_attack: give at least two --robots and one of --tasks\n";
     return 2;
   }
   Attacker a;
