@@ -43,6 +43,7 @@ add_library(iq_auction STATIC
   src/auction/bid_allocation.cpp
   src/auction/task_file.cpp
   src/auction/auctioneer.cpp
+  src/auction/journal.cpp
 )
 target_include_directories(iq_auction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(iq_auction PUBLIC iq_alloc iq_yaml iq_net iq_lcmtypes iq::lcm nlohmann_json::nlohmann_json

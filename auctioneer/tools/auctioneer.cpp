@@ -15,11 +15,14 @@
 #include <chrono>
 #include <csignal>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <memory>
 
 #include "iq/auction/auctioneer.hpp"
+#include "iq/auction/journal.hpp"
 #include "iq/auction/protocol.hpp"
 #include "iq/auction/task_file.hpp"
 #include "iq/net/faults.hpp"
@@ -82,7 +85,10 @@ int main(int argc, char** argv) {
       "collects bids, allocates them with iq_alloc, assigns winners (a robot wins at most one task "
       "at a time), re-announces tasks nobody won, and turns tasks with no executable coalition into "
       "IMS tasks with a partial-order plan (Sec. 6.1.2). Prints a JSON summary on exit "
-      "(SIGINT/SIGTERM, --exit-when-done, --timeout). Exit codes: 0 ok, 2 bad input, 3 LCM failure."};
+      "(SIGINT/SIGTERM, --exit-when-done, --timeout). With --journal it survives restarts: every state change "
+      "is appended (fsync'd) to the journal before its messages go out, and a restarted auctioneer resumes from it. "
+      "Exit codes: 0 ok, 2 bad input (a journal for other tasks or options included), 3 LCM failure, "
+      "4 the journal cannot be written."};
   std::string tasks_path, lcm_url = iq::auction::kDefaultLcmUrl, method = "rca", log_json;
   double bid_time = 1.0, retry = 2.0, ims_after = 3.0, opt_limit = 10.0, timeout = 0.0;
   int max_ims_depth = 2, max_empty_ims = 2, max_unserved = 30, max_failures = 3;
@@ -115,6 +121,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "tie-breaking order of robots: 0 by id, else a seeded shuffle")
       ->capture_default_str();
   app.add_option("--log-json", log_json, "also write the JSON summary to this file");
+  std::string journal_path;
+  app.add_option("--journal", journal_path,
+                 "journal FILE: append every state change (announce, bid, assignment, status, plan) to it, "
+                 "fsync'd, and resume from it on start; a corrupt tail is reported (record number, byte "
+                 "offset), kept as FILE.corrupt, and dropped (docs/auction_journal.md)");
   app.add_flag("--exit-when-done", exit_when_done,
                "exit when every task (IMS tasks included) is DONE or unallocatable");
   app.add_option("--timeout", timeout, "exit after this many seconds (0: run until a signal)")
@@ -204,13 +215,66 @@ int main(int argc, char** argv) {
   if (faults.active()) inbox.link = std::make_unique<iq::net::FaultyLink>(faults);
   lcm.subscribe(iq::auction::kBidChannel, &Inbox::OnMessage, &inbox);
   lcm.subscribe(iq::auction::kStatusChannel, &Inbox::OnMessage, &inbox);
+  std::unique_ptr<iq::auction::JournalWriter> journal;
+  nlohmann::json journal_json;
+  if (!journal_path.empty()) {
+    iq::auction::JournalRead read;
+    iq::auction::Auctioneer::ReplayReport replay;
+    try {
+      read = iq::auction::ReadJournal(journal_path);
+      if (!read.problem.empty()) {
+        // The whole file is kept for a post-mortem; the journal goes on from its good records.
+        std::filesystem::copy_file(journal_path, journal_path + ".corrupt",
+                                   std::filesystem::copy_options::overwrite_existing);
+        spdlog::error("journal {}: {}; resuming from the {} good records before it (the file as it was: {}.corrupt)",
+                      journal_path, read.problem, read.records.size(), journal_path);
+        if (read.records.empty())
+          spdlog::error("journal {}: no good record at all: this auctioneer starts with no state", journal_path);
+      }
+      replay = auctioneer.Replay(read.records);
+    } catch (const std::exception& e) {
+      std::cerr << "error: journal " << journal_path << ": " << e.what() << "\n";
+      return 2;
+    }
+    if (replay.mismatches > 0)
+      spdlog::error("journal {}: {} records did not replay as recorded; first: {}", journal_path, replay.mismatches,
+                    replay.first_mismatch);
+    try {
+      journal = std::make_unique<iq::auction::JournalWriter>(
+          journal_path, read.problem.empty() ? std::nullopt : std::optional<std::uint64_t>(read.good_bytes));
+      auctioneer.AttachJournal(journal.get(), Now(), read.problem);
+    } catch (const std::exception& e) {
+      std::cerr << "error: journal " << journal_path << ": " << e.what() << "\n";
+      return 4;
+    }
+    if (read.records.empty()) {
+      spdlog::info("journal {}: new", journal_path);
+    } else {
+      const auto s = auctioneer.Summary(replay.last_t < 0 ? Now() : replay.last_t);
+      int done = 0;
+      for (const auto& t : s["tasks"]) done += t["outcome"] == "done";
+      spdlog::warn("journal {}: resumed (restart {}) from {} records up to +{:.2f} s: {} rounds, {}/{} tasks done",
+                   journal_path, auctioneer.restarts(), replay.records, s["elapsed_s"].get<double>(),
+                   s["rounds"].size(), done, s["tasks"].size());
+    }
+    journal_json = {{"path", journal_path}, {"replayed_records", replay.records}, {"mismatches", replay.mismatches},
+                    {"problem", read.problem}, {"restarts", auctioneer.restarts()}};
+  }
   spdlog::info("{} tasks from {}; method {}, bid time {} s, retry {} s, IMS after {} s; LCM {}",
                tasks.size(), tasks_path, method, bid_time, retry, ims_after, lcm_url);
 
   int rc = 0;
   while (!g_stop) {
     const double now = Now();
-    auctioneer.Step(now);
+    try {
+      auctioneer.Step(now);
+      inbox.DeliverDue();
+    } catch (const std::runtime_error& e) {
+      // Fail-stop: an auctioneer that cannot keep its journal must not act on what it forgets.
+      spdlog::critical("{}: stopping", e.what());
+      rc = 4;
+      break;
+    }
     if (exit_when_done && auctioneer.Finished()) {
       spdlog::info(auctioneer.AllDone() ? "all tasks done" : "every task done or unallocatable");
       break;
@@ -219,10 +283,17 @@ int main(int argc, char** argv) {
       spdlog::info("timeout after {} s", timeout);
       break;
     }
-    inbox.DeliverDue();
     const double wait = std::clamp(auctioneer.NextEventTime() - Now(), 0.0,
                                    inbox.link && inbox.link->pending() > 0 ? 0.005 : 0.1);
-    if (lcm.handleTimeout(static_cast<int>(std::ceil(wait * 1000.0))) < 0 && errno != EINTR && !g_stop) {
+    int handled = 0;
+    try {
+      handled = lcm.handleTimeout(static_cast<int>(std::ceil(wait * 1000.0)));
+    } catch (const std::runtime_error& e) {
+      spdlog::critical("{}: stopping", e.what());
+      rc = 4;
+      break;
+    }
+    if (handled < 0 && errno != EINTR && !g_stop) {
       spdlog::error("LCM receive failed");
       rc = 3;
       break;
@@ -237,7 +308,12 @@ int main(int argc, char** argv) {
     summary["net_faults"] = {{"arrived", c.arrived}, {"lost", c.lost}, {"duplicated", c.duplicated},
                              {"reordered", c.reordered}, {"delivered", c.delivered}};
   }
+  if (journal) {
+    journal_json["appended"] = journal->appended();
+    summary["journal"] = journal_json;
+  }
   summary["stopped_by"] = g_stop ? "signal" : (rc ? "error" : (auctioneer.AllDone() ? "done" : auctioneer.Finished() ? "finished" : "timeout"));
+  if (rc == 4) summary["stopped_by"] = "journal";
   std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
   if (!log_json.empty()) {
     std::ofstream out(log_json);

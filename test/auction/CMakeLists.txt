@@ -17,3 +17,10 @@ target_compile_definitions(auction_tests PRIVATE
   IQ_TASKS_DIR="${PROJECT_SOURCE_DIR}/config/tasks")
 add_dependencies(auction_tests auctioneer)
 gtest_discover_tests(auction_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "auction.")
+
+# The auctioneer's journal (issue 15, item 4): file format, replay and kill/restart at every
+# record, in simulated time with a scripted team; no sockets. Label agent_unit.
+add_executable(auction_journal_tests journal_test.cpp)
+target_link_libraries(auction_journal_tests PRIVATE iq_auction GTest::gtest_main iq_warnings)
+gtest_discover_tests(auction_journal_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "auction."
+                     PROPERTIES LABELS agent_unit)

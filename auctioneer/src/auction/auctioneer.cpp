@@ -80,6 +80,107 @@ struct Task {
   nlohmann::json history = nlohmann::json::array();
 };
 
+/// The messages of one state change, held until its journal record is durable (write-ahead:
+/// a message a robot acts on is never one the journal lacks).
+class BufferedOutput : public AuctionOutput {
+ public:
+  void Announce(const iq_lcm::task_announce_t& m) override {
+    announces_.push_back({order_.size(), m});
+    order_.push_back('a');
+    digest_.push_back("announce " + m.task_id + " #" + std::to_string(m.auction_id) + (m.ims ? " ims" : ""));
+  }
+  void Assign(const iq_lcm::task_assign_t& m) override {
+    assigns_.push_back({order_.size(), m});
+    order_.push_back('w');
+    digest_.push_back("assign " + m.task_id + " #" + std::to_string(m.auction_id) + " " + m.winner);
+  }
+  void Plan(const iq_lcm::ims_plan_t& m) override {
+    plans_.push_back({order_.size(), m});
+    order_.push_back('p');
+    digest_.push_back("plan " + m.task_id);
+  }
+  /// One line per message, e.g. "assign t_r1 #4 r1": what the record caused, checked on replay.
+  const std::vector<std::string>& digest() const { return digest_; }
+  bool empty() const { return order_.empty(); }
+  void FlushTo(AuctionOutput& out) {
+    std::size_t a = 0, w = 0, p = 0;
+    for (const char c : order_) {
+      if (c == 'a') out.Announce(announces_[a++].second);
+      else if (c == 'w') out.Assign(assigns_[w++].second);
+      else out.Plan(plans_[p++].second);
+    }
+    Clear();
+  }
+  void Clear() {
+    order_.clear();
+    announces_.clear();
+    assigns_.clear();
+    plans_.clear();
+    digest_.clear();
+  }
+
+ private:
+  std::vector<char> order_;
+  std::vector<std::pair<std::size_t, iq_lcm::task_announce_t>> announces_;
+  std::vector<std::pair<std::size_t, iq_lcm::task_assign_t>> assigns_;
+  std::vector<std::pair<std::size_t, iq_lcm::ims_plan_t>> plans_;
+  std::vector<std::string> digest_;
+};
+
+nlohmann::json OptionsJson(const AuctioneerOptions& o) {
+  return {{"method", o.allocation.optimum ? std::string("opt") : std::string(alloc::MethodName(o.allocation.method))},
+          {"optimum_time_limit_s", o.allocation.optimum_time_limit_s},
+          {"seed", o.allocation.seed},
+          {"bid_time_s", o.bid_time_s},
+          {"retry_s", o.retry_s},
+          {"ims_after_s", o.ims_after_s},
+          {"max_ims_depth", o.max_ims_depth},
+          {"max_bids_per_task", o.max_bids_per_task},
+          {"max_empty_ims_auctions", o.max_empty_ims_auctions},
+          {"max_unserved_rounds", o.max_unserved_rounds},
+          {"max_failures", o.max_failures},
+          {"assign_resend_s", o.assign_resend_s},
+          {"max_assign_resends", o.max_assign_resends}};
+}
+
+nlohmann::json BidJson(const iq_lcm::bid_t& b) {
+  return {{"utime", b.utime}, {"auction_id", b.auction_id}, {"task_id", b.task_id}, {"robot", b.robot},
+          {"members", b.members}, {"cost", b.cost}, {"quality", b.quality}, {"expected_cost", b.expected_cost},
+          {"reward", b.reward}, {"missing", b.missing}};
+}
+
+iq_lcm::bid_t BidFromJson(const nlohmann::json& j) {
+  iq_lcm::bid_t b;
+  b.utime = j.at("utime").get<std::int64_t>();
+  b.auction_id = j.at("auction_id").get<std::int32_t>();
+  b.task_id = j.at("task_id").get<std::string>();
+  b.robot = j.at("robot").get<std::string>();
+  b.members = j.at("members").get<std::vector<std::string>>();
+  b.cost = j.at("cost").get<double>();
+  b.quality = j.at("quality").get<double>();
+  b.expected_cost = j.at("expected_cost").get<double>();
+  b.reward = j.at("reward").get<double>();
+  b.missing = j.at("missing").get<std::vector<std::string>>();
+  FixCounts(b);
+  return b;
+}
+
+nlohmann::json StatusJson(const iq_lcm::task_status_t& s) {
+  return {{"utime", s.utime}, {"task_id", s.task_id}, {"robot", s.robot}, {"status", s.status},
+          {"progress", s.progress}, {"detail", s.detail}};
+}
+
+iq_lcm::task_status_t StatusFromJson(const nlohmann::json& j) {
+  iq_lcm::task_status_t s;
+  s.utime = j.at("utime").get<std::int64_t>();
+  s.task_id = j.at("task_id").get<std::string>();
+  s.robot = j.at("robot").get<std::string>();
+  s.status = j.at("status").get<std::int8_t>();
+  s.progress = j.at("progress").get<double>();
+  s.detail = j.at("detail").get<std::string>();
+  return s;
+}
+
 struct RoundLog {
   int id{0};
   double opened{0.0};
@@ -92,10 +193,15 @@ struct RoundLog {
 }  // namespace
 
 struct Auctioneer::Impl {
-  Impl(AuctioneerOptions o, AuctionOutput& out, double start) : options(o), output(out), start_s(start) {}
+  Impl(AuctioneerOptions o, AuctionOutput& out, double start) : options(o), real_output(out), start_s(start) {}
 
   AuctioneerOptions options;
-  AuctionOutput& output;
+  AuctionOutput& real_output;
+  BufferedOutput output;      ///< the messages of the change under way (Commit sends them)
+  JournalSink* journal{nullptr};
+  bool replaying{false};
+  bool header_seen{false};    ///< a journal's header was replayed (this is a restart)
+  int restarts{0};
   double start_s;
   std::vector<Task> tasks;
   std::map<std::string, int> index;
@@ -430,6 +536,33 @@ struct Auctioneer::Impl {
     }
   }
 
+  /// A state change is complete: its record goes to the journal (durably), then its messages
+  /// go out. Replaying, the messages are dropped (they went out before the crash).
+  void Commit(nlohmann::json record) {
+    if (replaying) {
+      output.Clear();
+      return;
+    }
+    if (journal) {
+      record["out"] = output.digest();
+      journal->Append(record);
+    }
+    output.FlushTo(real_output);
+  }
+
+  /// Step's work; what it changed ("close-round", "announce", "resend"), empty if nothing.
+  nlohmann::json DoStep(double now_s);
+  /// A bid or request that is kept (true), or dropped and counted (false).
+  bool DoBid(const iq_lcm::bid_t& bid, double now_s);
+  bool DoStatus(const iq_lcm::task_status_t& status, double now_s);
+  /// A restart: every assignment not yet DONE is sent again (its winner may have reported
+  /// while the auctioneer was down; a robot that finished it reports its end again).
+  void DoResume() {
+    ++restarts;
+    for (const auto& t : tasks)
+      if (t.state == State::kAssigned) PublishAssign(t);
+  }
+
   void Free(int ti) {
     for (auto it = busy.begin(); it != busy.end();) {
       it = it->second == ti ? busy.erase(it) : std::next(it);
@@ -480,16 +613,32 @@ bool AwaitsStart(const Task& t, const AuctioneerOptions& o) {
 }
 }  // namespace
 
-void Auctioneer::Step(double now_s) {
-  if (impl_->round_open && now_s >= impl_->round_deadline) impl_->CloseRound(now_s);
-  if (!impl_->round_open) impl_->OpenRound(now_s);
-  for (auto& t : impl_->tasks) {
-    if (!AwaitsStart(t, impl_->options) || now_s < t.assign_sent_at + impl_->options.assign_resend_s) continue;
-    impl_->PublishAssign(t);  // the winner has not said STARTED: the assignment may be lost
+nlohmann::json Auctioneer::Impl::DoStep(double now_s) {
+  nlohmann::json changes = nlohmann::json::array();
+  if (round_open && now_s >= round_deadline) {
+    CloseRound(now_s);
+    changes.push_back("close-round");
+  }
+  if (!round_open) {
+    OpenRound(now_s);
+    if (round_open) changes.push_back("announce");
+  }
+  bool resent = false;
+  for (auto& t : tasks) {
+    if (!AwaitsStart(t, options) || now_s < t.assign_sent_at + options.assign_resend_s) continue;
+    PublishAssign(t);  // the winner has not said STARTED: the assignment may be lost
     t.assign_sent_at = now_s;
     ++t.assign_resends;
+    resent = true;
     spdlog::debug("'{}': assignment to {} sent again ({})", t.spec.id, t.winner, t.assign_resends);
   }
+  if (resent) changes.push_back("resend");
+  return changes;
+}
+
+void Auctioneer::Step(double now_s) {
+  const nlohmann::json changes = impl_->DoStep(now_s);
+  if (!changes.empty()) impl_->Commit({{"k", "step"}, {"t", now_s}, {"changes", changes}});
 }
 
 double Auctioneer::NextEventTime() const {
@@ -522,28 +671,32 @@ void Auctioneer::HandleStatus(const void* data, std::size_t size, double now_s) 
 }
 
 void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
-  Impl& a = *impl_;
+  if (impl_->DoBid(bid, now_s)) impl_->Commit({{"k", "bid"}, {"t", now_s}, {"bid", BidJson(bid)}});
+}
+
+bool Auctioneer::Impl::DoBid(const iq_lcm::bid_t& bid, double now_s) {
+  Impl& a = *this;
   ++a.received;
   const std::string why = ValidateBid(bid);
   if (!why.empty()) {
     a.dropped.Drop(kBidChannel, why);
     spdlog::debug("dropped bid from '{}' for '{}': {}", bid.robot, bid.task_id, why);
-    return;
+    return false;
   }
   const auto it = a.index.find(bid.task_id);
-  if (it == a.index.end()) { a.dropped.Drop(kBidChannel, "unknown task"); return; }
+  if (it == a.index.end()) { a.dropped.Drop(kBidChannel, "unknown task"); return false; }
   Task& t = a.tasks[it->second];
   if (t.state != State::kAnnounced || bid.auction_id != t.auction_id || now_s > a.round_deadline) {
     a.dropped.Drop(kBidChannel, "stale");
-    return;
+    return false;
   }
   if (std::fabs(bid.reward - t.spec.reward) > 1e-9 * (1.0 + t.spec.reward)) {
     a.dropped.Drop(kBidChannel, "reward");
-    return;
+    return false;
   }
   if (static_cast<int>(t.bids.size() + t.requests.size()) >= a.options.max_bids_per_task) {
     a.dropped.Drop(kBidChannel, "flood");
-    return;
+    return false;
   }
   if (bid.num_members == 0) {
     Request r;
@@ -559,7 +712,7 @@ void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
     });
     if (!known) t.requests.push_back(std::move(r));
     spdlog::info("auction {}: information task request from {} for '{}'", t.auction_id, bid.robot, t.spec.id);
-    return;
+    return true;
   }
   CandidateBid c;
   c.task_id = bid.task_id;
@@ -570,25 +723,30 @@ void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
   t.bids.push_back(std::move(c));
   spdlog::debug("auction {}: bid from {} for '{}' [{}], expected cost {:.3f}", t.auction_id,
                 bid.robot, t.spec.id, Join(bid.members), bid.expected_cost);
+  return true;
 }
 
 void Auctioneer::OnStatus(const iq_lcm::task_status_t& status, double now_s) {
-  Impl& a = *impl_;
+  if (impl_->DoStatus(status, now_s)) impl_->Commit({{"k", "status"}, {"t", now_s}, {"status", StatusJson(status)}});
+}
+
+bool Auctioneer::Impl::DoStatus(const iq_lcm::task_status_t& status, double now_s) {
+  Impl& a = *this;
   ++a.received;
   const std::string why = ValidateStatus(status);
-  if (!why.empty()) { a.dropped.Drop(kStatusChannel, why); return; }
+  if (!why.empty()) { a.dropped.Drop(kStatusChannel, why); return false; }
   const auto it = a.index.find(status.task_id);
-  if (it == a.index.end()) { a.dropped.Drop(kStatusChannel, "unknown task"); return; }
+  if (it == a.index.end()) { a.dropped.Drop(kStatusChannel, "unknown task"); return false; }
   const int ti = it->second;
   Task& t = a.tasks[ti];
-  if (t.state != State::kAssigned) { a.dropped.Drop(kStatusChannel, "not assigned"); return; }
-  if (status.robot != t.winner) { a.dropped.Drop(kStatusChannel, "not winner"); return; }
+  if (t.state != State::kAssigned) { a.dropped.Drop(kStatusChannel, "not assigned"); return false; }
+  if (status.robot != t.winner) { a.dropped.Drop(kStatusChannel, "not winner"); return false; }
   switch (status.status) {
     case iq_lcm::task_status_t::STARTED:
       if (t.started_at < 0) t.started_at = now_s;
       a.Event(t, now_s, "started");
       spdlog::info("'{}' started by {}", t.spec.id, t.winner);
-      return;
+      return true;
     case iq_lcm::task_status_t::DONE:
       t.state = State::kDone;
       t.done_at = now_s;
@@ -614,7 +772,100 @@ void Auctioneer::OnStatus(const iq_lcm::task_status_t& status, double now_s) {
       break;
   }
   a.Wake(now_s);
+  return true;
 }
+
+Auctioneer::ReplayReport Auctioneer::Replay(const std::vector<nlohmann::json>& records) {
+  Impl& a = *impl_;
+  if (a.next_auction_id > 0 || a.received > 0 || a.header_seen || a.journal)
+    throw std::logic_error("Replay: only a fresh auctioneer replays a journal");
+  ReplayReport report;
+  if (records.empty()) return report;
+  const auto level = spdlog::get_level();
+  spdlog::set_level(std::max(level, spdlog::level::warn));  // the run's log was written before
+  a.replaying = true;
+  struct Restore {
+    Impl& a;
+    spdlog::level::level_enum level;
+    ~Restore() {
+      a.replaying = false;
+      a.output.Clear();
+      spdlog::set_level(level);
+    }
+  } restore{a, level};
+  for (std::size_t n = 0; n < records.size(); ++n) {
+    const nlohmann::json& r = records[n];
+    const std::string where = "journal record " + std::to_string(n + 1);
+    try {
+      const std::string k = r.at("k").get<std::string>();
+      if (n == 0) {
+        if (k != "header") throw std::runtime_error("the first record is '" + k + "', not the header");
+        if (r.at("version").get<int>() != 1) throw std::runtime_error("unknown journal version " + r.at("version").dump());
+        std::vector<std::string> ids;
+        for (const auto& t : a.tasks) ids.push_back(t.spec.id);
+        if (r.at("tasks") != nlohmann::json(ids))
+          throw std::runtime_error("written for the tasks " + r.at("tasks").dump() + ", not these " +
+                                   nlohmann::json(ids).dump() + " (another tasks file? start with a new journal)");
+        if (r.at("options") != OptionsJson(a.options))
+          throw std::runtime_error("written with the options " + r.at("options").dump() + ", not these " +
+                                   OptionsJson(a.options).dump() + " (the replay would differ; use the same options)");
+        a.start_s = r.at("start_s").get<double>();
+        a.header_seen = true;
+        ++report.records;
+        continue;
+      }
+      const double t = r.at("t").get<double>();
+      bool applied = true;
+      if (k == "step") {
+        const nlohmann::json changes = a.DoStep(t);
+        applied = changes == r.at("changes");
+      } else if (k == "bid") {
+        applied = a.DoBid(BidFromJson(r.at("bid")), t);
+      } else if (k == "status") {
+        applied = a.DoStatus(StatusFromJson(r.at("status")), t);
+      } else if (k == "resume") {
+        a.DoResume();
+      } else {
+        throw std::runtime_error("unknown record kind '" + k + "'");
+      }
+      if (r.contains("out") && r["out"] != nlohmann::json(a.output.digest())) applied = false;
+      a.output.Clear();
+      if (!applied) {
+        ++report.mismatches;
+        if (report.first_mismatch.empty())
+          report.first_mismatch = where + " (" + k + " at t=" + std::to_string(t - a.start_s) +
+                                  " s) did not replay as it was recorded";
+      }
+      report.last_t = t;
+      ++report.records;
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(where + ": " + e.what());
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(where + ": " + e.what());
+    }
+  }
+  return report;
+}
+
+void Auctioneer::AttachJournal(JournalSink* journal, double now_s, const std::string& note) {
+  Impl& a = *impl_;
+  a.journal = journal;
+  if (!journal) return;
+  if (!a.header_seen) {
+    std::vector<std::string> ids;
+    for (const auto& t : a.tasks) ids.push_back(t.spec.id);
+    journal->Append({{"k", "header"}, {"version", 1}, {"start_s", a.start_s}, {"tasks", ids},
+                     {"options", OptionsJson(a.options)}});
+    a.header_seen = true;
+    return;
+  }
+  a.DoResume();
+  nlohmann::json r = {{"k", "resume"}, {"t", now_s}};
+  if (!note.empty()) r["note"] = note;
+  a.Commit(std::move(r));
+}
+
+int Auctioneer::restarts() const { return impl_->restarts; }
 
 bool Auctioneer::AllDone() const {
   for (const auto& t : impl_->tasks) {
@@ -635,6 +886,7 @@ nlohmann::json Auctioneer::Summary(double now_s) const {
   nlohmann::json j;
   j["method"] = a.options.allocation.optimum ? "opt" : alloc::MethodName(a.options.allocation.method);
   j["elapsed_s"] = now_s - a.start_s;
+  j["restarts"] = a.restarts;
   j["all_done"] = AllDone();
   j["finished"] = Finished();
   j["tasks"] = nlohmann::json::array();

@@ -45,6 +45,7 @@
 #include <nlohmann/json.hpp>
 
 #include "iq/auction/bid_allocation.hpp"
+#include "iq/auction/journal.hpp"
 #include "iq/auction/protocol.hpp"
 #include "iq/auction/task_file.hpp"
 
@@ -101,6 +102,34 @@ class Auctioneer {
   /// Decoded messages (validated here as well).
   void OnBid(const iq_lcm::bid_t& bid, double now_s);
   void OnStatus(const iq_lcm::task_status_t& status, double now_s);
+
+  /// The journal (issue 15, item 4; journal.hpp, docs/auction_journal.md). Every state change
+  /// is one record: a Step that announced, closed a round (assignments, IMS plans) or re-sent
+  /// an assignment ("step"), a bid or information task request that was kept ("bid"), a task
+  /// status that was accepted ("status"), a restart ("resume"); the first record ("header")
+  /// holds the time origin, the task ids and the options. A record is appended (durably) before
+  /// the messages of its change go out, so a robot never acts on a message the journal lacks.
+  /// The auctioneer is deterministic given its inputs and their times: replaying the records
+  /// calls the same code with the same times and rebuilds the same state (message counters of
+  /// dropped messages excepted).
+  struct ReplayReport {
+    int records{0};        ///< records replayed (the header included)
+    int mismatches{0};     ///< records whose replay did not do what they recorded (0 expected)
+    std::string first_mismatch;
+    double last_t{-1.0};   ///< time of the last record (-1: header only)
+  };
+  /// Rebuilds the state from `records` (ReadJournal's good records), sending nothing. Only on a
+  /// fresh auctioneer (before Step and messages), else std::logic_error. Throws
+  /// std::runtime_error naming the record for a first record that is not a header, a header
+  /// written for other tasks or options, or a malformed record.
+  ReplayReport Replay(const std::vector<nlohmann::json>& records);
+  /// From now on every state change is appended to `journal` (null: none; it must outlive the
+  /// auctioneer). A fresh journal gets its header; after a Replay this is a restart: a "resume"
+  /// record (with `note`, e.g. the journal problem found), and every assignment not yet DONE is
+  /// sent again (its winner may have reported while the auctioneer was down).
+  void AttachJournal(JournalSink* journal, double now_s, const std::string& note = "");
+  /// "resume" records so far (replayed ones included).
+  int restarts() const;
 
   /// Every task (IMS tasks included) is DONE.
   bool AllDone() const;
