@@ -46,12 +46,13 @@ struct ScenarioRun {
 int TestLcmPort(int k) { return 20000 + static_cast<int>(getpid() % 2500) * 16 + k; }  // k < 16
 std::string PortText(int port) { return "239.255.76.67:" + std::to_string(port); }
 
-ScenarioRun RunScenario(const std::string& scenario, int port, const std::string& tag = "") {
+ScenarioRun RunScenario(const std::string& scenario, int port, const std::string& tag = "",
+                        const std::string& extra = "") {
   ScenarioRun r;
   r.out = ::testing::TempDir() + "/iq_e2e_" + scenario + "_" + std::to_string(getpid()) + tag;
   std::filesystem::remove_all(r.out);
   const std::string cmd = std::string(IQ_BIN_DIR) + "/iq_run " + IQ_TEST_DATA + "/" + scenario + ".yaml --out " +
-                          r.out + " --lcm-port " + std::to_string(port) + " > " + r.out + ".log 2>&1";
+                          r.out + " --lcm-port " + std::to_string(port) + " " + extra + " > " + r.out + ".log 2>&1";
   r.rc = std::system(cmd.c_str());
   std::ifstream f(r.out + "/report.json");
   if (f) r.report = nlohmann::json::parse(f, nullptr, false);
@@ -293,6 +294,30 @@ TEST(EndToEnd, AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid) {
 }  // namespace
 
 namespace {
+
+// Issue 15, item 4: iq_run kills the auctioneer with SIGKILL at three seeded simulated times and
+// restarts it 2 s (wall) later each time; it resumes from its journal. The robots go on while it
+// is down. Every task is done, none is won in two auctions, every restart replayed cleanly.
+TEST(EndToEnd, AuctioneerKilledThreeTimesResumesFromItsJournal) {
+  const ScenarioRun run = RunScenario("fig7_1_auction_e2e", TestLcmPort(5), "_kills",
+                                      "--auctioneer-kills 3 --auctioneer-kill-seed 7 --auctioneer-kill-window 4 24");
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_EQ(run.rc, 0) << "see " << run.out << ".log";
+  const auto& r = run.report["auctioneer_restarts"];
+  ASSERT_EQ(r["kills"].size(), 3u) << r.dump();
+  for (const auto& k : r["kills"]) EXPECT_TRUE(k.contains("restarted_at_s")) << k.dump();
+  EXPECT_TRUE(r["assigned_twice"].empty()) << r.dump();
+  const auto& auction = run.report["auction"];
+  ASSERT_TRUE(auction.contains("tasks")) << auction.dump();
+  EXPECT_TRUE(auction.value("all_done", false));
+  EXPECT_GE(auction["restarts"].get<int>(), 1) << "no restart resumed from the journal";
+  EXPECT_EQ(auction["journal"]["mismatches"], 0);
+  EXPECT_EQ(auction["journal"]["problem"], "");
+  for (const auto& t : auction["tasks"]) EXPECT_EQ(t["outcome"], "done") << t["id"];
+  ASSERT_EQ(run.report["tasks"].size(), 3u);
+  for (const auto& t : run.report["tasks"]) EXPECT_EQ(t["outcome"], "done") << t["robot"];
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
 
 // Execution is not tied to the tuned coalition shapes: the localiser beside the follower at 90
 // degrees on its left (a mirror of the shipped localiser_beside scenario) sees it, the follower

@@ -37,6 +37,15 @@ struct AuctionClient::Impl {
   std::vector<Assignment> assignments;
   std::vector<ImsPlan> plans;
   std::optional<Assignment> current;
+  /// (task, auction id) of the tasks whose end this robot saw or sent: an assignment of one of
+  /// them again (a restarted auctioneer re-sends what it has not seen end) is passed on but does
+  /// not make the robot busy.
+  std::set<std::pair<std::string, int>> ended;
+  void End() {
+    if (!current) return;
+    ended.insert({current->task_id, current->auction_id});
+    current.reset();
+  }
   std::int64_t received{0};
   std::int64_t sent{0};
   DropCounter dropped;
@@ -117,7 +126,7 @@ struct AuctionClient::Impl {
     a.utility = w.utility;
     a.i_lead = w.winner == options.robot_id;
     a.i_am_member = std::find(w.members.begin(), w.members.end(), options.robot_id) != w.members.end();
-    if (a.i_am_member) current = a;
+    if (a.i_am_member && !ended.count({a.task_id, a.auction_id})) current = a;
     if (on_assign) on_assign(a);
     else if (options.queue_when_no_callback) assignments.push_back(std::move(a));
   }
@@ -130,7 +139,7 @@ struct AuctionClient::Impl {
     // The leader's end of the task frees its members too.
     if (current && current->task_id == w.task_id && current->winner == w.robot &&
         w.status != iq_lcm::task_status_t::STARTED) {
-      current.reset();
+      End();
     }
   }
 
@@ -279,7 +288,7 @@ void AuctionClient::ReportStatus(const std::string& task_id, int8_t status, doub
   s.detail = detail;
   impl_->Send(kStatusChannel, s);
   if (status != iq_lcm::task_status_t::STARTED && impl_->current && impl_->current->task_id == task_id) {
-    impl_->current.reset();
+    impl_->End();
   }
 }
 

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <random>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -36,6 +37,7 @@
 #include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
+#include "iq_lcm/task_assign_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
 #include "report_scene.hpp"
 #include "run_report.hpp"
@@ -192,6 +194,29 @@ int main(int argc, char** argv) {
   app.add_option("--tracker", tracker_override,
                  "the tracker of every track task: iq (Algorithm 4, the default) or vfh (the VFH baseline); "
                  "overrides the tasks' 'tracker'");
+  // Restarts of the auctioneer (issue 15, item 4): kill -9 at these simulated times, restart it
+  // after --auctioneer-down-s wall seconds; it resumes from its journal (out/auction.journal).
+  std::vector<double> auctioneer_kill_at;
+  int auctioneer_kills = 0;
+  std::uint64_t auctioneer_kill_seed = 1;
+  std::vector<double> auctioneer_kill_window{2.0, 30.0};
+  double auctioneer_down_s = 2.0;
+  app.add_option("--auctioneer-kill-at", auctioneer_kill_at,
+                 "kill -9 the auctioneer at these simulated times (s) and restart it (it resumes from its journal, "
+                 "out/auction.journal); repeatable")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--auctioneer-kills", auctioneer_kills,
+                 "kill -9 and restart the auctioneer at this many times drawn uniformly (seeded: "
+                 "--auctioneer-kill-seed) from --auctioneer-kill-window")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--auctioneer-kill-seed", auctioneer_kill_seed, "seed of the drawn kill times")->capture_default_str();
+  app.add_option("--auctioneer-kill-window", auctioneer_kill_window, "simulated [from, to] s of the drawn kill times")
+      ->expected(2)
+      ->capture_default_str();
+  app.add_option("--auctioneer-down-s", auctioneer_down_s,
+                 "wall seconds a killed auctioneer stays down before it is restarted (the robots go on)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   bool check_only = false;
   app.add_flag("--check", check_only,
                "validate the scenario, its world (sim_ode --check), every robot config with its task "
@@ -201,6 +226,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  if (auctioneer_kill_window.size() != 2 || auctioneer_kill_window[0] < 0 ||
+      auctioneer_kill_window[1] < auctioneer_kill_window[0]) {
+    std::cerr << "iq_run: --auctioneer-kill-window: give FROM TO with 0 <= FROM <= TO\n";
+    return 2;
+  }
+  if (auctioneer_kills > 0) {
+    std::mt19937_64 rng(auctioneer_kill_seed);
+    std::uniform_real_distribution<double> u(auctioneer_kill_window[0], auctioneer_kill_window[1]);
+    for (int i = 0; i < auctioneer_kills; ++i) auctioneer_kill_at.push_back(std::round(u(rng) * 100.0) / 100.0);
+  }
+  std::sort(auctioneer_kill_at.begin(), auctioneer_kill_at.end());
   if (!tracker_override.empty()) {
     try {
       iq::exec::CheckTracker(tracker_override);
@@ -236,6 +272,7 @@ int main(int argc, char** argv) {
   // `auction:` block: tasks come from the auctioneer (Alg. 11) and robots bid (Alg. 12).
   std::string auction_tasks;
   std::vector<std::string> auction_args;
+  bool auction_journal = false;
   // Message faults injected on receive in every robot and the auctioneer (--net-*), seeded per
   // process.
   std::vector<std::string> network_args;
@@ -279,7 +316,10 @@ int main(int argc, char** argv) {
     if (!network_args.empty()) network_json["seed"] = network_seed;
     std::string decide_after;
     if (const auto a = s["auction"]) {
-      a.CheckKeys({"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s"});
+      a.CheckKeys({"tasks", "method", "bid_time_s", "retry_s", "ims_after_s", "seed", "decide_after_s", "journal"});
+      // journal: true: the auctioneer journals its state to out/auction.journal (and resumes from
+      // it when restarted); --auctioneer-kill-at implies it.
+      if (const auto v = a.Opt<bool>("journal")) auction_journal = *v;
       const auto tasks = a.Required("tasks");
       auction_tasks = (base / tasks.As<std::string>()).lexically_normal().string();
       if (!fs::exists(auction_tasks)) tasks.Fail("no such tasks file " + auction_tasks);
@@ -534,6 +574,14 @@ int main(int argc, char** argv) {
   if (!ros_ip.empty()) env["ROS_IP"] = ros_ip;
   int rc = 0;
   nlohmann::json fired_events = nlohmann::json::array();
+  std::vector<std::string> auctioneer_args;
+  std::size_t next_kill = 0;
+  double auctioneer_restart_at = -1;  // wall s of the pending restart
+  nlohmann::json restarts = nlohmann::json::array();
+  struct AssignLog {
+    std::map<std::string, std::set<std::pair<int, std::string>>> won;  // task -> (auction, winner)
+    std::map<std::string, std::set<std::string>> given_back;           // task -> FAILED/RELEASED
+  } assign_log;
   try {
     std::cerr << "iq_run: scenario " << name << ", roscore on port " << ros_port << ", LCM " << lcm_url << "\n";
     Spawn("roscore", {"/usr/bin/roscore", "-p", std::to_string(ros_port)}, out_dir + "/logs/roscore.log", env);
@@ -573,11 +621,35 @@ int main(int argc, char** argv) {
         args.insert(args.end(), network_args.begin(), network_args.end());
         args.insert(args.end(), {"--net-seed", std::to_string(network_seed * 1000 + 999)});
       }
+      if (!auctioneer_kill_at.empty()) auction_journal = true;
+      if (auction_journal) {
+        fs::remove(out_dir + "/auction.journal");
+        fs::remove(out_dir + "/auction.journal.corrupt");
+        args.insert(args.end(), {"--journal", out_dir + "/auction.journal"});
+      }
+      auctioneer_args = args;
       Spawn("auctioneer", args, out_dir + "/logs/auctioneer.log", env);
+    } else if (!auctioneer_kill_at.empty()) {
+      throw std::runtime_error("--auctioneer-kill-at: the scenario has no auction block");
     }
 
     lcm::LCM lcm(lcm_url);
     if (!lcm.good()) throw std::runtime_error("cannot open LCM " + lcm_url);
+    // Every assignment with a winner, for the restart check: a task must not be won in two
+    // auctions unless it failed or was released in between.
+    lcm.subscribeFunction(
+        iq::kAssignChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, AssignLog* l) {
+          iq_lcm::task_assign_t m;
+          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, m) || m.winner.empty()) return;
+          l->won[m.task_id].insert({m.auction_id, m.winner});
+        }, &assign_log);
+    lcm.subscribeFunction(
+        iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, AssignLog* l) {
+          iq_lcm::task_status_t m;
+          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, m)) return;
+          if (m.status == iq_lcm::task_status_t::FAILED || m.status == iq_lcm::task_status_t::RELEASED)
+            l->given_back[m.task_id].insert(m.robot + "@" + std::to_string(m.utime));
+        }, &assign_log);
     double sim_t = 0;
     std::set<std::string> done;
     // Raw handlers with SafeDecode: a corrupt datagram on the scenario's port is ignored, never
@@ -665,6 +737,28 @@ int main(int argc, char** argv) {
                                 out_dir + "/logs/inject_" + robot + ".log", env);
         (void)pub;
       }
+      // The auctioneer's restarts: kill -9 (no summary, no goodbye), down for a while, then a new
+      // process on the same journal.
+      if (next_kill < auctioneer_kill_at.size() && auctioneer_restart_at < 0 && sim_t >= auctioneer_kill_at[next_kill]) {
+        for (auto& c : g_children) {
+          if (c.name != "auctioneer" || c.pid <= 0) continue;
+          kill(-c.pid, SIGKILL);
+          waitpid(c.pid, nullptr, 0);
+          c.pid = -1;
+        }
+        std::cerr << "iq_run: t=" << sim_t << " s: kill -9 the auctioneer (" << next_kill + 1 << "/"
+                  << auctioneer_kill_at.size() << ")\n";
+        restarts.push_back({{"planned_s", auctioneer_kill_at[next_kill]}, {"killed_at_s", sim_t}});
+        ++next_kill;
+        auctioneer_restart_at = wall + auctioneer_down_s;
+      }
+      if (auctioneer_restart_at >= 0 && wall >= auctioneer_restart_at) {
+        auctioneer_restart_at = -1;
+        const std::string log = out_dir + "/logs/auctioneer_" + std::to_string(restarts.size()) + ".log";
+        Spawn("auctioneer", auctioneer_args, log, env);
+        restarts.back()["restarted_at_s"] = sim_t;
+        std::cerr << "iq_run: t=" << sim_t << " s: auctioneer restarted (" << log << ")\n";
+      }
       for (auto& c : at_commands) {
         if (c.fired || sim_t < c.at_s) continue;
         c.fired = true;
@@ -682,6 +776,14 @@ int main(int argc, char** argv) {
       std::size_t expected_done = 0;
       for (const auto& t : done) expected_done += task_ids.count(t);
       if (!task_ids.empty() && expected_done == task_ids.size()) {
+        if (auctioneer_restart_at >= 0) {
+          // Done while the auctioneer was down: it comes back (and hears the ends again) so
+          // that its summary is written.
+          auctioneer_restart_at = -1;
+          Spawn("auctioneer", auctioneer_args, out_dir + "/logs/auctioneer_" + std::to_string(restarts.size()) + ".log", env);
+          restarts.back()["restarted_at_s"] = sim_t;
+          for (int i = 0; i < 30; ++i) lcm.handleTimeout(100);
+        }
         // Let the logger catch the last heartbeats.
         for (int i = 0; i < 10; ++i) lcm.handleTimeout(100);
         if (!ended.failed.empty()) rc = 1;
@@ -731,6 +833,21 @@ int main(int argc, char** argv) {
     }
     if (!fired_events.empty()) {
       report["events"] = fired_events;
+      rewrite = true;
+    }
+    if (!auctioneer_kill_at.empty()) {
+      // Issue 15, item 4: what the restarts cost. A task assigned twice: won in more auctions
+      // than one plus the times it was given back (FAILED, RELEASED).
+      nlohmann::json twice = nlohmann::json::array();
+      for (const auto& [task, won] : assign_log.won) {
+        std::set<int> auctions;
+        for (const auto& w : won) auctions.insert(w.first);
+        const auto gb = assign_log.given_back.find(task);
+        const std::size_t allowed = 1 + (gb == assign_log.given_back.end() ? 0 : gb->second.size());
+        if (auctions.size() > allowed) twice.push_back(task);
+      }
+      report["auctioneer_restarts"] = {{"planned_s", auctioneer_kill_at}, {"kills", restarts},
+                                       {"down_s", auctioneer_down_s}, {"assigned_twice", twice}};
       rewrite = true;
     }
     if (!auction_tasks.empty()) {

@@ -152,6 +152,15 @@ void TaskBidder::Step(double now_s) {
     }
   }
   for (const auto& w : client_.TakeAssignments()) {
+    // An assignment of a task this robot already ended: the auctioneer did not hear the end (it
+    // was down, or the message was lost; a restarted auctioneer re-sends every open assignment).
+    if (w.i_lead) {
+      if (const auto it = ended_.find({w.task_id, w.auction_id}); it != ended_.end()) {
+        client_.ReportStatus(w.task_id, it->second.first, 0.0, it->second.second);
+        ++status_resends_;
+        continue;
+      }
+    }
     // The outcome of this round's announcement only: the previous round's "nobody won" for the
     // same task may come in the same step as its next announcement (the IMS Auction follows at once).
     if (!pending_ || w.task_id != pending_->announcement.task_id || w.auction_id != pending_->announcement.auction_id)
@@ -172,6 +181,7 @@ void TaskBidder::Step(double now_s) {
 void TaskBidder::ReportDone(double now_s, const std::string& detail) {
   if (!leading_) return;
   client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::DONE, 0.0, detail);
+  ended_[{leading_->task_id, leading_->auction_id}] = {iq_lcm::task_status_t::DONE, detail};
   agent_.Stop(now_s);
   agent_.SetStatus("done");
   leading_.reset();
@@ -183,6 +193,7 @@ void TaskBidder::Discard() { client_.TakeAnnouncements(); }
 void TaskBidder::ReportFailed(double now_s, const std::string& reason) {
   if (!leading_) return;
   client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::FAILED, 0.0, reason);
+  ended_[{leading_->task_id, leading_->auction_id}] = {iq_lcm::task_status_t::FAILED, reason};
   agent_.Stop(now_s);
   agent_.SetStatus("");
   leading_.reset();
@@ -193,6 +204,7 @@ void TaskBidder::ReportFailed(double now_s, const std::string& reason) {
 void TaskBidder::Release(double now_s, const std::string& detail) {
   if (!leading_) return;
   client_.ReportStatus(leading_->task_id, iq_lcm::task_status_t::RELEASED, 0.0, detail);
+  ended_[{leading_->task_id, leading_->auction_id}] = {iq_lcm::task_status_t::RELEASED, detail};
   agent_.Stop(now_s);
   leading_.reset();
   leading_announcement_.reset();

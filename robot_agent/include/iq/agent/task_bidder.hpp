@@ -86,6 +86,8 @@ class TaskBidder {
   /// found another (Sec. 4.2); the auctioneer announces it again. Stops the MS.
   void Release(double now_s, const std::string& detail = "");
   int releases() const { return releases_; }
+  /// Ends reported again because their assignment came again (the auctioneer missed them).
+  int status_resends() const { return status_resends_; }
 
   /// The task this robot leads and executes, if any.
   const std::optional<auction::Assignment>& leading() const { return leading_; }
@@ -128,6 +130,10 @@ class TaskBidder {
   std::map<std::string, auction::ImsPlan> plans_;
   std::map<std::string, auction::Announcement> seen_;  ///< last announcement of every task
   int releases_{0};
+  /// (task, auction id) -> the end this robot reported (status, detail): sent again when an
+  /// assignment of it comes again.
+  std::map<std::pair<std::string, int>, std::pair<int8_t, std::string>> ended_;
+  int status_resends_{0};
   int failures_{0};
   double AuctioneerNow() const;
 };
