@@ -577,6 +577,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> auctioneer_args;
   std::size_t next_kill = 0;
   double auctioneer_restart_at = -1;  // wall s of the pending restart
+  double auctioneer_up_since = 0;     // wall s of the last (re)start
   nlohmann::json restarts = nlohmann::json::array();
   struct AssignLog {
     std::map<std::string, std::set<std::pair<int, std::string>>> won;  // task -> (auction, winner)
@@ -739,7 +740,10 @@ int main(int argc, char** argv) {
       }
       // The auctioneer's restarts: kill -9 (no summary, no goodbye), down for a while, then a new
       // process on the same journal.
-      if (next_kill < auctioneer_kill_at.size() && auctioneer_restart_at < 0 && sim_t >= auctioneer_kill_at[next_kill]) {
+      // A kill point that came due while it was down waits until it has been up 2 s (wall),
+      // long enough to have read its journal: kill points of the protocol, not of its start-up.
+      if (next_kill < auctioneer_kill_at.size() && auctioneer_restart_at < 0 && sim_t >= auctioneer_kill_at[next_kill] &&
+          wall - auctioneer_up_since >= 2.0) {
         for (auto& c : g_children) {
           if (c.name != "auctioneer" || c.pid <= 0) continue;
           kill(-c.pid, SIGKILL);
@@ -754,6 +758,7 @@ int main(int argc, char** argv) {
       }
       if (auctioneer_restart_at >= 0 && wall >= auctioneer_restart_at) {
         auctioneer_restart_at = -1;
+        auctioneer_up_since = wall;
         const std::string log = out_dir + "/logs/auctioneer_" + std::to_string(restarts.size()) + ".log";
         Spawn("auctioneer", auctioneer_args, log, env);
         restarts.back()["restarted_at_s"] = sim_t;
