@@ -12,3 +12,7 @@ target_link_libraries(iq_yaml PUBLIC yaml-cpp::yaml-cpp PRIVATE $<BUILD_INTERFAC
 add_library(iq_net STATIC src/net_faults.cpp src/net_auth.cpp)
 target_include_directories(iq_net PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(iq_net PRIVATE iq::sodium $<BUILD_INTERFACE:iq_warnings>)
+
+# Google Benchmark timings of the envelope (docs/results/reliability.md, "Authenticated messages").
+add_executable(net_auth_gbench tools/net_auth_gbench.cpp)
+target_link_libraries(net_auth_gbench PRIVATE iq_net benchmark::benchmark $<BUILD_INTERFACE:iq_warnings>)
