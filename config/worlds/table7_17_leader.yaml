@@ -26,6 +26,11 @@ robot:
       implementations:
         - {name: goto-relative-global, requires: ["F_G(local)", "F_G(goal)", "F_A(local)"]}
         - {name: goto-relative-overhead, requires: ["F_R(X, local)", "F_R(X, goal)", "F_A(local)"]}
+    # The IMS of Sec. 6.1.2: turn on the spot until an entity is in view of the fiducial camera;
+    # its output is F_R(entity, local) (information, not a motion goal).
+    - name: find-entity
+      implementations:
+        - {name: find-entity-turn, requires: ["F_A(local)"]}
     # 'leader' is replaced by the task's reference robot.
     - name: maintain-formation
       implementations:
