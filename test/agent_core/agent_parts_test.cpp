@@ -115,6 +115,72 @@ TEST(InfoStore, CommunicatedQualityIsScaled) {
   EXPECT_FALSE(s.LeafNow(obs[0], 0.7));
 }
 
+// A teammate's F_G, sent every 0.1 s while it drives at 0.3 m/s along x, stamped when sent.
+InfoMessage Moving(double t, double v = 0.3, std::vector<std::string> members = {"r2"}) {
+  InfoMessage m = Info("r2", "F_G(r2)", 1.0, {v * t, 0.5, 0.1});
+  m.utime_us = static_cast<int64_t>(std::llround(t * 1e6));
+  m.members = std::move(members);
+  return m;
+}
+
+TEST(InfoStore, AReceivedPoseIsPredictedToTheTimeItIsUsed) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  s.SetPrediction(0.5, 0.5);
+  for (int k = 0; k <= 5; ++k) s.Receive(Moving(0.1 * k), 0.1 * k + 0.02);
+  const auto obs = s.Observations(0.6, {});
+  ASSERT_EQ(obs.size(), 1u);
+  // Sent at 0.5 s (x 0.15); used at 0.7 s: where the teammate is then, x 0.21.
+  auto leaf = s.LeafNow(obs[0], 0.7);
+  ASSERT_TRUE(leaf);
+  EXPECT_NEAR(leaf->value.pose.pose.x, 0.21, 1e-9);
+  EXPECT_NEAR(leaf->value.pose.pose.y, 0.5, 1e-9);
+  EXPECT_NEAR(leaf->value.pose.pose.theta, 0.1, 1e-9);
+  // Never further ahead than the horizon (0.5 s after it was sent).
+  leaf = s.LeafNow(obs[0], 1.4);
+  ASSERT_TRUE(leaf);
+  EXPECT_NEAR(leaf->value.pose.pose.x, 0.15 + 0.3 * 0.5, 1e-9);
+  // Off: the value as it came.
+  s.SetPrediction(0.0, 0.5);
+  EXPECT_NEAR(s.LeafNow(obs[0], 0.7)->value.pose.pose.x, 0.15, 1e-9);
+}
+
+TEST(InfoStore, NoPredictionWithoutARateToPredictWith) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  s.SetPrediction(0.5, 0.5);
+  // One value, then a second 0.1 s later: a span shorter than half the window tells noise.
+  s.Receive(Moving(0.0), 0.0);
+  const auto obs = s.Observations(0.0, {});
+  EXPECT_NEAR(s.LeafNow(obs[0], 0.3)->value.pose.pose.x, 0.0, 1e-9);
+  s.Receive(Moving(0.1), 0.1);
+  EXPECT_NEAR(s.LeafNow(obs[0], 0.3)->value.pose.pose.x, 0.03, 1e-9);
+  // A standing teammate stays where it is.
+  InfoStore still("r1", {}, 2.0, 1.0);
+  still.SetPrediction(0.5, 0.5);
+  for (int k = 0; k <= 5; ++k) still.Receive(Moving(0.1 * k, 0.0), 0.1 * k);
+  EXPECT_NEAR(still.LeafNow(still.Observations(0.5, {})[0], 0.9)->value.pose.pose.x, 0.0, 1e-9);
+}
+
+TEST(InfoStore, APredictionRestartsWhenTheCoalitionBehindTheValueChangesOrItJumps) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  s.SetPrediction(0.5, 0.5);
+  for (int k = 0; k <= 5; ++k) s.Receive(Moving(0.1 * k), 0.1 * k);
+  const auto obs = s.Observations(0.5, {});
+  EXPECT_GT(s.LeafNow(obs[0], 0.7)->value.pose.pose.x, 0.2);
+  // The same instance through another coalition: its history says nothing about the new one.
+  s.Receive(Moving(0.6, 0.3, {"r2", "r3"}), 0.6);
+  EXPECT_NEAR(s.LeafNow(obs[0], 0.8)->value.pose.pose.x, 0.18, 1e-9);
+  // A value 1 m from the last one 0.1 s later is a new estimate, not motion.
+  for (int k = 7; k <= 11; ++k) s.Receive(Moving(0.1 * k, 0.3, {"r2", "r3"}), 0.1 * k);
+  InfoMessage jump = Moving(1.2, 0.3, {"r2", "r3"});
+  jump.payload[0] += 1.0;
+  s.Receive(jump, 1.2);
+  EXPECT_NEAR(s.LeafNow(obs[0], 1.4)->value.pose.pose.x, 1.36, 1e-9);
+  // A reordered (older) value is used as it came but leaves the rate alone.
+  InfoMessage late = Moving(1.15, 0.3, {"r2", "r3"});
+  s.Receive(late, 1.25);
+  EXPECT_NEAR(s.LeafNow(obs[0], 1.25)->value.pose.pose.x, 0.345, 1e-9);
+}
+
 TEST(InfoStore, APrioriInformationNeverExpires) {
   InfoStore s("r1", {I("F_G(goal)")}, 2.0, 1.0);
   auto obs = s.Observations(1e6, {});

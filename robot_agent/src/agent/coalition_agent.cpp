@@ -33,7 +33,9 @@ struct CoalitionAgent::Impl {
         search(config, builder, store, out, counters,
                [this](const std::set<std::string>& m, double now_s) { return negotiation.RefusedAny(m, now_s); }),
         members(config.robot_id, config.heartbeat_period_s, config.helper_timeout_s),
-        provisions(config, robot.rules, *conversions, store, search, members, out, counters.stats()) {}
+        provisions(config, robot.rules, *conversions, store, search, members, out, counters.stats()) {
+    store.SetPrediction(config.predict_horizon_s, config.predict_window_s);
+  }
 
   RobotCapabilities robot;
   SchemaCosts costs;

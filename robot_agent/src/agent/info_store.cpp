@@ -1,5 +1,8 @@
 #include "info_store.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "agent_util.hpp"
 
 namespace iq::agent {
@@ -31,9 +34,43 @@ void InfoStore::SetAPrioriValue(const InformationInstance& info, std::vector<dou
 
 bool InfoStore::Receive(const InfoMessage& m, double now_s) {
   const std::string key = Key(m.info, m.source);
-  const bool is_new = !received_.count(key);
-  received_[key] = Received{m, now_s};
+  auto it = received_.find(key);
+  const bool is_new = it == received_.end();
+  std::vector<std::array<double, 4>> poses;
+  if (!is_new) poses = std::move(it->second.poses);
+  if (!is_new && it->second.msg.members != m.members) poses.clear();  // another coalition behind it
+  const double sent_s = static_cast<double>(m.utime_us) * 1e-6;
+  const auto v = kinds_.Of(m.info.type) == ValueKind::kPose ? Decode(ValueKind::kPose, m.payload) : std::nullopt;
+  if (!v) {
+    poses.clear();
+  } else if (poses.empty() || sent_s > poses.back()[0]) {
+    // (a duplicated or reordered value, sent no later than the last, says nothing about the rate)
+    const Pose2& p = v->pose.pose;
+    if (!poses.empty()) {
+      const auto& last = poses.back();
+      const double dt = sent_s - last[0];
+      // Faster than any robot here drives (2 m/s, 3 rad/s): a new estimate, not motion.
+      if (std::hypot(p.x - last[1], p.y - last[2]) > 2.0 * dt + 0.05 ||
+          std::abs(WrapAngle(p.theta - last[3])) > 3.0 * dt + 0.05)
+        poses.clear();
+    }
+    poses.push_back({sent_s, p.x, p.y, p.theta});
+    while (poses.size() > 2 && poses.back()[0] - poses[1][0] >= predict_window_s_) poses.erase(poses.begin());
+  }
+  received_[key] = Received{m, now_s, std::move(poses)};
   return is_new;
+}
+
+std::optional<Pose2> InfoStore::Predicted(const Received& r, double now_s) const {
+  if (predict_horizon_s_ <= 0.0 || r.poses.size() < 2) return std::nullopt;
+  const auto& a = r.poses.front();
+  const auto& b = r.poses.back();
+  if (static_cast<double>(r.msg.utime_us) * 1e-6 != b[0]) return std::nullopt;  // an older value came last
+  const double span = b[0] - a[0];
+  if (span < 0.5 * predict_window_s_) return std::nullopt;  // too short to tell a rate from noise
+  const double ahead = std::clamp(now_s - b[0], 0.0, predict_horizon_s_);
+  const double k = ahead / span;
+  return Pose2{b[1] + k * (b[1] - a[1]), b[2] + k * (b[2] - a[2]), WrapAngle(b[3] + k * WrapAngle(b[3] - a[3]))};
 }
 
 std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to) const {
@@ -81,6 +118,8 @@ std::optional<EvaluatedInfo> InfoStore::LeafNow(const Observation& o, double now
   } else if (o.source == Observation::Source::kCommunicated) {
     auto it = received_.find(Key(ToNetwork(o.info), o.robot));  // found: PayloadOf found it
     q = it->second.msg.quality * communication_scale_;
+    if (v->kind == ValueKind::kPose)
+      if (const auto p = Predicted(it->second, now_s)) v->pose.pose = *p;
   }
   return EvaluatedInfo{std::move(*v), q};
 }

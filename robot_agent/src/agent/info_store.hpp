@@ -2,6 +2,7 @@
 /// @file
 /// What one robot knows, for instantiating potential solutions (private header of iq_agent).
 
+#include <array>
 #include <map>
 #include <optional>
 #include <set>
@@ -27,6 +28,12 @@ namespace iq::agent {
 class InfoStore {
  public:
   InfoStore(std::string robot_id, Iis a_priori, double info_ttl_s, double communication_scale);
+  /// Received pose values are predicted to the time they are used (AgentConfig::predict_horizon_s,
+  /// predict_window_s); horizon 0: used as they came.
+  void SetPrediction(double horizon_s, double window_s) {
+    predict_horizon_s_ = horizon_s;
+    predict_window_s_ = window_s;
+  }
 
   // --- naming ------------------------------------------------------------------------------
   const std::string& robot_id() const { return robot_id_; }
@@ -56,7 +63,8 @@ class InfoStore {
   const std::vector<double>* PayloadOf(const Observation& o, double now_s) const;
   /// A leaf's value and IQ measure now (the inputs of Def. 4.1.1): `o` looked up afresh and
   /// decoded by its type's value kind; communicated quality scaled by communication_scale
-  /// (Sec. 4.1.3). nullopt when unavailable or not decodable.
+  /// (Sec. 4.1.3); a communicated pose predicted from its send time to `now_s` (SetPrediction).
+  /// nullopt when unavailable or not decodable.
   std::optional<EvaluatedInfo> LeafNow(const Observation& o, double now_s) const;
   /// The cost and members of the coalition behind `lcs` (Def. 3.2.8, 3.2.9): its own cost and
   /// members plus what the providers of its CS leaves reported (each message counted once).
@@ -68,7 +76,13 @@ class InfoStore {
   struct Received {
     InfoMessage msg;
     double at_s{0.0};
+    /// The last pose values of this instance from this source (send time, x, y, theta), oldest
+    /// first, within predict_window_s of the newest; restarted when the coalition behind them
+    /// changes or they jump.
+    std::vector<std::array<double, 4>> poses;
   };
+  /// The newest pose of `r` predicted to `now_s`; nullopt when there is no rate to predict with.
+  std::optional<Pose2> Predicted(const Received& r, double now_s) const;
   static std::string Key(const InformationInstance& network_info, const std::string& source) {
     return network_info.ToString() + "@" + source;
   }
@@ -78,6 +92,8 @@ class InfoStore {
   Iis a_priori_;
   double info_ttl_s_;
   double communication_scale_;
+  double predict_horizon_s_{0.0};
+  double predict_window_s_{0.5};
   ValueKinds kinds_;
   std::vector<SensedValue> sensed_;
   double sensed_at_s_;

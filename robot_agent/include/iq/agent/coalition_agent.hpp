@@ -42,6 +42,13 @@ struct AgentConfig {
   /// A provision whose solution lapsed (its sighting missed a few frames) still counts this
   /// long: a set-up for it is accepted and its sightings are kept in view (ProvidedSightings).
   double provision_hold_s{1.0};
+  /// A teammate's pose value (F_G, F_R) is valid at the time it was sent; by the time it is used
+  /// the teammate has moved on, and a chain of k hops lags k providing periods (the column's
+  /// tail drove on an estimate 0.4-0.8 m behind). A received pose is therefore predicted to the
+  /// time it is used, at the rate its last values changed (constant velocity over
+  /// `predict_window_s`), at most `predict_horizon_s` ahead. 0 disables the prediction.
+  double predict_horizon_s{0.5};
+  double predict_window_s{0.5};
   size_t max_potential_solutions{5000};
   /// The conversions RPS nodes are evaluated with; nullptr: ConversionRegistry::Default().
   const ConversionRegistry* conversions{nullptr};
