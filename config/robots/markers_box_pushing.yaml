@@ -7,4 +7,7 @@ bodies:
   - {entity: r3, size: [0.44, 0.38], tags: {front: 8, back: 9, left: 10, right: 11}}
   - {entity: r4, size: [0.44, 0.38], tags: {front: 12, back: 13, left: 14, right: 15}}
   - {entity: goal, size: [0.32, 0.32], tags: {front: 200, back: 201, left: 202, right: 203}}
+  # The goal marker of the worlds with teammates (fig7_9_b-d, fig7_17_c): a name of its own, not the
+  # placeholder `goal` (a robot without a task would take its sighting of `goal` for its own goal).
+  - {entity: goal_r, size: [0.32, 0.32], tags: {front: 204, back: 205, left: 206, right: 207}}
   - {entity: box1, size: [0.6, 0.6], tags: {front: 100, back: 101, left: 102, right: 103}}

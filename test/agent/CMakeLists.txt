@@ -77,6 +77,7 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
                         "e2e_localiser_behind_swapped:FollowerSeenFromBehindByTheLocaliserReachesItsGoal"
                         "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal"
+                        "e2e_fig7_9_c_push_box:Fig79cThePusherGetsTheGoalThroughTheIntermediateRobot"
                         "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone"
                         "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime"
                         "e2e_fig7_2_monitoring:Fig72BothTargetsGetAGlobalPositionThroughCoalitions")

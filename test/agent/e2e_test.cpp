@@ -386,6 +386,30 @@ TEST(EndToEnd, Fig79aPusherBringsTheBoxWithin03mOfItsGoal) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// Box pushing with blocked views (Fig. 7.9 (c)): the pusher and robot L cannot see the goal
+// marker; the intermediate robot I (GPS) sees it, and the pusher's F_R(goal, local) comes through
+// a coalition with I. The box must end within 0.3 m of its goal by ground truth, the coalition
+// must hold I, and the run leaves nothing behind. Ports of the blocked-views range (LCM 8030,
+// ROS 12030).
+TEST(EndToEnd, Fig79cThePusherGetsTheGoalThroughTheIntermediateRobot) {
+  const ScenarioRun run = RunScenario("fig7_9_c_e2e", 8030, "", "--ros-port 12030");
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_EQ(run.report["tasks"].size(), 1u);
+  const auto& task = run.report["tasks"][0];
+  EXPECT_EQ(task["outcome"], "done") << task.dump();
+  bool with_i = false;
+  for (const auto& c : task["coalitions"]) with_i |= c.dump().find("r3") != std::string::npos;
+  EXPECT_TRUE(with_i) << task.dump();
+  ASSERT_TRUE(run.report.contains("boxes")) << run.report.dump();
+  ASSERT_EQ(run.report["boxes"].size(), 1u);
+  const auto& box = run.report["boxes"][0];
+  EXPECT_NEAR(Distance(box["goal"], -1.0, 0.0), 0.0, 1e-3) << box.dump();
+  EXPECT_LT(box["final_distance_m"].get<double>(), 0.3) << box.dump();
+  EXPECT_GT(box["path_length_m"].get<double>(), 0.7) << box.dump();
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
 // Tracking (Table 7.7, config 1): the IQ tracker (the track MS executing Algorithm 4's command)
 // keeps the moving target in its camera's view, by ground truth, for at least half of the track
 // time; real rendering, AprilTag detection and ray-cast laser, and nothing left behind.

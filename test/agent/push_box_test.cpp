@@ -9,6 +9,7 @@
 #include <random>
 
 #include "iq/agent/coalition_agent.hpp"
+#include "iq/agent/memory_bus.hpp"
 #include "iq/core/config.hpp"
 #include "iq/exec/iq_execution.hpp"
 #include "iq/exec/push_box.hpp"
@@ -314,6 +315,128 @@ TEST(PushBoxToGoal, WithoutABumperTheContactIsApproximatedFromPositionAndGeometr
   const auto touching = ag.Evaluate(ParseInstance("F_B(box1, local)"), t);
   ASSERT_TRUE(touching);
   EXPECT_TRUE(touching->value.contact);
+}
+
+// --- Select-one against the MinIIS (Sec. 7.2.2, Fig. 7.17) -------------------------------------
+
+/// A pusher of Fig. 7.17 (b) (pusher_global_first: no GPS, the goal not known a priori, the
+/// global implementation first) and a teammate on the in-memory bus in simulated time. The pusher
+/// sees the box and the goal marker; the teammate sees the pusher and the marker, and localises
+/// or not.
+struct PushTeam {
+  explicit PushTeam(bool teammate_localises)
+      : localises(teammate_localises), types(Types()), p_net(bus, "r1", types), h_net(bus, "r2", types),
+        p_caps(Caps("pusher_global_first", "r1")),
+        h_caps(Caps(teammate_localises ? "box_helper_gps" : "box_helper", "r2")),
+        p(p_caps, SchemaCosts{}, Catalog(), ReasoningOptions{}, Config("r1"), p_net),
+        h(h_caps, SchemaCosts{}, Catalog(), ReasoningOptions{}, Config("r2"), h_net) {
+    p_net.SetSink(&p);
+    h_net.SetSink(&h);
+  }
+  static TypeRegistry Types() { return LoadTypes(yaml::LoadFile(kConfig + "/types/navigation.yaml")); }
+  static RobotCapabilities Caps(const std::string& kind, const std::string& id) {
+    RobotCapabilities r = LoadKind(kind);
+    r.id = id;
+    return r;
+  }
+  static EntityCatalog Catalog() {
+    EntityCatalog e;
+    e.objects = {"goal", "box", "box1"};
+    return e;
+  }
+  static agent::AgentConfig Config(const std::string& id) {
+    agent::AgentConfig c;
+    c.robot_id = id;
+    c.search_time_s = 0.2;
+    return c;
+  }
+  /// One 50 ms step of both robots (nobody moves: the decision is the search's).
+  ExecutionStep Step(IqExecutor& ex) {
+    t += 0.05;
+    bus.Deliver(t);
+    // The teammate at (-1, 1.5) facing the marker at (-1.6, 0) and the pusher at (0.8, 0).
+    std::vector<agent::SensedValue> hs = {Sensed("F_A(local)", "laser", {}),
+                                          Sensed("F_R(goal, local)", "fiducial", {1.5, -0.6, M_PI / 2}),
+                                          Sensed("F_R(r1, local)", "fiducial", {1.5, 1.8, -M_PI / 2})};
+    if (localises) hs.push_back(Sensed("F_G(local)", "gps", {-1.0, 1.5, -M_PI / 2}));
+    h.UpdateSensed(hs, t);
+    h.Step(t);
+    Perception pp;
+    pp.sensed = {Sensed("F_A(local)", "laser", {}), Sensed("F_R(box1, local)", "fiducial", {0.8, 0.0, M_PI}),
+                 Sensed("F_R(goal, local)", "fiducial", {2.4, 0.0, M_PI}),
+                 Sensed("F_B(box1, local)", "bumper", Encode(InfoValue::Contact(false, {0.22, 0.0})))};
+    p.UpdateSensed(pp.sensed, t);
+    p.Step(t);
+    return ex.Step(t, pp);
+  }
+  bool localises;
+  agent::MemoryBus bus;
+  TypeRegistry types;
+  agent::BusTransport p_net, h_net;
+  RobotCapabilities p_caps, h_caps;
+  agent::CoalitionAgent p, h;
+  double t{100.0};
+};
+
+MsTask SelectTask(const std::string& strategy) {
+  MsTask task = PushTask();
+  task.goal = {-1.6, 0.0};
+  task.goal_clearance = 0.6;
+  task.strategy = strategy;
+  return task;
+}
+
+TEST(Strategy, SelectOneRequiresTheFirstMsOnlyAndTheMinIisTheKernel) {
+  const RobotCapabilities r = LoadKind("pusher_global_first");
+  const std::string one = ToString(RequiredInformation(r, "push-box-to-goal", "", "box1", "", "select-one"));
+  EXPECT_NE(one.find("F_G(local)"), std::string::npos) << one;
+  EXPECT_NE(one.find("F_G(box1)"), std::string::npos) << one;
+  EXPECT_NE(one.find("F_G(goal)"), std::string::npos) << one;
+  const std::string min = ToString(RequiredInformation(r, "push-box-to-goal", "", "box1", "", "miniis"));
+  EXPECT_NE(min.find("F_R(goal, local)"), std::string::npos) << min;
+  EXPECT_EQ(min.find("F_G("), std::string::npos) << min;
+  EXPECT_THROW(RequiredInformation(r, "push-box-to-goal", "", "box1", "", "select-two"), std::invalid_argument);
+}
+
+// Fig. 7.17 (b): nobody localises. Select-one's search asks the team for F_G(local) and finds no
+// solution: no coalition, never executed. The MinIIS's search finds the pusher's own sensors.
+TEST(Strategy, SelectOneFindsNoSolutionWhenNobodyLocalisesTheMinIisDoes) {
+  for (const std::string strategy : {"select-one", "miniis"}) {
+    PushTeam team(false);
+    const MsTask task = SelectTask(strategy);
+    IqExecutor ex(team.p, team.p_caps, PushTeam::Catalog(), task, ExecutionParams{});
+    ex.Start(team.t);
+    ExecutionStep s;
+    bool executed = false;
+    for (int i = 0; i < 200; ++i) {  // 10 s: more than two restarts of the search (restart_after_s 4 s)
+      s = team.Step(ex);
+      executed |= s.action == Alg7Action::kExecuteMs;
+    }
+    if (strategy == "select-one") {
+      EXPECT_FALSE(executed);
+      EXPECT_FALSE(team.p.coalition());
+      EXPECT_EQ(s.action, Alg7Action::kWaiting) << Alg7ActionName(s.action);
+    } else {
+      EXPECT_TRUE(executed);
+      ASSERT_TRUE(team.p.coalition());
+      EXPECT_EQ(team.p.coalition()->members, (std::set<std::string>{"r1"}));
+    }
+  }
+}
+
+// The control: when the teammate localises, Select-one's search finds F_G(local), F_G(box1) and
+// F_G(goal) through it (F_G(r2) + F_R(r1, r2), then the pusher's own sightings), and executes.
+TEST(Strategy, SelectOneFindsTheGlobalSolutionThroughALocalisingTeammate) {
+  PushTeam team(true);
+  const MsTask task = SelectTask("select-one");
+  IqExecutor ex(team.p, team.p_caps, PushTeam::Catalog(), task, ExecutionParams{});
+  ex.Start(team.t);
+  ExecutionStep s;
+  for (int i = 0; i < 200 && s.action != Alg7Action::kExecuteMs; ++i) s = team.Step(ex);
+  ASSERT_EQ(s.action, Alg7Action::kExecuteMs) << Alg7ActionName(s.action);
+  ASSERT_TRUE(team.p.coalition());
+  EXPECT_EQ(team.p.coalition()->members, (std::set<std::string>{"r1", "r2"}));
+  EXPECT_NEAR(s.goal_distance, 2.4 - 0.6 - 0.8, 0.05);  // the box's way, through the global positions
 }
 
 }  // namespace

@@ -48,21 +48,37 @@ MsTask WithExecutionParams(MsTask task, const ExecutionParams& params) {
   return task;
 }
 
+void CheckStrategy(const std::string& strategy) {
+  if (strategy != "miniis" && strategy != "select-one")
+    throw std::invalid_argument("unknown strategy '" + strategy + "' (miniis or select-one)");
+}
+
 Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
-                        const std::string& reference, const std::string& box, const std::string& target) {
+                        const std::string& reference, const std::string& box, const std::string& target,
+                        const std::string& strategy) {
+  CheckStrategy(strategy);
   const MsClass* cls = nullptr;
   for (const auto& c : robot.ms_classes) {
     if (c.name == ms_class) cls = &c;
   }
   if (!cls) throw std::invalid_argument("robot " + robot.id + " has no MS class " + ms_class);
-  const Iis min_iis = ApproximateMinIis(*cls, robot.rules);
-  if (min_iis.empty()) {
-    throw std::invalid_argument("MS class " + ms_class + " of robot " + robot.id +
-                                " has an empty approximated MinIIS");
+  Iis kernel;
+  if (strategy == "select-one") {
+    // Select-one (Sec. 7.2.2): only the first MS of the class, its required set as it is.
+    if (cls->implementations.empty())
+      throw std::invalid_argument("MS class " + ms_class + " of robot " + robot.id + " has no implementation");
+    kernel = cls->implementations.front().requires;
+    std::sort(kernel.begin(), kernel.end());
+  } else {
+    const Iis min_iis = ApproximateMinIis(*cls, robot.rules);
+    if (min_iis.empty()) {
+      throw std::invalid_argument("MS class " + ms_class + " of robot " + robot.id +
+                                  " has an empty approximated MinIIS");
+    }
+    Iis prefer = robot.a_priori;
+    for (const auto& s : robot.sensors) prefer.insert(prefer.end(), s.yields.begin(), s.yields.end());
+    kernel = KernelIis(min_iis, robot.rules, prefer);
   }
-  Iis prefer = robot.a_priori;
-  for (const auto& s : robot.sensors) prefer.insert(prefer.end(), s.yields.begin(), s.yields.end());
-  Iis kernel = KernelIis(min_iis, robot.rules, prefer);
   for (auto& inst : kernel) {
     for (auto& r : inst.referents) {
       if (!r.instantiated) continue;
@@ -249,7 +265,8 @@ IqExecutor::IqExecutor(agent::CoalitionAgent& agent, const RobotCapabilities& ro
       task_(WithExecutionParams(std::move(task), params)),
       params_(params),
       controller_(MsRegistry::Default().Make(task_, params_.schemas, agent.conversions())),
-      required_(RequiredInformation(robot_, task_.ms_class, task_.reference, task_.box, task_.track.target)),
+      required_(RequiredInformation(robot_, task_.ms_class, task_.reference, task_.box, task_.track.target,
+                                    task_.strategy)),
       rng_(params.seed),
       commands_(SampleCommands(params.schemas.v_max, params.schemas.omega_max,
                                params.command_speeds, params.command_turns)) {}

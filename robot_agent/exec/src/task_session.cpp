@@ -52,7 +52,10 @@ void TaskSession::Assign(const MsTask& task) {
   }
   if (log_)
     *log_ << "[" << agent_.config().robot_id << "] " << task.ms_class << " requires "
-          << ToString(executor_->required()) << " (kernel of the approximated MinIIS, Alg. 5)\n";
+          << ToString(executor_->required())
+          << (task.strategy == "select-one" ? " (Select-one: the first MS only)"
+                                            : " (kernel of the approximated MinIIS, Alg. 5)")
+          << "\n";
 }
 
 void TaskSession::Start(double now_s, nlohmann::json detail) { Begin(now_s, std::move(detail), false); }

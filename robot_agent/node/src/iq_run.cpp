@@ -198,6 +198,12 @@ int main(int argc, char** argv) {
   app.add_option("--tracker", tracker_override,
                  "the tracker of every track task: iq (Algorithm 4, the default) or vfh (the VFH baseline); "
                  "overrides the tasks' 'tracker'");
+  std::string strategy = "miniis";
+  app.add_option("--strategy", strategy,
+                 "the required information of every task's MS: miniis (the approximated MinIIS, Alg. 5) or "
+                 "select-one (only the first MS implementation, the baseline of Sec. 7.2.2, Fig. 7.17)")
+      ->check(CLI::IsMember({"miniis", "select-one"}))
+      ->capture_default_str();
   // Restarts of the auctioneer (issue 15, item 4): kill -9 at these simulated times, restart it
   // after --auctioneer-down-s wall seconds; it resumes from its journal (out/auction.journal).
   std::vector<double> auctioneer_kill_at;
@@ -491,6 +497,10 @@ int main(int argc, char** argv) {
           track_tasks.insert(tid);
         } else if (t.Has("target") || t.Has("tracker")) {
           t.Fail("'target' and 'tracker' are for ms_class track");
+        }
+        if (strategy != "miniis") {
+          e.extra.insert(e.extra.end(), {"--strategy", strategy});
+          task["strategy"] = strategy;
         }
         if (const auto v = t.Opt<std::string>("box")) {
           e.extra.insert(e.extra.end(), {"--box", *v});

@@ -66,6 +66,7 @@ struct Options {
   double goal_clearance{0.0};
   std::string target;
   std::string tracker{"iq"};
+  std::string strategy{"miniis"};
   double target_memory_s{20.0};
   long long seed{-1};
   double start_yaw_deg{0.0};
@@ -106,6 +107,10 @@ int main(int argc, char** argv) {
   app.add_option("--goal-clearance", o.goal_clearance,
                  "push-box-to-goal: the box stops this far short of the goal, on the line from the box, m")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--strategy", o.strategy,
+                 "the required information of the task's MS: miniis (the approximated MinIIS, Alg. 5) or "
+                 "select-one (the first MS implementation only, Sec. 7.2.2)")
+      ->capture_default_str();
   app.add_option("--target", o.target, "track: the target entity to keep in view (a tagged marker)");
   app.add_option("--tracker", o.tracker, "track: the tracker, iq (Algorithm 4) or vfh (the VFH baseline)")
       ->capture_default_str();
@@ -212,6 +217,13 @@ int main(int argc, char** argv) {
       std::cerr << "robot_agent: --box is for push-box-to-goal\n";
       return 2;
     }
+    try {
+      exec::CheckStrategy(o.strategy);
+    } catch (const std::exception& e) {
+      std::cerr << "robot_agent: --strategy: " << e.what() << "\n";
+      return 2;
+    }
+    t.strategy = o.strategy;
     if (t.ms_class == "track") {
       if (o.target.empty()) {
         std::cerr << "robot_agent: track needs --target naming the target entity\n";
@@ -261,7 +273,9 @@ int main(int argc, char** argv) {
 
   if (o.check) {
     try {
-      if (task) exec::RequiredInformation(cfg.robot, task->ms_class, task->reference, task->box, task->track.target);
+      if (task)
+        exec::RequiredInformation(cfg.robot, task->ms_class, task->reference, task->box, task->track.target,
+                                  task->strategy);
     } catch (const std::exception& e) {
       std::cerr << "robot_agent: " << o.config << ": " << e.what() << "\n";
       return 2;

@@ -710,6 +710,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       if (e.contains("box")) t["box"] = e["box"];
       if (e.contains("target")) t["target"] = e["target"];
       if (e.contains("tracker")) t["tracker"] = e["tracker"];
+      if (e.contains("strategy")) t["strategy"] = e["strategy"];
     }
   }
   for (auto& [id, t] : tasks) {

@@ -32,10 +32,15 @@ void CheckMsClass(const std::string& ms_class);
 /// entity `leader` replaced by `reference` (maintain-formation names its reference robot that way
 /// in robot configs), and the placeholder `box` by `box` (push-box-to-goal names the task's box
 /// that way). Throws std::invalid_argument if the robot has no such class or the MinIIS is empty.
-/// The placeholder `target` (the track MS) is replaced by `target`.
+/// The placeholder `target` (the track MS) is replaced by `target`. With `strategy`
+/// "select-one" (Sec. 7.2.2's baseline) the required set is the first implementation's, as
+/// listed in the robot config, instead of the MinIIS kernel; any other value but "miniis" throws.
 Iis RequiredInformation(const RobotCapabilities& robot, const std::string& ms_class,
                         const std::string& reference = "", const std::string& box = "",
-                        const std::string& target = "");
+                        const std::string& target = "", const std::string& strategy = "miniis");
+
+/// Throws std::invalid_argument unless `strategy` is "miniis" or "select-one".
+void CheckStrategy(const std::string& strategy);
 
 struct ExecutionParams;
 /// `task` with what its controller takes from the robot's execution parameters (the track MS's

@@ -88,6 +88,10 @@ struct MsTask {
   Eigen::Vector2d box_half{Eigen::Vector2d::Zero()};
   double robot_half{0.22};
   double goal_clearance{0.0};
+  /// Which information the MS requires (Sec. 7.2.2, Fig. 7.17): "miniis", the kernel of the
+  /// approximated MinIIS of all its implementations (Alg. 5, the default), or "select-one", the
+  /// first implementation's required set only (iq_run --strategy).
+  std::string strategy{"miniis"};
   /// find-entity (an IMS, Sec. 6.1.2): the entities to bring into view of this robot's own
   /// sensor (any one of them: F_R(entity, local)), within `search_time_s`, turning on the spot at
   /// `search_omega` rad/s (the bounded region is the robot's place: it does not drive).

@@ -1,0 +1,40 @@
+# Robot kind: a box pusher of Fig. 7.17 (b)-(c) (Sec. 7.2.2) that cannot localise: fiducial camera,
+# laser and bumper, no GPS; the goal is not known a priori (it must be observed, Fig. 7.17 b). As
+# pusher_gps.yaml the global implementation is first, so Select-one (iq_run --strategy
+# select-one) considers only {F_G(local), F_G(box), F_G(goal)}; the MinIIS (Alg. 5, the default)
+# reasons on {F_R(box, local), F_R(goal, local)}.
+# One file per kind; robot_agent --id names the robot. Paths are relative to this file.
+types: ../types/navigation.yaml
+costs: {rps: 0.5, es_eps: 1.0, cs: 2.0, ms: 4.0}
+objects: [goal, goal_r, box, box1]
+tag_map: ../tags/default.yaml
+markers: markers_box_pushing.yaml
+robot:
+  id: pusher_global_first
+  sensors:
+    - {name: fiducial, yields: ["F_R(X, local)"]}
+    - {name: laser, yields: ["F_A(local)"]}
+    - {name: bumper, yields: ["F_B(X, local)"]}
+  rules_file: ../rules/table3_1.rules
+  a_priori: ["F_M"]
+  # 'box' is replaced by the task's box (MsTask::box).
+  ms_classes:
+    - name: push-box-to-goal
+      implementations:
+        - {name: push-box-global, requires: ["F_G(local)", "F_G(box)", "F_G(goal)", "F_B(box, local)", "F_A(local)"]}
+        - {name: push-box-relative, requires: ["F_R(box, local)", "F_R(goal, local)", "F_B(box, local)", "F_A(local)"]}
+hardware:
+  camera: {mount: [0.2, 0.0, 0.42], range: 6.0, fov_deg: 60}
+  laser: {mount: [0.15, 0.0, 0.12], max_range: 8.0}
+agent: {t_g: 0.0, t_c: 0.0, search_time_s: 0.3, info_ttl_s: 1.0, heartbeat_period_s: 0.5,
+        helper_timeout_s: 2.0, request_expiry_s: 5.0}
+execution:
+  rho1: 0.3
+  rho2: 0.05
+  v_max: 0.3
+  helper_v_max: 0.55
+  quality_filter_s: 0.4
+  omega_max: 1.0
+  goal_tolerance: 0.15
+  uncertainty_samples: 20
+  seed: 11
