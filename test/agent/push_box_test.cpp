@@ -321,8 +321,8 @@ TEST(PushBoxToGoal, WithoutABumperTheContactIsApproximatedFromPositionAndGeometr
 
 /// A pusher of Fig. 7.17 (b) (pusher_global_first: no GPS, the goal not known a priori, the
 /// global implementation first) and a teammate on the in-memory bus in simulated time. The pusher
-/// sees the box and the goal marker; the teammate sees the pusher and the marker, and localises
-/// or not.
+/// sees the box and the goal marker goal_r (F_R(goal, local): its goal); the teammate sees the
+/// pusher and the marker, and localises or not.
 struct PushTeam {
   explicit PushTeam(bool teammate_localises)
       : localises(teammate_localises), types(Types()), p_net(bus, "r1", types), h_net(bus, "r2", types),
@@ -332,6 +332,9 @@ struct PushTeam {
         h(h_caps, SchemaCosts{}, Catalog(), ReasoningOptions{}, Config("r2"), h_net) {
     p_net.SetSink(&p);
     h_net.SetSink(&h);
+    // The goal marker goal_r stands for the pusher's goal (TaskSession does this for a task
+    // with goal_entity goal_r): both robots name it alike on the network.
+    p.SetGoalName("goal_r");
   }
   static TypeRegistry Types() { return LoadTypes(yaml::LoadFile(kConfig + "/types/navigation.yaml")); }
   static RobotCapabilities Caps(const std::string& kind, const std::string& id) {
@@ -341,7 +344,7 @@ struct PushTeam {
   }
   static EntityCatalog Catalog() {
     EntityCatalog e;
-    e.objects = {"goal", "box", "box1"};
+    e.objects = {"goal", "goal_r", "box", "box1"};
     return e;
   }
   static agent::AgentConfig Config(const std::string& id) {
@@ -356,7 +359,7 @@ struct PushTeam {
     bus.Deliver(t);
     // The teammate at (-1, 1.5) facing the marker at (-1.6, 0) and the pusher at (0.8, 0).
     std::vector<agent::SensedValue> hs = {Sensed("F_A(local)", "laser", {}),
-                                          Sensed("F_R(goal, local)", "fiducial", {1.5, -0.6, M_PI / 2}),
+                                          Sensed("F_R(goal_r, local)", "fiducial", {1.5, -0.6, M_PI / 2}),
                                           Sensed("F_R(r1, local)", "fiducial", {1.5, 1.8, -M_PI / 2})};
     if (localises) hs.push_back(Sensed("F_G(local)", "gps", {-1.0, 1.5, -M_PI / 2}));
     h.UpdateSensed(hs, t);
