@@ -322,7 +322,8 @@ TEST(PushBoxToGoal, WithoutABumperTheContactIsApproximatedFromPositionAndGeometr
 /// A pusher of Fig. 7.17 (b) (pusher_global_first: no GPS, the goal not known a priori, the
 /// global implementation first) and a teammate on the in-memory bus in simulated time. The pusher
 /// sees the box and the goal marker goal_r (F_R(goal, local): its goal); the teammate sees the
-/// pusher and the marker, and localises or not.
+/// pusher, the box and the marker, and localises or not. (Select-one's F_G(box1) of a pusher
+/// without GPS is F_G(Q) + F_R(box1, Q) of a teammate Q: the solution space of iq_reason.)
 struct PushTeam {
   explicit PushTeam(bool teammate_localises)
       : localises(teammate_localises), types(Types()), p_net(bus, "r1", types), h_net(bus, "r2", types),
@@ -360,7 +361,8 @@ struct PushTeam {
     // The teammate at (-1, 1.5) facing the marker at (-1.6, 0) and the pusher at (0.8, 0).
     std::vector<agent::SensedValue> hs = {Sensed("F_A(local)", "laser", {}),
                                           Sensed("F_R(goal_r, local)", "fiducial", {1.5, -0.6, M_PI / 2}),
-                                          Sensed("F_R(r1, local)", "fiducial", {1.5, 1.8, -M_PI / 2})};
+                                          Sensed("F_R(r1, local)", "fiducial", {1.5, 1.8, -M_PI / 2}),
+                                          Sensed("F_R(box1, local)", "fiducial", {1.5, 1.0, -M_PI / 2})};
     if (localises) hs.push_back(Sensed("F_G(local)", "gps", {-1.0, 1.5, -M_PI / 2}));
     h.UpdateSensed(hs, t);
     h.Step(t);
@@ -428,7 +430,7 @@ TEST(Strategy, SelectOneFindsNoSolutionWhenNobodyLocalisesTheMinIisDoes) {
 }
 
 // The control: when the teammate localises, Select-one's search finds F_G(local), F_G(box1) and
-// F_G(goal) through it (F_G(r2) + F_R(r1, r2), then the pusher's own sightings), and executes.
+// F_G(goal) through it (F_G(r2) + F_R(r1, r2), F_G(r2) + F_R(box1, r2), ...), and executes.
 TEST(Strategy, SelectOneFindsTheGlobalSolutionThroughALocalisingTeammate) {
   PushTeam team(true);
   const MsTask task = SelectTask("select-one");
