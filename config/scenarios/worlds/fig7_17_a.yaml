@@ -1,5 +1,7 @@
-# Fig. 7.17 (a) of Zhang 2012: the world of fig7_9_b.yaml without robot L. The pusher r1 (GPS)
-# cannot see the goal marker (the view blocker); it knows the goal's global position a priori.
+# Fig. 7.17 (a) of Zhang 2012: the world of fig7_9_b.yaml with its second robot (r2, GPS) facing
+# the box's way from the side (it sees the box from 2 m all along the push, not the marker). The
+# pusher r1 (GPS) cannot see the goal marker (the view blocker); it knows the goal's global
+# position a priori.
 name: fig7_17_a
 tag_map: ../../tags/default.yaml
 seed: 7
@@ -32,3 +34,11 @@ robots:
       laser: {fov_deg: 180, beams: 180, range: 8.0, rate: 10, noise: 0.005, mount: {x: 0.15, z: 0.12}}
       gps: {noise: 0.05, rate: 5}
       bumper: {rate: 10}
+  - id: r2
+    pose: {x: -0.5, y: 2.0, yaw_deg: -90}
+    size: [0.44, 0.38, 0.35]
+    mass: 12
+    color: [0.2, 0.3, 0.8]
+    tags: {front: 4, back: 5, left: 6, right: 7}
+    drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
+    sensors: *pusher_sensors

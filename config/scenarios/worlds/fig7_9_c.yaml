@@ -1,6 +1,7 @@
 # Fig. 7.9 (c) of Zhang 2012 with one pusher: the world of fig7_9_b.yaml; robot L (r2, GPS) stands
 # beside the pusher R (r1) and is blocked from the goal marker too; the intermediate robot I (r3,
-# GPS) stands ahead to the side and sees the marker past the blocker.
+# GPS) stands ahead to the side and sees the marker past the blocker; R does not see I (34
+# degrees off its view at the start), nor I R.
 name: fig7_9_c
 tag_map: ../../tags/default.yaml
 seed: 7
@@ -42,7 +43,7 @@ robots:
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors: *pusher_sensors
   - id: r3
-    pose: {x: -1.2, y: 1.9, yaw_deg: -146}
+    pose: {x: -1.2, y: 2.4, yaw_deg: -139}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.7, 0.3]

@@ -34,7 +34,7 @@ robots:
       gps: {noise: 0.05, rate: 5}
       bumper: {rate: 10}
   - id: r2
-    pose: {x: 0.5, y: 1.4, yaw_deg: 160}
+    pose: {x: 0.5, y: 1.4, yaw_deg: 150}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.3, 0.8]
@@ -42,7 +42,7 @@ robots:
     drive: {max_linear: 0.6, max_angular: 2.0, max_force: 120}
     sensors: *pusher_sensors
   - id: r3
-    pose: {x: -1.2, y: 1.9, yaw_deg: -146}
+    pose: {x: -1.2, y: 2.4, yaw_deg: -139}
     size: [0.44, 0.38, 0.35]
     mass: 12
     color: [0.2, 0.7, 0.3]
