@@ -9,6 +9,7 @@
 // theta_max = 90 degrees (the 180 degree, 4 m fiducial of Sec. 7.5) and 2 m between robots give
 // 0.75 per sighting, so the back robot's coalition quality is 0.75^(N-1) for N robots.
 #include <CLI/CLI.hpp>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <numeric>
 #include <sstream>
 #include <thread>
@@ -75,6 +77,16 @@ struct Column {
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
 std::size_t g_max_pos = 5000;  ///< AgentConfig::max_potential_solutions (--max-pos)
 
+/// Shared between the robots of one run (an anonymous shared mapping made before the fork): the
+/// back robot sets it when its coalition forms. The other robots keep running until then (or
+/// the timeout): before, each left after --settle + --steady seconds whatever the back robot's
+/// state, so a search that needed longer lost its helpers and could never finish (issue 18:
+/// "no coalition beyond 11 robots" was this at --settle 3 --steady 1).
+struct RunShared {
+  volatile int coalition_formed{0};
+};
+RunShared* g_shared = nullptr;
+
 void RunRobot(int index, int n, const std::string& url, double tg, double tc, double steady_s,
               double settle_s, double timeout_s, const Column& column, int out_fd) {
   const std::string id = "c" + std::to_string(index);
@@ -109,7 +121,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
   sense(start);
   if (index == 0) agent.StartMs("goto", {iq::ParseInstance("F_G(local)")}, start);
   Result res;
-  double steady_from = -1, cpu_from = 0;
+  double steady_from = -1, cpu_from = 0, formed_at = -1;
   const double end = start + timeout_s;
   while (Now() < end) {
     const double now = Now();
@@ -121,9 +133,13 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
       res.time_to_coalition_s = now - start;
       res.members = static_cast<int>(agent.coalition()->members.size());
       res.quality = agent.coalition()->quality;
+      g_shared->coalition_formed = 1;
+      formed_at = now;
     }
-    // Steady state: after the coalition formed and the temporary activations expired.
-    if (steady_from < 0 && (index != 0 || res.time_to_coalition_s >= 0) && now - start > settle_s) {
+    if (index != 0 && formed_at < 0 && g_shared->coalition_formed) formed_at = now;
+    // Steady state: after the back robot's coalition formed and the temporary activations
+    // expired (--settle after the start, and at least 1 s after the coalition formed).
+    if (steady_from < 0 && formed_at >= 0 && now - start > settle_s && now - formed_at >= 1.0) {
       steady_from = now;
       cpu_from = CpuSeconds();
     }
@@ -156,7 +172,8 @@ int main(int argc, char** argv) {
   app.add_option("--tc", tc, "T_C, seconds between processing queued messages");
   app.add_option("--steady", steady, "seconds of steady state measured after the coalition forms");
   app.add_option("--settle", settle, "seconds after the start before steady state is measured "
-                                     "(requests expire after 5 s)");
+                                     "(requests expire after 5 s; at least 1 s after the back robot's "
+                                     "coalition formed; every robot runs until then or --timeout)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
   app.add_option("--max-pos", g_max_pos, "AgentConfig::max_potential_solutions of every robot")->check(CLI::PositiveNumber);
   app.add_option("--port", port, "LCM multicast port (run i uses port + i modulo --port-span)");
@@ -197,6 +214,12 @@ int main(int argc, char** argv) {
     std::vector<double> times, qualities;
     for (int run = 0; run < runs; ++run, ++run_index) {
       const std::string url = "udpm://239.255.76.67:" + std::to_string(port + run_index % port_span) + "?ttl=0";
+      void* mem = mmap(nullptr, sizeof(RunShared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+      if (mem == MAP_FAILED) {
+        std::perror("agent_bench: mmap");
+        return 1;
+      }
+      g_shared = new (mem) RunShared{};
       std::vector<pid_t> pids;
       std::vector<int> fds;
       for (int i = 0; i < n; ++i) {
@@ -219,6 +242,8 @@ int main(int argc, char** argv) {
         int status = 0;
         waitpid(pids[i], &status, 0);
       }
+      munmap(mem, sizeof(RunShared));
+      g_shared = nullptr;
       double cpu_max = 0;
       long rss = 0;
       double sent = 0, received = 0;

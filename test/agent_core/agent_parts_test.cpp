@@ -332,6 +332,43 @@ TEST(CoalitionSearch, RequestsAreResentWithBackoffUntilAnsweredOrExpired) {
   EXPECT_EQ(search.outstanding_requests(), 0u);
 }
 
+TEST(CoalitionSearch, RequestsStillAskedForAreRenewedAtTheirExpiry) {
+  // Issue 18: every PoS is activated once; a request dropped at its expiry while the problem is
+  // still unsolved would never be asked again, and the chain of a long column stalled for good.
+  AgentConfig c;
+  c.robot_id = "r1";
+  c.resend_initial_s = 0.5;
+  c.resend_max_s = 1.0;
+  c.request_expiry_s = 2.0;
+  const RobotCapabilities robot = test::Robot("r1", false);
+  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
+  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
+  RecordingTransport out;
+  AgentCounters counters;
+  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
+  search.ms_name = "goto";
+  search.required = {I("F_G(local)")};
+  search.Restart(0.0, {});
+  for (auto& p : search.problems) search.Advance(p, 0.0, 0, true);
+  const size_t n = search.outstanding_requests();
+  ASSERT_GT(n, 0u);
+  const std::string renewed = out.requests.front().info.ToString();
+  auto only_first = [&renewed](const std::string& key) { return key == renewed; };
+  search.Resend(0.5, only_first);
+  search.Resend(1.5, only_first);
+  const size_t before = out.requests.size();
+  search.Resend(2.01, only_first);  // past the expiry: the wanted one renewed, the others dropped
+  EXPECT_EQ(search.outstanding_requests(), 1u);
+  EXPECT_EQ(out.requests.size(), before + 1);
+  EXPECT_EQ(out.requests.back().info.ToString(), renewed);
+  EXPECT_EQ(counters.stats().requests_renewed, 1);
+  search.Resend(4.02, only_first);  // renewed again, and again
+  EXPECT_EQ(search.outstanding_requests(), 1u);
+  EXPECT_EQ(counters.stats().requests_renewed, 2);
+  search.Resend(6.1, [](const std::string&) { return false; });  // no longer asked for: dropped
+  EXPECT_EQ(search.outstanding_requests(), 0u);
+}
+
 // --- AgentCounters -----------------------------------------------------------------------
 
 TEST(AgentCounters, CountsDistinctMemberSets) {

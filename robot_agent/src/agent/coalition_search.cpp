@@ -133,6 +133,22 @@ void CoalitionSearch::Resend(double now_s, const std::function<bool(const std::s
   for (auto it = outstanding_.begin(); it != outstanding_.end();) {
     OutstandingRequest& o = it->second;
     if (now_s > o.expires_s) {
+      // A request that an unsolved problem still asks for is renewed, not dropped: its PoSs
+      // were all activated once, so nothing would ask again, and the helpers' provisions
+      // (temporary activations) would lapse for good. On a long column the grand coalition
+      // needs more than one expiry period to form; before this the search stalled for ever
+      // after 5 s (issue 18: no coalition beyond about 11 robots).
+      if (wanted && wanted(it->first)) {
+        o.msg.utime_us = detail::Micros(now_s);
+        out_.Send(o.msg);
+        ++counters_.stats().messages_resent;
+        ++counters_.stats().requests_renewed;
+        distinct_.Record(o.msg.info, now_s, config_.request_expiry_s);
+        o.expires_s = now_s + config_.request_expiry_s;
+        o.next_send_s = now_s + o.backoff_s;
+        ++it;
+        continue;
+      }
       it = outstanding_.erase(it);
       continue;
     }

@@ -92,6 +92,9 @@ struct AgentStats {
   /// Requests and nested set-ups sent again because no answer came (their back-off re-sends;
   /// the first send is not counted).
   int64_t messages_resent{0};
+  /// Requests renewed at their expiry because an unsolved problem still asks for them (also
+  /// counted in messages_resent).
+  int64_t requests_renewed{0};
   int64_t potential_solutions_checked{0};
   int64_t feasible_coalitions{0};   ///< distinct member sets of feasible LCSs found
   int64_t executable_coalitions{0}; ///< feasible ones that could be set up
