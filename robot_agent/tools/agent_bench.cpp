@@ -64,6 +64,7 @@ struct Result {
   double cpu_fraction{0};
   long max_rss_kb{0};
   long messages_sent{0}, messages_received{0};
+  double steady_sent_per_s{0}, steady_received_per_s{0};  ///< over the steady-state window
   double quality{-1};  ///< the back robot's coalition quality at set-up
 };
 
@@ -122,6 +123,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
   if (index == 0) agent.StartMs("goto", {iq::ParseInstance("F_G(local)")}, start);
   Result res;
   double steady_from = -1, cpu_from = 0, formed_at = -1;
+  long sent_from = 0, received_from = 0;
   const double end = start + timeout_s;
   while (Now() < end) {
     const double now = Now();
@@ -142,10 +144,17 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
     if (steady_from < 0 && formed_at >= 0 && now - start > settle_s && now - formed_at >= 1.0) {
       steady_from = now;
       cpu_from = CpuSeconds();
+      sent_from = agent.stats().messages_sent;
+      received_from = agent.stats().messages_received;
     }
     if (steady_from >= 0 && now - steady_from >= steady_s) break;
   }
-  if (steady_from >= 0) res.cpu_fraction = (CpuSeconds() - cpu_from) / std::max(1e-9, Now() - steady_from);
+  if (steady_from >= 0) {
+    const double span = std::max(1e-9, Now() - steady_from);
+    res.cpu_fraction = (CpuSeconds() - cpu_from) / span;
+    res.steady_sent_per_s = (agent.stats().messages_sent - sent_from) / span;
+    res.steady_received_per_s = (agent.stats().messages_received - received_from) / span;
+  }
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   res.max_rss_kb = u.ru_maxrss;
@@ -204,10 +213,11 @@ int main(int argc, char** argv) {
     csv_out.open(csv);
     csv_out << "n,followers,run,time_to_coalition_s,members,quality,quality_0_75_pow,back_cpu_fraction,"
                "max_cpu_fraction,max_rss_kb,messages_sent_back,messages_sent_per_robot,messages_received_per_robot,"
-               "messages_sent_max\n";
+               "messages_sent_max,steady_sent_per_s_per_robot,steady_received_per_s_per_robot\n";
   }
-  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality",
-              "cpu_back", "cpu_max", "rss_kB", "sent/robot", "recv/robot", "sent_max");
+  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s %10s %10s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members",
+              "quality", "cpu_back", "cpu_max", "rss_kB", "sent/robot", "recv/robot", "sent_max", "steady_tx/s",
+              "steady_rx/s");
   int run_index = 0;
   std::vector<double> ns, means, sds, qn, qmean, qref;
   for (int n = n_min; n <= n_max; ++n) {
@@ -248,16 +258,20 @@ int main(int argc, char** argv) {
       long rss = 0;
       double sent = 0, received = 0;
       long sent_max = 0;
+      double steady_sent = 0, steady_received = 0;
       for (const auto& r : results) {
         cpu_max = std::max(cpu_max, r.cpu_fraction);
         rss = std::max(rss, r.max_rss_kb);
         sent += static_cast<double>(r.messages_sent) / n;
         received += static_cast<double>(r.messages_received) / n;
         sent_max = std::max(sent_max, r.messages_sent);
+        steady_sent += r.steady_sent_per_s / n;
+        steady_received += r.steady_received_per_s / n;
       }
-      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld %10.1f %10.1f %10ld\n", n, run,
+      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld %10.1f %10.1f %10ld %10.1f %10.1f\n", n, run,
                   results[0].time_to_coalition_s, results[0].members, results[0].quality,
-                  100 * results[0].cpu_fraction, 100 * cpu_max, rss, sent, received, sent_max);
+                  100 * results[0].cpu_fraction, 100 * cpu_max, rss, sent, received, sent_max, steady_sent,
+                  steady_received);
       std::fflush(stdout);
       std::fprintf(stderr, "agent_bench: N=%d run %d/%d done\n", n, run + 1, runs);
       if (results[0].time_to_coalition_s >= 0) {
@@ -267,7 +281,8 @@ int main(int argc, char** argv) {
       if (csv_out) csv_out << n << "," << n - 1 << "," << run << "," << results[0].time_to_coalition_s << ","
                            << results[0].members << "," << results[0].quality << "," << std::pow(0.75, n - 1)
                            << "," << results[0].cpu_fraction << "," << cpu_max << "," << rss << ","
-                           << results[0].messages_sent << "," << sent << "," << received << "," << sent_max << "\n";
+                           << results[0].messages_sent << "," << sent << "," << received << "," << sent_max << ","
+                           << steady_sent << "," << steady_received << "\n";
     }
     if (!times.empty()) {
       const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();

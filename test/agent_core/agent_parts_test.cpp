@@ -333,6 +333,7 @@ TEST(CoalitionSearch, RequestsAreResentWithBackoffUntilAnsweredOrExpired) {
 }
 
 TEST(CoalitionSearch, RequestsStillAskedForAreRenewedAtTheirExpiry) {
+  // (`wanted` keeps re-sending; `renew` renews at the expiry; the agent renews the MS's own.)
   // Issue 18: every PoS is activated once; a request dropped at its expiry while the problem is
   // still unsolved would never be asked again, and the chain of a long column stalled for good.
   AgentConfig c;
@@ -354,18 +355,19 @@ TEST(CoalitionSearch, RequestsStillAskedForAreRenewedAtTheirExpiry) {
   ASSERT_GT(n, 0u);
   const std::string renewed = out.requests.front().info.ToString();
   auto only_first = [&renewed](const std::string& key) { return key == renewed; };
-  search.Resend(0.5, only_first);
-  search.Resend(1.5, only_first);
+  search.Resend(0.5, only_first, only_first);
+  search.Resend(1.5, only_first, only_first);
   const size_t before = out.requests.size();
-  search.Resend(2.01, only_first);  // past the expiry: the wanted one renewed, the others dropped
+  search.Resend(2.01, only_first, only_first);  // past the expiry: the wanted one renewed, the others dropped
   EXPECT_EQ(search.outstanding_requests(), 1u);
   EXPECT_EQ(out.requests.size(), before + 1);
   EXPECT_EQ(out.requests.back().info.ToString(), renewed);
   EXPECT_EQ(counters.stats().requests_renewed, 1);
-  search.Resend(4.02, only_first);  // renewed again, and again
+  search.Resend(4.02, only_first, only_first);  // renewed again, and again
   EXPECT_EQ(search.outstanding_requests(), 1u);
   EXPECT_EQ(counters.stats().requests_renewed, 2);
-  search.Resend(6.1, [](const std::string&) { return false; });  // no longer asked for: dropped
+  const auto no = [](const std::string&) { return false; };
+  search.Resend(6.1, no, no);  // no longer asked for: dropped
   EXPECT_EQ(search.outstanding_requests(), 0u);
 }
 

@@ -280,11 +280,13 @@ void CoalitionAgent::Step(double now_s) {
     }
   }
   d.search.ExpireRequests(now_s);
-  d.search.Resend(now_s, [&d](const std::string& key) {
+  const auto ms_asks = [&d](const std::string& key) {
     for (const auto& p : d.search.problems)
       if (d.search.Asks(p, key)) return true;
-    return d.provisions.Wants(key);
-  });
+    return false;
+  };
+  d.search.Resend(
+      now_s, [&d, &ms_asks](const std::string& key) { return ms_asks(key) || d.provisions.Wants(key); }, ms_asks);
   d.provisions.Step(now_s);
   d.StepMs(now_s);
   d.Heartbeat(now_s);

@@ -129,16 +129,19 @@ bool CoalitionSearch::Asks(const Problem& p, const std::string& key) const {
   return false;
 }
 
-void CoalitionSearch::Resend(double now_s, const std::function<bool(const std::string&)>& wanted) {
+void CoalitionSearch::Resend(double now_s, const std::function<bool(const std::string&)>& wanted,
+                             const std::function<bool(const std::string&)>& renew) {
   for (auto it = outstanding_.begin(); it != outstanding_.end();) {
     OutstandingRequest& o = it->second;
     if (now_s > o.expires_s) {
-      // A request that an unsolved problem still asks for is renewed, not dropped: its PoSs
+      // A request that an unsolved problem of the MS still asks for is renewed, not dropped: its PoSs
       // were all activated once, so nothing would ask again, and the helpers' provisions
       // (temporary activations) would lapse for good. On a long column the grand coalition
       // needs more than one expiry period to form; before this the search stalled for ever
-      // after 5 s (issue 18: no coalition beyond about 11 robots).
-      if (wanted && wanted(it->first)) {
+      // after 5 s (issue 18: no coalition beyond about 11 robots). Only the MS's own requests
+      // (`renew`): every helper renews its provision for the MS robot on each renewal, and
+      // renewing helpers' requests too kept provisions nobody needs alive for ever.
+      if (renew && renew(it->first)) {
         o.msg.utime_us = detail::Micros(now_s);
         out_.Send(o.msg);
         ++counters_.stats().messages_resent;

@@ -63,7 +63,10 @@ class CoalitionSearch {
   /// Re-sends unanswered requests (doubling back-off up to resend_max_s); drops expired ones,
   /// and, when `wanted` is given, those it says no unsolved problem asks for any more (key: the
   /// request's instance in network naming, ToString).
-  void Resend(double now_s, const std::function<bool(const std::string&)>& wanted = nullptr);
+  /// A request `renew` says is still asked for is renewed at its expiry (sent again, live for
+  /// another request_expiry_s) instead of dropped.
+  void Resend(double now_s, const std::function<bool(const std::string&)>& wanted = nullptr,
+              const std::function<bool(const std::string&)>& renew = nullptr);
   /// Whether `p` is unsolved and one of its activated PoSs has a CS leaf for `key`.
   bool Asks(const Problem& p, const std::string& key) const;
   /// An answer `info` (network naming) stops the re-sending of the request for exactly that

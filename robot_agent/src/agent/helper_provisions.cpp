@@ -24,6 +24,7 @@ void HelperProvisions::OnRequest(const RequestMessage& m, double now_s) {
     v.requester = m.requester;
     v.request_id = m.request_id;
     v.asked = asked;
+    v.asked_key = asked.ToString();
     v.problem = search_.MakeProblem({asked}, true);
     v.expires_s = now_s + m.expiry_s;
     provisions_.emplace(key, std::move(v));
@@ -45,7 +46,28 @@ void HelperProvisions::Step(double now_s) {
     }
   }
   std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
-  std::map<std::string, const Provision*> evaluated;
+  // One evaluation per instance asked, without excluding any requester, serves every requester
+  // that is not a member of its best solution: the best of all solutions that does not build on
+  // the requester is also the best of those that do not (issue 18: on one multicast group
+  // every robot asks every other, and evaluating each requester's copy every provide period
+  // made a helper's CPU grow with the team; at 20 robots the 2 cores were saturated).
+  // A requester that is a member of it is evaluated on its own, with the exclusion.
+  struct Unrestricted {
+    std::optional<LocalCoalitionSolution> best;
+    int best_pos{-1};
+    size_t next{0};
+  };
+  std::map<std::string, Unrestricted> evaluated;
+  // The instances due now: every provision of such an instance is evaluated with it (so that
+  // they share one evaluation and stay in phase).
+  std::set<std::string> due_now;
+  // A provision without a solution is re-evaluated when new information arrives (dirty), else
+  // only every 5 provide periods: re-evaluating every unsolvable one (a requester that is the
+  // only way to the instance) at the providing rate was most of a helper's CPU on long columns.
+  for (const auto& [k, v] : provisions_) {
+    const double period = v.problem.best ? config_.provide_period_s : 5 * config_.provide_period_s;
+    if (now_s - v.last_sent_s >= period || (v.dirty && !v.problem.best)) due_now.insert(v.asked_key);
+  }
   for (auto it = provisions_.begin(); it != provisions_.end();) {
     Provision& v = it->second;
     if (!v.committed && now_s > v.expires_s) {
@@ -64,24 +86,33 @@ void HelperProvisions::Step(double now_s) {
     }
     // Helpers re-send at the providing rate, and at once when new information arrives
     // (event driven): a solution that becomes feasible is shared without waiting.
-    const bool due = now_s - v.last_sent_s >= config_.provide_period_s;
-    if (!due && !(v.dirty && !v.problem.best)) {
+    const bool unsolved_due = v.dirty || now_s - v.last_sent_s >= 5 * config_.provide_period_s;
+    if (!due_now.count(v.asked_key) || (!v.problem.best && !unsolved_due)) {
       ++it;
       continue;
     }
     v.dirty = false;
     v.last_sent_s = now_s;
     // Several requesters of the same instance share one evaluation per step.
-    const std::string share_key = v.asked.ToString() + "|" + v.requester;
+    const std::string& share_key = v.asked_key;
     auto shared = evaluated.find(share_key);
-    if (shared != evaluated.end()) {
-      v.problem.best = shared->second->problem.best;
-      v.problem.best_pos = shared->second->problem.best_pos;
-      v.problem.next = std::max(v.problem.next, shared->second->problem.next);
+    const bool had = v.problem.best.has_value();
+    bool own = true;
+    if (shared == evaluated.end()) {
+      search_.Advance(v.problem, now_s, 1, false, nullptr);
+      evaluated[share_key] = Unrestricted{v.problem.best, v.problem.best_pos, v.problem.next};
+      own = v.problem.best && v.problem.best->members.count(v.requester);
     } else {
-      const bool had = v.problem.best.has_value();
-      search_.Advance(v.problem, now_s, 1, false, &v.requester);
-      evaluated[share_key] = &v;
+      const Unrestricted& u = shared->second;
+      v.problem.next = std::max(v.problem.next, u.next);
+      if (!u.best || !u.best->members.count(v.requester)) {
+        v.problem.best = u.best;  // none at all, or one without the requester
+        v.problem.best_pos = u.best_pos;
+        own = false;
+      }
+    }
+    if (own) search_.Advance(v.problem, now_s, 1, false, &v.requester);
+    {
       if (!had && v.problem.best)
         detail::Debug(config_.robot_id,
                       "can provide " + v.asked.ToString() + " to " + v.requester + " at " + std::to_string(now_s));

@@ -26,6 +26,7 @@ struct Provision {
   std::string requester;
   int32_t request_id{0};
   InformationInstance asked;  ///< in local naming, localised (footnote 6)
+  std::string asked_key;      ///< asked.ToString(): provisions of one instance are evaluated together
   Problem problem;
   double expires_s{0.0};
   bool committed{false};      ///< set up: keep providing until released

@@ -31,9 +31,11 @@ void InfoStore::SetAPrioriValue(const InformationInstance& info, std::vector<dou
 
 bool InfoStore::Receive(const InfoMessage& m, double now_s) {
   const std::string key = Key(m.info, m.source);
-  const bool is_new = !received_.count(key);
+  auto it = received_.find(key);
+  // New, or the coalition behind it changed (which can make a solution acyclic or not).
+  const bool changed = it == received_.end() || it->second.msg.members != m.members;
   received_[key] = Received{m, now_s};
-  return is_new;
+  return changed;
 }
 
 std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to) const {

@@ -43,7 +43,7 @@ class InfoStore {
   /// The value of an a-priori instance (local naming).
   void SetAPrioriValue(const InformationInstance& info, std::vector<double> payload);
   /// Keeps a teammate's message (network naming), replacing the last one of the same instance
-  /// from the same source. Returns true when that instance and source are new.
+  /// from the same source. Returns true when that instance and source are new, or its members changed.
   bool Receive(const InfoMessage& m, double now_s);
 
   // --- lookups -----------------------------------------------------------------------------
