@@ -9,6 +9,7 @@
 // theta_max = 90 degrees (the 180 degree, 4 m fiducial of Sec. 7.5) and 2 m between robots give
 // 0.75 per sighting, so the back robot's coalition quality is 0.75^(N-1) for N robots.
 #include <CLI/CLI.hpp>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <numeric>
 #include <sstream>
 #include <thread>
@@ -62,6 +64,7 @@ struct Result {
   double cpu_fraction{0};
   long max_rss_kb{0};
   long messages_sent{0}, messages_received{0};
+  double steady_sent_per_s{0}, steady_received_per_s{0};  ///< over the steady-state window
   double quality{-1};  ///< the back robot's coalition quality at set-up
 };
 
@@ -74,6 +77,16 @@ struct Column {
 
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
 std::size_t g_max_pos = 5000;  ///< AgentConfig::max_potential_solutions (--max-pos)
+
+/// Shared between the robots of one run (an anonymous shared mapping made before the fork): the
+/// back robot sets it when its coalition forms. The other robots keep running until then (or
+/// the timeout): before, each left after --settle + --steady seconds whatever the back robot's
+/// state, so a search that needed longer lost its helpers and could never finish (issue 18:
+/// "no coalition beyond 11 robots" was this at --settle 3 --steady 1).
+struct RunShared {
+  volatile int coalition_formed{0};
+};
+RunShared* g_shared = nullptr;
 
 void RunRobot(int index, int n, const std::string& url, double tg, double tc, double steady_s,
               double settle_s, double timeout_s, const Column& column, int out_fd) {
@@ -109,7 +122,8 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
   sense(start);
   if (index == 0) agent.StartMs("goto", {iq::ParseInstance("F_G(local)")}, start);
   Result res;
-  double steady_from = -1, cpu_from = 0;
+  double steady_from = -1, cpu_from = 0, formed_at = -1;
+  long sent_from = 0, received_from = 0;
   const double end = start + timeout_s;
   while (Now() < end) {
     const double now = Now();
@@ -121,15 +135,26 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
       res.time_to_coalition_s = now - start;
       res.members = static_cast<int>(agent.coalition()->members.size());
       res.quality = agent.coalition()->quality;
+      g_shared->coalition_formed = 1;
+      formed_at = now;
     }
-    // Steady state: after the coalition formed and the temporary activations expired.
-    if (steady_from < 0 && (index != 0 || res.time_to_coalition_s >= 0) && now - start > settle_s) {
+    if (index != 0 && formed_at < 0 && g_shared->coalition_formed) formed_at = now;
+    // Steady state: after the back robot's coalition formed and the temporary activations
+    // expired (--settle after the start, and at least 1 s after the coalition formed).
+    if (steady_from < 0 && formed_at >= 0 && now - start > settle_s && now - formed_at >= 1.0) {
       steady_from = now;
       cpu_from = CpuSeconds();
+      sent_from = agent.stats().messages_sent;
+      received_from = agent.stats().messages_received;
     }
     if (steady_from >= 0 && now - steady_from >= steady_s) break;
   }
-  if (steady_from >= 0) res.cpu_fraction = (CpuSeconds() - cpu_from) / std::max(1e-9, Now() - steady_from);
+  if (steady_from >= 0) {
+    const double span = std::max(1e-9, Now() - steady_from);
+    res.cpu_fraction = (CpuSeconds() - cpu_from) / span;
+    res.steady_sent_per_s = (agent.stats().messages_sent - sent_from) / span;
+    res.steady_received_per_s = (agent.stats().messages_received - received_from) / span;
+  }
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   res.max_rss_kb = u.ru_maxrss;
@@ -156,7 +181,8 @@ int main(int argc, char** argv) {
   app.add_option("--tc", tc, "T_C, seconds between processing queued messages");
   app.add_option("--steady", steady, "seconds of steady state measured after the coalition forms");
   app.add_option("--settle", settle, "seconds after the start before steady state is measured "
-                                     "(requests expire after 5 s)");
+                                     "(requests expire after 5 s; at least 1 s after the back robot's "
+                                     "coalition formed; every robot runs until then or --timeout)");
   app.add_option("--timeout", timeout, "give up after this many seconds per run");
   app.add_option("--max-pos", g_max_pos, "AgentConfig::max_potential_solutions of every robot")->check(CLI::PositiveNumber);
   app.add_option("--port", port, "LCM multicast port (run i uses port + i modulo --port-span)");
@@ -187,16 +213,23 @@ int main(int argc, char** argv) {
     csv_out.open(csv);
     csv_out << "n,followers,run,time_to_coalition_s,members,quality,quality_0_75_pow,back_cpu_fraction,"
                "max_cpu_fraction,max_rss_kb,messages_sent_back,messages_sent_per_robot,messages_received_per_robot,"
-               "messages_sent_max\n";
+               "messages_sent_max,steady_sent_per_s_per_robot,steady_received_per_s_per_robot\n";
   }
-  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members", "quality",
-              "cpu_back", "cpu_max", "rss_kB", "sent/robot", "recv/robot", "sent_max");
+  std::printf("%3s %4s %10s %8s %8s %10s %10s %10s %10s %10s %10s %10s %10s\n", "N", "run", "T_coal(s)", "members",
+              "quality", "cpu_back", "cpu_max", "rss_kB", "sent/robot", "recv/robot", "sent_max", "steady_tx/s",
+              "steady_rx/s");
   int run_index = 0;
   std::vector<double> ns, means, sds, qn, qmean, qref;
   for (int n = n_min; n <= n_max; ++n) {
     std::vector<double> times, qualities;
     for (int run = 0; run < runs; ++run, ++run_index) {
       const std::string url = "udpm://239.255.76.67:" + std::to_string(port + run_index % port_span) + "?ttl=0";
+      void* mem = mmap(nullptr, sizeof(RunShared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+      if (mem == MAP_FAILED) {
+        std::perror("agent_bench: mmap");
+        return 1;
+      }
+      g_shared = new (mem) RunShared{};
       std::vector<pid_t> pids;
       std::vector<int> fds;
       for (int i = 0; i < n; ++i) {
@@ -219,20 +252,26 @@ int main(int argc, char** argv) {
         int status = 0;
         waitpid(pids[i], &status, 0);
       }
+      munmap(mem, sizeof(RunShared));
+      g_shared = nullptr;
       double cpu_max = 0;
       long rss = 0;
       double sent = 0, received = 0;
       long sent_max = 0;
+      double steady_sent = 0, steady_received = 0;
       for (const auto& r : results) {
         cpu_max = std::max(cpu_max, r.cpu_fraction);
         rss = std::max(rss, r.max_rss_kb);
         sent += static_cast<double>(r.messages_sent) / n;
         received += static_cast<double>(r.messages_received) / n;
         sent_max = std::max(sent_max, r.messages_sent);
+        steady_sent += r.steady_sent_per_s / n;
+        steady_received += r.steady_received_per_s / n;
       }
-      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld %10.1f %10.1f %10ld\n", n, run,
+      std::printf("%3d %4d %10.3f %8d %8.4f %9.2f%% %9.2f%% %10ld %10.1f %10.1f %10ld %10.1f %10.1f\n", n, run,
                   results[0].time_to_coalition_s, results[0].members, results[0].quality,
-                  100 * results[0].cpu_fraction, 100 * cpu_max, rss, sent, received, sent_max);
+                  100 * results[0].cpu_fraction, 100 * cpu_max, rss, sent, received, sent_max, steady_sent,
+                  steady_received);
       std::fflush(stdout);
       std::fprintf(stderr, "agent_bench: N=%d run %d/%d done\n", n, run + 1, runs);
       if (results[0].time_to_coalition_s >= 0) {
@@ -242,7 +281,8 @@ int main(int argc, char** argv) {
       if (csv_out) csv_out << n << "," << n - 1 << "," << run << "," << results[0].time_to_coalition_s << ","
                            << results[0].members << "," << results[0].quality << "," << std::pow(0.75, n - 1)
                            << "," << results[0].cpu_fraction << "," << cpu_max << "," << rss << ","
-                           << results[0].messages_sent << "," << sent << "," << received << "," << sent_max << "\n";
+                           << results[0].messages_sent << "," << sent << "," << received << "," << sent_max << ","
+                           << steady_sent << "," << steady_received << "\n";
     }
     if (!times.empty()) {
       const double mean = std::accumulate(times.begin(), times.end(), 0.0) / times.size();

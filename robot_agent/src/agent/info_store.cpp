@@ -36,9 +36,11 @@ bool InfoStore::Receive(const InfoMessage& m, double now_s) {
   const std::string key = Key(m.info, m.source);
   auto it = received_.find(key);
   const bool is_new = it == received_.end();
+  // New, or the coalition behind it changed (which can make a solution acyclic or not).
+  const bool changed = is_new || it->second.msg.members != m.members;
   std::vector<std::array<double, 4>> poses;
   if (!is_new) poses = std::move(it->second.poses);
-  if (!is_new && it->second.msg.members != m.members) poses.clear();  // another coalition behind it
+  if (changed) poses.clear();  // another coalition behind it
   const double sent_s = static_cast<double>(m.utime_us) * 1e-6;
   const auto v = kinds_.Of(m.info.type) == ValueKind::kPose ? Decode(ValueKind::kPose, m.payload) : std::nullopt;
   if (!v) {
@@ -58,7 +60,7 @@ bool InfoStore::Receive(const InfoMessage& m, double now_s) {
     while (poses.size() > 2 && poses.back()[0] - poses[1][0] >= predict_window_s_) poses.erase(poses.begin());
   }
   received_[key] = Received{m, now_s, std::move(poses)};
-  return is_new;
+  return changed;
 }
 
 std::optional<Pose2> InfoStore::Predicted(const Received& r, double now_s) const {
