@@ -319,6 +319,51 @@ TEST(EndToEnd, AuctioneerKilledThreeTimesResumesFromItsJournal) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// Issue 15, item 5: iq_run kills the follower's robot_agent with SIGKILL mid-task (t = 7 s, its
+// coalition with r1 formed) and starts it again 0.5 s (wall) later: a new process, a new
+// incarnation. Its teammate must hear it again, end what it provided to the dead run, and the
+// new run must form its coalition with r1 again and reach the goal.
+std::string ReadAll(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), {});
+}
+
+TEST(EndToEnd, RobotKilledAndRestartedRejoinsAndItsOldCoalitionIsReleased) {
+  const ScenarioRun run = RunScenario("pair_e2e", TestLcmPort(11), "_restart", "--robot-kill-at r2=7 --robot-down-s 0.5");
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_EQ(run.rc, 0) << "see " << run.out << ".log";
+  ASSERT_TRUE(run.report.contains("robot_restarts")) << run.report.dump();
+  const auto& kills = run.report["robot_restarts"]["kills"];
+  ASSERT_EQ(kills.size(), 1u) << kills.dump();
+  const auto& k = kills[0];
+  EXPECT_EQ(k["robot"], "r2");
+  ASSERT_TRUE(k.contains("restarted_at_s")) << k.dump();
+  ASSERT_TRUE(k.value("seen_again", false)) << "no heartbeat of a new incarnation: " << k.dump();
+  EXPECT_GT(k["new_incarnation"].get<int64_t>(), k["old_incarnation"].get<int64_t>());
+  EXPECT_GT(k["old_incarnation"].get<int64_t>(), 0) << "r2 was not heard before the kill";
+  // The new run formed the coalition {r1, r2} again.
+  ASSERT_TRUE(k.contains("coalition_again")) << k.dump();
+  EXPECT_EQ(k["coalition_again"]["members"].get<std::set<std::string>>(), (std::set<std::string>{"r1", "r2"}));
+  // The teammate heard the new run and ended what it provided to the dead one (the provisions
+  // of the first coalition), at the new run's first heartbeat or, if the restart took longer
+  // than its helper timeout, at that timeout.
+  const std::string r1_log = ReadAll(run.out + "/logs/r1.log");
+  const auto at = r1_log.find("teammate r2 restarted");
+  ASSERT_NE(at, std::string::npos) << "r1 did not see r2's new incarnation; " << run.out << "/logs/r1.log";
+  const std::string line = r1_log.substr(at, r1_log.find('\n', at) - at);
+  const bool released_at_restart = line.find(" 0 provision(s)") == std::string::npos;
+  const bool released_by_timeout = line.find("(0 committed") == std::string::npos;
+  EXPECT_TRUE(released_at_restart || released_by_timeout) << line;
+  // The task: done by the new run, at its goal by ground truth.
+  ASSERT_EQ(run.report["tasks"].size(), 1u);
+  const auto& task = run.report["tasks"][0];
+  EXPECT_EQ(task["outcome"], "done");
+  const auto end = run.report["robots"]["r2"]["end"].get<std::vector<double>>();
+  ASSERT_EQ(end.size(), 2u);
+  EXPECT_LT(std::hypot(end[0] - 2.5, end[1] - 1.0), 0.65) << "r2 stopped at " << end[0] << ", " << end[1];
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
 // Execution is not tied to the tuned coalition shapes: the localiser beside the follower at 90
 // degrees on its left (a mirror of the shipped localiser_beside scenario) sees it, the follower
 // sees nobody. Its goal is evaluated through r1's F_G and r1's sighting of it, and r1 moves with it.

@@ -183,6 +183,37 @@ TEST(MembershipMonitor, LostMemberCountsFromTheCoalitionsFormation) {
   EXPECT_FALSE(mon.LostMember({"r1"}, 10.0, 1e6));
 }
 
+// Issue 15, item 5: a heartbeat's incarnation tells a restarted robot (larger) from its dead run
+// (a late heartbeat of which, smaller, changes nothing); 0 is "not announced".
+TEST(MembershipMonitor, ALargerIncarnationIsARestartAndASmallerOneAStaleBeat) {
+  MembershipMonitor mon("r1", 0.5, 2.0, 11);
+  auto beat = [](int64_t inc, const std::string& state) {
+    HeartbeatMessage h = Beat("r2");
+    h.incarnation = inc;
+    h.state = state;
+    return h;
+  };
+  int64_t old = -1;
+  EXPECT_EQ(mon.OnHeartbeat(beat(500, "executing"), 10.0, &old), MembershipMonitor::Run::kSame);  // first
+  EXPECT_EQ(old, -1);
+  EXPECT_EQ(mon.OnHeartbeat(beat(500, "executing"), 10.5, &old), MembershipMonitor::Run::kSame);
+  EXPECT_EQ(mon.OnHeartbeat(beat(900, "idle"), 11.0, &old), MembershipMonitor::Run::kRestarted);
+  EXPECT_EQ(old, 500);
+  EXPECT_EQ(mon.LastHeartbeat("r2")->state, "idle");
+  // A delayed heartbeat of the dead run: ignored, the new run's state and time stand.
+  EXPECT_EQ(mon.OnHeartbeat(beat(500, "executing"), 12.0), MembershipMonitor::Run::kStale);
+  EXPECT_EQ(mon.LastHeartbeat("r2")->state, "idle");
+  EXPECT_EQ(mon.LastHeard("r2").value_or(-1), 11.0);
+  // None announced: nothing can be told, the heartbeat counts as the same run.
+  EXPECT_EQ(mon.OnHeartbeat(beat(0, "searching"), 12.5), MembershipMonitor::Run::kSame);
+  EXPECT_EQ(mon.OnHeartbeat(beat(900, "idle"), 13.0), MembershipMonitor::Run::kSame);
+  // This robot's own heartbeats carry its incarnation.
+  AgentStats stats;
+  const auto h = mon.Heartbeat(13.0, "idle", "", nullptr, stats);
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->incarnation, 11);
+}
+
 TEST(MembershipMonitor, HeartbeatsEveryPeriodWithStatusAndPose) {
   MembershipMonitor mon("r1", 0.5, 2.0);
   AgentStats stats;

@@ -35,19 +35,20 @@ struct Net {
 
 /// One robot: a transport on the bus and an agent, stepped by the net's clock while alive.
 struct Node {
-  Node(Net& net, const std::string& id, bool gps, double helper_timeout_s = 1.0)
+  Node(Net& net, const std::string& id, bool gps, double helper_timeout_s = 1.0, int64_t incarnation = 0)
       : transport(net.bus, id, NavTypes()),
-        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}, Config(id, helper_timeout_s),
-              transport) {
+        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{},
+              Config(id, helper_timeout_s, incarnation), transport) {
     transport.SetSink(&agent);
     net.sim.Add([this](double now) {
       transport.Poll(now);  // injected faults' delayed datagrams (none without faults)
       if (alive) agent.Step(now);
     });
   }
-  static AgentConfig Config(const std::string& id, double helper_timeout_s = 1.0) {
+  static AgentConfig Config(const std::string& id, double helper_timeout_s = 1.0, int64_t incarnation = 0) {
     AgentConfig c;
     c.robot_id = id;
+    c.incarnation = incarnation;
     c.search_time_s = 0.2;
     c.helper_timeout_s = helper_timeout_s;
     return c;
@@ -380,6 +381,125 @@ TEST(CoalitionAgent, LostHelperIsNoticed) {
   }));
   EXPECT_FALSE(r1.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
   EXPECT_EQ(r1.agent.stats().helper_lost_relaxations, 1);  // counted as a relaxation (Alg. 6)
+}
+
+// Issue 15, item 5: a robot restarted after kill -9 rejoins through its heartbeats. The restart
+// here is quicker than the helper timeout (0.5 s down, timeout 2 s), so only the incarnation in
+// the heartbeats can tell the new run from the dead one.
+struct RestartRun {
+  Net net;
+  std::unique_ptr<Node> follower, leader;
+  std::vector<std::unique_ptr<Node>> dead;  // the killed runs (never stepped again)
+  bool follower_started{false};
+  void Sense(double now) {
+    if (follower && follower->alive) follower->agent.UpdateSensed({Sees("k2", 2, 0, M_PI)}, now);
+    if (leader && leader->alive) leader->agent.UpdateSensed({Gps(5, 0, M_PI)}, now);
+  }
+  bool FollowerExecutesWith(const std::set<std::string>& members) const {
+    return follower->agent.state() == CoalitionAgent::State::kExecuting && follower->agent.coalition() &&
+           follower->agent.coalition()->members == members;
+  }
+  /// kill -9: the process and its state are gone; `down_s` later a new process with a larger
+  /// incarnation (the node's start time) takes the same id.
+  void Restart(std::unique_ptr<Node>& n, const std::string& id, bool gps, int64_t incarnation, double down_s) {
+    n->Die();
+    dead.push_back(std::move(n));
+    net.RunUntil(down_s, [&] {
+      Sense(net.Now());
+      return false;
+    });
+    n = std::make_unique<Node>(net, id, gps, 2.0, incarnation);
+  }
+};
+
+TEST(CoalitionAgent, AHelperRestartedBeforeItsTimeoutIsSetUpAgainThroughItsNewRun) {
+  RestartRun run;
+  run.follower = std::make_unique<Node>(run.net, "k1", false, 2.0, 100);
+  run.leader = std::make_unique<Node>(run.net, "k2", true, 2.0, 200);
+  run.Sense(run.net.Now());
+  run.follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, run.net.Now(), "t1");
+  ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
+    run.Sense(run.net.Now());
+    return run.FollowerExecutesWith({"k1", "k2"});
+  }));
+  run.net.RunUntil(1.0, [&] {
+    run.Sense(run.net.Now());
+    return false;
+  });
+  const double formed = run.follower->agent.coalition()->formed_at_s;
+  run.Restart(run.leader, "k2", true, 300, 0.5);
+  const double restarted = run.net.Now();
+  // The follower sees the new run at its first heartbeat, releases the coalition that rested on
+  // the dead one and sets it up again with the new run.
+  ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
+    run.Sense(run.net.Now());
+    return run.FollowerExecutesWith({"k1", "k2"}) && run.follower->agent.coalition()->formed_at_s > restarted;
+  }));
+  EXPECT_GT(run.follower->agent.coalition()->formed_at_s, formed);
+  const auto& st = run.follower->agent.stats();
+  EXPECT_EQ(st.teammate_restarts, 1);
+  EXPECT_EQ(st.coalitions_released_for_restart, 1);
+  EXPECT_EQ(st.helper_lost_relaxations, 0);  // not a timeout: the restart was told at once
+  const auto restarts = run.follower->agent.TakeRestarts();
+  ASSERT_EQ(restarts.size(), 1u);
+  EXPECT_EQ(restarts[0].robot, "k2");
+  EXPECT_EQ(restarts[0].old_incarnation, 200);
+  EXPECT_EQ(restarts[0].new_incarnation, 300);
+  EXPECT_TRUE(restarts[0].coalition_released);
+  EXPECT_LE(restarts[0].at_s - restarted, 0.1);  // the new run's first heartbeat
+  EXPECT_TRUE(run.follower->agent.TakeRestarts().empty());
+  run.net.RunUntil(0.5, [&] {
+    run.Sense(run.net.Now());
+    return false;
+  });
+  EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).count("k1"));
+  const auto g = run.follower->agent.Value(ParseInstance("F_G(local)"), run.net.Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 3.0, 1e-9);
+}
+
+TEST(CoalitionAgent, ARestartedRequesterIsReleasedByItsHelperAndFormsItsCoalitionAgain) {
+  RestartRun run;
+  run.follower = std::make_unique<Node>(run.net, "k1", false, 2.0, 100);
+  run.leader = std::make_unique<Node>(run.net, "k2", true, 2.0, 200);
+  run.Sense(run.net.Now());
+  run.follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, run.net.Now(), "t1");
+  ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
+    run.Sense(run.net.Now());
+    return run.FollowerExecutesWith({"k1", "k2"});
+  }));
+  run.net.RunUntil(0.5, [&] {
+    run.Sense(run.net.Now());
+    return false;
+  });
+  ASSERT_TRUE(run.leader->agent.Helping(run.net.Now()).count("k1"));
+  run.Restart(run.follower, "k1", false, 150, 0.5);
+  // The new run heartbeats from its first step; its task starts 1 s later (the node's start
+  // delay). Before that, the helper has ended what it kept for the dead run: it is committed to
+  // nobody (without the incarnation it would keep providing to k1 until released).
+  ASSERT_TRUE(run.net.RunUntil(1.0, [&] {
+    run.Sense(run.net.Now());
+    return run.leader->agent.stats().teammate_restarts == 1;
+  }));
+  EXPECT_GE(run.leader->agent.stats().provisions_released_for_restart, 1);
+  EXPECT_EQ(run.leader->agent.stats().coalitions_released_for_restart, 0);  // it led none
+  EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).empty());
+  run.net.RunUntil(1.0, [&] {
+    run.Sense(run.net.Now());
+    return false;
+  });
+  EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).empty());
+  run.follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, run.net.Now(), "t1");
+  ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
+    run.Sense(run.net.Now());
+    return run.FollowerExecutesWith({"k1", "k2"});
+  }));
+  run.net.RunUntil(0.5, [&] {
+    run.Sense(run.net.Now());
+    return false;
+  });
+  EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).count("k1"));
+  EXPECT_TRUE(run.follower->agent.Value(ParseInstance("F_G(local)"), run.net.Now()).has_value());
 }
 
 // Values follow the observation a solution was built on, not its position in a list that changes

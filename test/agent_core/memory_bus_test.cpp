@@ -77,6 +77,7 @@ TEST(MemoryBus, EveryMessageTypeRoundTripsThroughTheWireCodec) {
   h.messages_received = 12;
   h.messages_dropped = 1;
   h.messages_resent = 5;
+  h.incarnation = 1766052000123456;
   a.Send(h);
   EXPECT_EQ(a.sent(), 4);
   EXPECT_EQ(bus.Deliver(10.0), 8);  // to b, and back to a (loopback)
@@ -107,6 +108,7 @@ TEST(MemoryBus, EveryMessageTypeRoundTripsThroughTheWireCodec) {
   EXPECT_TRUE(rb.heartbeats[0].localized);
   EXPECT_EQ(rb.heartbeats[0].messages_received, 12);
   EXPECT_EQ(rb.heartbeats[0].messages_resent, 5);
+  EXPECT_EQ(rb.heartbeats[0].incarnation, 1766052000123456);
   // The sender hears its own messages, as on LCM, and ignores them (counted, not dispatched).
   EXPECT_EQ(a.received(), 4);
   EXPECT_EQ(b.received(), 4);
@@ -359,11 +361,15 @@ TEST(WireCodec, NamesWithControlOrNonAsciiBytesAreDropped) {
   hb.state = "exec\x1buting";
   WireMessage h = WireCodec::Encode(hb);
   EXPECT_FALSE(codec.Dispatch(h.channel, h.bytes.data(), h.bytes.size(), 1.0));
+  hb.state = "executing";
+  hb.incarnation = -5;  // incarnations are wall-clock microseconds: never negative
+  h = WireCodec::Encode(hb);
+  EXPECT_FALSE(codec.Dispatch(h.channel, h.bytes.data(), h.bytes.size(), 1.0));
   EXPECT_EQ(rec.info.size(), 1u);
   EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("sender"), 1);
   EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("members"), 1);
   EXPECT_EQ(codec.dropped_by_channel().at(kInfoChannel).at("referent"), 1);
-  EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("heartbeat"), 1);
+  EXPECT_EQ(codec.dropped_by_channel().at(kHeartbeatChannel).at("heartbeat"), 2);
 }
 
 // The injected faults (NetFaults, FaultyLink) in simulated time.

@@ -38,6 +38,7 @@
 #include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
 #include "iq_lcm/ground_truth_t.hpp"
+#include "iq_lcm/heartbeat_t.hpp"
 #include "iq_lcm/task_assign_t.hpp"
 #include "iq_lcm/task_status_t.hpp"
 #include "report_scene.hpp"
@@ -221,6 +222,32 @@ int main(int argc, char** argv) {
                  "wall seconds a killed auctioneer stays down before it is restarted (the robots go on)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  // Restarts of robots (issue 15, item 5): kill -9 a robot's agent at simulated times and start
+  // it again --robot-down-s wall seconds later (a new process, a new incarnation: it rejoins
+  // through its heartbeats). Its body stays in the simulator (the process crashed, not the robot).
+  std::vector<std::string> robot_kill_at_opts;
+  int robot_kills = 0;
+  std::uint64_t robot_kill_seed = 1;
+  std::vector<double> robot_kill_window{5.0, 20.0};
+  std::string robot_kill_robots;
+  double robot_down_s = 1.0;
+  app.add_option("--robot-kill-at", robot_kill_at_opts,
+                 "ROBOT=T: kill -9 ROBOT's robot_agent at simulated time T s and start it again after "
+                 "--robot-down-s; repeatable")
+      ->type_name("ROBOT=T");
+  app.add_option("--robot-kills", robot_kills,
+                 "kill -9 and restart this many robot agents at times drawn uniformly (seeded: --robot-kill-seed) "
+                 "from --robot-kill-window, each a robot drawn from --robot-kill-robots")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--robot-kill-seed", robot_kill_seed, "seed of the drawn robot kills")->capture_default_str();
+  app.add_option("--robot-kill-window", robot_kill_window, "simulated [from, to] s of the drawn robot kills")
+      ->expected(2)
+      ->capture_default_str();
+  app.add_option("--robot-kill-robots", robot_kill_robots,
+                 "comma-separated robots the drawn kills choose from (default: every robot of the scenario)");
+  app.add_option("--robot-down-s", robot_down_s, "wall seconds a killed robot agent stays down before it is started again")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   bool check_only = false;
   app.add_flag("--check", check_only,
                "validate the scenario, its world (sim_ode --check), every robot config with its task "
@@ -241,6 +268,10 @@ int main(int argc, char** argv) {
     for (int i = 0; i < auctioneer_kills; ++i) auctioneer_kill_at.push_back(std::round(u(rng) * 100.0) / 100.0);
   }
   std::sort(auctioneer_kill_at.begin(), auctioneer_kill_at.end());
+  if (robot_kill_window.size() != 2 || robot_kill_window[0] < 0 || robot_kill_window[1] < robot_kill_window[0]) {
+    std::cerr << "iq_run: --robot-kill-window: give FROM TO with 0 <= FROM <= TO\n";
+    return 2;
+  }
   if (!tracker_override.empty()) {
     try {
       iq::exec::CheckTracker(tracker_override);
@@ -527,6 +558,53 @@ int main(int argc, char** argv) {
     std::cerr << "iq_run: " << e.what() << "\n";
     return 2;
   }
+  // The robot kills: (simulated time, robot), in time order.
+  struct RobotKill {
+    double at_s;
+    std::string robot;
+  };
+  std::vector<RobotKill> robot_kills_plan;
+  {
+    auto known = [&](const std::string& id) {
+      return std::any_of(robots.begin(), robots.end(), [&](const RobotEntry& r) { return r.id == id; });
+    };
+    for (const auto& o : robot_kill_at_opts) {
+      const auto eq = o.find('=');
+      const std::string when = eq == std::string::npos ? "" : o.substr(eq + 1);
+      char* end = nullptr;
+      const double t = when.empty() ? -1 : std::strtod(when.c_str(), &end);
+      if (eq == std::string::npos || !known(o.substr(0, eq)) || !(t >= 0) || *end != '\0') {
+        std::cerr << "iq_run: --robot-kill-at '" << o << "': give ROBOT=T with a robot of the scenario and T >= 0 s\n";
+        return 2;
+      }
+      robot_kills_plan.push_back({t, o.substr(0, eq)});
+    }
+    std::vector<std::string> pool;
+    {
+      std::istringstream in(robot_kill_robots);
+      for (std::string w; std::getline(in, w, ',');) {
+        if (w.empty()) continue;
+        if (!known(w)) {
+          std::cerr << "iq_run: --robot-kill-robots: no robot '" << w << "' in the scenario\n";
+          return 2;
+        }
+        pool.push_back(w);
+      }
+    }
+    if (pool.empty())
+      for (const auto& r : robots) pool.push_back(r.id);
+    if (robot_kills > 0) {
+      std::mt19937_64 rng(robot_kill_seed);
+      std::uniform_real_distribution<double> u(robot_kill_window[0], robot_kill_window[1]);
+      std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
+      for (int i = 0; i < robot_kills; ++i) {
+        const double t = std::round(u(rng) * 100.0) / 100.0;
+        robot_kills_plan.push_back({t, pool[pick(rng)]});
+      }
+    }
+    std::stable_sort(robot_kills_plan.begin(), robot_kills_plan.end(),
+                     [](const RobotKill& a, const RobotKill& b) { return a.at_s < b.at_s; });
+  }
   if (!auth_key_override.empty()) {
     auth_key_path = fs::absolute(auth_key_override).lexically_normal().string();
     try {
@@ -559,8 +637,9 @@ int main(int argc, char** argv) {
   std::vector<AtCommand> at_commands;
   for (const auto& o : at_opts) {
     const auto eq = o.find('=');
+    const std::string when = eq == std::string::npos ? "" : o.substr(0, eq);  // alive while `end` is read
     char* end = nullptr;
-    const double t = eq == std::string::npos ? -1 : std::strtod(o.substr(0, eq).c_str(), &end);
+    const double t = when.empty() ? -1 : std::strtod(when.c_str(), &end);
     if (eq == std::string::npos || !(t >= 0) || *end != '\0' || o.size() == eq + 1) {
       std::cerr << "iq_run: --at '" << o << "': give T=COMMAND with T >= 0 simulated seconds\n";
       return 2;
@@ -626,6 +705,15 @@ int main(int argc, char** argv) {
   int rc = 0;
   nlohmann::json fired_events = nlohmann::json::array();
   std::vector<std::string> auctioneer_args;
+  std::map<std::string, std::vector<std::string>> robot_args;  // each robot_agent's command, for restarts
+  std::size_t next_robot_kill = 0;
+  struct RobotDown {
+    std::string robot;
+    double restart_wall{0};
+    std::size_t record{0};  // index in robot_restarts
+  };
+  std::vector<RobotDown> robots_down;
+  nlohmann::json robot_restarts = nlohmann::json::array();
   std::size_t next_kill = 0;
   double auctioneer_restart_at = -1;  // wall s of the pending restart
   double auctioneer_up_since = 0;     // wall s of the last (re)start
@@ -675,6 +763,7 @@ int main(int argc, char** argv) {
         const auto k = static_cast<long long>(&r - robots.data());
         args.insert(args.end(), {"--seed", std::to_string(seed_override * 100 + k)});
       }
+      robot_args[r.id] = args;
       Spawn("robot_agent " + r.id, args, out_dir + "/logs/" + r.id + ".log", env);
     }
     std::vector<std::string> sim_args{(bin / "sim_ode").string(), "--world", world, "--rate-factor", Num(rate_factor),
@@ -760,7 +849,13 @@ int main(int argc, char** argv) {
     struct LastCoalition {
       std::map<std::string, std::pair<std::string, std::vector<std::string>>> by_task;  // task -> (robot, members)
       iq::net::Authenticator auth;
-    } last{{}, iq::net::Authenticator(auth_options)};
+      struct Formed {
+        double t;  // the robot's simulated time
+        std::string robot;
+        std::vector<std::string> members;
+      };
+      std::vector<Formed> history;  // every coalition reported, for the robot restarts
+    } last{{}, iq::net::Authenticator(auth_options), {}};
     lcm.subscribeFunction(
         iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, LastCoalition* l) {
           const iq::net::Opened o = l->auth.Unwrap(channel, rb->data, rb->data_size);
@@ -773,7 +868,26 @@ int main(int argc, char** argv) {
           for (const auto& m : d["members"])
             if (m.is_string()) members.push_back(m.get<std::string>());
           l->by_task[s.task_id] = {s.robot, members};
+          l->history.push_back({static_cast<double>(s.utime) * 1e-6, s.robot, members});
         }, &last);
+    // Every robot's incarnations (heartbeat_t.incarnation) and when each was first heard: a
+    // restarted robot is seen again when a heartbeat of a new incarnation arrives. This process
+    // hears the group as every teammate does.
+    struct Incarnations {
+      std::map<std::string, int64_t> latest;                           // robot -> incarnation
+      std::map<std::pair<std::string, int64_t>, double> first_heard_s;  // (robot, incarnation) -> sim s
+      iq::net::Authenticator auth;
+      const double* sim_t;
+    } incarnations{{}, {}, iq::net::Authenticator(auth_options), &sim_t};
+    lcm.subscribeFunction(
+        iq::kHeartbeatChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, Incarnations* in) {
+          const iq::net::Opened o = in->auth.Unwrap(channel, rb->data, rb->data_size);
+          iq_lcm::heartbeat_t h;
+          if (!o.ok || !iq_lcm::SafeDecode(o.payload, o.size, h) || h.incarnation <= 0) return;
+          in->first_heard_s.emplace(std::make_pair(h.robot, h.incarnation), static_cast<double>(h.utime) * 1e-6);
+          auto& l = in->latest[h.robot];
+          l = std::max(l, h.incarnation);
+        }, &incarnations);
     const auto wall0 = std::chrono::steady_clock::now();
     double last_progress = -10;
     while (!g_stop) {
@@ -841,6 +955,42 @@ int main(int argc, char** argv) {
         restarts.back()["restarted_at_s"] = sim_t;
         std::cerr << "iq_run: t=" << sim_t << " s: auctioneer restarted (" << log << ")\n";
       }
+      // Robot restarts (issue 15, item 5): kill -9 (no goodbye, no release), down for
+      // --robot-down-s, then the same command again: a new process with a new incarnation.
+      while (next_robot_kill < robot_kills_plan.size() && sim_t >= robot_kills_plan[next_robot_kill].at_s) {
+        const RobotKill& k = robot_kills_plan[next_robot_kill];
+        const bool down = std::any_of(robots_down.begin(), robots_down.end(),
+                                      [&](const RobotDown& d) { return d.robot == k.robot; });
+        if (down) break;  // comes due once it is back
+        for (auto& c : g_children) {
+          if (c.name != "robot_agent " + k.robot || c.pid <= 0) continue;
+          kill(-c.pid, SIGKILL);
+          waitpid(c.pid, nullptr, 0);
+          c.pid = -1;
+        }
+        const auto inc = incarnations.latest.find(k.robot);
+        std::cerr << "iq_run: t=" << sim_t << " s: kill -9 robot_agent " << k.robot << " (" << next_robot_kill + 1
+                  << "/" << robot_kills_plan.size() << ")\n";
+        robot_restarts.push_back({{"robot", k.robot},
+                                  {"planned_s", k.at_s},
+                                  {"killed_at_s", sim_t},
+                                  {"old_incarnation", inc == incarnations.latest.end() ? 0 : inc->second}});
+        robots_down.push_back({k.robot, wall + robot_down_s, robot_restarts.size() - 1});
+        ++next_robot_kill;
+      }
+      for (auto it = robots_down.begin(); it != robots_down.end();) {
+        if (wall < it->restart_wall) {
+          ++it;
+          continue;
+        }
+        nlohmann::json& rec = robot_restarts[it->record];
+        const std::string log = out_dir + "/logs/" + it->robot + "_restart" + std::to_string(it->record + 1) + ".log";
+        Spawn("robot_agent " + it->robot, robot_args[it->robot], log, env);
+        rec["restarted_at_s"] = sim_t;
+        rec["log"] = log;
+        std::cerr << "iq_run: t=" << sim_t << " s: robot_agent " << it->robot << " started again (" << log << ")\n";
+        it = robots_down.erase(it);
+      }
       for (auto& c : at_commands) {
         if (c.fired || sim_t < c.at_s) continue;
         c.fired = true;
@@ -892,6 +1042,39 @@ int main(int argc, char** argv) {
         }
       }
     }
+    // Issue 15, item 5: when each restarted robot was heard again (its first heartbeat of a
+    // new incarnation, at its own simulated time), and when a coalition with it formed again.
+    for (auto& rec : robot_restarts) {
+      const std::string robot = rec["robot"];
+      const int64_t old_inc = rec["old_incarnation"];
+      const double killed = rec["killed_at_s"];
+      if (!rec.contains("restarted_at_s")) {
+        rec["seen_again"] = false;
+        continue;
+      }
+      std::optional<double> seen;
+      int64_t new_inc = 0;
+      for (const auto& [key, t] : incarnations.first_heard_s)
+        if (key.first == robot && key.second > old_inc && t >= killed && (!seen || t < *seen)) {
+          seen = t;
+          new_inc = key.second;
+        }
+      rec["seen_again"] = seen.has_value();
+      if (seen) {
+        rec["new_incarnation"] = new_inc;
+        rec["seen_again_at_s"] = *seen;
+        rec["seen_again_after_kill_s"] = *seen - killed;
+        rec["seen_again_after_restart_s"] = *seen - rec["restarted_at_s"].get<double>();
+        for (const auto& f : last.history) {
+          if (f.t < *seen) continue;
+          if (f.robot != robot && std::find(f.members.begin(), f.members.end(), robot) == f.members.end()) continue;
+          if (f.members.size() < 2) continue;
+          rec["coalition_again_at_s"] = f.t;
+          rec["coalition_again"] = {{"robot", f.robot}, {"members", f.members}};
+          break;
+        }
+      }
+    }
     if (g_stop && rc == 0) rc = 130;
   } catch (const std::exception& e) {
     std::cerr << "iq_run: " << e.what() << "\n";
@@ -930,6 +1113,13 @@ int main(int argc, char** argv) {
       }
       report["auctioneer_restarts"] = {{"planned_s", auctioneer_kill_at}, {"kills", restarts},
                                        {"down_s", auctioneer_down_s}, {"assigned_twice", twice}};
+      rewrite = true;
+    }
+    if (!robot_kills_plan.empty()) {
+      report["robot_restarts"] = {{"planned", nlohmann::json::array()}, {"kills", robot_restarts},
+                                  {"down_s", robot_down_s}};
+      for (const auto& k : robot_kills_plan)
+        report["robot_restarts"]["planned"].push_back({{"robot", k.robot}, {"at_s", k.at_s}});
       rewrite = true;
     }
     if (!auction_tasks.empty()) {

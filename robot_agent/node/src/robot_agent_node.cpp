@@ -14,6 +14,7 @@
 #include <std_msgs/Bool.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -313,6 +314,13 @@ int main(int argc, char** argv) {
                  "accepted unverified\n";
   lcm::LCM status_lcm(o.lcm_url);
   iq::net::Authenticator status_auth(auth_options);  // the task status this node sends itself
+  // This run of the process, announced in every heartbeat (issue 15, item 5): wall-clock
+  // microseconds at start, so a robot restarted after kill -9 announces a larger one and its
+  // teammates release what they held with the dead run.
+  cfg.agent.incarnation = std::chrono::duration_cast<std::chrono::microseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count();
+  std::cerr << "robot_agent: " << self << " incarnation " << cfg.agent.incarnation << "\n";
   agent::CoalitionAgent ag(cfg.robot, cfg.costs, cfg.entities, cfg.options, cfg.agent, transport);
   exec::TeammateRelay tee(ag, self);
   transport.SetSink(&tee);
@@ -632,6 +640,12 @@ int main(int argc, char** argv) {
     }
     if (session.assigned() && !session.started() && !o.auction && now - t0 >= o.start_delay) session.Start(now);
     ag.Step(now);
+    for (const auto& r : ag.TakeRestarts())
+      std::cerr << "robot_agent: t=" << now << " s: teammate " << r.robot << " restarted (incarnation "
+                << r.old_incarnation << " -> " << r.new_incarnation << ", silent " << r.silent_s << " s): "
+                << r.provisions_released << " provision(s) to its dead run ended (" << r.provisions_timed_out
+                << " committed ones ended before by the helper timeout)"
+                << (r.coalition_released ? ", own coalition released and searched again" : "") << "\n";
 #ifdef IQ_HAVE_BIDDER
     if (auction) {
       while (auction_client->Handle(0) > 0) {

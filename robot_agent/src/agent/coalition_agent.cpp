@@ -32,7 +32,7 @@ struct CoalitionAgent::Impl {
         negotiation(config, out),
         search(config, builder, store, out, counters,
                [this](const std::set<std::string>& m, double now_s) { return negotiation.RefusedAny(m, now_s); }),
-        members(config.robot_id, config.heartbeat_period_s, config.helper_timeout_s),
+        members(config.robot_id, config.heartbeat_period_s, config.helper_timeout_s, config.incarnation),
         provisions(config, robot.rules, *conversions, store, search, members, out, counters.stats()) {}
 
   RobotCapabilities robot;
@@ -55,6 +55,48 @@ struct CoalitionAgent::Impl {
   bool evaluate_only{false};  // Alg. 12: search, but set up only on Commit()
   std::deque<std::function<void()>> inbox;  // queued message handling when T_C > 0
   double last_inbox_s{-kNever};
+  std::vector<TeammateRestart> restarts;  // not yet taken (TakeRestarts)
+
+  /// `robot` was restarted (a heartbeat with a larger incarnation): its dead run's state is
+  /// gone, so what this robot held with that run is released at once, without waiting for the
+  /// helper timeout (a restart can be quicker than it): the provisions kept for it and the
+  /// nested set-ups made for them, what it sent, its refusal, and this robot's own coalition,
+  /// set-up or best solution when it rests on the robot. Those are searched again among the
+  /// same robots (the new run included), as Alg. 6 would after a lost member.
+  void OnRestarted(const std::string& robot, int64_t old_incarnation, int64_t new_incarnation, double silent_s,
+                   double now_s) {
+    TeammateRestart r;
+    r.robot = robot;
+    r.old_incarnation = old_incarnation;
+    r.new_incarnation = new_incarnation;
+    r.at_s = now_s;
+    r.silent_s = silent_s;
+    auto& st = counters.stats();
+    ++st.teammate_restarts;
+    r.provisions_timed_out = provisions.TakeTimedOut(robot);
+    r.provisions_released = provisions.OnRequesterRestarted(robot, now_s);
+    st.provisions_released_for_restart += r.provisions_released;
+    store.Forget(robot);
+    negotiation.Unrefuse(robot);
+    bool rests = false;
+    if (state == State::kExecuting) {
+      rests = coalition && coalition->members.count(robot) > 0;
+    } else if (state == State::kSettingUp) {
+      rests = negotiation.Involves(robot);
+    } else if (state == State::kSearching) {
+      for (const auto& p : search.problems) rests |= p.best && p.best->members.count(robot) > 0;
+    }
+    if (rests) {
+      r.coalition_released = true;
+      ++st.coalitions_released_for_restart;
+      const std::set<std::string> among = coalition ? coalition->members : search.restrict_to;
+      Restart(now_s, among);
+    }
+    Debug(robot + " restarted (incarnation " + std::to_string(old_incarnation) + " -> " +
+          std::to_string(new_incarnation) + "): " + std::to_string(r.provisions_released) + " provisions ended" +
+          (rests ? ", own coalition searched again" : ""));
+    restarts.push_back(r);
+  }
 
   void Debug(const std::string& s) const { detail::Debug(config.robot_id, s); }
 
@@ -303,8 +345,19 @@ void CoalitionAgent::OnSetup(const SetupMessage& m, double now_s) {
   impl_->Dispatch([this, m, now_s] { impl_->HandleSetup(m, now_s); }, now_s);
 }
 void CoalitionAgent::OnHeartbeat(const HeartbeatMessage& m, double now_s) {
-  impl_->counters.CountReceived();
-  impl_->members.OnHeartbeat(m, now_s);
+  Impl& d = *impl_;
+  d.counters.CountReceived();
+  if (m.robot == d.config.robot_id) return;
+  const double last = d.members.LastHeard(m.robot).value_or(now_s);
+  int64_t old_incarnation = 0;
+  if (d.members.OnHeartbeat(m, now_s, &old_incarnation) == MembershipMonitor::Run::kRestarted)
+    d.OnRestarted(m.robot, old_incarnation, m.incarnation, now_s - last, now_s);
+}
+
+std::vector<TeammateRestart> CoalitionAgent::TakeRestarts() {
+  std::vector<TeammateRestart> out;
+  out.swap(impl_->restarts);
+  return out;
 }
 
 void CoalitionAgent::SetGoalName(const std::string& network_name) { impl_->store.SetGoalName(network_name); }

@@ -57,6 +57,7 @@ void HelperProvisions::Step(double now_s) {
       detail::Debug(config_.robot_id, "requester " + requester + " silent: provision of " + v.asked.ToString() +
                                           " ended at " + std::to_string(now_s));
       it = provisions_.erase(it);
+      ++timed_out_[requester];
       bool more = false;
       for (const auto& [k, w] : provisions_) more |= w.requester == requester;
       if (!more) ReleaseUpstream(requester, SetupMessage{}, now_s);
@@ -224,6 +225,28 @@ void HelperProvisions::OnRelease(const SetupMessage& m, double now_s) {
     else ++it;
   }
   ReleaseUpstream(m.sender, m, now_s);
+}
+
+int HelperProvisions::OnRequesterRestarted(const std::string& requester, double now_s) {
+  int ended = 0;
+  for (auto it = provisions_.begin(); it != provisions_.end();) {
+    if (it->second.requester == requester) {
+      it = provisions_.erase(it);
+      ++ended;
+    } else {
+      ++it;
+    }
+  }
+  ReleaseUpstream(requester, SetupMessage{}, now_s);
+  return ended;
+}
+
+int HelperProvisions::TakeTimedOut(const std::string& requester) {
+  const auto it = timed_out_.find(requester);
+  if (it == timed_out_.end()) return 0;
+  const int n = it->second;
+  timed_out_.erase(it);
+  return n;
 }
 
 std::set<std::string> HelperProvisions::Helping(double now_s) const {

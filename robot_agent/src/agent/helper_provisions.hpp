@@ -66,6 +66,14 @@ class HelperProvisions {
   /// A release from a requester: its provisions end, and the nested set-ups made for it.
   void OnRelease(const SetupMessage& m, double now_s);
 
+  /// `requester` was restarted (a new incarnation): what this robot provided to its dead run
+  /// ends, committed or not, and the nested set-ups made for it are released. Returns the
+  /// provisions ended.
+  int OnRequesterRestarted(const std::string& requester, double now_s);
+  /// Committed provisions to `requester` that its silence ended (the helper timeout) since its
+  /// last restart was seen; reset by the call.
+  int TakeTimedOut(const std::string& requester);
+
   /// The providers of this robot's own coalition (none without one): a nested set-up made for
   /// a teammate does not release them when that teammate releases this robot.
   void SetOwnProviders(std::set<std::string> providers) { own_providers_ = std::move(providers); }
@@ -115,6 +123,7 @@ class HelperProvisions {
     double sent_s{0.0};
   };
   std::map<std::string, UpstreamSetups> upstream_setups_;
+  std::map<std::string, int> timed_out_;  // requester -> provisions its silence ended
 };
 
 }  // namespace iq::agent

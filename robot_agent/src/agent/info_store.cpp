@@ -36,6 +36,19 @@ bool InfoStore::Receive(const InfoMessage& m, double now_s) {
   return is_new;
 }
 
+int InfoStore::Forget(const std::string& source) {
+  int n = 0;
+  for (auto it = received_.begin(); it != received_.end();) {
+    if (it->second.msg.source == source) {
+      it = received_.erase(it);
+      ++n;
+    } else {
+      ++it;
+    }
+  }
+  return n;
+}
+
 std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to) const {
   std::vector<Observation> out;
   if (now_s - sensed_at_s_ <= info_ttl_s_)

@@ -45,6 +45,8 @@ class InfoStore {
   /// Keeps a teammate's message (network naming), replacing the last one of the same instance
   /// from the same source. Returns true when that instance and source are new.
   bool Receive(const InfoMessage& m, double now_s);
+  /// Forgets what `source` sent (its run died: a restart). Returns the instances forgotten.
+  int Forget(const std::string& source);
 
   // --- lookups -----------------------------------------------------------------------------
   /// Everything the robot has now, in local naming: sensed and received (both unexpired), then

@@ -6,9 +6,22 @@
 
 namespace iq::agent {
 
-void MembershipMonitor::OnHeartbeat(const HeartbeatMessage& m, double now_s) {
-  last_heard_s_[m.robot] = now_s;
+MembershipMonitor::Run MembershipMonitor::OnHeartbeat(const HeartbeatMessage& m, double now_s,
+                                                      int64_t* old_incarnation) {
+  Run run = Run::kSame;
+  if (m.incarnation > 0) {
+    auto [it, first] = incarnations_.emplace(m.robot, m.incarnation);
+    if (!first && m.incarnation < it->second) return Run::kStale;
+    if (!first && m.incarnation > it->second) {
+      if (old_incarnation) *old_incarnation = it->second;
+      it->second = m.incarnation;
+      run = Run::kRestarted;
+    }
+  }
+  auto& t = last_heard_s_[m.robot];
+  t = std::max(t, now_s);
   heartbeats_[m.robot] = m;
+  return run;
 }
 
 std::optional<HeartbeatMessage> MembershipMonitor::LastHeartbeat(const std::string& robot) const {
@@ -65,6 +78,7 @@ std::optional<HeartbeatMessage> MembershipMonitor::Heartbeat(double now_s, const
   h.messages_received = static_cast<int32_t>(stats.messages_received);
   h.messages_dropped = static_cast<int32_t>(stats.messages_dropped);
   h.messages_resent = static_cast<int32_t>(stats.messages_resent);
+  h.incarnation = incarnation_;
   return h;
 }
 

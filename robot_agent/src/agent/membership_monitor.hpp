@@ -20,8 +20,17 @@ namespace iq::agent {
 /// not for that long.
 class MembershipMonitor {
  public:
-  MembershipMonitor(std::string robot_id, double heartbeat_period_s, double helper_timeout_s)
-      : robot_id_(std::move(robot_id)), period_s_(heartbeat_period_s), timeout_s_(helper_timeout_s) {}
+  MembershipMonitor(std::string robot_id, double heartbeat_period_s, double helper_timeout_s,
+                    int64_t incarnation = 0)
+      : robot_id_(std::move(robot_id)), period_s_(heartbeat_period_s), timeout_s_(helper_timeout_s),
+        incarnation_(incarnation) {}
+
+  /// What a heartbeat tells of its sender's run (AgentConfig::incarnation).
+  enum class Run {
+    kSame,       ///< the run heard before (or the first heartbeat, or none announced)
+    kRestarted,  ///< a larger incarnation: the robot was restarted, the old run is dead
+    kStale,      ///< a smaller one: a late heartbeat of a dead run (ignored)
+  };
 
   /// A teammate's heartbeat, heard at `now_s`.
   /// Any message from `robot` shows it is alive (as a heartbeat does, without its contents):
@@ -30,7 +39,9 @@ class MembershipMonitor {
     auto& t = last_heard_s_[robot];
     t = std::max(t, now_s);
   }
-  void OnHeartbeat(const HeartbeatMessage& m, double now_s);
+  /// A kStale heartbeat changes nothing; a kRestarted one replaces the dead run's (its
+  /// incarnation was `*old_incarnation`, when given).
+  Run OnHeartbeat(const HeartbeatMessage& m, double now_s, int64_t* old_incarnation = nullptr);
   /// The last heartbeat heard from `robot`, if any.
   std::optional<HeartbeatMessage> LastHeartbeat(const std::string& robot) const;
   /// When `robot` was last heard, if ever.
@@ -57,6 +68,8 @@ class MembershipMonitor {
   std::string robot_id_;
   double period_s_;
   double timeout_s_;
+  int64_t incarnation_;
+  std::map<std::string, int64_t> incarnations_;  // the run of each robot heard (announced ones)
   std::map<std::string, HeartbeatMessage> heartbeats_;  // last heartbeat of each robot
   std::map<std::string, double> last_heard_s_;
   double last_sent_s_{-detail::kNever};

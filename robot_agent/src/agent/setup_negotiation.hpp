@@ -47,6 +47,14 @@ class SetupNegotiation {
   /// Some robot of `members` is refused at `now_s`.
   bool RefusedAny(const std::set<std::string>& members, double now_s) const;
   void ClearRefusals() { refused_.clear(); }
+  /// `who` may be built on again (a restarted robot: its new run is not the one refused).
+  void Unrefuse(const std::string& who) { refused_.erase(who); }
+  /// The pending set-up asks `who` (answered or not).
+  bool Involves(const std::string& who) const {
+    for (const auto& m : sent_)
+      if (m.receiver == who) return true;
+    return false;
+  }
 
   int32_t pending() const { return pending_; }
   const std::set<std::string>& awaiting() const { return awaiting_; }

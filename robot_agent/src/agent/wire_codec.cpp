@@ -300,7 +300,7 @@ bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
   IQ_DECODE(w);
   if (w.robot == self_id_) return false;
   if (!GoodName(w.robot) || !Finite(w.x) || !Finite(w.y) || !Finite(w.yaw) || !GoodNames(w.members) ||
-      !Printable(w.state) || !Printable(w.task_id)) {
+      !Printable(w.state) || !Printable(w.task_id) || w.incarnation < 0) {
     Drop(kChannel, "heartbeat");
     return false;
   }
@@ -318,6 +318,7 @@ bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
   m.messages_received = w.messages_received;
   m.messages_dropped = w.messages_dropped;
   m.messages_resent = w.messages_resent;
+  m.incarnation = w.incarnation;
   if (!sink_) return false;
   sink_->OnHeartbeat(m, now_s);
   return true;
@@ -390,6 +391,7 @@ WireMessage WireCodec::Encode(const HeartbeatMessage& m) {
   w.messages_received = m.messages_received;
   w.messages_dropped = m.messages_dropped;
   w.messages_resent = m.messages_resent;
+  w.incarnation = m.incarnation;
   return Bytes(kHeartbeatChannel, w);
 }
 

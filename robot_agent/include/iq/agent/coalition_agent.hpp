@@ -43,6 +43,11 @@ struct AgentConfig {
   /// long: a set-up for it is accepted and its sightings are kept in view (ProvidedSightings).
   double provision_hold_s{1.0};
   size_t max_potential_solutions{5000};
+  /// This run of the robot's process, announced in every heartbeat: a restarted robot must
+  /// announce a larger one (robot_agent: wall-clock microseconds at start), so that teammates
+  /// tell it from the dead run and release what they held with that one (issue 15, item 5).
+  /// 0: none (teammates can only time a silent robot out).
+  int64_t incarnation{0};
   /// The conversions RPS nodes are evaluated with; nullptr: ConversionRegistry::Default().
   const ConversionRegistry* conversions{nullptr};
 };
@@ -103,8 +108,26 @@ struct AgentStats {
   /// tables over several followers can take their union (Table 7.17), not the sum of counts.
   std::vector<std::string> executable_sets;
   int64_t helper_lost_relaxations{0};  ///< relaxed searches started because a helper's heartbeat stopped
+  /// Teammates heard with a new incarnation (restarted), and what was released for them:
+  /// committed provisions to the dead run, and own coalitions or searches that rested on it.
+  int64_t teammate_restarts{0};
+  int64_t provisions_released_for_restart{0};
+  int64_t coalitions_released_for_restart{0};
   double search_started_s{-1.0};
   double coalition_formed_s{-1.0};
+};
+
+/// A teammate heard with a new incarnation (restarted after a crash), and what this robot
+/// released because of it (CoalitionAgent::TakeRestarts).
+struct TeammateRestart {
+  std::string robot;
+  int64_t old_incarnation{0};
+  int64_t new_incarnation{0};
+  double at_s{0.0};                ///< when the first heartbeat of the new run arrived
+  double silent_s{0.0};            ///< since the last message of the old run
+  int provisions_released{0};      ///< provisions this robot kept for the dead run
+  int provisions_timed_out{0};     ///< committed ones its silence had ended before (helper timeout)
+  bool coalition_released{false};  ///< this robot's own coalition (or set-up) rested on it
 };
 
 /// One way to complete a coalition that lacks exactly one piece of information (Sec. 6.1.2,
@@ -152,6 +175,8 @@ class CoalitionAgent : public MessageSink {
   void SetStatus(const std::string& state_text);
   /// The last heartbeat heard from `robot`, if any.
   std::optional<HeartbeatMessage> LastHeartbeat(const std::string& robot) const;
+  /// The teammate restarts seen since the last call (for the node's log), oldest first.
+  std::vector<TeammateRestart> TakeRestarts();
 
   /// Starts Alg. 2 (Alg. 6 when `restrict_to` is non-empty: only those robots may help) for an
   /// MS requiring `required` (already a kernel of the MinIIS, split as the caller wants).

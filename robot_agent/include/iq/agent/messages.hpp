@@ -71,6 +71,8 @@ struct HeartbeatMessage {
   int32_t messages_received{0};
   int32_t messages_dropped{0};
   int32_t messages_resent{0};
+  /// This run of the sender's process (AgentConfig::incarnation): larger after a restart.
+  int64_t incarnation{0};
 };
 
 /// Where an agent sends its messages. Implementations: LcmTransport; tests may use the same.
