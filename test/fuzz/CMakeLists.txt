@@ -5,14 +5,13 @@ set(IQ_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz target runs under ctest -
 set(IQ_FUZZ_CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set(IQ_FUZZ_WORK ${CMAKE_BINARY_DIR}/fuzz)
 add_custom_target(iq_fuzz_all)
-# Loaders that let yaml-cpp's YAML::BadConversion (a value of the wrong YAML type, e.g.
-# `tag_map: [a, b]`) or std::ifstream's ios_base::failure (a path that is a directory) out instead
-# of their documented FILE:LINE error (test/fuzz/regressions/<target>). The loaders are being
-# ported to one shared YAML reader on another branch (yamlreader); until that is merged these
-# targets are built with IQ_FUZZ_TOLERATE_LOADER_LEAKS: those two exception types are tolerated,
-# crashes, sanitizer reports and every other exception still fail. Empty the list after the merge.
+# Loaders that may let other exceptions out than their documented FILE:LINE error: built with
+# IQ_FUZZ_TOLERATE_LOADER_LEAKS, which tolerates yaml-cpp's exceptions and std::ios_base::failure
+# (crashes, sanitizer reports and every other exception still fail). Empty since the shared YAML
+# reader (iq::yaml) was merged: every loader target must throw its own error
+# (test/fuzz/regressions/<target> keeps the inputs that used to escape).
 set(IQ_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the CI runs (everything random is seeded)")
-set(IQ_FUZZ_KNOWN_FAILING robot_config experiment world tag_map scenario
+set(IQ_FUZZ_KNOWN_FAILING ""
     CACHE STRING "loader fuzz targets that tolerate yaml-cpp and ifstream exceptions (known loader bugs)" FORCE)
 
 # iq_add_fuzzer(NAME SOURCE DEFINE LIBS SEED_DIRS): the target fuzz_NAME and its ctest fuzz.NAME,

@@ -95,6 +95,7 @@ void Agent(const fs::path& root) {
   hb.localized = true;
   hb.messages_sent = 10;
   hb.messages_received = 12;
+  hb.incarnation = 1766052000123456;  // wall-clock us at the robot's start (docs/robot_restarts.md)
   Put(root / "agent_heartbeat", "executing.bin", WireCodec::Encode(hb).bytes);
 }
 
@@ -187,6 +188,7 @@ void ReplayLog(const fs::path& root) {
     h.state = "executing";
     h.messages_sent = 5 * k;
     h.messages_received = 7 * k;
+    h.incarnation = 1766052000123456;
     put(iq::kHeartbeatChannel, fuzz::Encode(h), h.utime);
   }
   using S = iq_lcm::task_status_t;
