@@ -75,6 +75,19 @@ std::optional<Pose2> InfoStore::Predicted(const Received& r, double now_s) const
   return Pose2{b[1] + k * (b[1] - a[1]), b[2] + k * (b[2] - a[2]), WrapAngle(b[3] + k * WrapAngle(b[3] - a[3]))};
 }
 
+int InfoStore::Forget(const std::string& source) {
+  int n = 0;
+  for (auto it = received_.begin(); it != received_.end();) {
+    if (it->second.msg.source == source) {
+      it = received_.erase(it);
+      ++n;
+    } else {
+      ++it;
+    }
+  }
+  return n;
+}
+
 std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to) const {
   std::vector<Observation> out;
   if (now_s - sensed_at_s_ <= info_ttl_s_)
