@@ -21,7 +21,7 @@ bool GroundTruthLcm::good() const { return impl_->lcm.good(); }
 
 void GroundTruthLcm::Publish(const std::string& world, double time,
                              const std::vector<BodyState>& bodies) {
-  iq_lcm::ground_truth_t m;
+  iq_lcm::ground_truth_t m{};
   m.utime = static_cast<int64_t>(std::llround(time * 1e6));
   m.world = world;
   m.num_bodies = static_cast<int32_t>(bodies.size());

@@ -39,7 +39,7 @@ inline std::vector<iq_lcm::info_instance_t> InvalidInfoMessages() {
   bad.type_label = "F_NOPE";
   iq_lcm::info_instance_t nan = bad;
   nan.type_label = "F_G";
-  iq_lcm::referent_t ref;
+  iq_lcm::referent_t ref{};
   ref.instantiated = true;
   ref.name = "r9";
   nan.referents = {ref};

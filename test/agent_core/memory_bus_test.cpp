@@ -275,7 +275,7 @@ TEST(WireCodec, SetupCarriesTheSolutionTreeAndMalformedTreesAreDropped) {
   // A child that points back at its parent (a cycle), one used twice, and an instance with the
   // wrong arity: each dropped with its reason.
   const auto corrupt = [&](auto edit) {
-    iq_lcm::coalition_setup_t m;
+    iq_lcm::coalition_setup_t m{};
     m.decode(w.bytes.data(), 0, static_cast<int>(w.bytes.size()));
     edit(m);
     std::vector<uint8_t> b(static_cast<size_t>(m.getEncodedSize()));

@@ -235,7 +235,7 @@ TEST(TaskAllocationUnderLoss, AnAssignmentIsSentAgainUntilTheWinnerStarts) {
   a.Step(0.0);
   ASSERT_FALSE(out.announced.empty());
   const iq_lcm::task_announce_t ann = out.announced.front();
-  iq_lcm::bid_t b;
+  iq_lcm::bid_t b{};
   b.utime = 0;
   b.auction_id = ann.auction_id;
   b.task_id = ann.task_id;
@@ -258,7 +258,7 @@ TEST(TaskAllocationUnderLoss, AnAssignmentIsSentAgainUntilTheWinnerStarts) {
   EXPECT_EQ(to_winner(), 1) << "sent again before assign_resend_s";
   a.Step(2.2);
   EXPECT_EQ(to_winner(), 2) << "no STARTED yet: sent again";
-  iq_lcm::task_status_t st;
+  iq_lcm::task_status_t st{};
   st.utime = 0;
   st.task_id = ann.task_id;
   st.robot = b.robot;

@@ -271,7 +271,7 @@ TEST(Auctioneer, MalformedBidsAndStatusAreDroppedAndCounted) {
   }));
   const Announcement a = run.announcements[0];
   auto good = [&] {
-    iq_lcm::bid_t b;
+    iq_lcm::bid_t b{};
     b.utime = 0;
     b.auction_id = a.auction_id;
     b.task_id = "t0";
@@ -306,7 +306,7 @@ TEST(Auctioneer, MalformedBidsAndStatusAreDroppedAndCounted) {
   ASSERT_EQ(bytes[count_at + 1], 0);
   bytes[count_at] = bytes[count_at + 1] = 0xFF;  // -1
   raw.publish(kBidChannel, bytes.data(), static_cast<unsigned>(bytes.size()));  // decode
-  iq_lcm::task_status_t st;
+  iq_lcm::task_status_t st{};
   st.utime = 0; st.task_id = "t0"; st.robot = "r9"; st.status = 9; st.progress = 0; st.detail = "";
   raw.publish(kStatusChannel, &st);  // range
   st.status = task_status_t::DONE;

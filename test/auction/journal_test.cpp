@@ -298,7 +298,7 @@ class Team : public AuctionOutput {
   void OnAnnounce(const iq_lcm::task_announce_t& m) {
     if (m.ims) {  // IMS Auction for x: r1 needs F_R(r1, r2), which r2 or r3 can make available
       if (m.task_id != "x") return;
-      iq_lcm::bid_t b;
+      iq_lcm::bid_t b{};
       b.auction_id = m.auction_id;
       b.task_id = m.task_id;
       b.robot = "r1";
@@ -314,7 +314,7 @@ class Team : public AuctionOutput {
       const bool ims_task = !m.parent_task_id.empty();
       if (ims_task && r.id != "r2" && r.id != "r3") continue;
       if (m.task_id == "x" && !x_possible_) continue;  // no executable coalition yet
-      iq_lcm::bid_t b;
+      iq_lcm::bid_t b{};
       b.auction_id = m.auction_id;
       b.task_id = m.task_id;
       b.robot = r.id;
@@ -350,14 +350,14 @@ class Team : public AuctionOutput {
     }
     if (++running_[m.task_id] > 1) violations_.push_back(m.task_id + " executed twice at once");
     ++executions_[m.task_id];
-    iq_lcm::task_status_t s;
+    iq_lcm::task_status_t s{};
     s.task_id = m.task_id;
     s.robot = w.id;
     s.status = iq_lcm::task_status_t::STARTED;
     if (m.task_id != "b") SendStatus(s);  // b's STARTED is "lost": the auctioneer re-sends b's assignment
     const std::vector<std::string> members = m.members;
     At(now_ + 3.0, [this, key, members, robot = w.id] {
-      iq_lcm::task_status_t e;
+      iq_lcm::task_status_t e{};
       e.task_id = key.first;
       e.robot = robot;
       const bool fail = key.first == "c" && !c_failed_;

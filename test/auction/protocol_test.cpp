@@ -56,11 +56,11 @@ TEST(Protocol, MissingInfoEntries) {
 }
 
 iq_lcm::ims_plan_t Plan(const std::vector<std::pair<std::string, std::vector<std::string>>>& steps) {
-  iq_lcm::ims_plan_t p;
+  iq_lcm::ims_plan_t p{};
   p.utime = 0;
   p.task_id = "t";
   for (const auto& [id, after] : steps) {
-    iq_lcm::ims_step_t s;
+    iq_lcm::ims_step_t s{};
     s.step_id = id;
     s.task_id = id;
     s.robot = "";
@@ -233,7 +233,7 @@ TEST(AuctionClient, InjectedFaultsDelayAndLoseWhatArrives) {
     o.faults.seed = seed;
     AuctionClient client("", o);
     Raw raw{client};
-    iq_lcm::task_announce_t a;
+    iq_lcm::task_announce_t a{};
     a.utime = 0; a.task_type = "goto"; a.ms_class = "goto-global"; a.reward = 10; a.goal_x = 1;
     a.goal_y = 2; a.target = "goal"; a.bid_deadline_s = 1; a.ims = false; a.parent_task_id = "";
     a.num_missing = 0;
@@ -279,7 +279,7 @@ TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   EXPECT_EQ(client.Handle(10), 0);  // nothing comes through LCM
   Raw raw{client};
 
-  iq_lcm::task_announce_t a;
+  iq_lcm::task_announce_t a{};
   a.utime = 0; a.auction_id = 3; a.task_id = "t0"; a.task_type = "goto"; a.ms_class = "goto-global";
   a.reward = 10; a.goal_x = 1; a.goal_y = 2; a.target = "goal"; a.bid_deadline_s = 1; a.ims = false;
   a.parent_task_id = ""; a.num_missing = 0;
@@ -291,14 +291,14 @@ TEST(AuctionClient, DropsAndCountsMalformedMessages) {
   raw.publish(kAnnounceChannel, garbage, sizeof garbage);  // decode
   raw.publish(kAssignChannel, garbage, sizeof garbage);    // decode
   raw.publish(kImsPlanChannel, garbage, sizeof garbage);   // decode
-  iq_lcm::task_assign_t w;
+  iq_lcm::task_assign_t w{};
   w.utime = 0; w.auction_id = 3; w.task_id = "t0"; w.winner = "r2"; w.members = {"r3"}; w.num_members = 1;
   w.utility = 1;
   PublishRaw(raw, kAssignChannel, w);  // members: winner not a member
   w.members = {"r2", "r2"}; w.num_members = 2;
   PublishRaw(raw, kAssignChannel, w);  // members: duplicate
   PublishRaw(raw, kImsPlanChannel, Plan({{"i1", {"t"}}, {"t", {"i1"}}}));  // steps: cycle
-  iq_lcm::task_status_t st;
+  iq_lcm::task_status_t st{};
   st.utime = 0; st.task_id = "t0"; st.robot = "r2"; st.status = 7; st.progress = 0; st.detail = "";
   PublishRaw(raw, kStatusChannel, st);  // range
   // And good ones, which arrive.
@@ -376,7 +376,7 @@ TEST(AuctionClient, RefusesBidsItCannotSendHonestly) {
   // What went out: the LCM bytes of the bid (r1 added) and of the information task request.
   ASSERT_EQ(out.sent.size(), 2u);
   EXPECT_EQ(out.sent[0].first, kBidChannel);
-  iq_lcm::bid_t b;
+  iq_lcm::bid_t b{};
   ASSERT_GE(b.decode(out.sent[0].second.data(), 0, static_cast<int>(out.sent[0].second.size())), 0);
   EXPECT_EQ(b.utime, 42);
   EXPECT_EQ(b.robot, "r1");

@@ -22,14 +22,14 @@ T RoundTrip(const T& in) {
 }
 
 iq_lcm::referent_t Ref(bool inst, const std::string& name) {
-  iq_lcm::referent_t r;
+  iq_lcm::referent_t r{};
   r.instantiated = inst;
   r.name = name;
   return r;
 }
 
 TEST(LcmTypes, InfoInstanceRoundTrip) {
-  iq_lcm::info_instance_t m;
+  iq_lcm::info_instance_t m{};
   m.utime = 123456789;
   m.source_robot = "r2";
   m.type_label = "F_R";
@@ -57,7 +57,7 @@ TEST(LcmTypes, InfoInstanceRoundTrip) {
 }
 
 TEST(LcmTypes, InfoRequestRoundTrip) {
-  iq_lcm::info_request_t m;
+  iq_lcm::info_request_t m{};
   m.utime = 1;
   m.requester = "r1";
   m.request_id = 42;
@@ -76,7 +76,7 @@ TEST(LcmTypes, InfoRequestRoundTrip) {
 }
 
 TEST(LcmTypes, NestedPlanRoundTrip) {
-  iq_lcm::ims_plan_t p;
+  iq_lcm::ims_plan_t p{};
   p.task_id = "t1";
   iq_lcm::ims_step_t a, b;
   a.step_id = "s1";
@@ -94,7 +94,7 @@ TEST(LcmTypes, NestedPlanRoundTrip) {
 }
 
 TEST(LcmTypes, TruncatedBufferIsRejected) {
-  iq_lcm::info_instance_t m;
+  iq_lcm::info_instance_t m{};
   m.type_label = "F_G";
   m.referents = {Ref(true, "r2")};
   m.num_referents = 1;
@@ -102,7 +102,7 @@ TEST(LcmTypes, TruncatedBufferIsRejected) {
   m.num_members = 0;
   std::vector<uint8_t> buf(m.getEncodedSize());
   m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  iq_lcm::info_instance_t out;
+  iq_lcm::info_instance_t out{};
   EXPECT_LT(out.decode(buf.data(), 0, static_cast<int>(buf.size()) - 3), 0);
 }
 
@@ -118,7 +118,7 @@ TEST(LcmTypes, StringLengthOfZeroOrInt32MinIsRejectedWithoutThrowing) {
   // hash (8), utime (8), then the robot's length (big-endian int32).
   for (const uint32_t len : {0x80000000u, 0u, 0xffffffffu}) {
     for (int i = 0; i < 4; ++i) buf[16 + i] = static_cast<uint8_t>(len >> (24 - 8 * i));
-    iq_lcm::heartbeat_t out;
+    iq_lcm::heartbeat_t out{};
     int r = 0;
     EXPECT_NO_THROW(r = out.decode(buf.data(), 0, static_cast<int>(buf.size()))) << std::hex << len;
     EXPECT_LT(r, 0) << std::hex << len;
@@ -138,7 +138,7 @@ TEST(LcmTypes, CountBeyondTheDatagramIsRejectedBeforeAllocating) {
   const size_t at = 8 + 8 + 4 + 2;
   for (const uint32_t n : {0x40000000u, 0xffffffffu, 1000u}) {
     for (int i = 0; i < 4; ++i) buf[at + static_cast<size_t>(i)] = static_cast<uint8_t>(n >> (24 - 8 * i));
-    iq_lcm::ground_truth_t out;
+    iq_lcm::ground_truth_t out{};
     int r = 0;
     EXPECT_NO_THROW(r = out.decode(buf.data(), 0, static_cast<int>(buf.size()))) << n;
     EXPECT_LT(r, 0) << n;

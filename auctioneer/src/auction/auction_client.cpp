@@ -114,7 +114,7 @@ struct AuctionClient::Impl {
   }
 
   void OnAnnounceMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    iq_lcm::task_announce_t w;
+    iq_lcm::task_announce_t w{};
     if (!Decode(rbuf, kAnnounceChannel, w)) return;
     const std::string why = ValidateAnnounce(w);
     if (!why.empty()) { dropped.Drop(kAnnounceChannel, why); return; }
@@ -136,7 +136,7 @@ struct AuctionClient::Impl {
   }
 
   void OnAssignMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    iq_lcm::task_assign_t w;
+    iq_lcm::task_assign_t w{};
     if (!Decode(rbuf, kAssignChannel, w)) return;
     const std::string why = ValidateAssign(w);
     if (!why.empty()) { dropped.Drop(kAssignChannel, why); return; }
@@ -154,7 +154,7 @@ struct AuctionClient::Impl {
   }
 
   void OnStatusMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    iq_lcm::task_status_t w;
+    iq_lcm::task_status_t w{};
     if (!Decode(rbuf, kStatusChannel, w)) return;
     const std::string why = ValidateStatus(w);
     if (!why.empty()) { dropped.Drop(kStatusChannel, why); return; }
@@ -166,7 +166,7 @@ struct AuctionClient::Impl {
   }
 
   void OnPlanMsg(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    iq_lcm::ims_plan_t w;
+    iq_lcm::ims_plan_t w{};
     if (!Decode(rbuf, kImsPlanChannel, w)) return;
     const std::string why = ValidatePlan(w);
     if (!why.empty()) { dropped.Drop(kImsPlanChannel, why); return; }
@@ -263,7 +263,7 @@ bool AuctionClient::Bid(const Announcement& a, std::vector<std::string> members,
   if (static_cast<int>(members.size()) > kMaxMembers) return false;
   const double expected = ExpectedCost(cost, quality, a.task_type);
   if (!std::isfinite(expected)) return false;
-  iq_lcm::bid_t b;
+  iq_lcm::bid_t b{};
   b.utime = impl_->Utime();
   b.auction_id = a.auction_id;
   b.task_id = a.task_id;
@@ -281,7 +281,7 @@ bool AuctionClient::Bid(const Announcement& a, std::vector<std::string> members,
 
 bool AuctionClient::RequestInformation(const Announcement& a, const std::vector<MissingInfo>& missing) {
   if (missing.empty() || static_cast<int>(missing.size()) > kMaxMissing) return false;
-  iq_lcm::bid_t b;
+  iq_lcm::bid_t b{};
   b.utime = impl_->Utime();
   b.auction_id = a.auction_id;
   b.task_id = a.task_id;
@@ -302,7 +302,7 @@ bool AuctionClient::RequestInformation(const Announcement& a, const std::vector<
 
 void AuctionClient::ReportStatus(const std::string& task_id, int8_t status, double progress,
                                  const std::string& detail) {
-  iq_lcm::task_status_t s;
+  iq_lcm::task_status_t s{};
   s.utime = impl_->Utime();
   s.task_id = task_id;
   s.robot = impl_->options.robot_id;

@@ -150,7 +150,7 @@ nlohmann::json BidJson(const iq_lcm::bid_t& b) {
 }
 
 iq_lcm::bid_t BidFromJson(const nlohmann::json& j) {
-  iq_lcm::bid_t b;
+  iq_lcm::bid_t b{};
   b.utime = j.at("utime").get<std::int64_t>();
   b.auction_id = j.at("auction_id").get<std::int32_t>();
   b.task_id = j.at("task_id").get<std::string>();
@@ -171,7 +171,7 @@ nlohmann::json StatusJson(const iq_lcm::task_status_t& s) {
 }
 
 iq_lcm::task_status_t StatusFromJson(const nlohmann::json& j) {
-  iq_lcm::task_status_t s;
+  iq_lcm::task_status_t s{};
   s.utime = j.at("utime").get<std::int64_t>();
   s.task_id = j.at("task_id").get<std::string>();
   s.robot = j.at("robot").get<std::string>();
@@ -226,7 +226,7 @@ struct Auctioneer::Impl {
   }
 
   void Announce(Task& t, double now) {
-    iq_lcm::task_announce_t m;
+    iq_lcm::task_announce_t m{};
     m.utime = NowMicros();
     m.auction_id = t.auction_id;
     m.task_id = t.spec.id;
@@ -285,7 +285,7 @@ struct Auctioneer::Impl {
   }
 
   void PublishAssign(const Task& t) {
-    iq_lcm::task_assign_t m;
+    iq_lcm::task_assign_t m{};
     m.utime = NowMicros();
     m.auction_id = t.auction_id;
     m.task_id = t.spec.id;
@@ -300,16 +300,16 @@ struct Auctioneer::Impl {
   /// the task itself after all of them.
   void PublishPlan(int parent, double now) {
     const Task& p = tasks[parent];
-    iq_lcm::ims_plan_t m;
+    iq_lcm::ims_plan_t m{};
     m.utime = NowMicros();
     m.task_id = p.spec.id;
-    iq_lcm::ims_step_t last;
+    iq_lcm::ims_step_t last{};
     last.step_id = p.spec.id;
     last.task_id = p.spec.id;
     last.robot = p.state == State::kAssigned || p.state == State::kDone ? p.winner : "";
     for (const int i : p.ims_tasks) {
       const Task& s = tasks[i];
-      iq_lcm::ims_step_t step;
+      iq_lcm::ims_step_t step{};
       step.step_id = s.spec.id;
       step.task_id = s.spec.id;
       step.robot = s.state == State::kAssigned || s.state == State::kDone ? s.winner : "";
@@ -651,7 +651,7 @@ double Auctioneer::NextEventTime() const {
 }
 
 void Auctioneer::HandleBid(const void* data, std::size_t size, double now_s) {
-  iq_lcm::bid_t m;
+  iq_lcm::bid_t m{};
   if (!SafeDecode(data, size, m)) {
     ++impl_->received;
     impl_->dropped.Drop(kBidChannel, "decode");
@@ -661,7 +661,7 @@ void Auctioneer::HandleBid(const void* data, std::size_t size, double now_s) {
 }
 
 void Auctioneer::HandleStatus(const void* data, std::size_t size, double now_s) {
-  iq_lcm::task_status_t m;
+  iq_lcm::task_status_t m{};
   if (!SafeDecode(data, size, m)) {
     ++impl_->received;
     impl_->dropped.Drop(kStatusChannel, "decode");

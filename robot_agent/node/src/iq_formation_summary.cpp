@@ -50,7 +50,7 @@ std::map<double, std::map<std::string, Pose>> ReadTruth(const std::string& path,
   double last = -1e9;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     if (ev->channel != iq::kGroundTruthChannel) continue;
-    iq_lcm::ground_truth_t g;
+    iq_lcm::ground_truth_t g{};
     if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) continue;
     const double t = static_cast<double>(g.utime) * 1e-6;
     if (t - last < dt) continue;

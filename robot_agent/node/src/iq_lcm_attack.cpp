@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
       h.y = 100;
       a.Forge(iq::kHeartbeatChannel, r, iq::agent::WireCodec::Encode(h).bytes);
       for (const auto& t : tasks) {
-        iq_lcm::task_status_t s;
+        iq_lcm::task_status_t s{};
         s.utime = utime;
         s.task_id = t;
         s.robot = r;
@@ -225,7 +225,7 @@ int main(int argc, char** argv) {
           s.status = st;
           a.Forge(iq::kStatusChannel, r, Encode(s));
         }
-        iq_lcm::bid_t b;
+        iq_lcm::bid_t b{};
         b.utime = utime;
         b.auction_id = round;
         b.task_id = t;
@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
     }
     for (const auto& t : tasks) {
       for (std::size_t i = 0; i < robots.size(); ++i) {
-        iq_lcm::task_assign_t m;
+        iq_lcm::task_assign_t m{};
         m.utime = utime;
         m.auction_id = round;
         m.task_id = t;
@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
         m.utility = 99;
         a.Forge(iq::kAssignChannel, "auctioneer", Encode(m));
       }
-      iq_lcm::task_announce_t an;
+      iq_lcm::task_announce_t an{};
       an.utime = utime;
       an.auction_id = 1000 + round;
       an.task_id = t + "_forged";

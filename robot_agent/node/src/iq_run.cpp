@@ -810,13 +810,13 @@ int main(int argc, char** argv) {
     // auctions unless it failed or was released in between.
     lcm.subscribeFunction(
         iq::kAssignChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, AssignLog* l) {
-          iq_lcm::task_assign_t m;
+          iq_lcm::task_assign_t m{};
           if (!iq_lcm::SafeDecode(rb->data, rb->data_size, m) || m.winner.empty()) return;
           l->won[m.task_id].insert({m.auction_id, m.winner});
         }, &assign_log);
     lcm.subscribeFunction(
         iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, AssignLog* l) {
-          iq_lcm::task_status_t m;
+          iq_lcm::task_status_t m{};
           if (!iq_lcm::SafeDecode(rb->data, rb->data_size, m)) return;
           if (m.status == iq_lcm::task_status_t::FAILED || m.status == iq_lcm::task_status_t::RELEASED)
             l->given_back[m.task_id].insert(m.robot + "@" + std::to_string(m.utime));
@@ -827,7 +827,7 @@ int main(int argc, char** argv) {
     // thrown out of the generated decoder.
     lcm.subscribeFunction(
         iq::kGroundTruthChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, double* t) {
-          iq_lcm::ground_truth_t g;
+          iq_lcm::ground_truth_t g{};
           if (iq_lcm::SafeDecode(rb->data, rb->data_size, g)) *t = static_cast<double>(g.utime) * 1e-6;
         }, &sim_t);
     // Tasks that ended: done, or failed (with the robot's reason); a failed task ends the wait
@@ -842,7 +842,7 @@ int main(int argc, char** argv) {
     lcm.subscribeFunction(
         iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, Ended* e) {
           const iq::net::Opened o = e->auth.Unwrap(channel, rb->data, rb->data_size);
-          iq_lcm::task_status_t msg;
+          iq_lcm::task_status_t msg{};
           if (!o.ok || !iq_lcm::SafeDecode(o.payload, o.size, msg)) return;
           const iq_lcm::task_status_t* s = &msg;
           if (s->status == iq_lcm::task_status_t::DONE && e->done->insert(s->task_id).second)
@@ -869,7 +869,7 @@ int main(int argc, char** argv) {
     lcm.subscribeFunction(
         iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, LastCoalition* l) {
           const iq::net::Opened o = l->auth.Unwrap(channel, rb->data, rb->data_size);
-          iq_lcm::task_status_t s;
+          iq_lcm::task_status_t s{};
           if (!o.ok || !iq_lcm::SafeDecode(o.payload, o.size, s)) return;
           const auto d = nlohmann::json::parse(s.detail, nullptr, false);
           if (!d.is_object() || d.value("event", "") != "coalition" || !d.contains("members") || !d["members"].is_array())
@@ -892,7 +892,7 @@ int main(int argc, char** argv) {
     lcm.subscribeFunction(
         iq::kHeartbeatChannel, +[](const lcm::ReceiveBuffer* rb, const std::string& channel, Incarnations* in) {
           const iq::net::Opened o = in->auth.Unwrap(channel, rb->data, rb->data_size);
-          iq_lcm::heartbeat_t h;
+          iq_lcm::heartbeat_t h{};
           if (!o.ok || !iq_lcm::SafeDecode(o.payload, o.size, h) || h.incarnation <= 0) return;
           in->first_heard_s.emplace(std::make_pair(h.robot, h.incarnation), static_cast<double>(h.utime) * 1e-6);
           auto& l = in->latest[h.robot];

@@ -511,7 +511,7 @@ int main(int argc, char** argv) {
 
   auto publish_status = [&](const std::string& task_id, int8_t status, double progress, const nlohmann::json& detail,
                             double now) {
-    iq_lcm::task_status_t s;
+    iq_lcm::task_status_t s{};
     s.utime = static_cast<int64_t>(now * 1e6);
     s.task_id = task_id;
     s.robot = self;

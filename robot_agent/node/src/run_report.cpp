@@ -534,7 +534,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       size = o.size;
     }
     if (ev->channel == iq::kRequestChannel) {
-      iq_lcm::info_request_t r;
+      iq_lcm::info_request_t r{};
       if (!iq_lcm::SafeDecode(data, size, r)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];
@@ -546,7 +546,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       continue;
     }
     if (ev->channel == iq::kInfoChannel) {
-      iq_lcm::info_instance_t m;
+      iq_lcm::info_instance_t m{};
       if (!iq_lcm::SafeDecode(data, size, m)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];
@@ -572,7 +572,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
       continue;
     }
     if (ev->channel == iq::kGroundTruthChannel) {
-      iq_lcm::ground_truth_t g;
+      iq_lcm::ground_truth_t g{};
       if (!iq_lcm::SafeDecode(ev->data, static_cast<std::size_t>(ev->datalen), g)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];
@@ -596,7 +596,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         }
       }
     } else if (ev->channel == iq::kStatusChannel) {
-      iq_lcm::task_status_t s;
+      iq_lcm::task_status_t s{};
       if (!iq_lcm::SafeDecode(data, size, s)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];
@@ -661,7 +661,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         ++undecodable_by_channel[ev->channel];
       }
     } else if (ev->channel == iq::kHeartbeatChannel) {
-      iq_lcm::heartbeat_t h;
+      iq_lcm::heartbeat_t h{};
       if (!iq_lcm::SafeDecode(data, size, h)) {
         ++undecodable;
         ++undecodable_by_channel[ev->channel];

@@ -16,7 +16,7 @@ namespace {
 std::vector<iq_lcm::referent_t> ToWire(const InformationInstance& x) {
   std::vector<iq_lcm::referent_t> out;
   for (const auto& r : x.referents) {
-    iq_lcm::referent_t w;
+    iq_lcm::referent_t w{};
     w.instantiated = r.instantiated;
     w.name = r.name;
     out.push_back(w);
@@ -78,7 +78,7 @@ std::string FromWire(const TypeRegistry& types, const std::string& label, int16_
 }
 
 iq_lcm::info_key_t KeyToWire(const InformationInstance& x) {
-  iq_lcm::info_key_t k;
+  iq_lcm::info_key_t k{};
   k.type_label = x.type;
   k.referents = ToWire(x);
   k.num_referents = static_cast<int16_t>(k.referents.size());
@@ -91,7 +91,7 @@ std::vector<iq_lcm::solution_node_t> SolutionToWire(const std::vector<SolutionTr
   for (const auto& t : trees) {
     const int16_t base = static_cast<int16_t>(out.size());
     for (const auto& n : t.nodes) {
-      iq_lcm::solution_node_t w;
+      iq_lcm::solution_node_t w{};
       w.kind = static_cast<int8_t>(n.kind);
       w.schema = n.schema;
       w.has_info = !n.info.type.empty();
@@ -199,7 +199,7 @@ bool WireCodec::Dispatch(const std::string& channel, const void* data, std::size
 
 bool WireCodec::OnInfo(const void* data, std::size_t size, double now_s) {
   const char* const kChannel = kInfoChannel;
-  iq_lcm::info_instance_t w;
+  iq_lcm::info_instance_t w{};
   IQ_DECODE(w);
   if (w.source_robot == self_id_) return false;
   InfoMessage m;
@@ -230,7 +230,7 @@ bool WireCodec::OnInfo(const void* data, std::size_t size, double now_s) {
 
 bool WireCodec::OnRequest(const void* data, std::size_t size, double now_s) {
   const char* const kChannel = kRequestChannel;
-  iq_lcm::info_request_t w;
+  iq_lcm::info_request_t w{};
   IQ_DECODE(w);
   if (w.requester == self_id_) return false;
   RequestMessage m;
@@ -256,7 +256,7 @@ bool WireCodec::OnRequest(const void* data, std::size_t size, double now_s) {
 
 bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
   const char* const kChannel = kSetupChannel;
-  iq_lcm::coalition_setup_t w;
+  iq_lcm::coalition_setup_t w{};
   IQ_DECODE(w);
   if (w.sender == self_id_) return false;
   if (w.kind < 0 || w.kind > 3 || !GoodName(w.sender) || !Finite(w.quality) ||
@@ -296,7 +296,7 @@ bool WireCodec::OnSetup(const void* data, std::size_t size, double now_s) {
 
 bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
   const char* const kChannel = kHeartbeatChannel;
-  iq_lcm::heartbeat_t w;
+  iq_lcm::heartbeat_t w{};
   IQ_DECODE(w);
   if (w.robot == self_id_) return false;
   if (!GoodName(w.robot) || !Finite(w.x) || !Finite(w.y) || !Finite(w.yaw) || !GoodNames(w.members) ||
@@ -327,7 +327,7 @@ bool WireCodec::OnHeartbeat(const void* data, std::size_t size, double now_s) {
 #undef IQ_DECODE
 
 WireMessage WireCodec::Encode(const InfoMessage& m) {
-  iq_lcm::info_instance_t w;
+  iq_lcm::info_instance_t w{};
   w.utime = m.utime_us;
   w.source_robot = m.source;
   w.type_label = m.info.type;
@@ -344,7 +344,7 @@ WireMessage WireCodec::Encode(const InfoMessage& m) {
 }
 
 WireMessage WireCodec::Encode(const RequestMessage& m) {
-  iq_lcm::info_request_t w;
+  iq_lcm::info_request_t w{};
   w.utime = m.utime_us;
   w.requester = m.requester;
   w.request_id = m.request_id;
@@ -359,7 +359,7 @@ WireMessage WireCodec::Encode(const RequestMessage& m) {
 }
 
 WireMessage WireCodec::Encode(const SetupMessage& m) {
-  iq_lcm::coalition_setup_t w;
+  iq_lcm::coalition_setup_t w{};
   w.utime = m.utime_us;
   w.sender = m.sender;
   w.receiver = m.receiver;
@@ -376,7 +376,7 @@ WireMessage WireCodec::Encode(const SetupMessage& m) {
 }
 
 WireMessage WireCodec::Encode(const HeartbeatMessage& m) {
-  iq_lcm::heartbeat_t w;
+  iq_lcm::heartbeat_t w{};
   w.utime = m.utime_us;
   w.robot = m.robot;
   w.state = m.state;
