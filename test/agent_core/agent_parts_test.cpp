@@ -115,6 +115,22 @@ TEST(InfoStore, CommunicatedQualityIsScaled) {
   EXPECT_FALSE(s.LeafNow(obs[0], 0.7));
 }
 
+// Def. 4.1.1: a value of IQ 0 carries no information. A received one is not an observation
+// (no solution is built on it); the same value with any quality above 0 is.
+TEST(InfoStore, AReceivedValueOfQualityZeroIsNoObservation) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  s.Receive(Info("r2", "F_R(r2, r1)", 0.0), 0.0);
+  EXPECT_TRUE(s.Observations(0.5, {}).empty());
+  s.Receive(Info("r2", "F_R(r2, r1)", 1e-6), 0.6);
+  const auto obs = s.Observations(0.7, {});
+  ASSERT_EQ(obs.size(), 1u);
+  EXPECT_EQ(obs[0].robot, "r2");
+  // This robot's own sensed values are observations whatever their quality (Alg. 7 improves
+  // or relaxes them).
+  s.UpdateSensed({SensedValue{I("F_R(r3, local)"), "fiducial", {1.0, 0.0, 0.0}, 0.0}}, 0.7);
+  EXPECT_EQ(s.Observations(0.7, {}).size(), 2u);
+}
+
 // A teammate's F_G, sent every 0.1 s while it drives at 0.3 m/s along x, stamped when sent.
 InfoMessage Moving(double t, double v = 0.3, std::vector<std::string> members = {"r2"}) {
   InfoMessage m = Info("r2", "F_G(r2)", 1.0, {v * t, 0.5, 0.1});

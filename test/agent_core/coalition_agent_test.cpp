@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 
 #include "iq/agent/coalition_agent.hpp"
@@ -153,6 +154,33 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
   EXPECT_TRUE(provided(a.agent).empty());
   EXPECT_EQ(a.agent.state(), CoalitionAgent::State::kExecuting);
   EXPECT_TRUE(a.agent.Value(ParseInstance("F_G(local)"), net.Now()).has_value());
+}
+
+// The column of the test above, but c2 begins to see c3 only after two request expiry periods
+// (12 s; the target of Fig. 7.2 enters at about 15 s). c1 renews its request while its search
+// is unsolved, and c2, whose provision for c1 is renewed with it, renews the requests that
+// provision made: a lease renewed is renewed down the chain. (Before, only the MS's own
+// requests were renewed: c2's request to c3 lapsed at 5 s, and c1 never formed its coalition.)
+TEST(CoalitionAgent, AChainFormsWhenItsLastSightingAppearsAfterTheRequestsExpired) {
+  Net net;
+  Node a(net, "c1", false), b(net, "c2", false), f(net, "c3", true);
+  const double t0 = net.Now();
+  auto sense = [&](double now) {
+    a.agent.UpdateSensed({Sees("c2", 1, 0, 0)}, now);
+    if (now - t0 >= 12.0) b.agent.UpdateSensed({Sees("c3", 1, 0, 0)}, now);
+    f.agent.UpdateSensed({Gps(2, 0, 0)}, now);
+  };
+  sense(t0);
+  a.agent.StartMs("goto", {ParseInstance("F_G(local)")}, t0);
+  EXPECT_FALSE(net.RunUntil(12.0, [&] {
+    sense(net.Now());
+    return a.agent.state() == CoalitionAgent::State::kExecuting;
+  }));
+  ASSERT_TRUE(net.RunUntil(2.0, [&] {
+    sense(net.Now());
+    return a.agent.state() == CoalitionAgent::State::kExecuting;
+  })) << "no coalition " << net.Now() - t0 - 12.0 << " s after c2 began to see c3";
+  EXPECT_EQ(a.agent.coalition()->members, (std::set<std::string>{"c1", "c2", "c3"}));
 }
 
 // A column where the middle robot has a task of its own (Fig. 7.3 advancing): c2 localises
@@ -313,6 +341,79 @@ TEST(CoalitionAgent, LineOfFollowersHasQualityThreeQuartersToTheN) {
     EXPECT_EQ(line[0]->agent.coalition()->members.size(), static_cast<size_t>(followers + 1));
     EXPECT_NEAR(line[0]->agent.coalition()->quality, std::pow(0.75, followers), 1e-9) << followers << " followers";
   }
+}
+
+// Def. 4.1.1 and Fig. 7.2: the only teammate that could localise r1 sees it with IQ 0 (beyond
+// its sensor model's range, say). That is no information: r1 forms no coalition on it (before,
+// it formed one of quality 0, Alg. 7 relaxed it at once and the search began again). When the
+// sighting has any quality, r1's coalition forms with it.
+TEST(CoalitionAgent, NoCoalitionIsFormedOnATeammatesSightingOfQualityZero) {
+  Net net;
+  Node r1(net, "r1", false), r2(net, "r2", true);
+  double seen_quality = 0.0;
+  auto sense = [&](double now) {
+    SensedValue v = Sees("r1", 2, 0, M_PI);  // r2 at (5, 0, pi) sees r1 at (3, 0)
+    v.quality = seen_quality;
+    r2.agent.UpdateSensed({v, Gps(5, 0, M_PI)}, now);
+  };
+  sense(net.Now());
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+  const auto executing = [&] {
+    sense(net.Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  };
+  EXPECT_FALSE(net.RunUntil(3.0, executing)) << "a coalition of quality "
+                                              << (r1.agent.coalition() ? r1.agent.coalition()->quality : -1.0);
+  seen_quality = 0.8;
+  ASSERT_TRUE(net.RunUntil(3.0, executing));
+  EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"r1", "r2"}));
+  EXPECT_GT(r1.agent.coalition()->quality, 0.0);
+  const auto g = r1.agent.Value(ParseInstance("F_G(local)"), net.Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 3.0, 1e-6);
+}
+
+/// Listens on the bus: when each (source, instance) was first sent.
+struct InfoSpy : MessageSink {
+  std::map<std::string, double> first_sent_s;
+  void OnInfo(const InfoMessage& m, double now_s) override {
+    first_sent_s.emplace(m.source + ": " + m.info.ToString(), now_s);
+  }
+  void OnRequest(const RequestMessage&, double) override {}
+  void OnSetup(const SetupMessage&, double) override {}
+  void OnHeartbeat(const HeartbeatMessage&, double) override {}
+};
+
+// A helper that begins to see the requester answers at its next step: a sighting that appears
+// is new information, as a teammate's new value is. (Unsolved provisions are otherwise only
+// evaluated every 5 provide periods, and a target that a helper sees for a second or two in
+// Fig. 7.2 was often lost before its provision was found.)
+TEST(CoalitionAgent, AHelperAnswersAtOnceWhenItBeginsToSeeTheRequester) {
+  Net net;
+  Node r1(net, "r1", false), r2(net, "r2", true);
+  InfoSpy spy;
+  BusTransport ear(net.bus, "spy", test::NavTypes());
+  ear.SetSink(&spy);
+  bool sees = false;
+  auto sense = [&](double now) {
+    std::vector<SensedValue> v{Gps(5, 0, M_PI)};
+    if (sees) v.push_back(Sees("r1", 2, 0, M_PI));
+    r2.agent.UpdateSensed(v, now);
+  };
+  sense(net.Now());
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+  net.RunUntil(1.23, [&] {
+    sense(net.Now());
+    return false;
+  });
+  ASSERT_FALSE(spy.first_sent_s.count("r2: F_R(r1, r2)"));
+  sees = true;
+  const double seen_s = net.Now();
+  ASSERT_TRUE(net.RunUntil(1.0, [&] {
+    sense(net.Now());
+    return spy.first_sent_s.count("r2: F_R(r1, r2)") > 0;
+  }));
+  EXPECT_LE(spy.first_sent_s["r2: F_R(r1, r2)"] - seen_s, 0.02);
 }
 
 // Fig. 7.12: position 4's sighting of the faulted robot missed a few frames just when that robot's

@@ -250,7 +250,11 @@ CoalitionAgent::CoalitionAgent(RobotCapabilities robot, SchemaCosts costs, Entit
 CoalitionAgent::~CoalitionAgent() = default;
 
 void CoalitionAgent::UpdateSensed(std::vector<SensedValue> values, double now_s) {
-  impl_->store.UpdateSensed(std::move(values), now_s);
+  // A sighting that appeared is new information, as a teammate's new value is: the helper's
+  // provisions without a solution are evaluated again at its next step (not only every 5
+  // provide periods). A target that a helper sees for a second or two (Fig. 7.2) was lost
+  // before its provision was found again.
+  if (impl_->store.UpdateSensed(std::move(values), now_s)) impl_->provisions.MarkDirty();
 }
 
 void CoalitionAgent::SetPose(double x, double y, double yaw, bool localized) {

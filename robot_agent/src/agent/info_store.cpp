@@ -23,9 +23,17 @@ SolutionTree InfoStore::ToNetwork(const SolutionTree& tree) const {
   return RenameEntities(RenameEntities(tree, kLocal, robot_id_), kGoal, goal_name_);
 }
 
-void InfoStore::UpdateSensed(std::vector<SensedValue> values, double now_s) {
+bool InfoStore::UpdateSensed(std::vector<SensedValue> values, double now_s) {
+  const bool had = now_s - sensed_at_s_ <= info_ttl_s_;
+  bool appeared = false;
+  for (const auto& v : values) {
+    bool before = false;
+    for (const auto& o : sensed_) before |= had && o.sensor == v.sensor && o.info == v.info;
+    appeared |= !before;
+  }
   sensed_ = std::move(values);
   sensed_at_s_ = now_s;
+  return appeared;
 }
 
 void InfoStore::SetAPrioriValue(const InformationInstance& info, std::vector<double> payload) {
@@ -96,6 +104,13 @@ std::vector<Observation> InfoStore::Observations(double now_s, const std::set<st
   for (const auto& [key, r] : received_) {
     if (now_s - r.at_s > info_ttl_s_) continue;
     if (!restrict_to.empty() && !restrict_to.count(r.msg.source)) continue;
+    // A value of IQ 0 (Def. 4.1.1: its sensor model gives it no chance of being right, e.g. a
+    // sighting beyond the model's range or outside its view) is no information: a solution
+    // built on it is not executable. Before, a requester formed coalitions of quality 0 with
+    // it (a monitor robot of Fig. 7.2 on a teammate's sighting of the target at the edge of its
+    // range), Alg. 7 relaxed them at once, and the search for a coalition that works restarted
+    // after each. This robot's own sensed values stay: Alg. 7 improves or relaxes those.
+    if (r.msg.quality <= 0.0) continue;
     out.push_back(Observation{ToLocal(r.msg.info), Observation::Source::kCommunicated, "", r.msg.source,
                               r.msg.quality});
   }

@@ -46,7 +46,8 @@ class InfoStore {
 
   // --- what arrives ------------------------------------------------------------------------
   /// Replaces what the robot's EPSs yield (local naming), all stamped `now_s`.
-  void UpdateSensed(std::vector<SensedValue> values, double now_s);
+  /// Returns true when an instance appeared that the last values (unexpired) did not have.
+  bool UpdateSensed(std::vector<SensedValue> values, double now_s);
   /// The value of an a-priori instance (local naming).
   void SetAPrioriValue(const InformationInstance& info, std::vector<double> payload);
   /// Keeps a teammate's message (network naming), replacing the last one of the same instance
@@ -58,7 +59,7 @@ class InfoStore {
   // --- lookups -----------------------------------------------------------------------------
   /// Everything the robot has now, in local naming: sensed and received (both unexpired), then
   /// a priori. With `restrict_to` non-empty only information from those robots is counted as
-  /// received (Alg. 6).
+  /// received (Alg. 6). A received value of quality 0 is left out (no information, Def. 4.1.1).
   std::vector<Observation> Observations(double now_s, const std::set<std::string>& restrict_to) const;
   /// The payload behind observation `o` now; nullptr when it expired or is gone. An a-priori
   /// instance without a value has an empty payload.

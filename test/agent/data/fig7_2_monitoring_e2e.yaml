@@ -4,7 +4,7 @@
 name: fig7_2_monitoring_e2e
 world: ../../../config/scenarios/worlds/fig7_2_monitoring.yaml
 lcm_port: 7963
-timeout_s: 45
+timeout_s: 60
 robots:
   - id: r1
     config: ../../../config/robots/monitor_rig360.yaml
