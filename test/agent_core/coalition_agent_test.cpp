@@ -157,10 +157,10 @@ TEST(CoalitionAgent, ColumnComposesCoalitionsRecursively) {
 }
 
 // The column of the test above, but c2 begins to see c3 only after two request expiry periods
-// (12 s; the target of Fig. 7.2 enters at about 15 s). c1 renews its request while its search
-// is unsolved, and c2, whose provision for c1 is renewed with it, renews the requests that
-// provision made: a lease renewed is renewed down the chain. (Before, only the MS's own
-// requests were renewed: c2's request to c3 lapsed at 5 s, and c1 never formed its coalition.)
+// (12 s; the target of Fig. 7.2 enters at about 15 s): the coalition must still form when it
+// appears, although every request made at the start has expired twice by then (only the MS's
+// own requests are renewed at expiry). A guard for the renewal rules of issue 18; it passed
+// before this session's changes too.
 TEST(CoalitionAgent, AChainFormsWhenItsLastSightingAppearsAfterTheRequestsExpired) {
   Net net;
   Node a(net, "c1", false), b(net, "c2", false), f(net, "c3", true);
