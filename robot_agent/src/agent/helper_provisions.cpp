@@ -62,10 +62,13 @@ void HelperProvisions::Step(double now_s) {
   // they share one evaluation and stay in phase).
   std::set<std::string> due_now;
   // A provision without a solution is re-evaluated when new information arrives (dirty), else
-  // only every 5 provide periods: re-evaluating every unsolvable one (a requester that is the
-  // only way to the instance) at the providing rate was most of a helper's CPU on long columns.
+  // every unsolved_period_s (0: every provide period). On chains of 20-30 robots re-evaluating
+  // every unsolvable one (a requester that is the only way to the instance) at the providing
+  // rate was most of a helper's CPU (agent_bench sets 0.5 s there); in Fig. 7.2 a teammate
+  // sees the target for a second or two (docs/results/monitoring.md).
+  const double unsolved_period = config_.unsolved_period_s > 0 ? config_.unsolved_period_s : config_.provide_period_s;
   for (const auto& [k, v] : provisions_) {
-    const double period = v.problem.best ? config_.provide_period_s : 5 * config_.provide_period_s;
+    const double period = v.problem.best ? config_.provide_period_s : unsolved_period;
     if (now_s - v.last_sent_s >= period || (v.dirty && !v.problem.best)) due_now.insert(v.asked_key);
   }
   for (auto it = provisions_.begin(); it != provisions_.end();) {
@@ -87,7 +90,7 @@ void HelperProvisions::Step(double now_s) {
     }
     // Helpers re-send at the providing rate, and at once when new information arrives
     // (event driven): a solution that becomes feasible is shared without waiting.
-    const bool unsolved_due = v.dirty || now_s - v.last_sent_s >= 5 * config_.provide_period_s;
+    const bool unsolved_due = v.dirty || now_s - v.last_sent_s >= unsolved_period;
     if (!due_now.count(v.asked_key) || (!v.problem.best && !unsolved_due)) {
       ++it;
       continue;

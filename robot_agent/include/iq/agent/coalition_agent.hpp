@@ -39,6 +39,10 @@ struct AgentConfig {
   double relax_timeout_s{5.0};      ///< a relaxed search finding nothing this long widens to all
   double communication_scale{1.0};  ///< quality factor for communicated information (4.1.3)
   double provide_period_s{0.1};     ///< how often a helper re-sends what it provides
+  /// How often a helper evaluates again a provision it has no solution for, besides when new
+  /// information arrives (0: every provide period). Larger saves a helper's CPU on a large team
+  /// (issue 18's chains of 20-30) but answers a sighting that comes and goes later (Fig. 7.2).
+  double unsolved_period_s{0.0};
   /// A provision whose solution lapsed (its sighting missed a few frames) still counts this
   /// long: a set-up for it is accepted and its sightings are kept in view (ProvidedSightings).
   double provision_hold_s{1.0};
