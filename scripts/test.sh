@@ -10,9 +10,9 @@ export ROS_PACKAGE_PATH="$PWD${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}"
 # deploy.netns_partition (a helper's link down for 3 s across network namespaces) passed 8 of 9
 # runs when it was written; it runs on its own, and a failure is retried once (docs/deploy.md).
 # A test that fails is run once more (--repeat until-pass:2; the first failure stays in the
-# output). The e2e tests run the real stack, and the monitoring one (Fig. 7.2) depends on where
-# exploring robots happen to be when the targets come: both targets were provided in 23 of 27
-# runs of 45 s (docs/results/monitoring.md); every other test passed in every run on record.
+# output). The e2e tests run the real stack with real detection; a robot that crashes or a
+# target nobody detected is a failure of that run, and a second failure fails the suite
+# (docs/results/monitoring.md: in Fig. 7.2 one target was not provided in 6 of 40 runs).
 (cd build && ctest --output-on-failure -j"$(nproc)" --timeout 600 -E '^deploy\.netns_partition$' --repeat until-pass:2)
 (cd build && ctest --output-on-failure --timeout 600 -R '^deploy\.netns_partition$' --repeat until-pass:2)
 

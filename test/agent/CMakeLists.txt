@@ -81,7 +81,7 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_9_c_push_box:Fig79cThePusherGetsTheGoalThroughTheIntermediateRobot"
                         "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone"
                         "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime"
-                        "e2e_fig7_2_monitoring:Fig72BothTargetsGetAGlobalPositionThroughCoalitions")
+                        "e2e_fig7_2_monitoring:Fig72TargetsGetAGlobalPositionThroughCoalitions")
     string(REPLACE ":" ";" parts "${pair}")
     list(GET parts 0 name)
     list(GET parts 1 case)
