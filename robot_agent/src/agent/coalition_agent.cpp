@@ -251,9 +251,9 @@ CoalitionAgent::~CoalitionAgent() = default;
 
 void CoalitionAgent::UpdateSensed(std::vector<SensedValue> values, double now_s) {
   // A sighting that appeared is new information, as a teammate's new value is: the helper's
-  // provisions without a solution are evaluated again at its next step (not only every 5
-  // provide periods). A target that a helper sees for a second or two (Fig. 7.2) was lost
-  // before its provision was found again.
+  // provisions without a solution are evaluated again at its next step (not only every
+  // unsolved_period_s, which agent_bench sets to 0.5 s). A target that a helper sees for a
+  // second or two (Fig. 7.2) can be lost before a provision waiting that long is found.
   if (impl_->store.UpdateSensed(std::move(values), now_s)) impl_->provisions.MarkDirty();
 }
 
