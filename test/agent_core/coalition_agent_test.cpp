@@ -505,28 +505,36 @@ struct RestartRun {
   void Restart(std::unique_ptr<Node>& n, const std::string& id, bool gps, int64_t incarnation, double down_s) {
     n->Die();
     dead.push_back(std::move(n));
-    net.RunUntil(down_s, [&] {
+    Idle(down_s);
+    n = std::make_unique<Node>(net, id, gps, 2.0, incarnation);
+  }
+  /// `seconds` of simulated time with the robots sensing.
+  void Idle(double seconds) {
+    net.RunUntil(seconds, [&] {
       Sense(net.Now());
       return false;
     });
-    n = std::make_unique<Node>(net, id, gps, 2.0, incarnation);
+  }
+  /// k1 (no GPS, sees k2) forms {k1, k2} with the GPS leader k2 for its goto, then `settle_s`
+  /// pass. Returns whether the coalition formed within 5 s.
+  bool FormPair(double settle_s) {
+    follower = std::make_unique<Node>(net, "k1", false, 2.0, 100);
+    leader = std::make_unique<Node>(net, "k2", true, 2.0, 200);
+    Sense(net.Now());
+    follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now(), "t1");
+    if (!net.RunUntil(5.0, [&] {
+          Sense(net.Now());
+          return FollowerExecutesWith({"k1", "k2"});
+        }))
+      return false;
+    Idle(settle_s);
+    return true;
   }
 };
 
 TEST(CoalitionAgent, AHelperRestartedBeforeItsTimeoutIsSetUpAgainThroughItsNewRun) {
   RestartRun run;
-  run.follower = std::make_unique<Node>(run.net, "k1", false, 2.0, 100);
-  run.leader = std::make_unique<Node>(run.net, "k2", true, 2.0, 200);
-  run.Sense(run.net.Now());
-  run.follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, run.net.Now(), "t1");
-  ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
-    run.Sense(run.net.Now());
-    return run.FollowerExecutesWith({"k1", "k2"});
-  }));
-  run.net.RunUntil(1.0, [&] {
-    run.Sense(run.net.Now());
-    return false;
-  });
+  ASSERT_TRUE(run.FormPair(1.0));
   const double formed = run.follower->agent.coalition()->formed_at_s;
   run.Restart(run.leader, "k2", true, 300, 0.5);
   const double restarted = run.net.Now();
@@ -549,10 +557,7 @@ TEST(CoalitionAgent, AHelperRestartedBeforeItsTimeoutIsSetUpAgainThroughItsNewRu
   EXPECT_TRUE(restarts[0].coalition_released);
   EXPECT_LE(restarts[0].at_s - restarted, 0.1);  // the new run's first heartbeat
   EXPECT_TRUE(run.follower->agent.TakeRestarts().empty());
-  run.net.RunUntil(0.5, [&] {
-    run.Sense(run.net.Now());
-    return false;
-  });
+  run.Idle(0.5);
   EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).count("k1"));
   const auto g = run.follower->agent.Value(ParseInstance("F_G(local)"), run.net.Now());
   ASSERT_TRUE(g.has_value());
@@ -561,18 +566,7 @@ TEST(CoalitionAgent, AHelperRestartedBeforeItsTimeoutIsSetUpAgainThroughItsNewRu
 
 TEST(CoalitionAgent, ARestartedRequesterIsReleasedByItsHelperAndFormsItsCoalitionAgain) {
   RestartRun run;
-  run.follower = std::make_unique<Node>(run.net, "k1", false, 2.0, 100);
-  run.leader = std::make_unique<Node>(run.net, "k2", true, 2.0, 200);
-  run.Sense(run.net.Now());
-  run.follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, run.net.Now(), "t1");
-  ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
-    run.Sense(run.net.Now());
-    return run.FollowerExecutesWith({"k1", "k2"});
-  }));
-  run.net.RunUntil(0.5, [&] {
-    run.Sense(run.net.Now());
-    return false;
-  });
+  ASSERT_TRUE(run.FormPair(0.5));
   ASSERT_TRUE(run.leader->agent.Helping(run.net.Now()).count("k1"));
   run.Restart(run.follower, "k1", false, 150, 0.5);
   // The new run heartbeats from its first step; its task starts 1 s later (the node's start
@@ -585,20 +579,14 @@ TEST(CoalitionAgent, ARestartedRequesterIsReleasedByItsHelperAndFormsItsCoalitio
   EXPECT_GE(run.leader->agent.stats().provisions_released_for_restart, 1);
   EXPECT_EQ(run.leader->agent.stats().coalitions_released_for_restart, 0);  // it led none
   EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).empty());
-  run.net.RunUntil(1.0, [&] {
-    run.Sense(run.net.Now());
-    return false;
-  });
+  run.Idle(1.0);
   EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).empty());
   run.follower->agent.StartMs("goto", {ParseInstance("F_G(local)")}, run.net.Now(), "t1");
   ASSERT_TRUE(run.net.RunUntil(5.0, [&] {
     run.Sense(run.net.Now());
     return run.FollowerExecutesWith({"k1", "k2"});
   }));
-  run.net.RunUntil(0.5, [&] {
-    run.Sense(run.net.Now());
-    return false;
-  });
+  run.Idle(0.5);
   EXPECT_TRUE(run.leader->agent.Helping(run.net.Now()).count("k1"));
   EXPECT_TRUE(run.follower->agent.Value(ParseInstance("F_G(local)"), run.net.Now()).has_value());
 }
