@@ -294,7 +294,9 @@ TEST_P(FaultyColumn, CoalitionsFormWithTheSameMembersAndValue) {
     EXPECT_EQ(a.transport.dropped(), 0) << "a duplicate or a late datagram is not a bad one";
     // What was lost was asked for again (report.json's messages_resent, from the heartbeats).
     const int64_t resent = a.agent.stats().messages_resent + b.agent.stats().messages_resent;
-    if (asked.loss > 0) EXPECT_GT(resent, 0) << "seed " << seed;
+    if (asked.loss > 0) {
+      EXPECT_GT(resent, 0) << "seed " << seed;
+    }
   }
 }
 
