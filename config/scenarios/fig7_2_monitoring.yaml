@@ -21,6 +21,7 @@ robots:
     task: {id: t_explore_r3, ms_class: explore}
   - id: r4
     config: ../robots/monitor_gps.yaml
+    start_yaw_deg: 90   # the operator's start heading of the GPS robot (as placed in the world)
     task: {id: t_explore_r4, ms_class: explore}
   - id: r5
     config: ../robots/monitor_cam.yaml

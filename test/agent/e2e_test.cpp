@@ -473,14 +473,15 @@ TEST(EndToEnd, Table77IqTrackerKeepsTheTargetInViewHalfTheTime) {
 }
 
 // The dynamic monitoring task (Fig. 7.2): 8 robots explore (their own sensing only), two targets
-// enter at 8 s and 12 s, and r1's and r2's monitor tasks each get their target's global position
+// enter at 6 s and 9 s, and r1's and r2's monitor tasks each get their target's global position
 // through a coalition (Alg. 1/5) that chains fiducial sightings to r4, the only robot that
 // localises. Real rendering (two 360 degree rigs of five cameras), AprilTag detection, LCM.
-// At least one target is provided, and every target that is, first after it moved and with a
-// mean error against ground truth below kMaxMeanErrorM (see docs/results/monitoring.md for why
-// that bound); nothing is left behind. Not both: whether a robot comes close enough to a target
-// to detect its tags depends on where the exploring robots happen to be (target1 was never
-// provided in 5 of 40 runs, target2 in 1, never both; docs/results/monitoring.md).
+// Both targets are provided, each with a mean error against ground truth below kMaxMeanErrorM
+// (docs/results/monitoring.md for that bound), the error series and its picture are written;
+// nothing is left behind. (Before stop 26 one target was missed in 6 of 40 runs, and the test
+// asked for one; with helpers that may compose the monitoring robot's own sightings of its target
+// both were provided in 6 of 6 runs, docs/results/monitoring.md, "Who localises". The targets are
+// seen through the wall gaps before they move, so a provision may come before moving_since_s.)
 TEST(EndToEnd, Fig72TargetsGetAGlobalPositionThroughCoalitions) {
   constexpr double kMaxMeanErrorM = 2.0;
   const ScenarioRun run = RunScenario("fig7_2_monitoring_e2e", TestLcmPort(13));
@@ -489,19 +490,23 @@ TEST(EndToEnd, Fig72TargetsGetAGlobalPositionThroughCoalitions) {
   ASSERT_TRUE(run.report.contains("monitoring")) << run.report.dump();
   const auto& m = run.report["monitoring"];
   EXPECT_TRUE(std::filesystem::exists(run.out + "/monitoring.png"));
+  EXPECT_TRUE(std::filesystem::exists(run.out + "/monitoring_error.png"));
   EXPECT_GT(m["graph_samples"].get<int>(), 0) << m.dump();
   int provided = 0;
   for (const char* target : {"target1", "target2"}) {
     ASSERT_TRUE(m["targets"].contains(target)) << m.dump(2);
-    const auto& t = m["targets"][target];
-    std::cout << target << ": " << t.dump() << "\n";
+    nlohmann::json t = m["targets"][target];
+    const size_t series = t.contains("errors") ? t["errors"].size() : 0;
+    t.erase("errors");  // the summary, for the messages
+    std::cout << target << ": " << t.dump() << " (" << series << " samples in the series)\n";
+    EXPECT_EQ(series, static_cast<size_t>(t["samples"].get<int>())) << t.dump();
     if (t["samples"].get<int>() == 0) continue;
     ++provided;
-    EXPECT_GE(t["first_provided_s"].get<double>(), t["moving_since_s"].get<double>()) << t.dump();
+    EXPECT_GE(t["first_provided_s"].get<double>(), 0.0) << t.dump();
     EXPECT_GE(t["mean_error_m"].get<double>(), 0.0) << t.dump();
     EXPECT_LT(t["mean_error_m"].get<double>(), kMaxMeanErrorM) << t.dump();
   }
-  EXPECT_GE(provided, 1) << "no target was provided: " << m["targets"].dump();
+  EXPECT_EQ(provided, 2) << "a target was not provided";
   // Every provision went through a coalition with the robot that localises.
   for (const auto& task : run.report["tasks"]) {
     if (task.value("ms_class", "") != "monitor") continue;

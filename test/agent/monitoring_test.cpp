@@ -108,6 +108,11 @@ TEST(MonitoringMetricsTest, ConnectedFractionFirstProvisionAndMeanError) {
   EXPECT_EQ(t1.samples, 13);
   EXPECT_NEAR(t1.mean_error_m, (12 * 0.3 + 0.1) / 13, 1e-6);
   EXPECT_NEAR(t1.max_error_m, 0.3, 1e-6);
+  EXPECT_NEAR(t1.median_error_m, 0.3, 1e-6);
+  ASSERT_EQ(t1.errors.size(), 13u);
+  EXPECT_DOUBLE_EQ(t1.errors.front().t, 6.0);
+  EXPECT_NEAR(t1.errors.front().x, -0.7, 1e-9);
+  EXPECT_NEAR(t1.errors.back().error_m, 0.1, 1e-6);
   // Provisions cover 6..13 s of the 6..20 s after the first.
   EXPECT_NEAR(t1.provided_fraction, 7.0 / 14.0, 1e-6);
   ASSERT_EQ(t1.providers.size(), 1u);
@@ -123,6 +128,12 @@ TEST(MonitoringMetricsTest, ConnectedFractionFirstProvisionAndMeanError) {
                                     {{7.5, "b", "a", "F_R(target1, b)"}, {2.0, "b", "a", "F_R(x, b)"}}, 1.0);
   EXPECT_FALSE(cv::imread(png).empty());
   ASSERT_EQ(drawn["edges"].size(), 1u);
+  // The error over time: written.
+  const std::string err_png = png + ".error.png";
+  DrawMonitoringErrors(err_png, m.targets, 20.0);
+  EXPECT_FALSE(cv::imread(err_png).empty());
+  std::filesystem::remove(err_png);
+  EXPECT_THROW(DrawMonitoringErrors("/nonexistent_dir/e.png", m.targets, 20.0), std::runtime_error);
   EXPECT_EQ(drawn["edges"][0][0], "a");
   ASSERT_EQ(drawn["flows"].size(), 1u);  // only the one inside [7, 8]
   EXPECT_EQ(drawn["flows"][0]["info"], "F_R(target1, b)");

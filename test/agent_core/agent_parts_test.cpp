@@ -224,10 +224,39 @@ TEST(InfoStore, CoalitionOfAddsTheProvidersCoalitionsAndFindsLoops) {
   EXPECT_TRUE(s.CoalitionOf(lcs, cost, members));
   EXPECT_DOUBLE_EQ(cost, 3.5);
   EXPECT_EQ(members, (std::set<std::string>{"r1", "r2", "r3"}));
-  // The provider's coalition already holds this robot: a loop (Lemma 3.2.3).
+  // The provider's coalition already holds this robot: a loop (Lemma 3.2.3), an echo of what
+  // this robot derived...
   m.members = {"r2", "r1"};
   s.Receive(m, 0.1);
   EXPECT_FALSE(s.CoalitionOf(lcs, cost, members));
+  // ... unless the leaf may pass through this robot (information about an object, which a
+  // helper composed from what this robot senses itself): then it stands, flagged.
+  bool through_self = false;
+  EXPECT_TRUE(s.CoalitionOf(lcs, cost, members, &through_self, [](const InformationInstance&) { return true; }));
+  EXPECT_TRUE(through_self);
+  EXPECT_EQ(members, (std::set<std::string>{"r1", "r2"}));
+  EXPECT_FALSE(s.CoalitionOf(lcs, cost, members, &through_self, [](const InformationInstance&) { return false; }));
+}
+
+// What a helper (r1 here) may build on when it answers requester r2: r2's own sightings, and
+// other robots' information that does not rest on r2; never what r2 derived with others' help,
+// nor another robot's information built on r2 (both would send r2 back what it derived).
+TEST(InfoStore, AHelperBuildsOnlyOnWhatTheRequesterSensedItself) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  auto solution_with = [&](const std::string& from, const std::string& info, std::vector<std::string> members) {
+    InfoMessage m = Info(from, info);
+    m.members = std::move(members);
+    s.Receive(m, 0.0);
+    LocalCoalitionSolution lcs;
+    for (const auto& o : s.Observations(0.0, {}))
+      if (o.robot == from && s.ToNetwork(o.info) == I(info)) lcs.used.push_back(o);
+    EXPECT_EQ(lcs.used.size(), 1u) << info << " from " << from;
+    return lcs;
+  };
+  EXPECT_FALSE(s.BuildsOnDerived(solution_with("r2", "F_R(target1, r2)", {"r2"}), "r2"));
+  EXPECT_FALSE(s.BuildsOnDerived(solution_with("r3", "F_G(r3)", {"r3", "r4"}), "r2"));
+  EXPECT_TRUE(s.BuildsOnDerived(solution_with("r2", "F_G(r2)", {"r2", "r3"}), "r2"));
+  EXPECT_TRUE(s.BuildsOnDerived(solution_with("r3", "F_R(r5, r3)", {"r3", "r2"}), "r2"));
 }
 
 // --- MembershipMonitor -------------------------------------------------------------------

@@ -36,9 +36,10 @@ struct Net {
 
 /// One robot: a transport on the bus and an agent, stepped by the net's clock while alive.
 struct Node {
-  Node(Net& net, const std::string& id, bool gps, double helper_timeout_s = 1.0, int64_t incarnation = 0)
+  Node(Net& net, const std::string& id, bool gps, double helper_timeout_s = 1.0, int64_t incarnation = 0,
+       EntityCatalog entities = {})
       : transport(net.bus, id, NavTypes()),
-        agent(Robot(id, gps), SchemaCosts{}, EntityCatalog{}, ReasoningOptions{},
+        agent(Robot(id, gps), SchemaCosts{}, std::move(entities), ReasoningOptions{},
               Config(id, helper_timeout_s, incarnation), transport) {
     transport.SetSink(&agent);
     net.sim.Add([this](double now) {
@@ -107,6 +108,43 @@ TEST(CoalitionAgent, FollowerFormsExecutableCoalitionWithTheLeaderInView) {
   EXPECT_EQ(r1.agent.stats().executable_two_robot, 1);
   net.RunUntil(0.3, [] { return false; });
   EXPECT_TRUE(r2.agent.Helping(net.Now()).count("r1"));
+}
+
+// Fig. 7.2 with r6 localising: the monitoring robot r1 is the only one that sees the target, and
+// it sees r6, which localises (GPS) but sees neither r1 nor the target. Under the LR constraint
+// r1 reasons F_G(target1) <- F_G(X)@X + F_R(target1, X)@X only; the one X that can give both is
+// r6, whose F_R(target1, r6) is r1's two sightings composed (F_R(target1, r1) + F_R(r6, r1)).
+// r1 is then in its own coalition's sub-coalition, providing what it senses. That is no loop in
+// the sense of Lemma 3.2.3 (r1 is never asked for what it requested), so the coalition forms.
+TEST(CoalitionAgent, AHelperMayBuildOnWhatTheRequesterItselfSenses) {
+  Net net;
+  EntityCatalog objects;
+  objects.objects.insert("target1");
+  Node r1(net, "r1", false, 1.0, 0, objects), r6(net, "r6", true, 1.0, 0, objects);
+  // r1 at (0, 0, 0); r6 at (2, 0, pi/2); target1 at (1, 1).
+  auto sense = [&](double now) {
+    r1.agent.UpdateSensed({Sees("r6", 2, 0, M_PI / 2), Sees("target1", 1, 1, 0)}, now);
+    r6.agent.UpdateSensed({Gps(2, 0, M_PI / 2)}, now);
+  };
+  sense(net.Now());
+  r1.agent.StartMs("monitor", {ParseInstance("F_G(target1)")}, net.Now());
+  // The chain takes more than one search time (0.2 s) to come back; like Alg. 7's executor the
+  // test searches again when a search ends without a coalition.
+  ASSERT_TRUE(net.RunUntil(5.0, [&] {
+    sense(net.Now());
+    if (r1.agent.state() == CoalitionAgent::State::kIdle)
+      r1.agent.StartMs("monitor", {ParseInstance("F_G(target1)")}, net.Now());
+    return r1.agent.state() == CoalitionAgent::State::kExecuting;
+  }));
+  EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"r1", "r6"}));
+  net.RunUntil(0.5, [&] {
+    sense(net.Now());
+    return false;
+  });
+  const auto g = r1.agent.Value(ParseInstance("F_G(target1)"), net.Now());
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NEAR((*g)[0], 1.0, 1e-6);
+  EXPECT_NEAR((*g)[1], 1.0, 1e-6);
 }
 
 // Fig. 3.6 / 7.3: a column; only the front robot localizes and each sees the one in front. The
@@ -416,6 +454,31 @@ TEST(CoalitionAgent, AHelperAnswersAtOnceWhenItBeginsToSeeTheRequester) {
     return spy.first_sent_s.count("r2: F_R(r1, r2)") > 0;
   }));
   EXPECT_LE(spy.first_sent_s["r2: F_R(r1, r2)"] - seen_s, 0.02);
+}
+
+// A request with a variable asks for every instantiation: r2, asked F_R(X, U) (by r1's PoS
+// F_G(X)@X + F_R(local, U)@U + F_R(X, U)@U; at r2, F_R(X, local)), answers with each of its
+// sightings of an object, not only the best instantiation. The requester may need any of them
+// (Fig. 7.2 with r6 localising: r6 needed r1's sighting of target1, and r1 answered with its
+// sighting of r6).
+TEST(CoalitionAgent, AHelperAnswersARequestWithAVariableWithEverySightingOfAnObject) {
+  Net net;
+  EntityCatalog objects;
+  objects.objects = {"target1", "target2"};
+  Node r1(net, "r1", false, 1.0, 0, objects), r2(net, "r2", false, 1.0, 0, objects);
+  InfoSpy spy;
+  BusTransport ear(net.bus, "spy", test::NavTypes());
+  ear.SetSink(&spy);
+  auto sense = [&](double now) {
+    r2.agent.UpdateSensed({Sees("r1", 1, 0, M_PI), Sees("target1", 2, 1, 0), Sees("target2", 2, -1, 0)}, now);
+  };
+  sense(net.Now());
+  r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+  net.RunUntil(1.0, [&] {
+    sense(net.Now());
+    return false;
+  });
+  for (const char* k : {"r2: F_R(target1, r2)", "r2: F_R(target2, r2)"}) EXPECT_TRUE(spy.first_sent_s.count(k)) << k;
 }
 
 // Fig. 7.12: position 4's sighting of the faulted robot missed a few frames just when that robot's

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -422,7 +423,20 @@ int main(int argc, char** argv) {
         e.extra.insert(e.extra.end(), {"--net-seed", std::to_string(network_seed * 1000 + robots.size())});
       }
       if (!fs::exists(e.config)) r["config"].Fail("no such config " + e.config);
-      if (const auto v = r.Opt<double>("start_yaw_deg")) e.extra.insert(e.extra.end(), {"--start-yaw-deg", Num(*v)});
+      if (const auto v = r.Opt<double>("start_yaw_deg")) {
+        e.extra.insert(e.extra.end(), {"--start-yaw-deg", Num(*v)});
+      } else {
+        // GPS gives position only: a GPS robot's heading comes from its track, and before it has
+        // moved from the operator's start heading (default 0). A robot placed otherwise serves
+        // a wrong F_G heading until it moves (fig7_2_monitoring's r4 at 90 degrees: target
+        // positions 10 m off in the first seconds).
+        if (!push_world) push_world = iq::sim::LoadWorld(world);
+        for (const auto& w : push_world->robots)
+          if (w.id == e.id && w.gps && std::abs(std::remainder(w.pose.yaw, 2 * M_PI)) > 1e-6)
+            std::cerr << "iq_run: warning: " << r.Where() << ": robot " << e.id << " has GPS and starts at yaw "
+                      << Num(w.pose.yaw * 180.0 / M_PI)
+                      << " deg in the world, but no start_yaw_deg: its heading prior is 0 deg until it has moved\n";
+      }
       if (const auto v = r.Opt<double>("v_max", Range::Positive())) e.extra.insert(e.extra.end(), {"--v-max", Num(*v)});
       if (auction_mode) {
         if (r.Has("task"))

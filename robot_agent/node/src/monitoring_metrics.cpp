@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <set>
+#include <stdexcept>
 
 namespace iq::node {
 
@@ -106,13 +107,20 @@ MonitoringMetrics ComputeMonitoring(const std::map<std::string, std::vector<Time
       sum += e;
       tm.max_error_m = std::max(tm.max_error_m, e);
       ++tm.samples;
+      tm.errors.push_back({p.t, e, p.x, p.y});
       times.push_back(p.t);
       providers.insert(p.robot);
       if (tm.first_provided_s < 0 || p.t < tm.first_provided_s) tm.first_provided_s = p.t;
     }
     tm.providers.assign(providers.begin(), providers.end());
+    std::sort(tm.errors.begin(), tm.errors.end());
     if (tm.samples > 0) {
       tm.mean_error_m = sum / tm.samples;
+      std::vector<double> es;
+      for (const auto& x : tm.errors) es.push_back(x.error_m);
+      std::sort(es.begin(), es.end());
+      const size_t n = es.size();
+      tm.median_error_m = n % 2 ? es[n / 2] : 0.5 * (es[n / 2 - 1] + es[n / 2]);
       std::sort(times.begin(), times.end());
       // Covered: each provision covers the second after it.
       double covered = 0, until = tm.first_provided_s;
@@ -138,6 +146,70 @@ cv::Scalar RobotColour(size_t i) {
 }
 
 }  // namespace
+
+void DrawMonitoringErrors(const std::string& png_path, const std::vector<TargetMonitoring>& targets, double t_end,
+                          double clip_m) {
+  const int w = 900, h = 440, left = 70, right = 170, top = 60, bottom = 60;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  const double t1 = std::max(1.0, t_end);
+  const auto px = [&](double t, double e) {
+    return cv::Point(left + static_cast<int>((w - left - right) * std::clamp(t / t1, 0.0, 1.0)),
+                     h - bottom - static_cast<int>((h - top - bottom) * std::clamp(e / clip_m, 0.0, 1.0)));
+  };
+  const auto text = [&](const std::string& s, cv::Point at, double scale = 0.45, cv::Scalar c = {0, 0, 0}) {
+    cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, c, 1, cv::LINE_AA);
+  };
+  for (double e = 0; e <= clip_m + 1e-9; e += 1.0) {
+    cv::line(img, px(0, e), px(t1, e), {230, 230, 230}, 1);
+    char b[16];
+    std::snprintf(b, sizeof b, "%.0f", e);
+    text(b, px(0, e) + cv::Point(-25, 5));
+  }
+  for (double t = 0; t <= t1 + 1e-9; t += 10.0) {
+    cv::line(img, px(t, 0), px(t, clip_m), {230, 230, 230}, 1);
+    char b[16];
+    std::snprintf(b, sizeof b, "%.0f", t);
+    text(b, px(t, 0) + cv::Point(-8, 20));
+  }
+  cv::rectangle(img, px(0, clip_m), px(t1, 0), {0, 0, 0}, 1);
+  text("simulated time (s)", {left + (w - left - right) / 2 - 70, h - 15});
+  text("error (m)", {8, top - 12});
+  text("error of each provided F_G(target) against ground truth (clipped at " + std::to_string(static_cast<int>(clip_m)) +
+           " m)",
+       {left, 24}, 0.5);
+  static const cv::Scalar kColour[] = {{200, 80, 30}, {40, 140, 40}, {30, 30, 200}, {160, 40, 160}};
+  int k = 0, ly = top + 10;
+  for (const auto& tm : targets) {
+    const cv::Scalar c = kColour[k++ % 4];
+    if (tm.moving_since_s >= 0) {
+      for (double e = 0; e < clip_m; e += 0.4) cv::line(img, px(tm.moving_since_s, e), px(tm.moving_since_s, std::min(clip_m, e + 0.2)), c, 1);
+    }
+    for (size_t i = 0; i < tm.errors.size(); ++i) {
+      const double t = tm.errors[i].t, e = tm.errors[i].error_m;
+      if (i > 0 && t - tm.errors[i - 1].t <= 1.0)
+        cv::line(img, px(tm.errors[i - 1].t, tm.errors[i - 1].error_m), px(t, e), c, 1, cv::LINE_AA);
+      cv::circle(img, px(t, e), 2, c, cv::FILLED, cv::LINE_AA);
+    }
+    char b[96];
+    if (tm.samples > 0)
+      std::snprintf(b, sizeof b, "median %.2f m", tm.median_error_m);
+    else
+      std::snprintf(b, sizeof b, "never provided");
+    cv::line(img, {w - right + 12, ly - 4}, {w - right + 32, ly - 4}, c, 2);
+    text(tm.target, {w - right + 38, ly});
+    text(b, {w - right + 38, ly + 16}, 0.4);
+    ly += 40;
+  }
+  text("dashed: the target", {w - right + 12, ly + 4}, 0.4);
+  text("starts to move", {w - right + 12, ly + 20}, 0.4);
+  bool written = false;
+  try {
+    written = cv::imwrite(png_path, img);
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) throw std::runtime_error("cannot write " + png_path);
+}
 
 nlohmann::json DrawMonitoring(const std::string& png_path, double at_s,
                               const std::map<std::string, std::vector<TimedPose>>& robots,

@@ -48,7 +48,15 @@ struct TargetMonitoring {
   double moving_since_s{-1};    ///< when the target first moved (it enters the arena), -1: never
   double first_provided_s{-1};  ///< -1: never provided
   double mean_error_m{-1}, max_error_m{-1};
+  double median_error_m{-1};  ///< of the samples; robust to a few wild provisions
   int samples{0};
+  /// Each provided sample (time, its error against the ground truth at the nearest time, and the
+  /// provided x, y), in time order.
+  struct Error {
+    double t, error_m, x, y;
+    bool operator<(const Error& o) const { return t < o.t; }
+  };
+  std::vector<Error> errors;
   /// Of the time from the first provision to the end, the fraction with a provision at most 1 s old.
   double provided_fraction{0};
   std::vector<std::string> providers;  ///< robots whose monitor task provided it
@@ -69,6 +77,12 @@ MonitoringMetrics ComputeMonitoring(const std::map<std::string, std::vector<Time
                                     const std::vector<SceneBody>& occluders,
                                     const std::map<std::string, std::vector<TimedPose>>& targets,
                                     const std::vector<ProvidedSample>& provided, double period_s = 0.5);
+
+/// The error of each target's provided global position over time (issue 13, Fig. 7.2): one line
+/// per target, time on x, metres on y (clipped at `clip_m`, the clipped points drawn at the top
+/// edge); the moment each target started moving marked. Throws when the PNG cannot be written.
+void DrawMonitoringErrors(const std::string& png_path, const std::vector<TargetMonitoring>& targets, double t_end,
+                          double clip_m = 5.0);
 
 /// One information instance sent from one robot to another (an IQ_INFO message answering the
 /// other's request), for the picture.

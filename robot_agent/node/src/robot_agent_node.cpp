@@ -571,6 +571,7 @@ int main(int argc, char** argv) {
   }
   const double t0 = ros::Time::now().toSec();
   double last_helper_debug = -1e9;
+  double last_sensed_debug = -1e9;
   const double period = 1.0 / o.rate;
   double next_tick = t0;
 
@@ -644,6 +645,13 @@ int main(int argc, char** argv) {
                                             iq::Encode(iq::InfoValue::Contact(bumper_contact, {task->robot_half, 0.0})), 1.0});
     }
     p.received = tee.Received(now, cfg.agent.info_ttl_s);
+    if (debug && now - last_sensed_debug >= 1.0) {
+      // What this robot's own EPSs yield (IQ_AGENT_DEBUG): which teammates and objects it sees.
+      last_sensed_debug = now;
+      std::cerr << "[" << self << "] t=" << now << " sensed";
+      for (const auto& v : p.sensed) std::cerr << " " << v.info.ToString();
+      std::cerr << "\n";
+    }
     ag.UpdateSensed(p.sensed, now);
     if (p.self_in_map) {
       ag.SetPose(p.self_in_map->x, p.self_in_map->y, p.self_in_map->theta, true);

@@ -865,6 +865,8 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     if (!scene) j["warning"] = "no scenario: no cameras, the sensing graph has no edges";
     double picture_at = -1;
     for (const auto& tm : mm.targets) {
+      nlohmann::json errors = nlohmann::json::array();  // [t, error_m, x, y] per provided sample
+      for (const auto& e : tm.errors) errors.push_back({e.t, e.error_m, e.x, e.y});
       std::vector<std::string> tasks_of;
       for (const auto& [id, t] : tasks)
         if (t.value("ms_class", "") == "monitor" && t.value("target", "") == tm.target) tasks_of.push_back(id);
@@ -875,7 +877,9 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
                                                                        : -1.0},
                                  {"mean_error_m", tm.mean_error_m},
                                  {"max_error_m", tm.max_error_m},
+                                 {"median_error_m", tm.median_error_m},
                                  {"samples", tm.samples},
+                                 {"errors", errors},
                                  {"provided_fraction", tm.provided_fraction},
                                  {"providers", tm.providers},
                                  {"tasks", tasks_of}};
@@ -941,6 +945,8 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     j["picture"] = DrawMonitoring(out_dir + "/monitoring.png", picture_at, rp, cams, bodies, tp, provided_samples,
                                   drawn_flows, 1.0);
     j["picture"]["png"] = out_dir + "/monitoring.png";
+    DrawMonitoringErrors(out_dir + "/monitoring_error.png", mm.targets, t_end);
+    j["error_png"] = out_dir + "/monitoring_error.png";
     report["monitoring"] = j;
   }
 

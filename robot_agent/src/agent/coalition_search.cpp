@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "iq/core/min_iis.hpp"
 
@@ -27,6 +28,7 @@ void CoalitionSearch::Restart(double now_s, const std::set<std::string>& allowed
 Problem CoalitionSearch::MakeProblem(const Iis& iis, bool cs_root) const {
   Problem p;
   p.required = iis;
+  p.cs_root = cs_root;
   p.space = cs_root ? builder_.BuildForCs(iis.front()) : builder_.BuildForMs(ms_name, iis);
   std::set<std::string> seen;
   for (auto& s : p.space.PotentialSolutions(config_.max_potential_solutions))
@@ -59,7 +61,24 @@ void CoalitionSearch::ActivateCs(const Problem& p, size_t i, double now_s, int h
   }
 }
 
-bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude) {
+bool CoalitionSearch::AboutObject(const InformationInstance& info) const {
+  for (const auto& r : info.referents)
+    if (builder_.entities().IsObject(r)) return true;
+  return false;
+}
+
+bool CoalitionSearch::BindsObjectsOnly(const InformationInstance& asked,
+                                       const std::map<std::string, std::string>& binding) const {
+  for (const auto& r : asked.referents) {
+    if (r.instantiated) continue;
+    const auto it = binding.find(r.name);
+    if (it == binding.end() || !builder_.entities().IsObject(Referent::Entity(it->second))) return false;
+  }
+  return true;
+}
+
+bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude,
+                              bool exclude_only_derived) {
   if (p.locked) return false;
   // The next PoS, T_G after the previous one (all of them at once when T_G is 0).
   while (p.next < p.pos.size() && now_s - p.last_check_s >= config_.t_g) {
@@ -74,15 +93,42 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
   std::optional<LocalCoalitionSolution> best;
   int best_pos = -1;
   double best_cost = detail::kNever;
+  bool best_through_self = false;
+  bool has_variables = false;
+  if (p.cs_root && !p.required.empty())
+    for (const auto& r : p.required.front().referents) has_variables |= !r.instantiated;
+  std::map<std::string, std::pair<LocalCoalitionSolution, int>> own;  // by instantiation
+  // Information about an object may come back through this robot (what it sensed, composed by a
+  // helper); anything else built on this robot is an echo and no solution.
+  const auto about_object = [this](const InformationInstance& info) { return AboutObject(info); };
   for (size_t i = 0; i < p.next; ++i) {
     auto lcs = Instantiate(p.space, p.pos[i], obs, config_.robot_id, io);
     for (auto& s : lcs) {
       double cost;
       std::set<std::string> members;
-      if (!store_.CoalitionOf(s, cost, members) || refused_(members, now_s)) continue;
-      if (exclude && members.count(*exclude)) continue;
+      bool through_self = false;
+      if (!store_.CoalitionOf(s, cost, members, &through_self, about_object) || refused_(members, now_s)) continue;
+      if (exclude && (exclude_only_derived ? store_.BuildsOnDerived(s, *exclude) : members.count(*exclude) > 0)) continue;
       if (count_stats) counters_.CountExecutable(members);
-      if (cost < best_cost - 1e-9 || (std::abs(cost - best_cost) <= 1e-9 && best && s.quality > best->quality)) {
+      if (has_variables && members.size() == 1 && BindsObjectsOnly(p.required.front(), s.binding)) {
+        const std::string key = BindVariables(p.required.front(), s.binding).ToString();
+        auto o = own.find(key);
+        if (o == own.end() || cost < o->second.first.cost - 1e-9) {
+          LocalCoalitionSolution keep = s;
+          keep.members = members;
+          keep.cost = cost;
+          own[key] = {std::move(keep), static_cast<int>(i)};
+        }
+      }
+      // A solution whose providers build on this robot's own sightings (a helper's fallback,
+      // HelperProvisions::Step) is taken only when no other is there: the column of 10 took
+      // such cheap chains of relative sightings through itself over its chain of global
+      // positions, and ended metres off (docs/results/monitoring.md, "Who localises").
+      const bool better = !best || (best_through_self && !through_self) ||
+                          (best_through_self == through_self &&
+                           (cost < best_cost - 1e-9 || (std::abs(cost - best_cost) <= 1e-9 && s.quality > best->quality)));
+      if (better) {
+        best_through_self = through_self;
         best_cost = cost;
         best = s;
         best->members = members;
@@ -104,6 +150,10 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
   const bool changed = best_pos != p.best_pos || (best && p.best && best->binding != p.best->binding);
   p.best = best;
   p.best_pos = best_pos;
+  p.own_instantiations.clear();
+  const std::string best_key = best ? BindVariables(p.required.front(), best->binding).ToString() : "";
+  for (auto& [key, v] : own)
+    if (key != best_key) p.own_instantiations.push_back(std::move(v));
   return changed;
 }
 

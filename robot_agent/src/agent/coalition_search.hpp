@@ -50,9 +50,13 @@ class CoalitionSearch {
   /// Checks the next PoSs of `p` (respecting T_G), then re-evaluates every checked PoS against
   /// the information available now. Returns true when the best solution changed. `hops` goes
   /// into the requests (0: the MS's own search); `count_stats` counts PoSs and coalitions;
-  /// `exclude`: a robot the solution must not build on (a helper never answers a requester with
-  /// information derived from the requester's own, which the requester would reject as a loop).
-  bool Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude = nullptr);
+  /// `exclude`: the requester a helper answers, whom the solution must not build on; with
+  /// `exclude_only_derived` it may build on what the requester senses itself, never on what it
+  /// derived with others' help (InfoStore::BuildsOnDerived).
+  bool Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude = nullptr,
+               bool exclude_only_derived = false);
+  /// Whether `info` names an object (a target, a box: a non-robot entity of the catalog).
+  bool AboutObject(const InformationInstance& info) const;
   /// Every problem has a best solution.
   bool AllFeasible() const;
   /// Every PoS of every problem has been checked.
@@ -83,6 +87,9 @@ class CoalitionSearch {
   };
   /// Requests the CS leaves of PoS `i` (temporary activation; Distinct Requests).
   void ActivateCs(const Problem& p, size_t i, double now_s, int hops);
+  /// Whether `binding` instantiates every variable of `asked` with an object (a target, a box):
+  /// the instantiations a helper sends besides its best (Problem::own_instantiations).
+  bool BindsObjectsOnly(const InformationInstance& asked, const std::map<std::string, std::string>& binding) const;
 
   const AgentConfig& config_;
   const SolutionSpaceBuilder& builder_;

@@ -115,7 +115,18 @@ void HelperProvisions::Step(double now_s) {
         own = false;
       }
     }
-    if (own) search_.Advance(v.problem, now_s, 1, false, &v.requester);
+    if (own) {
+      search_.Advance(v.problem, now_s, 1, false, &v.requester);
+      // Information about an object (a target, a box) that nothing else provides may build on
+      // what the requester senses itself (Fig. 7.2 with r6 localising: r1 alone sees target1,
+      // and r6's F_R(target1, r6) is two of r1's sightings composed). No loop of Lemma 3.2.3:
+      // the requester is never asked for what it requested, and nothing it derived comes back
+      // to it. Not for teammates' positions: the column of 10 then took (and kept, once set up)
+      // chains through the requester's relative sightings before its chain of global positions
+      // closed, and finished later (docs/results/monitoring.md, "Who localises").
+      if (!v.problem.best && search_.AboutObject(v.asked))
+        search_.Advance(v.problem, now_s, 1, false, &v.requester, true);
+    }
     {
       if (!had && v.problem.best)
         detail::Debug(config_.robot_id,
@@ -146,6 +157,23 @@ void HelperProvisions::Step(double now_s) {
         std::string sent_key = m.info.ToString();
         for (const auto& member : m.members) sent_key += "," + member;
         if (sent_now.insert(sent_key).second) out_.Send(m);
+      }
+      // Every other instantiation with an object that this robot senses itself (a request
+      // F_R(X, local) asks for each of its sightings; the requester may need another one than
+      // the best; CoalitionSearch::Advance, Problem::own_instantiations).
+      for (const auto& [lcs, pos] : v.problem.own_instantiations) {
+        auto other = EvaluateSolution(v.problem, pos, lcs, v.asked, now_s, store_, conversions_, rules_);
+        if (!other) continue;
+        InfoMessage o;
+        o.utime_us = detail::Micros(now_s);
+        o.source = config_.robot_id;
+        o.info = store_.ToNetwork(BindVariables(v.asked, lcs.binding));
+        o.quality = other->quality;
+        o.payload = Encode(other->value);
+        o.request_id = v.request_id;
+        o.cost = lcs.cost;
+        o.members = {config_.robot_id};
+        if (sent_now.insert(o.info.ToString() + "," + config_.robot_id).second) out_.Send(o);
       }
     }
     ++it;
@@ -230,8 +258,27 @@ void HelperProvisions::OnSetupRequest(const SetupMessage& m, double now_s) {
       }
     }
     if (!source) {
-      ok = false;
-      missing += " " + item.ToString();
+      // Another instantiation this robot sent from its own sensing (Step): a provision of its own.
+      bool own = false;
+      for (const auto& [k, v] : provisions_)
+        for (const auto& [lcs, pos] : v.problem.own_instantiations)
+          own |= BindVariables(v.asked, lcs.binding) == store_.ToLocal(item);
+      if (own && !provisions_.count(key)) {
+        Provision p;
+        p.requester = m.sender;
+        p.asked = store_.ToLocal(item);
+        p.asked_key = p.asked.ToString();
+        p.problem = search_.MakeProblem({p.asked}, true);
+        p.expires_s = now_s + config_.request_expiry_s;
+        search_.Advance(p.problem, now_s, 1, false, &m.sender, true);
+        if (p.problem.best) provisions_.emplace(key, std::move(p));
+      }
+      if (!provisions_.count(key) || !HeldBest(provisions_[key], now_s).first) {
+        ok = false;
+        missing += " " + item.ToString();
+        continue;
+      }
+      keys.push_back(key);
       continue;
     }
     if (!provisions_.count(key) || !HeldBest(provisions_[key], now_s).first) {

@@ -154,9 +154,11 @@ std::optional<EvaluatedInfo> InfoStore::LeafNow(const Observation& o, double now
   return EvaluatedInfo{std::move(*v), q};
 }
 
-bool InfoStore::CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std::set<std::string>& members) const {
+bool InfoStore::CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std::set<std::string>& members,
+                            bool* through_self, const std::function<bool(const InformationInstance&)>& may_pass) const {
   cost = lcs.cost;
   members = lcs.members;
+  if (through_self) *through_self = false;
   std::set<std::string> counted;
   bool acyclic = true;
   for (const Observation& o : lcs.used) {
@@ -165,11 +167,29 @@ bool InfoStore::CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std
     if (it == received_.end()) continue;
     if (counted.insert(it->first).second) cost += it->second.msg.cost;
     for (const auto& m : it->second.msg.members) {
-      if (m == robot_id_) acyclic = false;
+      if (m == robot_id_) {
+        if (may_pass && may_pass(o.info)) {
+          if (through_self) *through_self = true;
+        } else {
+          acyclic = false;
+        }
+      }
       members.insert(m);
     }
   }
   return acyclic;
+}
+
+bool InfoStore::BuildsOnDerived(const LocalCoalitionSolution& lcs, const std::string& requester) const {
+  for (const Observation& o : lcs.used) {
+    if (o.source != Observation::Source::kCommunicated) continue;
+    auto it = received_.find(Key(ToNetwork(o.info), o.robot));
+    if (it == received_.end()) continue;
+    for (const auto& m : it->second.msg.members) {
+      if (o.robot == requester ? m != requester : m == requester) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace iq::agent

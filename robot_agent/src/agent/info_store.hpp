@@ -3,6 +3,7 @@
 /// What one robot knows, for instantiating potential solutions (private header of iq_agent).
 
 #include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -71,9 +72,18 @@ class InfoStore {
   std::optional<EvaluatedInfo> LeafNow(const Observation& o, double now_s) const;
   /// The cost and members of the coalition behind `lcs` (Def. 3.2.8, 3.2.9): its own cost and
   /// members plus what the providers of its CS leaves reported (each message counted once).
-  /// Returns false when a provider's coalition includes this robot (the information would be
-  /// derived from this robot's own, the loop Distinct Requests prevents, Lemma 3.2.3).
-  bool CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std::set<std::string>& members) const;
+  /// Returns false when a provider's coalition includes this robot (the information could be
+  /// derived from this robot's own: an echo, the loop Distinct Requests prevents, Lemma 3.2.3),
+  /// unless `may_pass` accepts that leaf: the helper then composed what this robot senses itself
+  /// (HelperProvisions, InfoStore::BuildsOnDerived), and `through_self` is set.
+  bool CoalitionOf(const LocalCoalitionSolution& lcs, double& cost, std::set<std::string>& members,
+                   bool* through_self = nullptr,
+                   const std::function<bool(const InformationInstance&)>& may_pass = nullptr) const;
+  /// Whether `lcs`, a helper's solution for `requester`, builds on information that the
+  /// requester did not sense itself: a message from the requester whose coalition holds other
+  /// robots, or another robot's message whose coalition holds the requester. Answering with it
+  /// would send the requester back what it derived (an echo that could outlive its sources).
+  bool BuildsOnDerived(const LocalCoalitionSolution& lcs, const std::string& requester) const;
 
  private:
   struct Received {

@@ -30,6 +30,13 @@ struct Problem {
   std::optional<LocalCoalitionSolution> best;
   int best_pos{-1};
   bool locked{false};  ///< set up: keep this solution (its values still come fresh)
+  /// A teammate's request (CS root) whose instance has variables (F_R(X, local)) asks for every
+  /// instantiation: besides `best`, the cheapest solution of each other instantiation with an
+  /// object (a target, a box) that rests on this robot's own information alone (its
+  /// sightings), with its PoS index. Objects only: instantiations with teammates too gave
+  /// the column of 10 cheap chains through long sightings, metres off (docs/results/monitoring.md).
+  bool cs_root{false};
+  std::vector<std::pair<LocalCoalitionSolution, int>> own_instantiations;
 };
 
 /// PoS `pos_index` of `p` bound by `lcs` as a typed tree (Def. 3.2.7-3.2.9; this robot named

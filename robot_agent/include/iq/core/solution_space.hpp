@@ -133,6 +133,8 @@ class SolutionSpaceBuilder {
   SolutionSpace BuildForMs(const std::string& ms_name, const Iis& iis) const;
   /// Space for providing `info` to another robot (a CS root).
   SolutionSpace BuildForCs(const InformationInstance& info) const;
+  /// The non-robot entities (objects) the robot reasons about.
+  const EntityCatalog& entities() const { return entities_; }
 
  private:
   struct PathEntry {
