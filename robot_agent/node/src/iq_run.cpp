@@ -413,7 +413,7 @@ int main(int argc, char** argv) {
       const int port = s.Get<int>("ros_port", Range::Closed(1, 65535));
       if (ros_port < 0) ros_port = port;
     }
-    std::optional<iq::sim::World> push_world;  // loaded for the first push-box-to-goal or track task
+    std::optional<iq::sim::World> push_world;  // the world, loaded once when a check needs it (boxes, targets, GPS robots)
     for (const auto& r : s["robots"].Items()) {
       r.CheckKeys({"id", "config", "start_yaw_deg", "task", "v_max"}, "robot");
       RobotEntry e{r.Get<std::string>("id"), (base / r.Get<std::string>("config")).lexically_normal().string(), {},

@@ -28,7 +28,8 @@ void CoalitionSearch::Restart(double now_s, const std::set<std::string>& allowed
 Problem CoalitionSearch::MakeProblem(const Iis& iis, bool cs_root) const {
   Problem p;
   p.required = iis;
-  p.cs_root = cs_root;
+  if (cs_root)
+    for (const auto& r : iis.front().referents) p.open_request |= !r.instantiated;
   p.space = cs_root ? builder_.BuildForCs(iis.front()) : builder_.BuildForMs(ms_name, iis);
   std::set<std::string> seen;
   for (auto& s : p.space.PotentialSolutions(config_.max_potential_solutions))
@@ -94,9 +95,6 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
   int best_pos = -1;
   double best_cost = detail::kNever;
   bool best_through_self = false;
-  bool has_variables = false;
-  if (p.cs_root && !p.required.empty())
-    for (const auto& r : p.required.front().referents) has_variables |= !r.instantiated;
   std::map<std::string, std::pair<LocalCoalitionSolution, int>> own;  // by instantiation
   // Information about an object may come back through this robot (what it sensed, composed by a
   // helper); anything else built on this robot is an echo and no solution.
@@ -110,7 +108,7 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
       if (!store_.CoalitionOf(s, cost, members, &through_self, about_object) || refused_(members, now_s)) continue;
       if (exclude && (exclude_only_derived ? store_.BuildsOnDerived(s, *exclude) : members.count(*exclude) > 0)) continue;
       if (count_stats) counters_.CountExecutable(members);
-      if (has_variables && members.size() == 1 && BindsObjectsOnly(p.required.front(), s.binding)) {
+      if (p.open_request && members.size() == 1 && BindsObjectsOnly(p.required.front(), s.binding)) {
         const std::string key = BindVariables(p.required.front(), s.binding).ToString();
         auto o = own.find(key);
         if (o == own.end() || cost < o->second.first.cost - 1e-9) {
@@ -151,9 +149,11 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
   p.best = best;
   p.best_pos = best_pos;
   p.own_instantiations.clear();
-  const std::string best_key = best ? BindVariables(p.required.front(), best->binding).ToString() : "";
-  for (auto& [key, v] : own)
-    if (key != best_key) p.own_instantiations.push_back(std::move(v));
+  if (!own.empty()) {
+    const std::string best_key = best ? BindVariables(p.required.front(), best->binding).ToString() : "";
+    for (auto& [key, v] : own)
+      if (key != best_key) p.own_instantiations.push_back(std::move(v));
+  }
   return changed;
 }
 

@@ -139,42 +139,30 @@ void HelperProvisions::Step(double now_s) {
       v.recent_best = v.problem.best;
       v.recent_best_pos = v.problem.best_pos;
       v.recent_best_s = now_s;
-      auto value = EvaluateSolution(v.problem, v.problem.best_pos, *v.problem.best, v.asked, now_s, store_,
-                                    conversions_, rules_);
-      if (value) {
+      // The best solution, then every other instantiation with an object that this robot senses
+      // itself (a request F_R(X, local) asks for each of its sightings; the requester may need
+      // another one than the best; CoalitionSearch::Advance, Problem::own_instantiations).
+      auto send = [&](const LocalCoalitionSolution& lcs, int pos) {
+        const auto value = EvaluateSolution(v.problem, pos, lcs, v.asked, now_s, store_, conversions_, rules_);
+        if (!value) return;
         InfoMessage m;
         m.utime_us = detail::Micros(now_s);
         m.source = config_.robot_id;
-        m.info = store_.ToNetwork(BindVariables(v.asked, v.problem.best->binding));
+        m.info = store_.ToNetwork(BindVariables(v.asked, lcs.binding));
         m.quality = value->quality;
         m.payload = Encode(value->value);
         m.request_id = v.request_id;
         double cost;
         std::set<std::string> members;
-        store_.CoalitionOf(*v.problem.best, cost, members);
+        store_.CoalitionOf(lcs, cost, members);
         m.cost = cost;
         m.members.assign(members.begin(), members.end());
         std::string sent_key = m.info.ToString();
         for (const auto& member : m.members) sent_key += "," + member;
         if (sent_now.insert(sent_key).second) out_.Send(m);
-      }
-      // Every other instantiation with an object that this robot senses itself (a request
-      // F_R(X, local) asks for each of its sightings; the requester may need another one than
-      // the best; CoalitionSearch::Advance, Problem::own_instantiations).
-      for (const auto& [lcs, pos] : v.problem.own_instantiations) {
-        auto other = EvaluateSolution(v.problem, pos, lcs, v.asked, now_s, store_, conversions_, rules_);
-        if (!other) continue;
-        InfoMessage o;
-        o.utime_us = detail::Micros(now_s);
-        o.source = config_.robot_id;
-        o.info = store_.ToNetwork(BindVariables(v.asked, lcs.binding));
-        o.quality = other->quality;
-        o.payload = Encode(other->value);
-        o.request_id = v.request_id;
-        o.cost = lcs.cost;
-        o.members = {config_.robot_id};
-        if (sent_now.insert(o.info.ToString() + "," + config_.robot_id).second) out_.Send(o);
-      }
+      };
+      send(*v.problem.best, v.problem.best_pos);
+      for (const auto& [lcs, pos] : v.problem.own_instantiations) send(lcs, pos);
     }
     ++it;
   }

@@ -35,7 +35,7 @@ struct Problem {
   /// object (a target, a box) that rests on this robot's own information alone (its
   /// sightings), with its PoS index. Objects only: instantiations with teammates too gave
   /// the column of 10 cheap chains through long sightings, metres off (docs/results/monitoring.md).
-  bool cs_root{false};
+  bool open_request{false};  ///< a CS root whose instance has a variable (set by MakeProblem)
   std::vector<std::pair<LocalCoalitionSolution, int>> own_instantiations;
 };
 
