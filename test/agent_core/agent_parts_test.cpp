@@ -433,6 +433,62 @@ TEST(SetupNegotiation, ARejectFailsAndRefusesItsSender) {
 
 // --- CoalitionSearch ---------------------------------------------------------------------
 
+// Issue 18: what Advance leaves out before instantiating, and what wakes a helper's provision.
+// A teammate's value built on this robot (an echo) or, for a helper's answer to r2, on r2 can
+// never be in a solution: the solution found is the same as from every value.
+TEST(CoalitionSearch, ValuesBuiltOnThisRobotOrTheExcludedRequesterAreNoSolution) {
+  AgentConfig c;
+  c.robot_id = "r1";
+  const RobotCapabilities robot = test::Robot("r1", false);
+  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
+  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
+  RecordingTransport out;
+  AgentCounters counters;
+  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
+  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  // r3's F_G is cheap but built on r1 itself; r2's is the requester's; r4's is the only one left.
+  auto heard = [&](const std::string& from, std::vector<std::string> members, double cost) {
+    InfoMessage m = Info(from, "F_G(" + from + ")");
+    m.members = std::move(members);
+    m.cost = cost;
+    store.Receive(m, 0.0);
+  };
+  heard("r3", {"r3", "r1"}, 1.0);
+  heard("r2", {"r2"}, 2.0);
+  heard("r4", {"r4"}, 9.0);
+  store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0},
+                      {I("F_R(r3, local)"), "fiducial", {1, 1, 0}, 1.0},
+                      {I("F_R(r4, local)"), "fiducial", {1, 2, 0}, 1.0}},
+                     0.0);
+  search.Advance(p, 0.0, 1, false, nullptr);
+  ASSERT_TRUE(p.best);
+  EXPECT_EQ(p.best->binding.at("X"), "r2");  // not r3's echo
+  const std::string requester = "r2";
+  search.Advance(p, 0.0, 1, false, &requester);
+  ASSERT_TRUE(p.best);
+  EXPECT_EQ(p.best->binding.at("X"), "r4");
+  // A provision of F_G(local) may use a teammate's F_G, a relative position of two teammates
+  // (Table 3.1 composes them), but not a relative position of this robot to itself, nor
+  // information of a type none of its leaves has.
+  EXPECT_TRUE(search.MayUse(p, I("F_G(r5)")));
+  EXPECT_TRUE(search.MayUse(p, I("F_R(r5, r6)")));
+  EXPECT_FALSE(search.MayUse(p, I("F_B(box1, r5)")));
+  EXPECT_FALSE(search.MayUse(p, I("F_G(local)")));
+}
+
+// A value whose cost changed is new information (it decides between solutions).
+TEST(InfoStore, AValueWhoseCostChangedIsNew) {
+  InfoStore s("r1", {}, 2.0, 1.0);
+  InfoMessage m = Info("r2", "F_G(r2)");
+  m.cost = 4.0;
+  EXPECT_TRUE(s.Receive(m, 0.0));
+  EXPECT_FALSE(s.Receive(m, 0.1));
+  m.cost = 6.0;
+  EXPECT_TRUE(s.Receive(m, 0.2));
+  ASSERT_EQ(s.Observations(0.2, {}).size(), 1u);
+  EXPECT_DOUBLE_EQ(s.Observations(0.2, {}).front().cost, 6.0);
+}
+
 TEST(CoalitionSearch, RequestsAreResentWithBackoffUntilAnsweredOrExpired) {
   AgentConfig c;
   c.robot_id = "r1";

@@ -62,6 +62,54 @@ TEST_F(Figure35, SecondSolutionUsesTwoCommunicatedInstances) {
   EXPECT_NEAR(lcs[0].quality, 0.9 * 0.5 * 0.9, 1e-12);
 }
 
+// Branch and bound (issue 18): with a cost bound, a solution whose PoS cost plus the cost of
+// the coalitions behind its communicated observations exceeds it is left out; the cheaper one,
+// and one of exactly the bound, stay. Without a bound both come back.
+TEST_F(Figure35, ACostBoundLeavesOutOnlyWhatCostsMore) {
+  Observation cheap = Heard("r2", "F_G(r2)", 0.9);
+  cheap.cost = 3.0;
+  Observation dear = Heard("r3", "F_G(r3)", 0.9);
+  dear.cost = 10.0;
+  const std::vector<Observation> obs{Sensed("fiducial", "F_R(r2, local)"), Sensed("fiducial", "F_R(r3, local)"), cheap,
+                                     dear};
+  EXPECT_EQ(Instantiate(space_, pos_[0], obs, "r1").size(), 2u);
+  InstantiationOptions opt;
+  opt.cost_bound = pos_[0].cost + 3.0;
+  const auto bounded = Instantiate(space_, pos_[0], obs, "r1", opt);
+  ASSERT_EQ(bounded.size(), 1u);
+  EXPECT_EQ(bounded[0].binding.at("X"), "r2");
+  opt.cost_bound = pos_[0].cost + 2.0;  // below every solution, and the same observation counted once
+  EXPECT_TRUE(Instantiate(space_, pos_[0], obs, "r1", opt).empty());
+  opt.cost_bound = pos_[0].cost - 1.0;  // below the PoS itself
+  EXPECT_TRUE(Instantiate(space_, pos_[0], {Sensed("fiducial", "F_R(r2, local)"), Heard("r2", "F_G(r2)")}, "r1", opt)
+                  .empty());
+}
+
+// The solutions come in the same order when observations that can never fit a leaf are
+// interleaved with the ones that do (Instantiate filters candidates before binding; the
+// agents break ties between equal solutions by that order).
+TEST_F(Figure35, ObservationsThatFitNoLeafDoNotChangeTheSolutionsOrOrder) {
+  const std::vector<Observation> obs{Sensed("fiducial", "F_R(r2, local)"), Sensed("fiducial", "F_R(r3, local)"),
+                                     Heard("r3", "F_G(r3)"), Heard("r2", "F_G(r2)")};
+  std::vector<Observation> noisy{Heard("r4", "F_R(r5, r6)"), obs[0], Heard("r4", "F_G(local)"), obs[1], obs[2],
+                                 Sensed("fiducial", "F_R(r4, r5)"), obs[3]};
+  const auto a = Instantiate(space_, pos_[0], obs, "r1");
+  const auto b = Instantiate(space_, pos_[0], noisy, "r1");
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), a.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].binding, b[i].binding);
+}
+
+TEST(LeafFits, NamedEntitiesMustMatchAndNoVariableStandsForLocal) {
+  EXPECT_TRUE(LeafFits(ParseInstance("F_R(X, local)"), ParseInstance("F_R(r2, local)")));
+  EXPECT_FALSE(LeafFits(ParseInstance("F_R(X, local)"), ParseInstance("F_R(r2, r3)")));
+  EXPECT_FALSE(LeafFits(ParseInstance("F_R(X, r3)"), ParseInstance("F_R(local, r3)")));
+  EXPECT_FALSE(LeafFits(ParseInstance("F_G(X)"), ParseInstance("F_R(r2, r3)")));
+  EXPECT_FALSE(LeafFits(ParseInstance("F_G(X)"), ParseInstance("F_G(Y)")));  // not actual information
+  // A repeated label is a matter of binding, not of fitting.
+  EXPECT_TRUE(LeafFits(ParseInstance("F_R(X, X)"), ParseInstance("F_R(r2, r3)")));
+}
+
 TEST(DistinctRequests, GeneralRequestCoversSpecificOnes) {
   DistinctRequests dr;
   EXPECT_TRUE(dr.MaySend(ParseInstance("F_G(r1)"), 0.0));

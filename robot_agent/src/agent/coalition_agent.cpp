@@ -207,7 +207,7 @@ struct CoalitionAgent::Impl {
 
   void HandleInfo(const InfoMessage& m, double now_s) {
     if (m.source == config.robot_id) return;
-    if (store.Receive(m, now_s)) provisions.MarkDirty();
+    if (store.Receive(m, now_s)) provisions.MarkDirty(store.ToLocal(m.info));
     // An answer stops the re-sending of the request it answers.
     search.Answered(m.info);
   }

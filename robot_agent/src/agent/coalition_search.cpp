@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "iq/core/min_iis.hpp"
@@ -34,6 +35,12 @@ Problem CoalitionSearch::MakeProblem(const Iis& iis, bool cs_root) const {
   std::set<std::string> seen;
   for (auto& s : p.space.PotentialSolutions(config_.max_potential_solutions))
     if (seen.insert(s.leaf_key).second) p.pos.push_back(std::move(s));
+  std::set<std::string> leaves;
+  for (const auto& pos : p.pos)
+    for (int leaf : pos.leaves) {
+      const SchemaNode& n = p.space.nodes()[leaf];
+      if (n.kind == SchemaKind::kCs && leaves.insert(n.output.ToString()).second) p.cs_leaves.push_back(n.output);
+    }
   return p;
 }
 
@@ -88,7 +95,22 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
     if (config_.t_g > 0) p.last_check_s = now_s;
     if (count_stats) counters_.CountPosChecked();
   }
-  const auto obs = store_.Observations(now_s, restrict_to);
+  // A teammate's value whose coalition holds this robot makes every solution that uses it an
+  // echo (InfoStore::CoalitionOf), unless it is about an object; one from or built on the
+  // requester excluded makes it excluded. Left out before instantiating, so that they are not
+  // combined with everything else first (the same solutions remain, in the same order): on a
+  // column of 20 most of the relative positions a helper held were built on itself.
+  const auto keep = [&](const InfoMessage& m) {
+    const bool on_self = std::find(m.members.begin(), m.members.end(), config_.robot_id) != m.members.end();
+    if (on_self && !AboutObject(m.info)) return false;
+    if (!exclude) return true;
+    if (!exclude_only_derived)
+      return m.source != *exclude && std::find(m.members.begin(), m.members.end(), *exclude) == m.members.end();
+    for (const auto& member : m.members)
+      if (m.source == *exclude ? member != *exclude : member == *exclude) return false;
+    return true;
+  };
+  const auto obs = store_.Observations(now_s, restrict_to, keep);
   InstantiationOptions io;
   io.communication_scale = config_.communication_scale;
   std::optional<LocalCoalitionSolution> best;
@@ -99,7 +121,19 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
   // Information about an object may come back through this robot (what it sensed, composed by a
   // helper); anything else built on this robot is an echo and no solution.
   const auto about_object = [this](const InformationInstance& info) { return AboutObject(info); };
+  // Branch and bound (issue 18): only the cheapest solution is wanted unless every
+  // instantiation is (the MS's counts of feasible and executable coalitions; a request with a
+  // variable, answered with each sighting of an object). A solution costs its PoS's cost plus
+  // that of each provider's coalition (InfoStore::CoalitionOf), so nothing costlier than the
+  // best so far can win, and the PoSs come in cost order. Not while the best builds on this
+  // robot's own sightings: any solution that does not is preferred to it. On a column of 20
+  // each helper held about 100 relative positions composed along the column, and instantiating
+  // every PoS against all of them was most of the agents' CPU.
+  const bool only_best = !count_stats && !p.open_request;
   for (size_t i = 0; i < p.next; ++i) {
+    const bool bound = only_best && best && !best_through_self;
+    if (bound && p.pos[i].cost > best_cost + 1e-9) break;
+    io.cost_bound = bound ? best_cost : std::numeric_limits<double>::infinity();
     auto lcs = Instantiate(p.space, p.pos[i], obs, config_.robot_id, io);
     for (auto& s : lcs) {
       double cost;
@@ -176,6 +210,13 @@ bool CoalitionSearch::Asks(const Problem& p, const std::string& key) const {
       const SchemaNode& n = p.space.nodes()[leaf];
       if (n.kind == SchemaKind::kCs && store_.ToNetwork(n.output).ToString() == key) return true;
     }
+  return false;
+}
+
+bool CoalitionSearch::MayUse(const Problem& p, const InformationInstance& info) const {
+  if (p.next < p.pos.size()) return true;
+  for (const auto& leaf : p.cs_leaves)
+    if (LeafFits(leaf, info)) return true;
   return false;
 }
 

@@ -73,6 +73,11 @@ class CoalitionSearch {
               const std::function<bool(const std::string&)>& renew = nullptr);
   /// Whether `p` is unsolved and one of its activated PoSs has a CS leaf for `key`.
   bool Asks(const Problem& p, const std::string& key) const;
+  /// Whether information received from a teammate (`info`, in local naming) may take part in a
+  /// solution of `p`: it fits a communicated leaf of its PoSs (LeafFits), or some
+  /// PoS is still to be checked. Information for which this is false cannot change what
+  /// Advance finds for `p`.
+  bool MayUse(const Problem& p, const InformationInstance& info) const;
   /// An answer `info` (network naming) stops the re-sending of the request for exactly that
   /// instance; requests with variable referents are re-sent until they expire.
   void Answered(const InformationInstance& info);

@@ -35,6 +35,11 @@ void HelperProvisions::MarkDirty() {
   for (auto& [k, v] : provisions_) v.dirty = true;
 }
 
+void HelperProvisions::MarkDirty(const InformationInstance& info) {
+  for (auto& [k, v] : provisions_)
+    if (!v.dirty && search_.MayUse(v.problem, info)) v.dirty = true;
+}
+
 void HelperProvisions::Step(double now_s) {
   for (auto& [requester, u] : upstream_setups_) {
     if (now_s - u.sent_s < 0.5 * config_.request_expiry_s) continue;
@@ -95,14 +100,26 @@ void HelperProvisions::Step(double now_s) {
       ++it;
       continue;
     }
+    const bool was_dirty = v.dirty;
     v.dirty = false;
     v.last_sent_s = now_s;
     // Several requesters of the same instance share one evaluation per step.
     const std::string& share_key = v.asked_key;
     auto shared = evaluated.find(share_key);
     const bool had = v.problem.best.has_value();
+    // A solved provision that no new information it may use reached (MarkDirty) has the same
+    // solution as at its last evaluation: only its value is evaluated and sent again, from the
+    // leaves as they are now, with a full evaluation every reevaluate_period_s (information
+    // that expired, refusals that lapsed). Issue 18: on a column of 20 each helper held about
+    // 30 instances asked, each instantiated every provide period against about 100 relative
+    // positions composed along the column, which was most of the agents' CPU.
+    const bool refresh_only = had && !was_dirty && shared == evaluated.end() && v.problem.next >= v.problem.pos.size() &&
+                              now_s - v.evaluated_s < config_.reevaluate_period_s;
     bool own = true;
-    if (shared == evaluated.end()) {
+    if (!refresh_only) v.evaluated_s = now_s;
+    if (refresh_only) {
+      own = false;
+    } else if (shared == evaluated.end()) {
       search_.Advance(v.problem, now_s, 1, false, nullptr);
       evaluated[share_key] = Unrestricted{v.problem.best, v.problem.best_pos, v.problem.next};
       own = v.problem.best && v.problem.best->members.count(v.requester);
@@ -144,7 +161,7 @@ void HelperProvisions::Step(double now_s) {
       // another one than the best; CoalitionSearch::Advance, Problem::own_instantiations).
       auto send = [&](const LocalCoalitionSolution& lcs, int pos) {
         const auto value = EvaluateSolution(v.problem, pos, lcs, v.asked, now_s, store_, conversions_, rules_);
-        if (!value) return;
+        if (!value) return false;
         InfoMessage m;
         m.utime_us = detail::Micros(now_s);
         m.source = config_.robot_id;
@@ -160,8 +177,10 @@ void HelperProvisions::Step(double now_s) {
         std::string sent_key = m.info.ToString();
         for (const auto& member : m.members) sent_key += "," + member;
         if (sent_now.insert(sent_key).second) out_.Send(m);
+        return true;
       };
-      send(*v.problem.best, v.problem.best_pos);
+      // A leaf that is gone (expired, or no longer sensed): evaluated in full at the next step.
+      if (!send(*v.problem.best, v.problem.best_pos) && refresh_only) v.dirty = true;
       for (const auto& [lcs, pos] : v.problem.own_instantiations) send(lcs, pos);
     }
     ++it;

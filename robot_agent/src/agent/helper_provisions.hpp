@@ -31,7 +31,8 @@ struct Provision {
   double expires_s{0.0};
   bool committed{false};      ///< set up: keep providing until released
   double last_sent_s{-detail::kNever};
-  bool dirty{true};           ///< new information arrived since the last evaluation
+  bool dirty{true};           ///< information it may use arrived since the last evaluation
+  double evaluated_s{-detail::kNever};  ///< the last full evaluation (CoalitionSearch::Advance)
   /// The last solution the provision had, and when: held AgentConfig::provision_hold_s.
   std::optional<LocalCoalitionSolution> recent_best;
   int recent_best_pos{-1};
@@ -59,6 +60,9 @@ class HelperProvisions {
   void OnRequest(const RequestMessage& m, double now_s);
   /// New information arrived: every provision re-evaluates at once.
   void MarkDirty();
+  /// A teammate's new information (`info`, in local naming) arrived: the provisions that may
+  /// use it (CoalitionSearch::MayUse) re-evaluate at once; for the others it changes nothing.
+  void MarkDirty(const InformationInstance& info);
   /// Drops expired provisions and those of silent requesters; evaluates and sends the due ones.
   void Step(double now_s);
   /// A set-up request to this robot: commits the provisions of its items and answers accept,

@@ -44,8 +44,9 @@ bool InfoStore::Receive(const InfoMessage& m, double now_s) {
   const std::string key = Key(m.info, m.source);
   auto it = received_.find(key);
   const bool is_new = it == received_.end();
-  // New, or the coalition behind it changed (which can make a solution acyclic or not).
-  const bool changed = is_new || it->second.msg.members != m.members;
+  // New, or the coalition behind it changed (which can make a solution acyclic or not), or its
+  // cost (which decides between solutions).
+  const bool changed = is_new || it->second.msg.members != m.members || it->second.msg.cost != m.cost;
   std::vector<std::array<double, 4>> poses;
   if (!is_new) poses = std::move(it->second.poses);
   if (changed) poses.clear();  // another coalition behind it
@@ -97,6 +98,11 @@ int InfoStore::Forget(const std::string& source) {
 }
 
 std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to) const {
+  return Observations(now_s, restrict_to, nullptr);
+}
+
+std::vector<Observation> InfoStore::Observations(double now_s, const std::set<std::string>& restrict_to,
+                                                 const std::function<bool(const InfoMessage&)>& keep) const {
   std::vector<Observation> out;
   if (now_s - sensed_at_s_ <= info_ttl_s_)
     for (const auto& s : sensed_)
@@ -111,8 +117,9 @@ std::vector<Observation> InfoStore::Observations(double now_s, const std::set<st
     // range), Alg. 7 relaxed them at once, and the search for a coalition that works restarted
     // after each. This robot's own sensed values stay: Alg. 7 improves or relaxes those.
     if (r.msg.quality <= 0.0) continue;
+    if (keep && !keep(r.msg)) continue;
     out.push_back(Observation{ToLocal(r.msg.info), Observation::Source::kCommunicated, "", r.msg.source,
-                              r.msg.quality});
+                              r.msg.quality, r.msg.cost});
   }
   for (const auto& a : a_priori_) out.push_back(Observation{a, Observation::Source::kAPriori, "", "", 1.0});
   return out;

@@ -62,6 +62,10 @@ class InfoStore {
   /// a priori. With `restrict_to` non-empty only information from those robots is counted as
   /// received (Alg. 6). A received value of quality 0 is left out (no information, Def. 4.1.1).
   std::vector<Observation> Observations(double now_s, const std::set<std::string>& restrict_to) const;
+  /// The same, without the teammates' values for which `keep` (given the message as received)
+  /// is false; the others keep their order.
+  std::vector<Observation> Observations(double now_s, const std::set<std::string>& restrict_to,
+                                        const std::function<bool(const InfoMessage&)>& keep) const;
   /// The payload behind observation `o` now; nullptr when it expired or is gone. An a-priori
   /// instance without a value has an empty payload.
   const std::vector<double>* PayloadOf(const Observation& o, double now_s) const;

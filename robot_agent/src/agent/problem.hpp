@@ -37,6 +37,9 @@ struct Problem {
   /// the column of 10 cheap chains through long sightings, metres off (docs/results/monitoring.md).
   bool open_request{false};  ///< a CS root whose instance has a variable (set by MakeProblem)
   std::vector<std::pair<LocalCoalitionSolution, int>> own_instantiations;
+  /// The distinct outputs of the communicated leaves of every PoS (set by MakeProblem; what
+  /// CoalitionSearch::MayUse matches a teammate's new information against).
+  std::vector<InformationInstance> cs_leaves;
 };
 
 /// PoS `pos_index` of `p` bound by `lcs` as a typed tree (Def. 3.2.7-3.2.9; this robot named

@@ -1,6 +1,8 @@
 #include "iq/core/instantiation.hpp"
 
+#include <algorithm>
 #include <functional>
+#include <limits>
 
 namespace iq {
 
@@ -8,20 +10,41 @@ namespace {
 
 using Binding = std::map<std::string, std::string>;
 
-bool Bind(const InformationInstance& leaf, const InformationInstance& obs, Binding& b) {
+/// The part of the referent instantiation constraint that does not depend on the binding: `obs`
+/// is actual information of the leaf's type, naming the entities the leaf names, and no variable
+/// of the leaf stands for `local`.
+bool FitsUnboundImpl(const InformationInstance& leaf, const InformationInstance& obs) {
   if (leaf.type != obs.type || leaf.referents.size() != obs.referents.size()) return false;
   for (size_t k = 0; k < leaf.referents.size(); ++k) {
     const Referent& l = leaf.referents[k];
     const Referent& o = obs.referents[k];
     if (!o.instantiated) return false;  // observations are actual information
-    if (l.instantiated) {
-      if (l.name != o.name) return false;
-      continue;
-    }
-    if (o.name == kLocal) return false;  // a variable stands for someone or something else
+    if (l.instantiated ? l.name != o.name : o.name == kLocal) return false;
+  }
+  return true;
+}
+
+/// Binds the leaf's variables to `obs` in place, the same label to the same entity (the
+/// referent instantiation constraint); the labels it adds are pushed on `added`, so that the
+/// caller can undo them. `obs` must fit the leaf (LeafFits). False, with nothing bound, when
+/// a label is bound to another entity already.
+bool BindInPlace(const InformationInstance& leaf, const InformationInstance& obs, Binding& b,
+                 std::vector<Binding::iterator>& added) {
+  const size_t mark = added.size();
+  for (size_t k = 0; k < leaf.referents.size(); ++k) {
+    const Referent& l = leaf.referents[k];
+    if (l.instantiated) continue;
+    const std::string& o = obs.referents[k].name;
     auto it = b.find(l.name);
-    if (it == b.end()) b.emplace(l.name, o.name);
-    else if (it->second != o.name) return false;  // referent instantiation constraint
+    if (it == b.end()) {
+      added.push_back(b.emplace(l.name, o).first);
+    } else if (it->second != o) {
+      while (added.size() > mark) {
+        b.erase(added.back());
+        added.pop_back();
+      }
+      return false;
+    }
   }
   return true;
 }
@@ -44,23 +67,33 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
                                                 const InstantiationOptions& options) {
   std::vector<LocalCoalitionSolution> out;
   const auto& nodes = space.nodes();
-  // Candidates per leaf, filtered by source first.
+  // Candidates per leaf: the observations of its source kind and type and, when referents are
+  // checked, that fit its named entities (what no binding can change). The leaves are taken in
+  // the order of their counts by source and type alone (most constrained first: binding their
+  // variables early prunes the rest), so that the solutions come in the same order whatever the
+  // filter removed (ties between equal solutions are decided by that order).
   std::vector<std::vector<int>> candidates(pos.leaves.size());
+  std::vector<size_t> typed(pos.leaves.size(), 0);
   for (size_t i = 0; i < pos.leaves.size(); ++i) {
     const SchemaNode& leaf = nodes[pos.leaves[i]];
-    for (size_t j = 0; j < observations.size(); ++j)
-      if (SourceFits(leaf, observations[j]) && observations[j].info.type == leaf.output.type)
+    for (size_t j = 0; j < observations.size(); ++j) {
+      if (!SourceFits(leaf, observations[j]) || observations[j].info.type != leaf.output.type) continue;
+      ++typed[i];
+      if (!options.check_referents || FitsUnboundImpl(leaf.output, observations[j].info))
         candidates[i].push_back(static_cast<int>(j));
+    }
     if (candidates[i].empty()) return out;  // some required information is not available
   }
-  // Most constrained leaves first: binding their variables early prunes the rest.
   std::vector<size_t> order(pos.leaves.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return candidates[a].size() < candidates[b].size(); });
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return typed[a] < typed[b]; });
   std::vector<int> chosen(pos.leaves.size(), -1);
-  std::function<void(size_t, Binding&)> rec = [&](size_t depth, Binding& b) {
-    const size_t i = depth < order.size() ? order[depth] : depth;
+  Binding b;
+  std::vector<Binding::iterator> added;  // labels bound on the way down, undone on the way up
+  const bool bounded = options.cost_bound < std::numeric_limits<double>::infinity();
+  if (bounded && pos.cost > options.cost_bound + 1e-9) return out;
+  double cost_so_far = pos.cost;  // with each distinct observation chosen so far
+  std::function<void(size_t)> rec = [&](size_t depth) {
     if (out.size() >= options.max_solutions) return;
     if (depth == pos.leaves.size()) {
       LocalCoalitionSolution s;
@@ -82,16 +115,34 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
       out.push_back(std::move(s));
       return;
     }
+    const size_t i = order[depth];
     const InformationInstance& leaf = nodes[pos.leaves[i]].output;
     for (int j : candidates[i]) {
-      Binding nb = b;
-      if (options.check_referents && !Bind(leaf, observations[j].info, nb)) continue;
+      const size_t mark = added.size();
+      if (options.check_referents && !BindInPlace(leaf, observations[j].info, b, added)) continue;
+      // The same observation counts once (InfoStore::CoalitionOf).
+      const bool again = bounded && std::find(chosen.begin(), chosen.end(), j) != chosen.end();
+      const double extra = bounded && !again ? observations[j].cost : 0.0;
+      if (bounded && cost_so_far + extra > options.cost_bound + 1e-9) {
+        while (added.size() > mark) {
+          b.erase(added.back());
+          added.pop_back();
+        }
+        continue;
+      }
       chosen[i] = j;
-      rec(depth + 1, nb);
+      cost_so_far += extra;
+      rec(depth + 1);
+      cost_so_far -= extra;
+      chosen[i] = -1;
+      while (added.size() > mark) {
+        b.erase(added.back());
+        added.pop_back();
+      }
+      if (out.size() >= options.max_solutions) return;
     }
   };
-  Binding b;
-  rec(0, b);
+  rec(0);
   // Every instance of the instantiated solution must still be informative (Sec. 3.2.5 (b)).
   if (!options.check_referents) return out;
   std::vector<LocalCoalitionSolution> valid;
@@ -110,6 +161,8 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
   }
   return valid;
 }
+
+bool LeafFits(const InformationInstance& leaf, const InformationInstance& obs) { return FitsUnboundImpl(leaf, obs); }
 
 double CoalitionQuality(const std::vector<double>& local_qualities) {
   double q = 1.0;

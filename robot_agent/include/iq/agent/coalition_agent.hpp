@@ -43,6 +43,11 @@ struct AgentConfig {
   /// information arrives (0: every provide period). Larger saves a helper's CPU on a large team
   /// (issue 18's chains of 20-30) but answers a sighting that comes and goes later (Fig. 7.2).
   double unsolved_period_s{0.0};
+  /// How often a helper evaluates again, in full, a provision it has a solution for when no new
+  /// information it may use arrived; in between it re-sends the solution's value evaluated
+  /// afresh every provide period (HelperProvisions::Step). New information that fits one of its
+  /// leaves, a sighting that appears, or a value that lapses evaluates it at once.
+  double reevaluate_period_s{0.5};
   /// A provision whose solution lapsed (its sighting missed a few frames) still counts this
   /// long: a set-up for it is accepted and its sightings are kept in view (ProvidedSightings).
   double provision_hold_s{1.0};

@@ -4,6 +4,7 @@
 /// potential solution against the information actually retrieved, under the referent
 /// instantiation constraint, and the Distinct Requests bookkeeping of the distributed search.
 
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -21,6 +22,10 @@ struct Observation {
   std::string sensor;        ///< the EPS's sensor, for kSensor
   std::string robot;         ///< the sender, for kCommunicated
   double quality{1.0};       ///< IQ measure in [0, 1]
+  /// What a solution that uses it adds to its cost, at least (>= 0): for communicated
+  /// information the cost of the coalition behind it, which the sender announces. Only
+  /// InstantiationOptions::cost_bound reads it.
+  double cost{0.0};
 };
 
 /// A local coalition solution (Def. 3.2.7): a potential solution with every variable bound.
@@ -45,6 +50,11 @@ struct InstantiationOptions {
   /// With false, leaves match information of their type and source kind whatever its referents:
   /// the coalitions "previous approaches" consider feasible by capabilities alone (Table 7.17).
   bool check_referents{true};
+  /// Leave out every solution whose cost, the PoS cost plus the cost of each distinct
+  /// observation it uses (Observation::cost), exceeds this (by more than 1e-9): a caller that
+  /// wants only the cheapest solution passes the cost of the best one it has (branch and bound;
+  /// CoalitionSearch::Advance). Infinity: every solution.
+  double cost_bound{std::numeric_limits<double>::infinity()};
 };
 
 /// All feasible instantiations of `pos` against `observations` (Alg. 2, "if the required
@@ -59,6 +69,12 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
                                                 const std::vector<Observation>& observations,
                                                 const std::string& local_id,
                                                 const InstantiationOptions& options = {});
+
+/// Whether `obs` can instantiate `leaf` under some binding: the same type and arity, actual
+/// information, the entities the leaf names where it names them, and no variable of the leaf
+/// standing for `local` (the part of the referent instantiation constraint that no binding
+/// changes). Instantiate's candidates of a leaf are the observations of its source kind that fit.
+bool LeafFits(const InformationInstance& leaf, const InformationInstance& obs);
 
 /// Coalition quality (Sec. 6.1.1): the product of the qualities of the local coalitions that make
 /// up a coalition.
