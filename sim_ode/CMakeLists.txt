@@ -22,3 +22,8 @@ target_compile_definitions(perception_bench PRIVATE IQ_SOURCE_DIR="${PROJECT_SOU
 add_executable(sim_ode src/ros_bridge.cpp src/ground_truth_lcm.cpp)
 target_link_libraries(sim_ode PRIVATE iq_sim iq::ros iq::lcm iq_lcmtypes CLI11::CLI11 iq_warnings)
 
+
+# A C++ subscriber on every image and scan topic, for the simulator density benchmark
+# (scripts/sim_density.sh; ROS headers only in this file).
+add_executable(sim_topic_sink src/topic_sink.cpp)
+target_link_libraries(sim_topic_sink PRIVATE iq::ros nlohmann_json::nlohmann_json CLI11::CLI11 iq_warnings)

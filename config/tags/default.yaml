@@ -54,6 +54,56 @@ tags:
   - {id: 37, entity: r10}
   - {id: 38, entity: r10}
   - {id: 39, entity: r10}
+  # robot r11: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 40, entity: r11}
+  - {id: 41, entity: r11}
+  - {id: 42, entity: r11}
+  - {id: 43, entity: r11}
+  # robot r12: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 44, entity: r12}
+  - {id: 45, entity: r12}
+  - {id: 46, entity: r12}
+  - {id: 47, entity: r12}
+  # robot r13: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 48, entity: r13}
+  - {id: 49, entity: r13}
+  - {id: 50, entity: r13}
+  - {id: 51, entity: r13}
+  # robot r14: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 52, entity: r14}
+  - {id: 53, entity: r14}
+  - {id: 54, entity: r14}
+  - {id: 55, entity: r14}
+  # robot r15: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 56, entity: r15}
+  - {id: 57, entity: r15}
+  - {id: 58, entity: r15}
+  - {id: 59, entity: r15}
+  # robot r16: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 60, entity: r16}
+  - {id: 61, entity: r16}
+  - {id: 62, entity: r16}
+  - {id: 63, entity: r16}
+  # robot r17: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 64, entity: r17}
+  - {id: 65, entity: r17}
+  - {id: 66, entity: r17}
+  - {id: 67, entity: r17}
+  # robot r18: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 68, entity: r18}
+  - {id: 69, entity: r18}
+  - {id: 70, entity: r18}
+  - {id: 71, entity: r18}
+  # robot r19: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 72, entity: r19}
+  - {id: 73, entity: r19}
+  - {id: 74, entity: r19}
+  - {id: 75, entity: r19}
+  # robot r20: front, back, left, right (the 20-robot simulator benchmark, twenty_robots.yaml)
+  - {id: 76, entity: r20}
+  - {id: 77, entity: r20}
+  - {id: 78, entity: r20}
+  - {id: 79, entity: r20}
   # pushable boxes: front, back, left, right
   - {id: 100, entity: box1}
   - {id: 101, entity: box1}

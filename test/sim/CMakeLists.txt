@@ -43,3 +43,15 @@ configure_file(rostest/sim_rig.test.in ${IQ_ROSTEST_PKG}/sim_rig.test @ONLY)
 file(CREATE_LINK ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/sim_rig_rostest_node
      ${IQ_ROSTEST_PKG}/sim_rig_rostest_node SYMBOLIC)
 iq_add_rostest(rostest_sim_rig sim_rig.test)
+
+# The simulator density benchmark's harness (scripts/sim_density.sh, docs/benchmarks.md
+# "Simulator density") on the ten-robot world for 2 simulated seconds: roscore, sim_ode and
+# sim_topic_sink as real processes; the subscriber must get every image and scan topic. (It
+# asserts what arrives, not how fast: the speed is the benchmark's.)
+add_test(NAME sim_density_ten_robots
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/sim_density.sh
+                 --world ${PROJECT_SOURCE_DIR}/config/worlds/ten_robots.yaml --sim-seconds 2 --port 11572
+                 --build ${CMAKE_BINARY_DIR} --out ${CMAKE_BINARY_DIR}/sim_density_test)
+set_tests_properties(sim_density_ten_robots PROPERTIES TIMEOUT 120 LABELS sim)
+add_test(NAME sim_topic_sink_help COMMAND sim_topic_sink --help)
+set_tests_properties(sim_topic_sink_help PROPERTIES PASS_REGULAR_EXPRESSION "--expect")
