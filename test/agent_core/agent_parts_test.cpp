@@ -476,6 +476,60 @@ TEST(CoalitionSearch, ValuesBuiltOnThisRobotOrTheExcludedRequesterAreNoSolution)
   EXPECT_FALSE(search.MayUse(p, I("F_G(local)")));
 }
 
+// An unsolved provision woken by a few new values instantiates only the PoSs one of them may
+// complete: the value that completes a solution finds it; one no leaf fits finds nothing (the
+// PoSs are not instantiated), and a full evaluation afterwards finds the same as without it.
+TEST(CoalitionSearch, AnUnsolvedProblemWokenByNewValuesFindsWhatTheyComplete) {
+  AgentConfig c;
+  c.robot_id = "r1";
+  const RobotCapabilities robot = test::Robot("r1", false);
+  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
+  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
+  RecordingTransport out;
+  AgentCounters counters;
+  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
+  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0}}, 0.0);
+  search.Advance(p, 0.0, 1, false);
+  EXPECT_FALSE(p.best);  // nobody gives r2's position yet
+  store.Receive(Info("r2", "F_G(r2)"), 0.1);
+  const std::vector<InformationInstance> unrelated{I("F_B(box1, r5)")};
+  search.Advance(p, 0.1, 1, false, nullptr, false, &unrelated);
+  EXPECT_FALSE(p.best);  // (the caller's promise broken on purpose: F_G(r2) was not announced)
+  const std::vector<InformationInstance> arrived{I("F_G(r2)")};
+  search.Advance(p, 0.1, 1, false, nullptr, false, &arrived);
+  ASSERT_TRUE(p.best);
+  EXPECT_EQ(p.best->binding.at("X"), "r2");
+  Problem q = search.MakeProblem({I("F_G(local)")}, true);
+  search.Advance(q, 0.1, 1, false);
+  ASSERT_TRUE(q.best);
+  EXPECT_EQ(q.best->binding, p.best->binding);
+  EXPECT_EQ(q.best_pos, p.best_pos);
+}
+
+// Within a batch the observations are gathered once; after EndBatch new information counts.
+TEST(CoalitionSearch, ABatchGathersTheObservationsOnceAndEndsWithIt) {
+  AgentConfig c;
+  c.robot_id = "r1";
+  const RobotCapabilities robot = test::Robot("r1", false);
+  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
+  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
+  RecordingTransport out;
+  AgentCounters counters;
+  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
+  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0}}, 0.0);
+  search.BeginBatch();
+  search.Advance(p, 0.0, 1, false);
+  EXPECT_FALSE(p.best);
+  store.Receive(Info("r2", "F_G(r2)"), 0.0);  // (not done inside a batch by the agent)
+  search.Advance(p, 0.0, 1, false);
+  EXPECT_FALSE(p.best);  // the batch's observations
+  search.EndBatch();
+  search.Advance(p, 0.0, 1, false);
+  EXPECT_TRUE(p.best);
+}
+
 // A value whose cost changed is new information (it decides between solutions).
 TEST(InfoStore, AValueWhoseCostChangedIsNew) {
   InfoStore s("r1", {}, 2.0, 1.0);

@@ -86,8 +86,9 @@ bool CoalitionSearch::BindsObjectsOnly(const InformationInstance& asked,
 }
 
 bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude,
-                              bool exclude_only_derived) {
+                              bool exclude_only_derived, const std::vector<InformationInstance>* only_new) {
   if (p.locked) return false;
+  const size_t checked_before = p.next;
   // The next PoS, T_G after the previous one (all of them at once when T_G is 0).
   while (p.next < p.pos.size() && now_s - p.last_check_s >= config_.t_g) {
     ActivateCs(p, p.next, now_s, hops);
@@ -100,7 +101,7 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
   // requester excluded makes it excluded. Left out before instantiating, so that they are not
   // combined with everything else first (the same solutions remain, in the same order): on a
   // column of 20 most of the relative positions a helper held were built on itself.
-  const auto keep = [&](const InfoMessage& m) {
+  const auto usable = [&](const InfoMessage& m) {
     const bool on_self = std::find(m.members.begin(), m.members.end(), config_.robot_id) != m.members.end();
     if (on_self && !AboutObject(m.info)) return false;
     if (!exclude) return true;
@@ -110,8 +111,21 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
       if (m.source == *exclude ? member != *exclude : member == *exclude) return false;
     return true;
   };
-  const auto obs = store_.Observations(now_s, restrict_to, keep);
+  Gathered fresh;
+  Gathered* gathered = &fresh;
+  if (batch_open_) {
+    const std::string key = exclude ? (exclude_only_derived ? "derived:" : "excluded:") + *exclude : "";
+    auto it = batch_.find(key);
+    if (it == batch_.end()) it = batch_.emplace(key, Gathered{}).first;
+    gathered = &it->second;
+  }
+  if (!gathered->index) {
+    gathered->obs = store_.Observations(now_s, restrict_to, usable);
+    gathered->index = std::make_unique<ObservationIndex>(gathered->obs);
+  }
+  const std::vector<Observation>& obs = gathered->obs;
   InstantiationOptions io;
+  io.index = gathered->index.get();
   io.communication_scale = config_.communication_scale;
   std::optional<LocalCoalitionSolution> best;
   int best_pos = -1;
@@ -134,6 +148,15 @@ bool CoalitionSearch::Advance(Problem& p, double now_s, int hops, bool count_sta
     const bool bound = only_best && best && !best_through_self;
     if (bound && p.pos[i].cost > best_cost + 1e-9) break;
     io.cost_bound = bound ? best_cost : std::numeric_limits<double>::infinity();
+    if (only_new && i < checked_before) {
+      bool may = false;
+      for (int leaf : p.pos[i].leaves) {
+        const SchemaNode& n = p.space.nodes()[leaf];
+        if (n.kind != SchemaKind::kCs) continue;
+        for (const auto& info : *only_new) may = may || LeafFits(n.output, info);
+      }
+      if (!may) continue;  // no solution before, and nothing new it could use
+    }
     auto lcs = Instantiate(p.space, p.pos[i], obs, config_.robot_id, io);
     for (auto& s : lcs) {
       double cost;

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -53,8 +54,13 @@ class CoalitionSearch {
   /// `exclude`: the requester a helper answers, whom the solution must not build on; with
   /// `exclude_only_derived` it may build on what the requester senses itself, never on what it
   /// derived with others' help (InfoStore::BuildsOnDerived).
+  /// `only_new`: `p` had no solution at its last evaluation, and these teammates' values (local
+  /// naming) are all that arrived or changed since: a solution now must use one of them, so
+  /// only the PoSs checked before with a communicated leaf that one of them fits are
+  /// instantiated again (values that lapse cannot make a solution; refusals that lapse are
+  /// for the caller's periodic evaluation without it).
   bool Advance(Problem& p, double now_s, int hops, bool count_stats, const std::string* exclude = nullptr,
-               bool exclude_only_derived = false);
+               bool exclude_only_derived = false, const std::vector<InformationInstance>* only_new = nullptr);
   /// Whether `info` names an object (a target, a box: a non-robot entity of the catalog).
   bool AboutObject(const InformationInstance& info) const;
   /// Every problem has a best solution.
@@ -83,7 +89,24 @@ class CoalitionSearch {
   void Answered(const InformationInstance& info);
   size_t outstanding_requests() const { return outstanding_.size(); }
 
+  /// While a batch is open, Advance reuses the observations it gathered from the store (and
+  /// their index) for every problem with the same exclusion: the caller promises that the store
+  /// does not change until EndBatch (HelperProvisions::Step evaluates every due provision of a
+  /// step against the same information; issue 18: gathering them anew for each was a large
+  /// part of a helper's CPU on the column of 20).
+  void BeginBatch() { batch_open_ = true; }
+  void EndBatch() {
+    batch_open_ = false;
+    batch_.clear();
+  }
+
  private:
+  struct Gathered {
+    std::vector<Observation> obs;
+    std::unique_ptr<ObservationIndex> index;
+  };
+  bool batch_open_{false};
+  std::map<std::string, Gathered> batch_;  // by exclusion
   struct OutstandingRequest {
     RequestMessage msg;
     double next_send_s{0.0};

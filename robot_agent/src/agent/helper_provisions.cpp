@@ -32,12 +32,24 @@ void HelperProvisions::OnRequest(const RequestMessage& m, double now_s) {
 }
 
 void HelperProvisions::MarkDirty() {
-  for (auto& [k, v] : provisions_) v.dirty = true;
+  for (auto& [k, v] : provisions_) {
+    v.dirty = true;
+    v.new_all = true;
+  }
 }
 
 void HelperProvisions::MarkDirty(const InformationInstance& info) {
-  for (auto& [k, v] : provisions_)
-    if (!v.dirty && search_.MayUse(v.problem, info)) v.dirty = true;
+  for (auto& [k, v] : provisions_) {
+    if (!search_.MayUse(v.problem, info)) continue;
+    v.dirty = true;
+    if (v.new_all) continue;
+    if (v.new_values.size() >= 32) {
+      v.new_all = true;  // many at once: evaluate every PoS
+      v.new_values.clear();
+    } else if (std::find(v.new_values.begin(), v.new_values.end(), info) == v.new_values.end()) {
+      v.new_values.push_back(info);
+    }
+  }
 }
 
 void HelperProvisions::Step(double now_s) {
@@ -50,6 +62,13 @@ void HelperProvisions::Step(double now_s) {
       ++stats_.messages_resent;
     }
   }
+  // Every due provision is evaluated against the same information (nothing below changes the
+  // store): one gathering of the observations per exclusion serves them all.
+  search_.BeginBatch();
+  struct EndBatch {
+    CoalitionSearch& s;
+    ~EndBatch() { s.EndBatch(); }
+  } end_batch{search_};
   std::set<std::string> sent_now;  // one broadcast serves every requester of the same instance
   // One evaluation per instance asked, without excluding any requester, serves every requester
   // that is not a member of its best solution: the best of all solutions that does not build on
@@ -116,9 +135,18 @@ void HelperProvisions::Step(double now_s) {
     const bool refresh_only = had && !was_dirty && shared == evaluated.end() && v.problem.next >= v.problem.pos.size() &&
                               now_s - v.evaluated_s < config_.reevaluate_period_s;
     bool own = true;
-    if (!refresh_only) v.evaluated_s = now_s;
+    // An unsolved provision woken by a few teammates' values instantiates only the PoSs that
+    // one of them may complete (CoalitionSearch::Advance, `only_new`); every unsolved_period_s
+    // it is evaluated in full. Its result is its own (not shared: another provision of the
+    // instance may have been woken by other values).
+    const bool only_new = !had && was_dirty && !v.new_all && now_s - v.evaluated_s < unsolved_period &&
+                          shared == evaluated.end();
+    if (!refresh_only && !only_new) v.evaluated_s = now_s;
     if (refresh_only) {
       own = false;
+    } else if (only_new) {
+      search_.Advance(v.problem, now_s, 1, false, nullptr, false, &v.new_values);
+      own = v.problem.best && v.problem.best->members.count(v.requester);
     } else if (shared == evaluated.end()) {
       search_.Advance(v.problem, now_s, 1, false, nullptr);
       evaluated[share_key] = Unrestricted{v.problem.best, v.problem.best_pos, v.problem.next};
@@ -144,6 +172,8 @@ void HelperProvisions::Step(double now_s) {
       if (!v.problem.best && search_.AboutObject(v.asked))
         search_.Advance(v.problem, now_s, 1, false, &v.requester, true);
     }
+    v.new_values.clear();
+    v.new_all = false;
     {
       if (!had && v.problem.best)
         detail::Debug(config_.robot_id,

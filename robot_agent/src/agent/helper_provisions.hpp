@@ -33,6 +33,10 @@ struct Provision {
   double last_sent_s{-detail::kNever};
   bool dirty{true};           ///< information it may use arrived since the last evaluation
   double evaluated_s{-detail::kNever};  ///< the last full evaluation (CoalitionSearch::Advance)
+  /// The teammates' values that made it dirty (local naming), while it has no solution; with
+  /// `new_all` anything may have changed (its own sightings, a start, too many values).
+  std::vector<InformationInstance> new_values;
+  bool new_all{true};
   /// The last solution the provision had, and when: held AgentConfig::provision_hold_s.
   std::optional<LocalCoalitionSolution> recent_best;
   int recent_best_pos{-1};

@@ -46,7 +46,9 @@ bool InfoStore::Receive(const InfoMessage& m, double now_s) {
   const bool is_new = it == received_.end();
   // New, or the coalition behind it changed (which can make a solution acyclic or not), or its
   // cost (which decides between solutions).
-  const bool changed = is_new || it->second.msg.members != m.members || it->second.msg.cost != m.cost;
+  // A value of quality 0 is no observation (Observations): one that gains a quality is new too.
+  const bool changed = is_new || it->second.msg.members != m.members || it->second.msg.cost != m.cost ||
+                       (it->second.msg.quality <= 0.0) != (m.quality <= 0.0);
   std::vector<std::array<double, 4>> poses;
   if (!is_new) poses = std::move(it->second.poses);
   if (changed) poses.clear();  // another coalition behind it

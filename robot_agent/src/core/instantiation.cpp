@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <unordered_map>
 
 namespace iq {
 
@@ -72,11 +73,27 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
   // the order of their counts by source and type alone (most constrained first: binding their
   // variables early prunes the rest), so that the solutions come in the same order whatever the
   // filter removed (ties between equal solutions are decided by that order).
+  const bool bounded = options.cost_bound < std::numeric_limits<double>::infinity();
+  if (bounded && pos.cost > options.cost_bound + 1e-9) return out;
   std::vector<std::vector<int>> candidates(pos.leaves.size());
   std::vector<size_t> typed(pos.leaves.size(), 0);
+  std::vector<int> all;
+  if (!options.index) {
+    all.resize(observations.size());
+    for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
+  }
   for (size_t i = 0; i < pos.leaves.size(); ++i) {
     const SchemaNode& leaf = nodes[pos.leaves[i]];
-    for (size_t j = 0; j < observations.size(); ++j) {
+    const std::vector<int>* group = &all;
+    if (options.index) {
+      const auto source = leaf.kind == SchemaKind::kEsEps ? Observation::Source::kSensor
+                          : leaf.kind == SchemaKind::kCs  ? Observation::Source::kCommunicated
+                                                          : Observation::Source::kAPriori;
+      group = leaf.kind == SchemaKind::kEsEps || leaf.kind == SchemaKind::kCs || leaf.kind == SchemaKind::kAPriori
+                  ? &options.index->Of(source, leaf.output.type)
+                  : &all;
+    }
+    for (int j : *group) {
       if (!SourceFits(leaf, observations[j]) || observations[j].info.type != leaf.output.type) continue;
       ++typed[i];
       if (!options.check_referents || FitsUnboundImpl(leaf.output, observations[j].info))
@@ -87,11 +104,26 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
   std::vector<size_t> order(pos.leaves.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return typed[a] < typed[b]; });
+  // Per leaf and variable position, its candidates by the entity there (in the candidates'
+  // order): a leaf whose variable an earlier leaf bound looks only at the candidates naming that
+  // entity, the only ones that can bind (issue 18: on a column of 20, trying every relative
+  // position of a leaf against the binding was most of a helper's CPU).
+  std::vector<std::vector<std::pair<std::string, std::unordered_map<std::string, std::vector<int>>>>> by_entity(
+      pos.leaves.size());
+  if (options.check_referents)
+    for (size_t i = 0; i < pos.leaves.size(); ++i) {
+      const InformationInstance& leaf = nodes[pos.leaves[i]].output;
+      for (size_t k = 0; k < leaf.referents.size(); ++k) {
+        if (leaf.referents[k].instantiated) continue;
+        std::unordered_map<std::string, std::vector<int>> m;
+        for (int j : candidates[i]) m[observations[j].info.referents[k].name].push_back(j);
+        by_entity[i].emplace_back(leaf.referents[k].name, std::move(m));
+      }
+    }
+  const std::vector<int> no_candidates;
   std::vector<int> chosen(pos.leaves.size(), -1);
   Binding b;
   std::vector<Binding::iterator> added;  // labels bound on the way down, undone on the way up
-  const bool bounded = options.cost_bound < std::numeric_limits<double>::infinity();
-  if (bounded && pos.cost > options.cost_bound + 1e-9) return out;
   double cost_so_far = pos.cost;  // with each distinct observation chosen so far
   std::function<void(size_t)> rec = [&](size_t depth) {
     if (out.size() >= options.max_solutions) return;
@@ -117,7 +149,16 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
     }
     const size_t i = order[depth];
     const InformationInstance& leaf = nodes[pos.leaves[i]].output;
-    for (int j : candidates[i]) {
+    // The candidates of the leaf, or those naming the entity a variable of it is bound to.
+    const std::vector<int>* list = &candidates[i];
+    for (const auto& [label, m] : by_entity[i]) {
+      const auto bound = b.find(label);
+      if (bound == b.end()) continue;
+      const auto it = m.find(bound->second);
+      list = it == m.end() ? &no_candidates : &it->second;
+      break;
+    }
+    for (int j : *list) {
       const size_t mark = added.size();
       if (options.check_referents && !BindInPlace(leaf, observations[j].info, b, added)) continue;
       // The same observation counts once (InfoStore::CoalitionOf).
@@ -163,6 +204,16 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
 }
 
 bool LeafFits(const InformationInstance& leaf, const InformationInstance& obs) { return FitsUnboundImpl(leaf, obs); }
+
+ObservationIndex::ObservationIndex(const std::vector<Observation>& observations) {
+  for (size_t j = 0; j < observations.size(); ++j)
+    groups_[{static_cast<int>(observations[j].source), observations[j].info.type}].push_back(static_cast<int>(j));
+}
+
+const std::vector<int>& ObservationIndex::Of(Observation::Source source, const std::string& type) const {
+  const auto it = groups_.find({static_cast<int>(source), type});
+  return it == groups_.end() ? none_ : it->second;
+}
 
 double CoalitionQuality(const std::vector<double>& local_qualities) {
   double q = 1.0;

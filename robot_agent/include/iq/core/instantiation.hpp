@@ -40,6 +40,20 @@ struct LocalCoalitionSolution {
   double quality{1.0};                         ///< Def. 4.1.1 over distinct inputs
 };
 
+/// Observations grouped by source kind and type: the indices, in order, into the vector it was
+/// built from. Instantiate given one looks at a leaf's group only instead of every observation
+/// (a robot instantiates many PoSs against the same observations; CoalitionSearch::Advance).
+class ObservationIndex {
+ public:
+  explicit ObservationIndex(const std::vector<Observation>& observations);
+  /// The observations of `source` and `type` (empty if none).
+  const std::vector<int>& Of(Observation::Source source, const std::string& type) const;
+
+ private:
+  std::map<std::pair<int, std::string>, std::vector<int>> groups_;
+  std::vector<int> none_;
+};
+
 /// Options of instantiation.
 struct InstantiationOptions {
   /// Quality factor for information that was communicated (Sec. 4.1.3: "scale down ... when
@@ -55,6 +69,9 @@ struct InstantiationOptions {
   /// wants only the cheapest solution passes the cost of the best one it has (branch and bound;
   /// CoalitionSearch::Advance). Infinity: every solution.
   double cost_bound{std::numeric_limits<double>::infinity()};
+  /// An index of the observations passed to Instantiate (built from that same vector), or null.
+  /// The same solutions in the same order either way.
+  const ObservationIndex* index{nullptr};
 };
 
 /// All feasible instantiations of `pos` against `observations` (Alg. 2, "if the required
