@@ -433,19 +433,31 @@ TEST(SetupNegotiation, ARejectFailsAndRefusesItsSender) {
 
 // --- CoalitionSearch ---------------------------------------------------------------------
 
+// A helper r1 without GPS, a fiducial and Table 3.1's rules, searching a teammate's request
+// for F_G(local) (a CS root): the setting of the Advance tests below.
+struct HelperSearch {
+  AgentConfig c = [] {
+    AgentConfig x;
+    x.robot_id = "r1";
+    return x;
+  }();
+  RobotCapabilities robot = test::Robot("r1", false);
+  SolutionSpaceBuilder builder{robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{}};
+  InfoStore store{"r1", {}, c.info_ttl_s, c.communication_scale};
+  RecordingTransport out;
+  AgentCounters counters;
+  CoalitionSearch search{c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; }};
+  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+};
+
 // Issue 18: what Advance leaves out before instantiating, and what wakes a helper's provision.
 // A teammate's value built on this robot (an echo) or, for a helper's answer to r2, on r2 can
 // never be in a solution: the solution found is the same as from every value.
 TEST(CoalitionSearch, ValuesBuiltOnThisRobotOrTheExcludedRequesterAreNoSolution) {
-  AgentConfig c;
-  c.robot_id = "r1";
-  const RobotCapabilities robot = test::Robot("r1", false);
-  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
-  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
-  RecordingTransport out;
-  AgentCounters counters;
-  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
-  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  HelperSearch h;
+  InfoStore& store = h.store;
+  CoalitionSearch& search = h.search;
+  Problem& p = h.p;
   // r3's F_G is cheap but built on r1 itself; r2's is the requester's; r4's is the only one left.
   auto heard = [&](const std::string& from, std::vector<std::string> members, double cost) {
     InfoMessage m = Info(from, "F_G(" + from + ")");
@@ -480,15 +492,10 @@ TEST(CoalitionSearch, ValuesBuiltOnThisRobotOrTheExcludedRequesterAreNoSolution)
 // complete: the value that completes a solution finds it; one no leaf fits finds nothing (the
 // PoSs are not instantiated), and a full evaluation afterwards finds the same as without it.
 TEST(CoalitionSearch, AnUnsolvedProblemWokenByNewValuesFindsWhatTheyComplete) {
-  AgentConfig c;
-  c.robot_id = "r1";
-  const RobotCapabilities robot = test::Robot("r1", false);
-  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
-  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
-  RecordingTransport out;
-  AgentCounters counters;
-  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
-  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  HelperSearch h;
+  InfoStore& store = h.store;
+  CoalitionSearch& search = h.search;
+  Problem& p = h.p;
   store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0}}, 0.0);
   search.Advance(p, 0.0, 1, false);
   EXPECT_FALSE(p.best);  // nobody gives r2's position yet
@@ -509,15 +516,10 @@ TEST(CoalitionSearch, AnUnsolvedProblemWokenByNewValuesFindsWhatTheyComplete) {
 
 // Within a batch the observations are gathered once; after EndBatch new information counts.
 TEST(CoalitionSearch, ABatchGathersTheObservationsOnceAndEndsWithIt) {
-  AgentConfig c;
-  c.robot_id = "r1";
-  const RobotCapabilities robot = test::Robot("r1", false);
-  SolutionSpaceBuilder builder(robot, SchemaCosts{}, EntityCatalog{}, ReasoningOptions{});
-  InfoStore store("r1", {}, c.info_ttl_s, c.communication_scale);
-  RecordingTransport out;
-  AgentCounters counters;
-  CoalitionSearch search(c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; });
-  Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  HelperSearch h;
+  InfoStore& store = h.store;
+  CoalitionSearch& search = h.search;
+  Problem& p = h.p;
   store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0}}, 0.0);
   search.BeginBatch();
   search.Advance(p, 0.0, 1, false);
