@@ -1,5 +1,6 @@
 // The robot_agent config (robot_agent/node/src/robot_config.cpp): the fiducial camera, one or a
-// rig of several (hardware.camera.rig), and bad rigs rejected with file, line and problem.
+// rig of several (hardware.camera.rig), and bad rigs rejected with file, line and problem; an
+// agent timing key.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,6 +108,18 @@ TEST(RobotConfigRig, FovDegMustBeTheUnionIfGiven) {
       ErrorOf("rig_fov_mismatch.yaml", std::string(kRig180) + "    fov_deg: 120\n");
   EXPECT_NE(e.find("rig_fov_mismatch.yaml:20: "), std::string::npos) << e;
   EXPECT_NE(e.find("fov_deg 120 is not the union of the rig's cameras (180 deg)"), std::string::npos) << e;
+}
+
+// The agent's timing keys (AgentConfig), e.g. the helper's full re-evaluation period (issue 18).
+TEST(RobotConfigAgent, ReadsTheReevaluationPeriodAndRejectsANegativeOne) {
+  const std::string hardware = "  camera:\n    range: 4.0\n";
+  const RobotConfig c =
+      LoadRobotConfig(WriteConfig("agent_ok.yaml", hardware + "agent:\n  reevaluate_period_s: 0.25\n"), "r1");
+  EXPECT_DOUBLE_EQ(c.agent.reevaluate_period_s, 0.25);
+  EXPECT_DOUBLE_EQ(LoadRobotConfig(WriteConfig("agent_default.yaml", hardware), "r1").agent.reevaluate_period_s, 0.5);
+  const std::string e = ErrorOf("agent_bad.yaml", hardware + "agent:\n  reevaluate_period_s: -1\n");
+  EXPECT_NE(e.find("agent_bad.yaml:17: "), std::string::npos) << e;
+  EXPECT_NE(e.find("reevaluate_period_s"), std::string::npos) << e;
 }
 
 TEST(RobotConfigRig, BadRigsAreRejectedWithFileLineAndProblem) {
