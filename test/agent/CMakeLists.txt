@@ -79,6 +79,7 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_localiser_behind_swapped:FollowerSeenFromBehindByTheLocaliserReachesItsGoal"
                         "e2e_fig7_9_a_push_box:Fig79aPusherBringsTheBoxWithin03mOfItsGoal"
                         "e2e_fig7_9_c_push_box:Fig79cThePusherGetsTheGoalThroughTheIntermediateRobot"
+                        "e2e_fig7_15_push_in_line:Fig715TwoRobotsPushTheBoxInLineFourMetres"
                         "e2e_fig7_34_ims:Fig734TheFollowerWithoutALeaderFindsOneAndEveryTaskIsDone"
                         "e2e_table7_7_track:Table77IqTrackerKeepsTheTargetInViewHalfTheTime"
                         "e2e_fig7_2_monitoring:Fig72TargetsGetAGlobalPositionThroughCoalitions")
@@ -175,6 +176,11 @@ if(IQ_BUILD_SIMULATION)
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_goal_missing.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_missing_goal_marker PROPERTIES
                        PASS_REGULAR_EXPRESSION "bad_scenario_goal_missing.yaml:9: the goal 'goal_far' is not a tagged marker of world .*exit=2")
+  # push-box-in-line: a robot without a bumper and without a rule to approximate its contact.
+  add_test(NAME scenario_check_rejects_in_line_without_contact
+           COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_in_line_no_contact.yaml 2>&1; echo exit=$?")
+  set_tests_properties(scenario_check_rejects_in_line_without_contact PROPERTIES
+                       PASS_REGULAR_EXPRESSION "bad_scenario_in_line_no_contact.yaml:16: robot r2 .*pusher_inline_no_bumper_no_rule.yaml. is assigned push-box-in-line, all of whose implementations need F_B.box1, local., but no sensor of it yields F_B.*no feasible solution.*exit=2")
   add_test(NAME scenario_check_rejects_unknown_ms_class
            COMMAND sh -c "$<TARGET_FILE:iq_run> --check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_scenario_unknown_ms.yaml 2>&1; echo exit=$?")
   set_tests_properties(scenario_check_rejects_unknown_ms_class PROPERTIES

@@ -455,6 +455,32 @@ TEST(EndToEnd, Fig79cThePusherGetsTheGoalThroughTheIntermediateRobot) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// push-box-in-line (Fig. 7.15, one bumper) turned a quarter turn and moved: two robots, each
+// assigned the MS, form coalitions with each other (each needs the other's contact and the net
+// torque), r2's contact approximated from its laser-tracked F_R(box1, local) and the geometries
+// (Table 7.6); they push the box 4 m along +y. Real ODE contacts, rendering, AprilTag, LCM.
+TEST(EndToEnd, Fig715TwoRobotsPushTheBoxInLineFourMetres) {
+  const ScenarioRun run = RunScenario("fig7_15_turned_e2e", 8045, "", "--ros-port 12045");
+  EXPECT_EQ(run.rc, 0) << "iq_run failed: see " << run.out << ".log";
+  ASSERT_TRUE(run.report.is_object()) << run.out;
+  ASSERT_EQ(run.report["tasks"].size(), 2u);
+  for (const auto& task : run.report["tasks"]) {
+    EXPECT_EQ(task["outcome"], "done") << task.dump();
+    bool with_mate = false;
+    for (const auto& c : task["coalitions"]) with_mate |= c.dump().find(task["robot"] == "r1" ? "r2" : "r1") != std::string::npos;
+    EXPECT_TRUE(with_mate) << task.dump();
+  }
+  ASSERT_TRUE(run.report.contains("boxes")) << run.report.dump();
+  ASSERT_EQ(run.report["boxes"].size(), 1u);
+  const auto& box = run.report["boxes"][0];
+  EXPECT_NEAR(Distance(box["goal"], 0.3, 2.3), 0.0, 1e-3) << box.dump();
+  EXPECT_LT(box["final_distance_m"].get<double>(), 0.3) << box.dump();
+  EXPECT_GT(box["path_length_m"].get<double>(), 3.5) << box.dump();
+  EXPECT_LT(box["max_lateral_error_m"].get<double>(), 0.3) << box.dump();
+  EXPECT_TRUE(run.report.contains("box_errors_png")) << run.report.dump();
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
 // Tracking (Table 7.7, config 1): the IQ tracker (the track MS executing Algorithm 4's command)
 // keeps the moving target in its camera's view, by ground truth, for at least half of the track
 // time; real rendering, AprilTag detection and ray-cast laser, and nothing left behind.

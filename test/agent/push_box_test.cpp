@@ -86,6 +86,25 @@ TEST(BoxLaser, AFacePartlyHiddenKeepsThePredictedPositionAlongIt) {
   EXPECT_FALSE(FitBoxToLaser(Pose2{3.0, 2.0, 0.0}, half, pts));
 }
 
+// Fig. 7.15: the pusher at the right end of a long box, its teammate beside it at the left end.
+// The teammate's side, in front of the face within the gate, hides part of it and is no face:
+// the fit keeps to the face's line (before, its points tilted the fit past the rms limit and the
+// box EPS lost the box at every push).
+TEST(BoxLaser, ATeammatesSideBesideTheFaceIsNotPartOfIt) {
+  const Eigen::Vector2d half(0.2, 0.6);
+  const Pose2 truth{0.42, 0.35, 0.0};
+  std::vector<Eigen::Vector2d> pts;
+  const double hidden_from = std::atan2(0.51, 0.22);  // the teammate's side at y = 0.51
+  for (const auto& p : Scan(truth, half, 0.005))
+    if (std::atan2(p.y(), p.x()) < hidden_from) pts.push_back(p);
+  for (double x = 0.03; x <= 0.22; x += 0.01) pts.emplace_back(x, 0.51);
+  const auto fit = FitBoxToLaser(Pose2{0.45, 0.38, 0.04}, half, pts);
+  ASSERT_TRUE(fit);
+  EXPECT_LT(fit->rms, 0.01);
+  EXPECT_NEAR(fit->box.x, truth.x, 0.02);
+  EXPECT_NEAR(fit->box.theta, truth.theta, 0.03);
+}
+
 TEST(BoxTracker, SeededByTheCameraCarriedByOdometryAndTheLaser) {
   const Eigen::Vector2d half(0.3, 0.3);
   BoxTracker tracker(half, 1.0);
@@ -442,6 +461,196 @@ TEST(Strategy, SelectOneFindsTheGlobalSolutionThroughALocalisingTeammate) {
   ASSERT_TRUE(team.p.coalition());
   EXPECT_EQ(team.p.coalition()->members, (std::set<std::string>{"r1", "r2"}));
   EXPECT_NEAR(s.goal_distance, 2.4 - 0.6 - 0.8, 0.05);  // the box's way, through the global positions
+}
+
+
+// --- push-box-in-line (Sec. 7.2.1, Fig. 7.14/7.15) -------------------------------------------
+
+MsTask InLineTask() {
+  MsTask t;
+  t.task_id = "t_line";
+  t.ms_class = "push-box-in-line";
+  t.box = "box1";
+  t.box_half = {0.2, 0.6};
+  t.robot_half = 0.22;
+  t.tolerance = 0.15;
+  t.push_heading = 0.0;
+  t.push_distance = 4.0;
+  return t;
+}
+
+// Alg. 5 on the robot config's two protocols with Table 7.6: the MinIIS of the text,
+// {F_I(box), F_B(box, local), F_B(box, X)}, with what both protocols share (the lane's F_G(local)
+// and the box's pose); neither protocol's own inputs (F_T, the teammate's F_G) are left.
+TEST(PushInLine, RequiresTheNetTorqueAndBothContacts) {
+  for (const std::string kind : {"pusher_inline", "pusher_inline_no_bumper"}) {
+    const RobotCapabilities r = LoadKind(kind);
+    const std::string req = ToString(RequiredInformation(r, "push-box-in-line", "", "box1"));
+    EXPECT_NE(req.find("F_I(box1)"), std::string::npos) << req;
+    EXPECT_NE(req.find("F_B(box1, local)"), std::string::npos) << req;
+    EXPECT_NE(req.find("F_B(box1, X)"), std::string::npos) << req;
+    EXPECT_NE(req.find("F_G(local)"), std::string::npos) << req;
+    EXPECT_TRUE(req.find("F_G(box1)") != std::string::npos || req.find("F_R(box1, local)") != std::string::npos) << req;
+    EXPECT_EQ(req.find("F_T("), std::string::npos) << req;
+    EXPECT_EQ(req.find("F_G(X)"), std::string::npos) << req;
+    const std::string one = ToString(RequiredInformation(r, "push-box-in-line", "", "box1", "", "select-one"));
+    EXPECT_NE(one.find("F_T(box1, local)"), std::string::npos) << one;  // the first protocol's own
+  }
+}
+
+PushInLineController::Inputs InLine(double x, double y, double th, bool contact, double torque) {
+  PushInLineController::Inputs in;
+  in.self = Pose2{x, y, th};
+  in.contact = contact;
+  in.torque = torque;
+  return in;
+}
+
+// The protocol on recorded inputs: turn to the direction, close the gap, wait while pushing alone
+// (the quasi-static net torque of one pusher), push when both touch (zero net torque), and be done
+// after the push distance since the first contact.
+TEST(PushInLineController, TurnsClosesTheGapWaitsAloneAndPushesWithBoth) {
+  const ConversionRegistry& conv = ConversionRegistry::Default();
+  PushInLineController c(InLineTask(), MotorSchemaParams{}, conv);
+  MsOutput o = c.Control(InLine(0, 0.35, 0.5, false, 0.0), 0.0);
+  EXPECT_EQ(c.phase(), PushInLineController::Phase::kAlign);
+  EXPECT_EQ(o.command.v, 0.0);
+  EXPECT_LT(o.command.omega, 0.0);  // turning right, to heading 0
+  o = c.Control(InLine(0, 0.35, 0.02, false, 0.0), 0.1);
+  EXPECT_EQ(c.phase(), PushInLineController::Phase::kPush);
+  EXPECT_NEAR(o.command.v, PushInLineParams{}.approach_speed, 1e-9);  // not touching: close the gap
+  o = c.Control(InLine(0.3, 0.35, 0.0, true, -0.35), 1.0);              // touching, alone
+  EXPECT_EQ(o.command.v, 0.0);
+  EXPECT_TRUE(c.waiting());
+  o = c.Control(InLine(0.3, 0.35, 0.0, true, 0.0), 1.5);  // the teammate touches too
+  EXPECT_FALSE(c.waiting());
+  EXPECT_NEAR(o.command.v, PushInLineParams{}.push_speed, 1e-9);
+  // A contact lost for less than the hold still counts; the lane pulls a robot off it back.
+  o = c.Control(InLine(1.3, 0.45, 0.0, false, 0.0), 1.6);
+  EXPECT_NEAR(o.command.v, PushInLineParams{}.push_speed, 1e-9);
+  EXPECT_LT(o.command.omega, 0.0);
+  EXPECT_FALSE(o.done);
+  EXPECT_NEAR(o.goal_distance, 3.0, 1e-9);
+  o = c.Control(InLine(4.3 - 0.07, 0.35, 0.0, true, 0.0), 30.0);
+  EXPECT_TRUE(o.done);
+}
+
+// With the box's pose among the inputs, the push ends when the box has gone the distance along the
+// line from where it was first seen, whatever this robot's own way (both robots measure the one
+// box, so both end together; a contact registered late would make the robot's own count overshoot).
+TEST(PushInLineController, DoneWhenTheBoxHasGoneThePushDistance) {
+  const ConversionRegistry& conv = ConversionRegistry::Default();
+  PushInLineController c(InLineTask(), MotorSchemaParams{}, conv);
+  auto in = InLine(0.0, 0.35, 0.0, false, 0.0);
+  in.box = Pose2{0.62, -0.35, 0.0};  // first seen at (0.62, 0) in the map
+  EXPECT_FALSE(c.Control(in, 0.0).done);
+  in = InLine(3.0, 0.35, 0.0, true, 0.0);
+  in.box = Pose2{0.42, -0.35, 0.0};  // at (3.42, 0): 2.8 m gone
+  MsOutput o = c.Control(in, 20.0);
+  EXPECT_FALSE(o.done);
+  EXPECT_NEAR(o.goal_distance, 4.0 - 2.8, 1e-9);
+  in = InLine(4.2, 0.35, 0.0, true, 0.0);
+  in.box = Pose2{0.38, -0.35, 0.0};  // at (4.58, 0): 3.96 m gone, within half the tolerance
+  EXPECT_TRUE(c.Control(in, 30.0).done);
+}
+
+// The box turned counter-clockwise: its left end lags, so the left robot pushes faster and the
+// right one slower. The side is the robot's, relative to the box's centre.
+TEST(PushInLineController, TheRobotAtTheLaggingEndPushesFaster) {
+  const ConversionRegistry& conv = ConversionRegistry::Default();
+  const double turned = 0.1;
+  double v[2];
+  for (int side = 0; side < 2; ++side) {
+    PushInLineController c(InLineTask(), MotorSchemaParams{}, conv);
+    const double y = side == 0 ? 0.35 : -0.35;
+    auto in = InLine(0.0, y, 0.0, true, 0.0);
+    in.box = Pose2{0.42, -y, turned};  // the box centre ahead, in base_link
+    c.Control(in, 0.0);                // the box's line starts here
+    in.box = Pose2{0.42, -y, turned};
+    v[side] = c.Control(in, 0.1).command.v;
+  }
+  EXPECT_GT(v[0], PushInLineParams{}.push_speed);
+  EXPECT_LT(v[1], PushInLineParams{}.push_speed);
+}
+
+// Two pushers on the in-memory bus in simulated time, each assigned push-box-in-line (TaskSession:
+// the geometries a priori). Each forms a coalition with the other (it needs the other's F_B(box1,
+// X)) and evaluates the net torque F_I(box1) through the position RPS from both robots' positions
+// and contacts; the second robot with no bumper provides its contact through the third RPS of
+// Table 7.6. While only r1 touches, r1 waits and r2 closes the gap; when both touch both push.
+TEST(PushInLine, TwoPushersCoordinateByTheNetTorqueOverTheBus) {
+  for (const std::string mate : {"pusher_inline", "pusher_inline_no_bumper"}) {
+    SCOPED_TRACE(mate);
+    agent::MemoryBus bus;
+    const TypeRegistry types = LoadTypes(yaml::LoadFile(kConfig + "/types/navigation.yaml"));
+    agent::BusTransport n1(bus, "r1", types), n2(bus, "r2", types);
+    RobotCapabilities c1 = LoadKind("pusher_inline"), c2 = LoadKind(mate);
+    c1.id = "r1";
+    c2.id = "r2";
+    EntityCatalog e;
+    e.objects = {"box", "box1"};
+    agent::AgentConfig a1, a2;
+    a1.robot_id = "r1";
+    a2.robot_id = "r2";
+    a1.search_time_s = a2.search_time_s = 0.2;
+    agent::CoalitionAgent g1(c1, SchemaCosts{}, e, ReasoningOptions{}, a1, n1),
+        g2(c2, SchemaCosts{}, e, ReasoningOptions{}, a2, n2);
+    n1.SetSink(&g1);
+    n2.SetSink(&g2);
+    TaskSession s1(g1, n1, c1, e, ExecutionParams{}, nullptr, nullptr), s2(g2, n2, c2, e, ExecutionParams{}, nullptr, nullptr);
+    MsTask t1 = InLineTask(), t2 = InLineTask();
+    t1.task_id = "t_r1";
+    t2.task_id = "t_r2";
+    s1.Assign(t1);
+    s2.Assign(t2);
+    const bool mate_bumper = mate == "pusher_inline";
+    // The box at (0.62, 0) in the map, heading 0; r1 at (0, 0.35) touching it, r2 at (r2x, -0.35).
+    auto sensing = [&](double x, double y, bool bumper, bool touching) {
+      Perception p;
+      p.sensed = {Sensed("F_A(local)", "laser", {}), Sensed("F_G(local)", "gps", {x, y, 0.0}),
+                  Sensed("F_R(box1, local)", "fiducial", {0.62 - x, -y, 0.0})};
+      if (bumper) p.sensed.push_back(Sensed("F_B(box1, local)", "bumper", Encode(InfoValue::Contact(touching, {0.22, 0.0}))));
+      return p;
+    };
+    double t = 0, r2x = 0.0;
+    s1.Start(t);
+    s2.Start(t);
+    ExecutionStep e1, e2;
+    auto step = [&](double r2_at) {
+      t += 0.05;
+      bus.Deliver(t);
+      const Perception p1 = sensing(0.62 - 0.2 - 0.22, 0.35, true, true);
+      const Perception p2 = sensing(r2_at, -0.35, mate_bumper, r2_at >= 0.62 - 0.2 - 0.22 - 1e-9);
+      g1.UpdateSensed(p1.sensed, t);
+      g2.UpdateSensed(p2.sensed, t);
+      g1.Step(t);
+      g2.Step(t);
+      e1 = s1.Step(t, p1);
+      e2 = s2.Step(t, p2);
+    };
+    for (int i = 0; i < 200 && !(e1.action == Alg7Action::kExecuteMs && e2.action == Alg7Action::kExecuteMs &&
+                                 e1.command.v == 0.0 && e2.command.v > 0.0);
+         ++i)
+      step(r2x);
+    ASSERT_EQ(e1.action, Alg7Action::kExecuteMs) << Alg7ActionName(e1.action);
+    ASSERT_EQ(e2.action, Alg7Action::kExecuteMs) << Alg7ActionName(e2.action);
+    ASSERT_TRUE(g1.coalition());
+    ASSERT_TRUE(g2.coalition());
+    // r1 touches alone: the net torque is its own, clockwise (it pushes left of the centre).
+    const auto tau = g1.Evaluate(ParseInstance("F_I(box1)"), t);
+    ASSERT_TRUE(tau);
+    EXPECT_LT(tau->value.torque, -0.2);
+    EXPECT_EQ(e1.command.v, 0.0);  // waits
+    EXPECT_GT(e2.command.v, 0.0);  // closes the gap
+    // r2 touches: both push.
+    r2x = 0.62 - 0.2 - 0.22;
+    for (int i = 0; i < 60 && !(e1.command.v > 0.0 && e2.command.v > 0.0); ++i) step(r2x);
+    EXPECT_GT(e1.command.v, 0.0);
+    EXPECT_GT(e2.command.v, 0.0);
+    const auto both = g1.Evaluate(ParseInstance("F_I(box1)"), t);
+    ASSERT_TRUE(both);
+    EXPECT_NEAR(both->value.torque, 0.0, 0.05);
+  }
 }
 
 }  // namespace

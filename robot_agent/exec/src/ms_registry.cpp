@@ -219,6 +219,12 @@ MsRegistry& MsRegistry::Default() {
                },
                "push the box to the goal from its far side: F_R(box, local) and F_R(goal, local), or the F_G "
                "triple; F_B(box, local) when required");
+    m.Register("push-box-in-line",
+               [](const MsTask& t, const MotorSchemaParams& p, const ConversionRegistry& c) {
+                 return std::unique_ptr<MsController>(new PushInLineController(t, p, c));
+               },
+               "one of two robots pushing the box in a direction (Fig. 7.14): F_I(box) and the contacts F_B(box, "
+               "local), F_B(box, X), with F_G(local) for the lane; the box's pose when available");
     m.Register("find-entity",
                [](const MsTask& t, const MotorSchemaParams&, const ConversionRegistry&) {
                  return std::unique_ptr<MsController>(new FindEntityController(t));

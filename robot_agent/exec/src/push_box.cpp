@@ -9,6 +9,12 @@ namespace {
 
 double Wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
+/// A face's laser points lie within kFaceBand of their median offset from the predicted face (a
+/// tilt of the prediction: 0.13 rad over a 1.2 m face), and within kLineBand of the line fitted
+/// to those (noise); what lies farther is something else, m.
+constexpr double kFaceBand = 0.08;
+constexpr double kLineBand = 0.025;
+
 Eigen::Vector2d Rot(double th, const Eigen::Vector2d& v) {
   const double c = std::cos(th), s = std::sin(th);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
@@ -64,28 +70,52 @@ std::optional<BoxFit> FitBoxToLaser(const Pose2& predicted, const Eigen::Vector2
     if (!face || f.pts.size() > face->pts.size()) face = &f;
   }
   if (!face || static_cast<int>(face->pts.size()) < min_points) return std::nullopt;
-  // Line fit: the principal direction of the face's points.
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : face->pts) mean += p;
-  mean /= static_cast<double>(face->pts.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& p : face->pts) cov += (p - mean) * (p - mean).transpose();
-  const double phi = 0.5 * std::atan2(2 * cov(0, 1), cov(0, 0) - cov(1, 1));  // major axis
-  Eigen::Vector2d tangent(std::cos(phi), std::sin(phi));
-  Eigen::Vector2d normal(-tangent.y(), tangent.x());
-  if (normal.dot(face->normal) < 0) normal = -normal;  // the face's outward normal, as predicted
-  tangent = Eigen::Vector2d(-normal.y(), normal.x());
+  // Points of something else within the gate (a teammate's side beside the face, Fig. 7.15) are
+  // not on the face's line. First those near the median offset along the predicted normal (the
+  // face's points are most of them), fitted; then every point of the face near that line, fitted
+  // again: the other points do not tilt the fit.
+  Eigen::Vector2d mean, normal, tangent;
+  const auto fit_line = [&](const std::vector<Eigen::Vector2d>& pts) {
+    mean = Eigen::Vector2d::Zero();
+    for (const auto& p : pts) mean += p;
+    mean /= static_cast<double>(pts.size());
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+    const double phi = 0.5 * std::atan2(2 * cov(0, 1), cov(0, 0) - cov(1, 1));  // major axis
+    tangent = Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    normal = Eigen::Vector2d(-tangent.y(), tangent.x());
+    if (normal.dot(face->normal) < 0) normal = -normal;  // the face's outward normal, as predicted
+    tangent = Eigen::Vector2d(-normal.y(), normal.x());
+  };
+  std::vector<Eigen::Vector2d> on;
+  {
+    const Eigen::Vector2d mid = c + face->normal * face->depth;
+    std::vector<double> offsets;
+    for (const auto& p : face->pts) offsets.push_back((p - mid).dot(face->normal));
+    std::vector<double> sorted = offsets;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (size_t i = 0; i < face->pts.size(); ++i)
+      if (std::abs(offsets[i] - median) <= kFaceBand) on.push_back(face->pts[i]);
+  }
+  if (static_cast<int>(on.size()) < min_points) return std::nullopt;
+  fit_line(on);
+  on.clear();
+  for (const auto& p : face->pts)
+    if (std::abs((p - mean).dot(normal)) <= kLineBand) on.push_back(p);
+  if (static_cast<int>(on.size()) < min_points) return std::nullopt;
+  fit_line(on);
   double rms = 0, lo = 1e9, hi = -1e9;
-  for (const auto& p : face->pts) {
+  for (const auto& p : on) {
     const double n = (p - mean).dot(normal);
     rms += n * n;
     const double t = (p - mean).dot(tangent);
     lo = std::min(lo, t);
     hi = std::max(hi, t);
   }
-  rms = std::sqrt(rms / static_cast<double>(face->pts.size()));
+  rms = std::sqrt(rms / static_cast<double>(on.size()));
   BoxFit fit;
-  fit.points = static_cast<int>(face->pts.size());
+  fit.points = static_cast<int>(on.size());
   fit.rms = rms;
   // The face's line passes through `mean`; along it, the midpoint of the points when they span the
   // face, else the prediction's position along the face.
@@ -226,6 +256,110 @@ MsOutput PushBoxController::Control(const Pose2& box, const Eigen::Vector2d& goa
       break;
     }
   }
+  return out;
+}
+
+PushInLineController::PushInLineController(const MsTask& task, const MotorSchemaParams& params,
+                                           const ConversionRegistry& conv, PushInLineParams push)
+    : task_(task), params_(params), conv_(conv), push_(push) {}
+
+MsOutput PushInLineController::Step(const MsInputs& in) {
+  Inputs x;
+  bool have_self = false, have_contact = false;
+  for (const auto& [inst, v] : *in.values) {
+    const auto& r = inst.referents;
+    if (inst.type == "F_G" && r.size() == 1 && r[0].IsLocal() && v.value.kind == ValueKind::kPose) {
+      x.self = v.value.pose.pose;
+      have_self = true;
+    } else if (inst.type == "F_B" && r.size() == 2 && r[0].name == task_.box && v.value.kind == ValueKind::kContact) {
+      if (r[1].IsLocal()) {
+        x.contact = v.value.contact;
+        have_contact = true;
+      } else {
+        x.mate_contact = v.value.contact;
+      }
+    } else if (inst.type == "F_I" && r.size() == 1 && r[0].name == task_.box && v.value.kind == ValueKind::kTorque) {
+      x.torque = v.value.torque;
+    }
+  }
+  if (!have_self || !have_contact || (!x.torque && !x.mate_contact)) return MsOutput{};
+  if (const auto b = RelativePose(task_.box, kLocal, *in.values, conv_)) x.box = b->value.pose.pose;
+  return Control(x, in.now_s);
+}
+
+MsOutput PushInLineController::Control(const Inputs& in, double now_s) {
+  MsOutput out;
+  out.has_inputs = true;
+  const double h = task_.push_heading;
+  const Eigen::Vector2d u(std::cos(h), std::sin(h)), n(-u.y(), u.x());
+  const Eigen::Vector2d p(in.self.x, in.self.y);
+  if (!have_lane_) {
+    lane_origin_ = p;
+    have_lane_ = true;
+  }
+  const auto clamp_w = [&](double w) { return std::clamp(w, -params_.omega_max, params_.omega_max); };
+  waiting_ = false;
+  // The box in the map, and its line of pushing from where it was first seen.
+  std::optional<Eigen::Vector2d> box_at;
+  double box_theta = 0.0;
+  if (in.box) {
+    const Pose2 g = ComposePose(in.self, *in.box);
+    box_at = Eigen::Vector2d(g.x, g.y);
+    box_theta = g.theta;
+    if (!have_box_line_) {
+      box_origin_ = *box_at;
+      have_box_line_ = true;
+    }
+  }
+  if (phase_ == Phase::kAlign) {
+    const double e = Wrap(h - in.self.theta);
+    if (std::abs(e) >= push_.align_heading) {
+      out.command = Command{0.0, clamp_w(push_.turn_gain * e)};
+      out.goal_distance = task_.push_distance;
+      return out;
+    }
+    phase_ = Phase::kPush;
+  }
+  if (in.contact) last_contact_s_ = now_s;
+  const bool touching = now_s - last_contact_s_ <= push_.contact_hold_s;
+  if (touching && !have_start_) {
+    start_ = p;
+    have_start_ = true;
+  }
+  // How far the box has gone: along the line from its first sighting when its pose is an input
+  // (both robots measure the same box, so they finish together), else this robot's own way since
+  // it first touched the box (an approximated contact registered late makes that one overshoot).
+  const double progress = box_at ? (*box_at - box_origin_).dot(u) : have_start_ ? (p - start_).dot(u) : 0.0;
+  const double remaining = task_.push_distance - progress;
+  out.goal_distance = std::max(0.0, remaining);
+  if ((box_at || have_start_) && remaining <= 0.5 * task_.tolerance) {
+    out.done = true;
+    return out;
+  }
+  // Pushing alone: the net torque is that of this robot only (the quasi-static estimate counts
+  // the pushers in contact); without F_I, the teammate's contact says it.
+  const bool alone = touching && (in.torque ? std::abs(*in.torque) > push_.torque_tolerance
+                                            : in.mate_contact.has_value() && !*in.mate_contact);
+  double v = push_.approach_speed;
+  if (touching && alone) {
+    v = 0.0;
+    waiting_ = true;
+  } else if (touching) {
+    double scale = 1.0;
+    if (box_at) {
+      // The box's heading error against the line (a box's faces are a quarter turn apart) and the
+      // heading wanted to bring its centre back to the line; the lagging end's robot goes faster.
+      const double box_lat = (*box_at - box_origin_).dot(n);
+      const double e = std::remainder(box_theta - h, M_PI / 2) + std::atan(push_.line_gain * box_lat);
+      const double side = (p - *box_at).dot(n) >= 0 ? 1.0 : -1.0;
+      scale = std::clamp(1.0 + side * push_.angle_gain * e, 0.5, 1.5);
+    }
+    v = push_.push_speed * scale;
+  }
+  v = std::min(v, 0.08 + 0.5 * std::max(0.0, remaining));
+  const double lat = (p - lane_origin_).dot(n);
+  const double psi = h + std::clamp(-push_.lane_gain * lat, -push_.max_correction, push_.max_correction);
+  out.command = Command{v, clamp_w(push_.turn_gain * Wrap(psi - in.self.theta))};
   return out;
 }
 

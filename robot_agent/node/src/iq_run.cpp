@@ -35,6 +35,7 @@
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq/core/config.hpp"
+#include "iq/exec/iq_execution.hpp"
 #include "iq/exec/ms_registry.hpp"
 #include "iq/exec/track.hpp"
 #include "iq/sim/world.h"
@@ -49,6 +50,51 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+/// The capabilities of the robot config at `path` (its types, sensors, rules, MS classes).
+iq::RobotCapabilities LoadCapabilities(const std::string& path) {
+  const iq::yaml::Node n = iq::yaml::LoadFile(path);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const iq::TypeRegistry types = iq::LoadTypesAt(n.Required("types"), dir);
+  return iq::LoadRobot(n.Required("robot"), types, dir);
+}
+
+/// `iq_run --check` for a robot's push task: every instance of the MS's required set (the
+/// approximated MinIIS, Alg. 5: what all its implementations need) that is about this robot itself
+/// (its last referent is `local`: its contact with the box, its own position) needs a source on the
+/// robot: a sensor yielding its type, an a-priori value of it, or one of its rules deriving its
+/// type. Fails at `task` otherwise, naming the instance and what would supply it. (A teammate
+/// cannot sense this robot's contact; deriving it would take this robot's geometry a priori.)
+void CheckOwnSources(const std::string& robot_id, const std::string& config, const std::string& ms_class,
+                     const std::string& box, const iq::yaml::Node& task) {
+  iq::RobotCapabilities self;
+  try {
+    self = LoadCapabilities(config);
+  } catch (const std::exception& e) {
+    task.Fail(std::string("cannot check the task's information against the robot configs: ") + e.what());
+  }
+  bool has_class = false;
+  for (const auto& c : self.ms_classes) has_class |= c.name == ms_class;
+  if (!has_class) return;  // an MS class the config does not implement is robot_agent's error
+  const iq::Iis need = iq::exec::RequiredInformation(self, ms_class, "", box);
+  for (const auto& inst : need) {
+    if (inst.referents.empty() || !inst.referents.back().IsLocal()) continue;
+    bool found = false;
+    for (const auto& sensor : self.sensors)
+      for (const auto& y : sensor.yields) found |= y.type == inst.type;
+    for (const auto& a : self.a_priori) found |= a.type == inst.type;
+    for (const auto& rule : self.rules) found |= rule.output.type == inst.type;
+    if (found) continue;
+    const std::string hint = inst.type == "F_B"
+                                 ? " (give it a bumper, or the third RPS of Table 7.6, F_R(X, Y) + F_O(X) + F_O(Y) => "
+                                   "F_B(X, Y), in its rules)"
+                                 : " (give it a sensor yielding " + inst.type + ", or a rule deriving it)";
+    task.Fail("robot " + robot_id + " (" + config + ") is assigned " + ms_class + ", all of whose implementations need " +
+              inst.ToString() + ", but no sensor of it yields " + inst.type + " and no rule of it derives it" +
+              hint + ": no feasible solution");
+  }
+}
+
 
 volatile sig_atomic_t g_stop = 0;
 void OnSignal(int) { g_stop = 1; }
@@ -446,7 +492,7 @@ int main(int argc, char** argv) {
       }
       if (const auto t = r["task"]) {
         t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset", "box",
-                     "goal_clearance", "target", "tracker"},
+                     "goal_clearance", "push_heading_deg", "push_distance", "target", "tracker"},
                     "task");
         const auto tid = t.Get<std::string>("id");
         if (!task_ids.insert(tid).second) t["id"].Fail("task id used twice");
@@ -467,9 +513,10 @@ int main(int argc, char** argv) {
         }
         if (const auto v = t.Opt<std::string>("goal_entity")) e.extra.insert(e.extra.end(), {"--goal-entity", *v});
         if (const auto v = t.Opt<std::string>("reference")) e.extra.insert(e.extra.end(), {"--reference", *v});
-        if (ms_class == "push-box-to-goal") {
-          // The box and the goal marker must be in the world, the box seen by its AprilTags.
-          if (!t.Has("box")) t.Fail("push-box-to-goal needs 'box' (a box of the world)");
+        const bool pushes = ms_class == "push-box-to-goal" || ms_class == "push-box-in-line";
+        if (pushes) {
+          // The box must be in the world, seen by its AprilTags; push-box-to-goal's goal marker too.
+          if (!t.Has("box")) t.Fail(ms_class + " needs 'box' (a box of the world)");
           if (!push_world) push_world = iq::sim::LoadWorld(world);
           const std::string box = t.Get<std::string>("box");
           const iq::sim::BoxSpec* spec = nullptr;
@@ -482,6 +529,28 @@ int main(int argc, char** argv) {
           if (spec->tags.empty())
             t["box"].Fail("box '" + box + "' of world " + world + " (line " + std::to_string(spec->line) +
                           ") carries no AprilTag: no robot can see it (give it tags)");
+          // Every instance the robot needs about itself must have a source on it: a sensor, its
+          // a-priori information, or a rule deriving that type. A robot assigned push-box-in-line
+          // without a bumper and without the third RPS of Table 7.6 cannot know whether it
+          // touches the box: no feasible solution, said here and not at run time.
+          CheckOwnSources(e.id, e.config, ms_class, box, t);
+          if (ms_class == "push-box-in-line") {
+            if (!t.Has("push_distance")) t.Fail("push-box-in-line needs 'push_distance' (how far to push the box, m)");
+            const double d = t.Get<double>("push_distance", Range::Positive());
+            const double hdeg = t.Get<double>("push_heading_deg", 0.0);
+            if (t.Has("goal") || t.Has("goal_clearance") || t.Has("goal_entity"))
+              t.Fail("push-box-in-line pushes in a direction: give push_heading_deg and push_distance, not a goal");
+            e.extra.insert(e.extra.end(), {"--push-heading-deg", Num(hdeg), "--push-distance", Num(d)});
+            // report.json measures the box against the line from its start: the goal is its end.
+            const double hr = hdeg * M_PI / 180.0;
+            task["goal"] = {spec->pose.x + d * std::cos(hr), spec->pose.y + d * std::sin(hr)};
+            task["push_heading_deg"] = hdeg;
+            task["push_distance"] = d;
+          }
+        } else if (t.Has("push_distance") || t.Has("push_heading_deg")) {
+          t.Fail("'push_distance' and 'push_heading_deg' are for ms_class push-box-in-line");
+        }
+        if (ms_class == "push-box-to-goal") {
           const std::string goal_entity = t.Get<std::string>("goal_entity", "goal");
           bool has_goal = false;
           std::string markers;
@@ -1058,11 +1127,26 @@ int main(int argc, char** argv) {
         rc = 1;
         break;
       }
-      for (const auto& c : g_children) {
+      for (auto& c : g_children) {
         if (c.name == "sim_ode" && !Alive(c.pid)) {
           std::cerr << "iq_run: sim_ode exited (see logs/sim_ode.log)\n";
           g_stop = 1;
           rc = 1;
+        }
+        // A robot_agent that exits with an error of its own (a bad option or config, not a kill
+        // of the scenario's, which is a signal) ends the run: waiting for its task would hang.
+        if (c.name.rfind("robot_agent ", 0) == 0 && c.pid > 0) {
+          int status = 0;
+          if (waitpid(c.pid, &status, WNOHANG) == c.pid) {
+            c.pid = -1;
+            if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+              const std::string id = c.name.substr(12);
+              std::cerr << "iq_run: " << c.name << " exited with code " << WEXITSTATUS(status) << " (see logs/" << id
+                        << ".log)\n";
+              g_stop = 1;
+              rc = 1;
+            }
+          }
         }
       }
     }

@@ -64,6 +64,8 @@ struct Options {
   std::string reference;
   std::vector<double> offset;
   std::string box;
+  double push_heading_deg{0.0};
+  double push_distance{0.0};
   double goal_clearance{0.0};
   std::string target;
   std::string tracker{"iq"};
@@ -105,6 +107,11 @@ int main(int argc, char** argv) {
   app.add_option("--reference", o.reference, "reference robot (maintain-formation)");
   app.add_option("--offset", o.offset, "place x y in the reference's frame (maintain-formation)")->expected(2);
   app.add_option("--box", o.box, "push-box-to-goal: the box entity to push (a body of the marker file)");
+  app.add_option("--push-heading-deg", o.push_heading_deg,
+                 "push-box-in-line: the direction to push the box in, map frame, degrees")
+      ->capture_default_str();
+  app.add_option("--push-distance", o.push_distance, "push-box-in-line: how far to push the box, m")
+      ->check(CLI::PositiveNumber);
   app.add_option("--goal-clearance", o.goal_clearance,
                  "push-box-to-goal: the box stops this far short of the goal, on the line from the box, m")
       ->check(CLI::NonNegativeNumber);
@@ -201,11 +208,12 @@ int main(int argc, char** argv) {
     t.reference = o.reference;
     if (o.offset.size() == 2) t.offset = Eigen::Vector2d(o.offset[0], o.offset[1]);
     t.tolerance = cfg.goal_tolerance;
-    if (t.ms_class == "push-box-to-goal") {
+    const bool pushes = t.ms_class == "push-box-to-goal" || t.ms_class == "push-box-in-line";
+    if (pushes) {
       // F_O of the box and of this robot from the marker file (config).
       const auto box_half = o.box.empty() ? std::nullopt : cfg.markers.HalfExtents(o.box);
       if (!box_half) {
-        std::cerr << "robot_agent: " << o.config << ": push-box-to-goal needs --box naming a body of the marker file"
+        std::cerr << "robot_agent: " << o.config << ": " << t.ms_class << " needs --box naming a body of the marker file"
                   << (o.box.empty() ? "" : " ('" + o.box + "' has no body with front/back and left/right tags there)")
                   << "\n";
         return 2;
@@ -214,8 +222,20 @@ int main(int argc, char** argv) {
       t.box_half = *box_half;
       if (const auto self_half = cfg.markers.HalfExtents(self)) t.robot_half = self_half->x();
       t.goal_clearance = o.goal_clearance;
+      if (t.ms_class == "push-box-in-line") {
+        if (o.push_distance <= 0) {
+          std::cerr << "robot_agent: push-box-in-line needs --push-distance (how far to push the box, m)\n";
+          return 2;
+        }
+        t.push_heading = o.push_heading_deg * M_PI / 180.0;
+        t.push_distance = o.push_distance;
+      }
     } else if (!o.box.empty()) {
-      std::cerr << "robot_agent: --box is for push-box-to-goal\n";
+      std::cerr << "robot_agent: --box is for push-box-to-goal and push-box-in-line\n";
+      return 2;
+    }
+    if (!pushes && o.push_distance > 0) {
+      std::cerr << "robot_agent: --push-distance is for push-box-in-line\n";
       return 2;
     }
     try {
@@ -265,7 +285,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     if (t.ms_class != "maintain-formation" && t.ms_class != "track" && t.ms_class != "explore" &&
-        t.ms_class != "monitor" && o.goal.size() != 2) {
+        t.ms_class != "monitor" && t.ms_class != "push-box-in-line" && o.goal.size() != 2) {
       std::cerr << "robot_agent: " << t.ms_class << " needs --goal X Y\n";
       return 2;
     }

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <iostream>
 #include <array>
 #include <cstdio>
 #include <cmath>
@@ -133,6 +134,69 @@ std::string Fixed(double v, int digits) {
   char b[32];
   std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
+}
+
+/// box_errors.png (Fig. 7.15): per box a task pushes, its angle error (deg, against its start
+/// heading) and its lateral error (m, from the line of pushing) over simulated time.
+struct BoxErrorSeries {
+  std::string box, task;
+  std::vector<Sample> errors;  ///< t, angle error (deg) in x, lateral error (m) in y
+};
+
+void DrawBoxErrors(const std::string& png, const std::vector<BoxErrorSeries>& series, double t_end) {
+  const int w = 900, panel_h = 220, left = 70, right = 170, top = 50, gap = 70;
+  const int h = top + 2 * panel_h + gap + 50;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  const double t1 = std::max(1.0, t_end);
+  double amax = 2.0, lmax = 0.05;
+  for (const auto& b : series)
+    for (const auto& e : b.errors) {
+      amax = std::max(amax, std::abs(e.x));
+      lmax = std::max(lmax, std::abs(e.y));
+    }
+  amax = std::ceil(amax);
+  lmax = std::ceil(lmax * 20) / 20;
+  const auto text = [&](const std::string& str, cv::Point at, double scale = 0.45) {
+    cv::putText(img, str, at, cv::FONT_HERSHEY_SIMPLEX, scale, {0, 0, 0}, 1, cv::LINE_AA);
+  };
+  static const cv::Scalar kColour[] = {{200, 80, 30}, {40, 140, 40}, {30, 30, 200}, {160, 40, 160}};
+  for (int p = 0; p < 2; ++p) {
+    const int y0 = top + p * (panel_h + gap);
+    const double vmax = p == 0 ? amax : lmax;
+    const auto px = [&](double t, double v) {
+      return cv::Point(left + static_cast<int>((w - left - right) * std::clamp(t / t1, 0.0, 1.0)),
+                       y0 + panel_h / 2 - static_cast<int>(panel_h / 2 * std::clamp(v / vmax, -1.0, 1.0)));
+    };
+    cv::rectangle(img, px(0, vmax), px(t1, -vmax), {0, 0, 0}, 1);
+    cv::line(img, px(0, 0), px(t1, 0), {200, 200, 200}, 1);
+    char b[64];
+    for (int k = -2; k <= 2; ++k) {
+      std::snprintf(b, sizeof b, p == 0 ? "%.1f" : "%.2f", vmax * k / 2);
+      text(b, px(0, vmax * k / 2) + cv::Point(-55, 5), 0.4);
+    }
+    for (double t = 0; t <= t1 + 1e-9; t += 10.0) {
+      std::snprintf(b, sizeof b, "%.0f", t);
+      text(b, px(t, -vmax) + cv::Point(-8, 18), 0.4);
+    }
+    text(p == 0 ? "angle error of the box (deg, against its start heading)"
+                : "lateral error of the box (m, from the line of pushing)",
+         {left, y0 - 10}, 0.5);
+    int k = 0;
+    for (const auto& bs : series) {
+      const cv::Scalar c = kColour[k++ % 4];
+      for (size_t i = 1; i < bs.errors.size(); ++i) {
+        const auto& a = bs.errors[i - 1];
+        const auto& z = bs.errors[i];
+        cv::line(img, px(a.t, p == 0 ? a.x : a.y), px(z.t, p == 0 ? z.x : z.y), c, 2, cv::LINE_AA);
+      }
+      if (p == 0) {
+        cv::line(img, {w - right + 12, top + 10 + 30 * (k - 1)}, {w - right + 32, top + 10 + 30 * (k - 1)}, c, 2);
+        text(bs.box + " (" + bs.task + ")", {w - right + 38, top + 14 + 30 * (k - 1)}, 0.4);
+      }
+    }
+  }
+  text("simulated time (s)", {left + (w - left - right) / 2 - 70, h - 12});
+  if (!cv::imwrite(png, img)) throw std::runtime_error("cannot write " + png);
 }
 
 /// trajectories.png: top-down view of the run. Returns the picture's frame (for report.json).
@@ -759,6 +823,7 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
   // a push-box-to-goal task names, its goal (`goal_clearance` short of the task's goal on the line
   // from the box's start), the final distance to it, the largest turn of the box from its start
   // heading and the largest distance from the line of pushing (start to goal).
+  std::vector<BoxErrorSeries> box_errors;
   for (const auto& [name, v] : box_traj) {
     if (v.empty()) continue;
     double len = 0, max_angle = 0;
@@ -782,16 +847,39 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
         double max_lateral = 0;
         for (const auto& q : v) max_lateral = std::max(max_lateral, std::abs(-(q.x - v.front().x) * uy + (q.y - v.front().y) * ux));
         b["task_id"] = e["task_id"];
+        if (b.contains("errors_of")) continue;  // the first task naming the box measures it
+        b["errors_of"] = e["task_id"];
+        {
+          BoxErrorSeries es{name, e["task_id"].get<std::string>(), {}};
+          for (const auto& q : v)
+            es.errors.push_back(Sample{q.t, std::remainder(q.yaw - v.front().yaw, 2 * M_PI) * 180 / M_PI,
+                                       -(q.x - v.front().x) * uy + (q.y - v.front().y) * ux, 0.0});
+          box_errors.push_back(std::move(es));
+        }
         b["goal"] = {tx, ty};
         b["final_distance_m"] = std::hypot(v.back().x - tx, v.back().y - ty);
         b["max_lateral_error_m"] = max_lateral;
-        for (auto& t : report["tasks"])
-          if (t.value("task_id", "") == e.value("task_id", "")) t["box_end_distance_m"] = b["final_distance_m"];
+        for (auto& t : report["tasks"]) {
+          if (t.value("box", "") != name) continue;
+          t["box_end_distance_m"] = b["final_distance_m"];
+          // A push task done with its box where it was (a wrong goal, e.g. evaluated through a
+          // teammate's wrong heading) is flagged: "done" alone would hide it.
+          if (t.value("outcome", "") == "done" && len < 0.1) {
+            t["box_unmoved"] = true;
+            std::cerr << "iq_run: warning: task " << t.value("task_id", "") << " is done but its box " << name
+                      << " moved " << len << " m\n";
+          }
+        }
         // The picture marks where the box is to go as the task's goal.
         if (tasks.count(e["task_id"].get<std::string>())) tasks[e["task_id"].get<std::string>()]["goal"] = b["goal"];
       }
     }
+    b.erase("errors_of");
     report["boxes"].push_back(b);
+  }
+  if (!box_errors.empty()) {
+    DrawBoxErrors(out_dir + "/box_errors.png", box_errors, t_end);
+    report["box_errors_png"] = out_dir + "/box_errors.png";
   }
   // Table 7.7: a track task's measures by ground truth (tracking_metrics.hpp), with both paths.
   if (report.contains("tasks")) {

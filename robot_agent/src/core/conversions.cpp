@@ -52,6 +52,21 @@ std::optional<ConversionRegistry::Bound> ConversionRegistry::Find(const Rps& rul
       if (e.canonical == key) return Bound{&e.fn, order, &e.description};
     }
   } while (std::next_permutation(order.begin(), order.end()));
+  // A rule in a robot's own form (`local` where the registered conversion has a variable, e.g.
+  // F_G(local) + F_G(Y) + F_B(Z, local) + F_B(Z, Y) => F_I(Z)) is that conversion for one binding:
+  // look it up with `local` as a variable of its own.
+  bool names_local = false;
+  Rps general = rule;
+  const auto generalise = [&](InformationInstance& x) {
+    for (auto& r : x.referents)
+      if (r.IsLocal()) {
+        r = Referent::Variable("local_");
+        names_local = true;
+      }
+  };
+  for (auto& in : general.inputs) generalise(in);
+  generalise(general.output);
+  if (names_local) return Find(general);
   return std::nullopt;
 }
 

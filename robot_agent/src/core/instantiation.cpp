@@ -197,6 +197,17 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
           if (it != s.binding.end()) r = Referent::Entity(it->second);
         }
       if (!IsInformative(x)) ok = false;
+      // Distinct variables of one rule instance stand for distinct entities.
+      const auto& vars = nodes[n].rule_variables;
+      for (size_t a = 0; ok && a < vars.size(); ++a)
+        for (size_t c = a + 1; ok && c < vars.size(); ++c) {
+          const auto entity = [&](const Referent& r) {
+            if (r.instantiated) return r.name;
+            const auto it = s.binding.find(r.name);
+            return it == s.binding.end() ? "?" + r.name : it->second;
+          };
+          if (entity(vars[a]) == entity(vars[c])) ok = false;
+        }
     }
     if (ok) valid.push_back(std::move(s));
   }

@@ -15,8 +15,10 @@ namespace {
 using Binding = std::map<std::string, Referent>;
 
 /// Binds rule input `pattern` to a concrete element `x` of the set, extending `b`. Distinct rule
-/// variables must bind distinct referents.
-bool Match(const InformationInstance& pattern, const InformationInstance& x, Binding& b) {
+/// variables must bind distinct referents, none of them one the rule names (`named`: a rule in a
+/// robot's own form, F_G(local) + F_G(Y) + ..., has Y for another robot).
+bool Match(const InformationInstance& pattern, const InformationInstance& x, Binding& b,
+           const std::vector<Referent>& named) {
   if (pattern.type != x.type || pattern.referents.size() != x.referents.size()) return false;
   for (size_t k = 0; k < pattern.referents.size(); ++k) {
     const Referent& p = pattern.referents[k];
@@ -32,6 +34,7 @@ bool Match(const InformationInstance& pattern, const InformationInstance& x, Bin
     }
     for (const auto& kv : b)
       if (kv.second == v) return false;  // injective
+    if (std::find(named.begin(), named.end(), v) != named.end()) return false;
     b.emplace(p.name, v);
   }
   return true;
@@ -47,6 +50,12 @@ InformationInstance Apply(const InformationInstance& pattern, const Binding& b) 
 /// Everything one application of `rule` can add to `set`.
 void Fire(const Rps& rule, const std::vector<InformationInstance>& set,
           std::set<InformationInstance>& out) {
+  std::vector<Referent> named;
+  for (const auto& r : rule.output.referents)
+    if (r.instantiated) named.push_back(r);
+  for (const auto& in : rule.inputs)
+    for (const auto& r : in.referents)
+      if (r.instantiated) named.push_back(r);
   std::function<void(size_t, Binding&)> rec = [&](size_t i, Binding& b) {
     if (i == rule.inputs.size()) {
       InformationInstance y = Apply(rule.output, b);
@@ -55,7 +64,7 @@ void Fire(const Rps& rule, const std::vector<InformationInstance>& set,
     }
     for (const auto& x : set) {
       Binding nb = b;
-      if (Match(rule.inputs[i], x, nb)) rec(i + 1, nb);
+      if (Match(rule.inputs[i], x, nb, named)) rec(i + 1, nb);
     }
   };
   Binding b;

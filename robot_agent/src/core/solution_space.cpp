@@ -190,6 +190,7 @@ int SolutionSpaceBuilder::Expand(SolutionSpace& space, const InformationInstance
       n.output = info;
       n.cost = costs_.rps;
       n.rule_index = static_cast<int>(ri);
+      for (const auto& [var, ref] : s) n.rule_variables.push_back(ref);
       space.nodes_.push_back(std::move(n));
       path.push_back(PathEntry{static_cast<int>(ri), info, inputs});
       bool alive = true;

@@ -69,6 +69,11 @@ struct SchemaNode {
   double cost{0.0};
   int rule_index{-1};          ///< index into the robot's rules for an RPS
   std::vector<int> needs;      ///< indices of NeedNodes (the node's inputs)
+  /// An RPS: what each of the rule's variables stands for in this instance (an entity or a label
+  /// of the space). Distinct variables of one rule stand for distinct entities: an instantiation
+  /// binding two of them to one entity is no solution (F_G(X) + F_G(Y) + F_B(Z, X) + F_B(Z, Y)
+  /// => F_I(Z) with X = Y is one robot counted twice, not the net torque of two).
+  std::vector<Referent> rule_variables;
 };
 
 /// A tOR node: one required information instance and the schema nodes that can provide it.

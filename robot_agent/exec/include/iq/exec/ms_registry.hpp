@@ -88,6 +88,9 @@ struct MsTask {
   Eigen::Vector2d box_half{Eigen::Vector2d::Zero()};
   double robot_half{0.22};
   double goal_clearance{0.0};
+  /// push-box-in-line: the direction of pushing (map frame, rad) and how far, metres.
+  double push_heading{0.0};
+  double push_distance{0.0};
   /// Which information the MS requires (Sec. 7.2.2, Fig. 7.17): "miniis", the kernel of the
   /// approximated MinIIS of all its implementations (Alg. 5, the default), or "select-one", the
   /// first implementation's required set only (iq_run --strategy).

@@ -101,4 +101,63 @@ class PushBoxController : public MsController {
   Phase phase_{Phase::kApproach};
 };
 
+/// Gains of push-box-in-line.
+struct PushInLineParams {
+  double push_speed{0.2};        ///< m/s, while no robot pushes alone
+  double approach_speed{0.12};   ///< m/s, closing the gap to the box
+  /// |F_I(box)| above this (the quasi-static torque of unit pushing forces, m) means a robot pushes
+  /// alone: it waits for its teammate to touch. Two pushers 0.7 m apart give 0.35 alone.
+  double torque_tolerance{0.1};
+  double contact_hold_s{0.3};    ///< the own contact counts this long after the last F_B true, s
+  double lane_gain{1.5};         ///< heading correction per m of the robot's lateral error, rad/m
+  double max_correction{0.35};   ///< rad
+  /// Speed change per rad of the box's angle error, by side (the robot whose end of the box lags
+  /// pushes faster), and the box heading wanted per m of its lateral error.
+  double angle_gain{2.0};
+  double line_gain{0.5};
+  double turn_gain{2.0};         ///< omega per rad of heading error
+  double align_heading{0.1};     ///< pushing starts facing the line of pushing within this, rad
+};
+
+/// push-box-in-line (Sec. 7.2.1, Fig. 7.14 and 7.15), one robot of two that push the box in a
+/// given direction (MsTask::push_heading, map frame) for MsTask::push_distance, a protocol of
+/// Donald et al. (1997) for quasi-static pushing: the robots coordinate by the net torque on the
+/// box F_I(box) (from both robots' torques F_T, or from both positions and contacts, Table 7.6)
+/// and by the own contact F_B(box, local): a robot touching the box while the net torque says it
+/// pushes alone waits; one not touching closes the gap; both push when both touch. Each robot
+/// keeps its own lane (the line through its start along the direction, from F_G(local)); the box's
+/// angle error, when the box's pose is among the inputs (F_R(box, local) or the F_G pair), speeds
+/// up the robot at the lagging end. Done when the box has gone push_distance (less half the
+/// tolerance) along the line from where it was first seen (without the box's pose: when the robot
+/// has gone that far since it first touched the box).
+class PushInLineController : public MsController {
+ public:
+  enum class Phase { kAlign, kPush };
+  struct Inputs {
+    Pose2 self;                  ///< F_G(local), map frame
+    std::optional<Pose2> box;    ///< the box in base_link, when available
+    bool contact{false};         ///< F_B(box, local)
+    std::optional<double> torque;  ///< F_I(box)
+    std::optional<bool> mate_contact;  ///< F_B(box, X), when required (used without F_I)
+  };
+  PushInLineController(const MsTask& task, const MotorSchemaParams& params, const ConversionRegistry& conv,
+                       PushInLineParams push = {});
+  MsOutput Step(const MsInputs& in) override;
+  /// The command for these inputs at `now_s` (the part of Step after reading its inputs).
+  MsOutput Control(const Inputs& in, double now_s);
+  Phase phase() const { return phase_; }
+  /// Whether the last command waited for the teammate (touching, pushing alone).
+  bool waiting() const { return waiting_; }
+
+ private:
+  MsTask task_;
+  MotorSchemaParams params_;
+  const ConversionRegistry& conv_;
+  PushInLineParams push_;
+  Phase phase_{Phase::kAlign};
+  bool have_lane_{false}, have_start_{false}, have_box_line_{false}, waiting_{false};
+  Eigen::Vector2d lane_origin_, start_, box_origin_;
+  double last_contact_s_{-1e9};
+};
+
 }  // namespace iq::exec
