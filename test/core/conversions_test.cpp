@@ -109,6 +109,21 @@ TEST(Conversions, Table76TorqueContactGeometry) {
   EXPECT_TRUE(Apply(contact, {P(0.4, 0, M_PI / 2), box, robot})->contact);
 }
 
+// A rule in a robot's own form (`local` for one of the table's variables, as the LR constraint
+// needs it: config/rules/table3_1_table7_6_all.rules) is the registered conversion for that
+// binding; a rule whose general form is not registered stays unknown.
+TEST(Conversions, AnOwnFormRuleIsTheRegisteredConversionForThatBinding) {
+  const auto left = P(0, 0.3, 0), right = P(0, -0.3, 0);
+  const auto on = InfoValue::Contact(true, {0, 0}), off = InfoValue::Contact(false, {0, 0});
+  const auto alone = Apply("F_G(local) + F_G(Y) + F_B(Z, local) + F_B(Z, Y) => F_I(Z)", {left, right, on, off});
+  ASSERT_TRUE(alone);
+  EXPECT_NEAR(alone->torque, -0.3, 1e-12);
+  const auto sum = Apply("F_T(Z, local) + F_T(Z, Y) => F_I(Z)", {InfoValue::Torque(0.5), InfoValue::Torque(-0.2)});
+  ASSERT_TRUE(sum);
+  EXPECT_NEAR(sum->torque, 0.3, 1e-12);
+  EXPECT_FALSE(ConversionRegistry::Default().Find(Rule("F_A(local) => F_G(local)")));
+}
+
 TEST(Conversions, DecodeRejectsMalformedPayloads) {
   EXPECT_FALSE(Decode(ValueKind::kPose, {1.0}));
   EXPECT_FALSE(Decode(ValueKind::kPose, {1.0, NAN, 0.0}));

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "iq/core/config.hpp"
 #include "iq/core/instantiation.hpp"
 
@@ -98,6 +100,39 @@ TEST_F(Figure35, ObservationsThatFitNoLeafDoNotChangeTheSolutionsOrOrder) {
   ASSERT_EQ(a.size(), 2u);
   ASSERT_EQ(b.size(), a.size());
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].binding, b[i].binding);
+}
+
+// Distinct variables of one rule instance stand for distinct entities: the net torque of Table
+// 7.6 from two robots' positions and contacts is no solution with X = Y (one robot counted twice,
+// a torque of zero whatever it does).
+TEST(Instantiate, DistinctRuleVariablesBindDistinctEntities) {
+  TypeRegistry types;
+  for (const auto& [l, a] : std::vector<std::pair<std::string, int>>{{"F_G", 1}, {"F_B", 2}, {"F_I", 1}}) types.Add({l, a});
+  RobotCapabilities robot;
+  robot.id = "r1";
+  robot.rules = ParseRules("F_G(X) + F_G(Y) + F_B(Z, X) + F_B(Z, Y) => F_I(Z)\n", types);
+  EntityCatalog entities;
+  entities.objects = {"box"};
+  const SolutionSpaceBuilder builder(robot, SchemaCosts{}, entities, ReasoningOptions{});
+  const SolutionSpace space = builder.BuildForMs("push-box-in-line", {ParseInstance("F_I(box)")});
+  const auto pos = space.PotentialSolutions();
+  ASSERT_FALSE(pos.empty());
+  std::vector<Observation> obs = {Heard("r2", "F_G(r2)"), Heard("r2", "F_B(box, r2)")};
+  size_t found = 0;
+  for (const auto& p : pos) found += Instantiate(space, p, obs, "r1").size();
+  EXPECT_EQ(found, 0u);  // r2 alone cannot be both robots
+  obs.push_back(Heard("r3", "F_G(r3)"));
+  obs.push_back(Heard("r3", "F_B(box, r3)"));
+  found = 0;
+  for (const auto& p : pos)
+    for (const auto& sol : Instantiate(space, p, obs, "r1")) {
+      ++found;
+      std::set<std::string> entities_bound;
+      for (const auto& [label, entity] : sol.binding) entities_bound.insert(entity);
+      EXPECT_EQ(entities_bound.size(), sol.binding.size());
+      EXPECT_EQ(sol.members, (std::set<std::string>{"r1", "r2", "r3"}));
+    }
+  EXPECT_EQ(found, 2u);  // X = r2, Y = r3 and the other way round
 }
 
 TEST(LeafFits, NamedEntitiesMustMatchAndNoVariableStandsForLocal) {

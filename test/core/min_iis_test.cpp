@@ -82,6 +82,17 @@ TEST(MinIis, PushBoxInLine) {
   EXPECT_EQ(ApproximateMinIis(c, rules), S({"F_I(box)", "F_B(box, local)", "F_B(box, X)"}));
 }
 
+// A rule's variables stand for entities other than those the rule names: the own-form position
+// RPS (F_G(local) + F_G(Y) + F_B(Z, local) + F_B(Z, Y) => F_I(Z)) needs a teammate's position and
+// contact, not this robot's twice.
+TEST(MinIis, ARulesVariablesDoNotStandForTheEntitiesItNames) {
+  const auto rules = ParseRules("F_G(local) + F_G(Y) + F_B(Z, local) + F_B(Z, Y) => F_I(Z)\n", Types());
+  const Iis own = PowerSet(S({"F_G(local)", "F_B(box, local)"}), rules);
+  EXPECT_FALSE(std::binary_search(own.begin(), own.end(), ParseInstance("F_I(box)"))) << ToString(own);
+  const Iis both = PowerSet(S({"F_G(local)", "F_B(box, local)", "F_G(X)", "F_B(box, X)"}), rules);
+  EXPECT_TRUE(std::binary_search(both.begin(), both.end(), ParseInstance("F_I(box)"))) << ToString(both);
+}
+
 // Def. 4.1.9 example.
 TEST(Independence, SplitsOnSharedVariables) {
   const Iis s{ParseInstance("F_R(r1, X)"), ParseInstance("F_R(r2, X)"), ParseInstance("F_G(local)")};
