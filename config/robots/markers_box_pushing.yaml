@@ -11,3 +11,5 @@ bodies:
   # placeholder `goal` (a robot without a task would take its sighting of `goal` for its own goal).
   - {entity: goal_r, size: [0.32, 0.32], tags: {front: 204, back: 205, left: 206, right: 207}}
   - {entity: box1, size: [0.6, 0.6], tags: {front: 100, back: 101, left: 102, right: 103}}
+  # The wide box of two pushers (fig7_9_a_pair): a place for each on its long face.
+  - {entity: box3, size: [0.4, 1.2], tags: {front: 108, back: 109, left: 110, right: 111}}

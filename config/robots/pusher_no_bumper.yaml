@@ -8,7 +8,7 @@
 # One file per kind; robot_agent --id names the robot. Paths are relative to this file.
 types: ../types/navigation.yaml
 costs: {rps: 0.5, es_eps: 1.0, cs: 2.0, ms: 4.0}
-objects: [goal, box, box1]
+objects: [goal, box, box1, box3]
 tag_map: ../tags/default.yaml
 markers: markers_box_pushing.yaml
 robot:

@@ -168,6 +168,34 @@ TEST(PushBoxController, ApproachesBehindTurnsThenPushes) {
   EXPECT_EQ(o.command.v, 0.0);
 }
 
+// One of two pushers (Fig. 7.9's L and R): its place is push_offset left of the line through the
+// box's centre. Straight behind the centre, the left one approaches to the left and the right one
+// to the right; pushing a box turned counter-clockwise (its left end lagging), the left one goes
+// faster than the right one.
+TEST(PushBoxController, APusherOffTheCentreTakesItsPlaceAndEvensTheBox) {
+  MotorSchemaParams mp;
+  double omega[2], v[2];
+  for (int k = 0; k < 2; ++k) {
+    MsTask task = PushTask();
+    task.box_half = {0.2, 0.6};
+    task.push_offset = k == 0 ? 0.35 : -0.35;
+    PushBoxController c(task, mp, ConversionRegistry::Default());
+    auto o = c.Control(Pose2{1.5, 0.0, 0.0}, Eigen::Vector2d(4.5, 0.0), false, {});
+    EXPECT_EQ(c.phase(), PushBoxController::Phase::kApproach);
+    omega[k] = o.command.omega;
+    // At its place, touching, facing the line; the box turned 0.1 rad counter-clockwise.
+    PushBoxController p(task, mp, ConversionRegistry::Default());
+    p.Control(Pose2{0.8, -task.push_offset, 0.0}, Eigen::Vector2d(3.8, -task.push_offset), true, {});
+    p.Control(Pose2{0.45, -task.push_offset, 0.0}, Eigen::Vector2d(3.8, -task.push_offset), true, {});
+    o = p.Control(Pose2{0.42, -task.push_offset, 0.1}, Eigen::Vector2d(3.8, -task.push_offset), true, {});
+    EXPECT_EQ(p.phase(), PushBoxController::Phase::kPush);
+    v[k] = o.command.v;
+  }
+  EXPECT_GT(omega[0], 0.0);
+  EXPECT_LT(omega[1], 0.0);
+  EXPECT_GT(v[0], v[1]);
+}
+
 TEST(PushBoxController, GoesRoundABoxItStandsOnTheGoalSideOf) {
   MotorSchemaParams mp;
   PushBoxController c(PushTask(), mp, ConversionRegistry::Default());

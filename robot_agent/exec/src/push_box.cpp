@@ -194,10 +194,13 @@ MsOutput PushBoxController::Control(const Pose2& box, const Eigen::Vector2d& goa
   const Eigen::Vector2d n(-u.y(), u.x());
   const double h = Support(task_.box_half, box.theta, u);
   const double contact_dist = h + task_.robot_half;
+  // This robot's place on the box's far face: `push_offset` to the left of the line of pushing
+  // through the centre (0: the centre; two pushers take a place each, Fig. 7.9).
+  const Eigen::Vector2d place = b + n * task_.push_offset;
   const Eigen::Vector2d rel = -b;  // the robot relative to the box centre
-  const double along = rel.dot(u), lat = rel.dot(n);
-  const double bearing = std::atan2(b.y(), b.x());
-  const Eigen::Vector2d approach = b - u * (contact_dist + push_.standoff);
+  const double along = rel.dot(u), lat = rel.dot(n) - task_.push_offset;
+  const double bearing = std::atan2(place.y(), place.x());
+  const Eigen::Vector2d approach = place - u * (contact_dist + push_.standoff);
 
   switch (phase_) {
     case Phase::kPush:
@@ -233,7 +236,7 @@ MsOutput PushBoxController::Control(const Pose2& box, const Eigen::Vector2d& goa
         // when ahead of it, behind it when beside it), then to the approach point.
         const double side = lat >= 0 ? 1.0 : -1.0;
         const double aside = Support(task_.box_half, box.theta, n) + task_.robot_half + push_.standoff;
-        way = b + n * side * aside - u * (along > 0 ? 0.0 : contact_dist + push_.standoff);
+        way = b + n * side * (aside + std::abs(task_.push_offset)) - u * (along > 0 ? 0.0 : contact_dist + push_.standoff);
       }
       out.command = GotoRelative(way, pts, 0.03, params_);
       if (out.command.v == 0 && out.command.omega == 0) out.command.omega = clamp_w(push_.turn_gain * bearing);
@@ -249,6 +252,13 @@ MsOutput PushBoxController::Control(const Pose2& box, const Eigen::Vector2d& goa
       const double line_bearing = std::atan2(u.y(), u.x());
       const double psi = Wrap(line_bearing + push_.steer_gain * bearing);
       double v = push_.push_speed * std::max(0.2, std::cos(psi));
+      // A robot at a place off the centre (one of two pushers): the box turned counter-clockwise
+      // against the line has its left end lagging, so the robot on the left pushes faster and the
+      // one on the right slower (the same rule as push-box-in-line's).
+      if (task_.push_offset != 0.0) {
+        const double e = std::remainder(box.theta - line_bearing, M_PI / 2);
+        v *= std::clamp(1.0 + (task_.push_offset > 0 ? 1.0 : -1.0) * push_.angle_gain * e, 0.5, 1.5);
+      }
       // Not touching yet (the bumper says so): close the gap gently.
       if (contact && !*contact) v = std::min(v, 0.15);
       v = std::min(v, 0.1 + 0.5 * dist);

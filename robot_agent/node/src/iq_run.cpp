@@ -492,7 +492,7 @@ int main(int argc, char** argv) {
       }
       if (const auto t = r["task"]) {
         t.CheckKeys({"id", "ms_class", "goal", "goal_offset", "goal_entity", "reference", "offset", "box",
-                     "goal_clearance", "push_heading_deg", "push_distance", "target", "tracker"},
+                     "goal_clearance", "push_heading_deg", "push_distance", "push_offset", "target", "tracker"},
                     "task");
         const auto tid = t.Get<std::string>("id");
         if (!task_ids.insert(tid).second) t["id"].Fail("task id used twice");
@@ -619,6 +619,10 @@ int main(int argc, char** argv) {
         if (const auto v = t.Opt<std::string>("box")) {
           e.extra.insert(e.extra.end(), {"--box", *v});
           task["box"] = *v;  // report.json's boxes list follows it
+        }
+        if (const auto v = t.Opt<double>("push_offset")) {
+          if (ms_class != "push-box-to-goal") t["push_offset"].Fail("'push_offset' is for ms_class push-box-to-goal");
+          e.extra.insert(e.extra.end(), {"--push-offset", Num(*v)});
         }
         if (const auto v = t.Opt<double>("goal_clearance", Range::NonNegative())) {
           e.extra.insert(e.extra.end(), {"--goal-clearance", Num(*v)});

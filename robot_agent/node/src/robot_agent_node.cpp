@@ -66,6 +66,7 @@ struct Options {
   std::string box;
   double push_heading_deg{0.0};
   double push_distance{0.0};
+  double push_offset{0.0};
   double goal_clearance{0.0};
   std::string target;
   std::string tracker{"iq"};
@@ -112,6 +113,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--push-distance", o.push_distance, "push-box-in-line: how far to push the box, m")
       ->check(CLI::PositiveNumber);
+  app.add_option("--push-offset", o.push_offset,
+                 "push-box-to-goal: this robot's place on the box's face, m left of the line of pushing through its "
+                 "centre (two pushers take a place each)")
+      ->capture_default_str();
   app.add_option("--goal-clearance", o.goal_clearance,
                  "push-box-to-goal: the box stops this far short of the goal, on the line from the box, m")
       ->check(CLI::NonNegativeNumber);
@@ -222,6 +227,11 @@ int main(int argc, char** argv) {
       t.box_half = *box_half;
       if (const auto self_half = cfg.markers.HalfExtents(self)) t.robot_half = self_half->x();
       t.goal_clearance = o.goal_clearance;
+      t.push_offset = o.push_offset;
+      if (std::abs(o.push_offset) > t.box_half.y() + t.box_half.x()) {
+        std::cerr << "robot_agent: --push-offset " << o.push_offset << " is off the box (" << o.box << ")\n";
+        return 2;
+      }
       if (t.ms_class == "push-box-in-line") {
         if (o.push_distance <= 0) {
           std::cerr << "robot_agent: push-box-in-line needs --push-distance (how far to push the box, m)\n";

@@ -88,6 +88,9 @@ struct MsTask {
   Eigen::Vector2d box_half{Eigen::Vector2d::Zero()};
   double robot_half{0.22};
   double goal_clearance{0.0};
+  /// push-box-to-goal: this robot's place on the box's far face, metres to the left of the line of
+  /// pushing through the box's centre (two robots pushing one box take a place each, Fig. 7.9).
+  double push_offset{0.0};
   /// push-box-in-line: the direction of pushing (map frame, rad) and how far, metres.
   double push_heading{0.0};
   double push_distance{0.0};

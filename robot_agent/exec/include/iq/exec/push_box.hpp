@@ -78,6 +78,9 @@ struct PushBoxParams {
   double push_speed{0.25};     ///< m/s
   double steer_gain{0.5};      ///< heading = line to the goal + steer_gain * bearing of the box
   double turn_gain{2.0};       ///< omega per rad of heading error
+  /// At a place off the centre (MsTask::push_offset): speed change per rad of the box's angle
+  /// error against the line of pushing (the robot at the lagging end pushes faster).
+  double angle_gain{2.0};
 };
 
 /// push-box-to-goal (Sec. 7.1.2): the geometry comes from the task (F_O of the box and of the
