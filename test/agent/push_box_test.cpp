@@ -495,13 +495,10 @@ TEST(Strategy, SelectOneFindsTheGlobalSolutionThroughALocalisingTeammate) {
 // --- push-box-in-line (Sec. 7.2.1, Fig. 7.14/7.15) -------------------------------------------
 
 MsTask InLineTask() {
-  MsTask t;
+  MsTask t = PushTask();  // the box, the robot, the tolerance
   t.task_id = "t_line";
   t.ms_class = "push-box-in-line";
-  t.box = "box1";
   t.box_half = {0.2, 0.6};
-  t.robot_half = 0.22;
-  t.tolerance = 0.15;
   t.push_heading = 0.0;
   t.push_distance = 4.0;
   return t;

@@ -9,9 +9,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <iostream>
 #include <array>
 #include <cstdio>
+#include <iostream>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -820,9 +820,10 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
     }
   }
   // Every movable box by ground truth: where it started and ended, how far it went, and, for a box
-  // a push-box-to-goal task names, its goal (`goal_clearance` short of the task's goal on the line
-  // from the box's start), the final distance to it, the largest turn of the box from its start
-  // heading and the largest distance from the line of pushing (start to goal).
+  // a push task names, its goal (push-box-to-goal: `goal_clearance` short of the task's goal on the
+  // line from the box's start; push-box-in-line: the end of its line), the final distance to it,
+  // the largest turn of the box from its start heading and the largest distance from the line of
+  // pushing (start to goal), and both over time in box_errors.png.
   std::vector<BoxErrorSeries> box_errors;
   for (const auto& [name, v] : box_traj) {
     if (v.empty()) continue;
@@ -836,45 +837,45 @@ nlohmann::json BuildReport(const std::string& log_path, const std::string& out_d
                      {"end", {v.back().x, v.back().y}},
                      {"path_length_m", len},
                      {"max_angle_error_deg", max_angle * 180 / M_PI}};
-    if (expected) {
-      for (const auto& e : *expected) {
-        if (e.value("box", "") != name || !e.contains("goal")) continue;
-        const double gx = e["goal"][0].get<double>(), gy = e["goal"][1].get<double>();
-        const double clearance = e.value("goal_clearance", 0.0);
-        const double dx = gx - v.front().x, dy = gy - v.front().y, d = std::hypot(dx, dy);
-        const double ux = d > 1e-9 ? dx / d : 1.0, uy = d > 1e-9 ? dy / d : 0.0;
-        const double tx = gx - ux * clearance, ty = gy - uy * clearance;
-        double max_lateral = 0;
-        for (const auto& q : v) max_lateral = std::max(max_lateral, std::abs(-(q.x - v.front().x) * uy + (q.y - v.front().y) * ux));
-        b["task_id"] = e["task_id"];
-        if (b.contains("errors_of")) continue;  // the first task naming the box measures it
-        b["errors_of"] = e["task_id"];
-        {
-          BoxErrorSeries es{name, e["task_id"].get<std::string>(), {}};
-          for (const auto& q : v)
-            es.errors.push_back(Sample{q.t, std::remainder(q.yaw - v.front().yaw, 2 * M_PI) * 180 / M_PI,
-                                       -(q.x - v.front().x) * uy + (q.y - v.front().y) * ux, 0.0});
-          box_errors.push_back(std::move(es));
-        }
-        b["goal"] = {tx, ty};
-        b["final_distance_m"] = std::hypot(v.back().x - tx, v.back().y - ty);
-        b["max_lateral_error_m"] = max_lateral;
-        for (auto& t : report["tasks"]) {
-          if (t.value("box", "") != name) continue;
-          t["box_end_distance_m"] = b["final_distance_m"];
-          // A push task done with its box where it was (a wrong goal, e.g. evaluated through a
-          // teammate's wrong heading) is flagged: "done" alone would hide it.
-          if (t.value("outcome", "") == "done" && len < 0.1) {
-            t["box_unmoved"] = true;
-            std::cerr << "iq_run: warning: task " << t.value("task_id", "") << " is done but its box " << name
-                      << " moved " << len << " m\n";
-          }
+    // The first task naming the box measures it (push-box-in-line's two robots share one box).
+    const nlohmann::json* first = nullptr;
+    if (expected)
+      for (const auto& e : *expected)
+        if (!first && e.value("box", "") == name && e.contains("goal")) first = &e;
+    if (first) {
+      const nlohmann::json& e = *first;
+      const double gx = e["goal"][0].get<double>(), gy = e["goal"][1].get<double>();
+      const double clearance = e.value("goal_clearance", 0.0);
+      const double dx = gx - v.front().x, dy = gy - v.front().y, d = std::hypot(dx, dy);
+      const double ux = d > 1e-9 ? dx / d : 1.0, uy = d > 1e-9 ? dy / d : 0.0;
+      const double tx = gx - ux * clearance, ty = gy - uy * clearance;
+      double max_lateral = 0;
+      BoxErrorSeries es{name, e["task_id"].get<std::string>(), {}};
+      for (const auto& q : v) {
+        const double lateral = -(q.x - v.front().x) * uy + (q.y - v.front().y) * ux;
+        max_lateral = std::max(max_lateral, std::abs(lateral));
+        es.errors.push_back(Sample{q.t, std::remainder(q.yaw - v.front().yaw, 2 * M_PI) * 180 / M_PI, lateral, 0.0});
+      }
+      box_errors.push_back(std::move(es));
+      b["task_id"] = e["task_id"];
+      b["goal"] = {tx, ty};
+      b["final_distance_m"] = std::hypot(v.back().x - tx, v.back().y - ty);
+      b["max_lateral_error_m"] = max_lateral;
+      for (auto& t : report["tasks"]) {
+        if (t.value("box", "") != name) continue;
+        t["box_end_distance_m"] = b["final_distance_m"];
+        // A push task done with its box where it was (a wrong goal, e.g. evaluated through a
+        // teammate's wrong heading) is flagged: "done" alone would hide it.
+        if (t.value("outcome", "") == "done" && len < 0.1) {
+          t["box_unmoved"] = true;
+          std::cerr << "warning: task " << t.value("task_id", "") << " is done but its box " << name << " moved "
+                    << len << " m\n";
         }
         // The picture marks where the box is to go as the task's goal.
-        if (tasks.count(e["task_id"].get<std::string>())) tasks[e["task_id"].get<std::string>()]["goal"] = b["goal"];
+        const std::string id = t.value("task_id", "");
+        if (tasks.count(id)) tasks[id]["goal"] = b["goal"];
       }
     }
-    b.erase("errors_of");
     report["boxes"].push_back(b);
   }
   if (!box_errors.empty()) {
