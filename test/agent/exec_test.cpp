@@ -393,6 +393,24 @@ TEST(Markers, BodyPoseFromAnyFace) {
   EXPECT_EQ(cat.Find(999), nullptr);
 }
 
+// A body's height (optional): the box-pushing markers give the robots' and the boxes' (a body
+// lower than a camera is seen over); a negative height is an error naming the line.
+TEST(Markers, HeightIsOptionalAndChecked) {
+  const MarkerCatalog plain = LoadMarkers(kConfig + "/robots/markers.yaml");
+  EXPECT_EQ(plain.Find(4)->height, 0.0);
+  const MarkerCatalog pushing = LoadMarkers(kConfig + "/robots/markers_box_pushing.yaml");
+  EXPECT_NEAR(pushing.Find(4)->height, 0.35, 1e-12);
+  EXPECT_NEAR(pushing.Find(108)->height, 0.3, 1e-12);
+  const std::string path = ::testing::TempDir() + "/bad_height.yaml";
+  std::ofstream(path) << "bodies:\n  - {entity: r1, size: [0.4, 0.3], height: -1, tags: {front: 0}}\n";
+  try {
+    LoadMarkers(path);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad_height.yaml:2"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Markers, BadFileNamesLine) {
   const std::string path = ::testing::TempDir() + "/bad_markers.yaml";
   std::ofstream(path) << "bodies:\n  - {entity: r1, size: [0.4], tags: {front: 0}}\n";

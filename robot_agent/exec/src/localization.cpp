@@ -30,19 +30,20 @@ MarkerCatalog LoadMarkers(const std::string& path) {
   if (!root["bodies"].IsSequence()) root.Fail("marker file needs a 'bodies' list");
   MarkerCatalog catalog;
   for (const auto& b : root["bodies"].Items()) {
-    b.CheckKeys({"entity", "size", "tags"}, "body");
+    b.CheckKeys({"entity", "size", "height", "tags"}, "body");
     if (!b.Has("entity") || !b.Has("size") || !b.Has("tags")) b.Fail("a body needs entity, size and tags");
     const auto entity = b.Get<std::string>("entity");
     const auto size = b["size"].Numbers<2>("[length, width]", yaml::Range::Positive());
     const double length = size[0], width = size[1];
+    const double height = b.Get<double>("height", 0.0, yaml::Range::NonNegative());
     b["tags"].CheckKeys({"front", "back", "left", "right"}, "tags");
     for (const auto& [face, tag] : b["tags"].Entries()) {
       const int id = tag.As<int>(yaml::Range::AtLeast(0));
       if (catalog.Find(id)) tag.Fail("tag " + std::to_string(id) + " used twice");
-      TagMount m{entity, 0.0, length / 2};
-      if (face == "back") m = {entity, M_PI, length / 2};
-      if (face == "left") m = {entity, M_PI / 2, width / 2};
-      if (face == "right") m = {entity, -M_PI / 2, width / 2};
+      TagMount m{entity, 0.0, length / 2, height};
+      if (face == "back") m = {entity, M_PI, length / 2, height};
+      if (face == "left") m = {entity, M_PI / 2, width / 2, height};
+      if (face == "right") m = {entity, -M_PI / 2, width / 2, height};
       catalog.Add(id, m);
     }
   }

@@ -439,6 +439,9 @@ int main(int argc, char** argv) {
   double bumper_at = -1e9;
   bool bumper_contact = false;
 
+  // The lowest camera of the fiducial sensor: bodies lower than it are seen over.
+  double lowest_camera_z = 1e9;
+  for (const auto& c : cfg.fiducial_cameras) lowest_camera_z = std::min(lowest_camera_z, c.mount.z());
   // The marker entity this robot's sightings name "goal" (its task's, or its auction tasks').
   const std::string sighting_goal_entity = task ? task->goal_entity : (o.auction ? o.goal_entity : "");
   // One merged frame of the fiducial sensor: its tags in base_link, to F_R(entity, local).
@@ -449,18 +452,31 @@ int main(int argc, char** argv) {
       tags.push_back(exec::TagDetection{d.tag_id, d.tag_in_base.translation().head<2>(), std::atan2(nx.y(), nx.x()),
                                         d.decision_margin});
     }
-    // A pusher sees over the box it pushes (lower than its camera, Fig. 7.9): the laser's
-    // returns from that box are no occluders of its sightings (Sec. 4.1.2's environment samples).
-    if (box_tracker) {
-      if (const auto b = box_tracker->Estimate(frame.stamp)) {
-        std::vector<Eigen::Vector2d> others;
-        for (const auto& e : env_samples) {
-          const Pose2 q = iq::ComposePose(iq::InversePose(*b), Pose2{e.x(), e.y(), 0.0});
-          if (std::abs(q.x) > task->box_half.x() + 0.15 || std::abs(q.y) > task->box_half.y() + 0.15) others.push_back(e);
+    // Bodies lower than the camera are seen over: the laser's returns from them are no occluders
+    // of its sightings (Sec. 4.1.2's environment samples). A pusher's box (Fig. 7.9, lower than
+    // its camera), by the box EPS; and every body sighted in this frame whose marker-file height
+    // is below the camera (a teammate pushing beside it, Fig. 7.9 with two pushers).
+    std::vector<std::pair<Pose2, Eigen::Vector2d>> low;  // pose in base_link, half extents
+    if (box_tracker)
+      if (const auto b = box_tracker->Estimate(frame.stamp)) low.emplace_back(*b, task->box_half);
+    for (const auto& t : tags) {
+      const auto* m = cfg.markers.Find(t.tag_id);
+      if (!m || m->height <= 0 || m->height >= lowest_camera_z - 0.03) continue;
+      if (const auto half = cfg.markers.HalfExtents(m->entity))
+        low.emplace_back(exec::BodyPoseFromTag(*m, t.xy, t.normal_yaw), *half);
+    }
+    if (!low.empty()) {
+      std::vector<Eigen::Vector2d> others;
+      for (const auto& e : env_samples) {
+        bool on_low = false;
+        for (const auto& [pose, half] : low) {
+          const Pose2 q = iq::ComposePose(iq::InversePose(pose), Pose2{e.x(), e.y(), 0.0});
+          on_low |= std::abs(q.x) <= half.x() + 0.15 && std::abs(q.y) <= half.y() + 0.15;
         }
-        sightings.AddFrame(frame.stamp, tags, others, sighting_goal_entity);
-        return;
+        if (!on_low) others.push_back(e);
       }
+      sightings.AddFrame(frame.stamp, tags, others, sighting_goal_entity);
+      return;
     }
     sightings.AddFrame(frame.stamp, tags, env_samples, sighting_goal_entity);
   };

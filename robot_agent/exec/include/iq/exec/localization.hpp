@@ -20,6 +20,7 @@ struct TagMount {
   std::string entity;
   double face_angle{0.0};  ///< direction of the face normal in the body frame (front 0, left pi/2)
   double face_depth{0.0};  ///< distance from the body centre to the face, metres
+  double height{0.0};      ///< the body's height, metres (0: not given)
 };
 
 /// The team's physical markers (config/robots/markers.yaml).
@@ -40,8 +41,10 @@ class MarkerCatalog {
 /// Loads a marker file:
 /// ```yaml
 /// bodies:
-///   - {entity: r1, size: [0.44, 0.38], tags: {front: 0, back: 1, left: 2, right: 3}}
+///   - {entity: r1, size: [0.44, 0.38], height: 0.35, tags: {front: 0, back: 1, left: 2, right: 3}}
 /// ```
+/// (`height` optional: a body lower than a robot's camera is seen over, no occluder of its
+/// sightings in the IQ measure.)
 /// Throws iq::ConfigError "FILE:LINE: problem".
 MarkerCatalog LoadMarkers(const std::string& path);
 
