@@ -4,6 +4,8 @@
 // Deterministic: no bus, no clock, a transport that records what is sent.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include <vector>
 
 #include "agent_counters.hpp"
@@ -448,6 +450,8 @@ struct HelperSearch {
   AgentCounters counters;
   CoalitionSearch search{c, builder, store, out, counters, [](const std::set<std::string>&, double) { return false; }};
   Problem p = search.MakeProblem({I("F_G(local)")}, true);
+  /// The store, the search and the problem, as references (`auto [store, search, p] = h.Parts()`).
+  std::tuple<InfoStore&, CoalitionSearch&, Problem&> Parts() { return {store, search, p}; }
 };
 
 // Issue 18: what Advance leaves out before instantiating, and what wakes a helper's provision.
@@ -455,9 +459,7 @@ struct HelperSearch {
 // never be in a solution: the solution found is the same as from every value.
 TEST(CoalitionSearch, ValuesBuiltOnThisRobotOrTheExcludedRequesterAreNoSolution) {
   HelperSearch h;
-  InfoStore& store = h.store;
-  CoalitionSearch& search = h.search;
-  Problem& p = h.p;
+  auto [store, search, p] = h.Parts();
   // r3's F_G is cheap but built on r1 itself; r2's is the requester's; r4's is the only one left.
   auto heard = [&](const std::string& from, std::vector<std::string> members, double cost) {
     InfoMessage m = Info(from, "F_G(" + from + ")");
@@ -493,9 +495,7 @@ TEST(CoalitionSearch, ValuesBuiltOnThisRobotOrTheExcludedRequesterAreNoSolution)
 // PoSs are not instantiated), and a full evaluation afterwards finds the same as without it.
 TEST(CoalitionSearch, AnUnsolvedProblemWokenByNewValuesFindsWhatTheyComplete) {
   HelperSearch h;
-  InfoStore& store = h.store;
-  CoalitionSearch& search = h.search;
-  Problem& p = h.p;
+  auto [store, search, p] = h.Parts();
   store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0}}, 0.0);
   search.Advance(p, 0.0, 1, false);
   EXPECT_FALSE(p.best);  // nobody gives r2's position yet
@@ -517,9 +517,7 @@ TEST(CoalitionSearch, AnUnsolvedProblemWokenByNewValuesFindsWhatTheyComplete) {
 // Within a batch the observations are gathered once; after EndBatch new information counts.
 TEST(CoalitionSearch, ABatchGathersTheObservationsOnceAndEndsWithIt) {
   HelperSearch h;
-  InfoStore& store = h.store;
-  CoalitionSearch& search = h.search;
-  Problem& p = h.p;
+  auto [store, search, p] = h.Parts();
   store.UpdateSensed({{I("F_R(r2, local)"), "fiducial", {1, 0, 0}, 1.0}}, 0.0);
   search.BeginBatch();
   search.Advance(p, 0.0, 1, false);

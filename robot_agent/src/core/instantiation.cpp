@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <set>
 #include <unordered_map>
 
 namespace iq {
@@ -198,16 +199,12 @@ std::vector<LocalCoalitionSolution> Instantiate(const SolutionSpace& space,
         }
       if (!IsInformative(x)) ok = false;
       // Distinct variables of one rule instance stand for distinct entities.
-      const auto& vars = nodes[n].rule_variables;
-      for (size_t a = 0; ok && a < vars.size(); ++a)
-        for (size_t c = a + 1; ok && c < vars.size(); ++c) {
-          const auto entity = [&](const Referent& r) {
-            if (r.instantiated) return r.name;
-            const auto it = s.binding.find(r.name);
-            return it == s.binding.end() ? "?" + r.name : it->second;
-          };
-          if (entity(vars[a]) == entity(vars[c])) ok = false;
-        }
+      std::set<std::string> entities;
+      for (const auto& r : nodes[n].rule_variables) {
+        const auto it = r.instantiated ? s.binding.end() : s.binding.find(r.name);
+        const std::string e = r.instantiated ? r.name : it == s.binding.end() ? "?" + r.name : it->second;
+        ok = ok && entities.insert(e).second;
+      }
     }
     if (ok) valid.push_back(std::move(s));
   }
