@@ -62,7 +62,7 @@ class LcmOutput : public iq::auction::AuctionOutput {
   std::int64_t sent_{0};
 };
 
-/// Feeds raw IQ_BID and IQ_TASK_STATUS payloads to the auctioneer, through the injected message
+/// Feeds raw IQ_BID, IQ_TASK_STATUS and IQ_HEARTBEAT payloads to the auctioneer, through the injected message
 /// faults when there are any (--net-*), then the authentication (--auth-key).
 struct Inbox {
   iq::auction::Auctioneer* auctioneer{nullptr};
@@ -76,7 +76,9 @@ struct Inbox {
     Dispatch(channel, rbuf->data, rbuf->data_size);
   }
   void Dispatch(const std::string& channel, const void* raw, std::size_t raw_size) {
-    if (channel != iq::auction::kBidChannel && channel != iq::auction::kStatusChannel) return;
+    if (channel != iq::auction::kBidChannel && channel != iq::auction::kStatusChannel &&
+        channel != iq::auction::kHeartbeatChannel)
+      return;
     const iq::net::Opened o = auth->Unwrap(channel, raw, raw_size);
     if (!o.ok) {
       spdlog::debug("dropped a message on {}: {}", channel, o.reason);
@@ -86,6 +88,7 @@ struct Inbox {
     const std::size_t size = o.size;
     if (channel == iq::auction::kBidChannel) auctioneer->HandleBid(data, size, Now());
     else if (channel == iq::auction::kStatusChannel) auctioneer->HandleStatus(data, size, Now());
+    else auctioneer->HandleHeartbeat(data, size, Now());  // a robot's restart (its incarnation)
   }
   void DeliverDue() {
     if (!link) return;
@@ -252,6 +255,7 @@ int main(int argc, char** argv) {
   if (faults.active()) inbox.link = std::make_unique<iq::net::FaultyLink>(faults);
   lcm.subscribe(iq::auction::kBidChannel, &Inbox::OnMessage, &inbox);
   lcm.subscribe(iq::auction::kStatusChannel, &Inbox::OnMessage, &inbox);
+  lcm.subscribe(iq::auction::kHeartbeatChannel, &Inbox::OnMessage, &inbox);
   std::unique_ptr<iq::auction::JournalWriter> journal;
   nlohmann::json journal_json;
   if (!journal_path.empty()) {

@@ -74,6 +74,7 @@ if(IQ_BUILD_SIMULATION)
                         "e2e_fig7_1_auction:AuctionAssignsEachFollowerItsTaskWithTheCoalitionItBid"
                         "e2e_auctioneer_restarts:AuctioneerKilledThreeTimesResumesFromItsJournal"
                         "e2e_robot_restart:RobotKilledAndRestartedRejoinsAndItsOldCoalitionIsReleased"
+                        "e2e_auction_winner_restart:AuctionWinnerKilledAndRestartedGetsItsTaskBackAndDoesIt"
                         "e2e_fig7_12_relax:Fig712CameraFaultRelaxesToTheRobotBehindInOneOfThreeRuns"
                         "e2e_localiser_beside:FollowerLocalisedByARobotBesideItReachesItsGoal"
                         "e2e_localiser_behind_swapped:FollowerSeenFromBehindByTheLocaliserReachesItsGoal"

@@ -116,11 +116,14 @@ TEST(Authentication, AttackerReplaysAndForgesEverythingIsRejectedAndTheOutcomeIs
   EXPECT_GT(Count(why, "auth: out of window"), 0) << "the replay after the window";
   EXPECT_EQ(Count(why, "auth: malformed"), 0);
 
-  // The auctioneer (IQ_BID, IQ_TASK_STATUS) rejected every attacker datagram on its channels.
+  // The auctioneer (IQ_BID, IQ_TASK_STATUS, IQ_HEARTBEAT) rejected every attacker datagram on its
+  // channels: a forged heartbeat with a larger incarnation would take the task from its winner.
   ASSERT_TRUE(report.contains("auction")) << report.dump();
   const auto& auction = report["auction"];
   ASSERT_TRUE(auction.contains("auth")) << auction.dump();
-  EXPECT_EQ(auction["auth"]["rejected"].get<int64_t>(), sent_on({"IQ_BID", "IQ_TASK_STATUS"})) << auction["auth"].dump();
+  EXPECT_EQ(auction["auth"]["rejected"].get<int64_t>(), sent_on({"IQ_BID", "IQ_TASK_STATUS", "IQ_HEARTBEAT"}))
+      << auction["auth"].dump();
+  EXPECT_EQ(auction["robot_restarts"]["winners"], 0) << auction.dump();
   EXPECT_GT(auction["auth"]["accepted"].get<int64_t>(), 0);
 
   // The outcome of the attack-free run: r2 wins t_r2 with {r1, r2} and is done; no forged task.

@@ -364,6 +364,40 @@ TEST(EndToEnd, RobotKilledAndRestartedRejoinsAndItsOldCoalitionIsReleased) {
   EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
 }
 
+// The auction's winner r2 is killed (SIGKILL) while it executes t_r2 and started again 0.5 s
+// later. Its new run knows nothing of the task; the auctioneer hears its new incarnation on
+// IQ_HEARTBEAT, takes the task back (the old auction's assignment with no winner) and announces
+// it again; r2 wins it again and is done. The task is never held by two runs at once.
+TEST(EndToEnd, AuctionWinnerKilledAndRestartedGetsItsTaskBackAndDoesIt) {
+  const ScenarioRun run = RunScenario("pair_auction_e2e", TestLcmPort(12), "", "--robot-kill-at r2=9 --robot-down-s 0.5");
+  ASSERT_TRUE(run.report.is_object()) << "no report; see " << run.out << ".log";
+  EXPECT_EQ(run.rc, 0) << "see " << run.out << ".log";
+  ASSERT_TRUE(run.report.contains("robot_restarts")) << run.report.dump();
+  const auto& rr = run.report["robot_restarts"];
+  ASSERT_EQ(rr["kills"].size(), 1u) << rr.dump();
+  EXPECT_TRUE(rr["kills"][0].value("seen_again", false)) << rr.dump();
+  EXPECT_TRUE(rr["assigned_twice"].empty()) << rr.dump();
+  ASSERT_TRUE(run.report.contains("auction")) << run.report.dump();
+  const auto& auction = run.report["auction"];
+  EXPECT_TRUE(auction.value("all_done", false)) << auction.dump();
+  EXPECT_EQ(auction["robot_restarts"]["winners"], 1) << auction.dump();
+  ASSERT_EQ(auction["tasks"].size(), 1u);
+  const auto& t = auction["tasks"][0];
+  std::vector<std::string> events;
+  for (const auto& e : t["history"]) events.push_back(e["event"].get<std::string>());
+  const auto taken = std::find(events.begin(), events.end(), "winner-restarted");
+  ASSERT_NE(taken, events.end()) << t.dump();
+  EXPECT_NE(std::find(taken, events.end(), "assigned"), events.end()) << "not assigned again: " << t.dump();
+  EXPECT_EQ(events.back(), "done") << t.dump();
+  EXPECT_EQ(t["winner"], "r2");
+  ASSERT_EQ(run.report["tasks"].size(), 1u);
+  EXPECT_EQ(run.report["tasks"][0]["outcome"], "done");
+  const auto end = run.report["robots"]["r2"]["end"].get<std::vector<double>>();
+  ASSERT_EQ(end.size(), 2u);
+  EXPECT_LT(std::hypot(end[0] - 0.5, end[1] - 0.5), 0.65) << "r2 stopped at " << end[0] << ", " << end[1];
+  EXPECT_EQ(ProcessesMentioning(run.out), 0) << "iq_run left a process behind";
+}
+
 // Execution is not tied to the tuned coalition shapes: the localiser beside the follower at 90
 // degrees on its left (a mirror of the shipped localiser_beside scenario) sees it, the follower
 // sees nobody. Its goal is evaluated through r1's F_G and r1's sighting of it, and r1 moves with it.

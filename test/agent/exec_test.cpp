@@ -332,6 +332,33 @@ TEST(FormationHelper, AFlippedFirstFrameDoesNotRotateThePlace) {
   EXPECT_GT(u.v, 0.1);
 }
 
+// A helper restarted where its follower had come on to 0.8 m measures its place there. Held at
+// 0.8 m, it would stand while the follower (which stops within follow_min_range of a helper
+// ahead) stands too; with a minimum range it moves out to it, and holds it from then on.
+TEST(FormationHelper, APlaceMeasuredTooCloseIsHeldAtTheMinimumRange) {
+  FormationHelper close_ok(MotorSchemaParams{});
+  FormationHelper helper(MotorSchemaParams{}, 1.3);
+  double t = 0.0;
+  for (int i = 0; i < FormationHelper::kMeasureSteps; ++i, t += 0.05) {
+    EXPECT_EQ(close_ok.Step("r2", Pose2{-0.8, 0.0, 0.0}, {}, t).v, 0.0);
+    EXPECT_EQ(helper.Step("r2", Pose2{-0.8, 0.0, 0.0}, {}, t).v, 0.0);  // measuring
+  }
+  // The follower still 0.8 m behind: without the minimum the place is kept and nobody moves.
+  EXPECT_EQ(close_ok.Step("r2", Pose2{-0.8, 0.0, 0.0}, {}, t).v, 0.0);
+  const Command u = helper.Step("r2", Pose2{-0.8, 0.0, 0.0}, {}, t);
+  EXPECT_GT(u.v, 0.1);  // drives ahead, straight
+  EXPECT_LT(std::abs(u.omega), 0.05);
+  // At 1.3 m behind it stands; a place measured farther than the minimum is kept as it is.
+  EXPECT_LT(helper.Step("r2", Pose2{-1.3, 0.0, 0.0}, {}, t += 0.05).v, 0.01);
+  for (int i = 0; i < FormationHelper::kMeasureSteps; ++i) helper.Step("r3", Pose2{0.0, 1.6, 0.0}, {}, t += 0.05);
+  EXPECT_LT(std::abs(helper.Step("r3", Pose2{0.0, 1.6, 0.0}, {}, t += 0.05).v), 0.01);
+  // Off to the side at 1.0 m: pushed out sideways to 1.3 m, not ahead.
+  FormationHelper side(MotorSchemaParams{}, 1.3);
+  for (int i = 0; i < FormationHelper::kMeasureSteps; ++i) side.Step("r2", Pose2{0.0, -1.0, 0.0}, {}, t += 0.05);
+  const Command s = side.Step("r2", Pose2{0.0, -1.0, 0.0}, {}, t += 0.05);
+  EXPECT_GT(s.omega, 0.3);  // turns left, away from r2 on its right
+}
+
 TEST(IqMeasure, ObstacleOnTheLineOfSightLowersTheMeasure) {
   SensorModel m;
   m.max_range = 4.0;

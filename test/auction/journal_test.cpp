@@ -563,5 +563,161 @@ TEST(AuctioneerJournal, KilledAfterEveryRecordAndRestartedNothingIsLostOrDoneTwi
   EXPECT_GT(torn_reported, 0);
 }
 
+
+// --- a robot restarted (issue 15, item 5): its incarnation on IQ_HEARTBEAT ----------------------
+
+struct RecordingOutput : AuctionOutput {
+  std::vector<iq_lcm::task_announce_t> announces;
+  std::vector<iq_lcm::task_assign_t> assigns;
+  void Announce(const iq_lcm::task_announce_t& m) override { announces.push_back(m); }
+  void Assign(const iq_lcm::task_assign_t& m) override { assigns.push_back(m); }
+  void Plan(const iq_lcm::ims_plan_t&) override {}
+};
+
+struct RecordsSink : JournalSink {
+  std::vector<json> records;
+  void Append(const json& r) override { records.push_back(r); }
+};
+
+iq_lcm::heartbeat_t Beat(const std::string& robot, std::int64_t incarnation) {
+  iq_lcm::heartbeat_t h{};
+  h.robot = robot;
+  h.incarnation = incarnation;
+  return h;
+}
+
+iq_lcm::bid_t CoalitionBid(const iq_lcm::task_announce_t& a, const std::string& leader, std::vector<std::string> members) {
+  iq_lcm::bid_t b{};
+  b.auction_id = a.auction_id;
+  b.task_id = a.task_id;
+  b.robot = leader;
+  b.members = std::move(members);
+  b.cost = b.expected_cost = 10.0;
+  b.quality = 1.0;
+  b.reward = a.reward;
+  FixCounts(b);
+  return b;
+}
+
+iq_lcm::task_status_t Status(const std::string& task, const std::string& robot, std::int8_t status) {
+  iq_lcm::task_status_t s{};
+  s.task_id = task;
+  s.robot = robot;
+  s.status = status;
+  return s;
+}
+
+// The winner of a task restarts (kill -9, started again): its new run knows nothing of the task
+// and would never end it. The auctioneer hears the new incarnation, takes the task back (an
+// assignment of the old auction with no winner frees the members) and announces it again; it is
+// won again and done. A restarted member is sent the assignment again; a repeated or a smaller
+// incarnation changes nothing. The journal replays it all.
+TEST(AuctioneerRobotRestart, AWinnersTaskIsTakenBackAndAnnouncedAgainAMembersIsSentAgain) {
+  std::vector<TaskSpec> tasks(1);
+  tasks[0].id = "a";
+  tasks[0].type = "goto";
+  tasks[0].ms_class = "goto-global";
+  tasks[0].reward = 100.0;
+  RecordingOutput out;
+  RecordsSink sink;
+  Auctioneer a(tasks, Options(), out, 0.0);
+  a.AttachJournal(&sink, 0.0);
+  a.Step(0.0);
+  ASSERT_EQ(out.announces.size(), 1u);
+  const int first_auction = out.announces[0].auction_id;
+  a.OnBid(CoalitionBid(out.announces[0], "r1", {"r1", "r4"}), 0.2);
+  a.Step(1.0);
+  ASSERT_EQ(out.assigns.size(), 1u);
+  EXPECT_EQ(out.assigns[0].winner, "r1");
+  a.OnStatus(Status("a", "r1", iq_lcm::task_status_t::STARTED), 1.1);
+  // First heartbeats: recorded, nothing sent.
+  a.OnHeartbeat(Beat("r1", 100), 1.2);
+  a.OnHeartbeat(Beat("r4", 200), 1.2);
+  const std::size_t records = sink.records.size();
+  a.OnHeartbeat(Beat("r1", 100), 1.7);  // the same run
+  a.OnHeartbeat(Beat("r1", 90), 1.7);   // a stale beat of an older run
+  a.OnHeartbeat(Beat("r1", 0), 1.7);    // no incarnation announced
+  EXPECT_EQ(sink.records.size(), records);
+  EXPECT_EQ(out.assigns.size(), 1u);
+  // The member r4 restarts: the assignment goes out again, the task stays r1's.
+  a.OnHeartbeat(Beat("r4", 201), 2.0);
+  ASSERT_EQ(out.assigns.size(), 2u);
+  EXPECT_EQ(out.assigns[1].winner, "r1");
+  EXPECT_EQ(out.assigns[1].members, (std::vector<std::string>{"r1", "r4"}));
+  a.Step(2.5);
+  EXPECT_EQ(out.announces.size(), 1u);
+  // The winner r1 restarts: taken back, announced again at the next step.
+  a.OnHeartbeat(Beat("r1", 101), 3.0);
+  ASSERT_EQ(out.assigns.size(), 3u);
+  EXPECT_EQ(out.assigns[2].winner, "");
+  EXPECT_EQ(out.assigns[2].auction_id, first_auction);
+  EXPECT_TRUE(out.assigns[2].members.empty());
+  // The dead run's status is not the winner's any more.
+  a.OnStatus(Status("a", "r1", iq_lcm::task_status_t::DONE), 3.05);
+  EXPECT_FALSE(a.AllDone());
+  a.Step(3.1);
+  ASSERT_EQ(out.announces.size(), 2u);
+  EXPECT_NE(out.announces[1].auction_id, first_auction);
+  a.OnBid(CoalitionBid(out.announces[1], "r1", {"r1", "r4"}), 3.3);
+  a.Step(4.1);
+  ASSERT_EQ(out.assigns.size(), 4u);
+  EXPECT_EQ(out.assigns[3].winner, "r1");
+  EXPECT_EQ(out.assigns[3].auction_id, out.announces[1].auction_id);
+  a.OnStatus(Status("a", "r1", iq_lcm::task_status_t::DONE), 6.0);
+  EXPECT_TRUE(a.AllDone());
+  const json s = a.Summary(6.0);
+  EXPECT_EQ(s["robot_restarts"]["winners"], 1);
+  EXPECT_EQ(s["robot_restarts"]["members"], 1);
+  std::vector<std::string> events;
+  for (const auto& e : s["tasks"][0]["history"]) events.push_back(e["event"].get<std::string>());
+  EXPECT_NE(std::find(events.begin(), events.end(), "winner-restarted"), events.end());
+  EXPECT_NE(std::find(events.begin(), events.end(), "member-restarted"), events.end());
+  // A restarted auctioneer replays the heartbeat records to the same state.
+  RecordingOutput nobody;
+  Auctioneer fresh(tasks, Options(), nobody, 5.0);
+  const auto rep = fresh.Replay(sink.records);
+  EXPECT_EQ(rep.mismatches, 0) << rep.first_mismatch;
+  EXPECT_EQ(State(fresh), State(a));
+}
+
+// A member's AuctionClient: its task's auction announced with no winner (the auctioneer took the
+// task back from its restarted winner) frees it; another auction's "nobody won" does not.
+TEST(AuctioneerRobotRestart, AMemberIsFreedByItsAuctionWithNoWinner) {
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> sent;
+  AuctionClient::Options o;
+  o.robot_id = "r4";
+  o.publish = [&](const std::string& ch, const std::vector<std::uint8_t>& b) { sent.emplace_back(ch, b); };
+  AuctionClient client("", o);
+  const auto deliver = [&](const iq_lcm::task_assign_t& m) {
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    client.Deliver(kAssignChannel, bytes.data(), bytes.size());
+  };
+  iq_lcm::task_assign_t m{};
+  m.auction_id = 3;
+  m.task_id = "a";
+  m.winner = "r1";
+  m.members = {"r1", "r4"};
+  m.num_members = 2;
+  m.utility = 90.0;
+  deliver(m);
+  ASSERT_TRUE(client.busy());
+  iq_lcm::task_assign_t none = m;
+  none.winner = "";
+  none.members.clear();
+  none.num_members = 0;
+  none.utility = 0.0;
+  none.auction_id = 2;  // an older auction of the task
+  deliver(none);
+  EXPECT_TRUE(client.busy());
+  none.auction_id = 3;
+  none.task_id = "b";  // another task
+  deliver(none);
+  EXPECT_TRUE(client.busy());
+  none.task_id = "a";
+  deliver(none);
+  EXPECT_FALSE(client.busy());
+}
+
 }  // namespace
 }  // namespace iq::auction

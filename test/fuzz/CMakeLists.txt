@@ -56,9 +56,10 @@ endforeach()
 iq_add_fuzzer(auth_open fuzz_auth_open.cpp IQ_FUZZ_AUTH iq_net "${IQ_FUZZ_CORPUS}/auth_open")
 
 if(IQ_BUILD_ALLOCATION)
-  # What the auctioneer receives: Auctioneer::HandleBid / HandleStatus.
+  # What the auctioneer receives: Auctioneer::HandleBid / HandleStatus / HandleHeartbeat.
   iq_add_fuzzer(auctioneer_bid fuzz_auctioneer.cpp IQ_FUZZ_BID iq_auction "${IQ_FUZZ_CORPUS}/auctioneer_bid")
   iq_add_fuzzer(auctioneer_status fuzz_auctioneer.cpp IQ_FUZZ_STATUS iq_auction "${IQ_FUZZ_CORPUS}/auctioneer_status")
+  iq_add_fuzzer(auctioneer_heartbeat fuzz_auctioneer.cpp IQ_FUZZ_HEARTBEAT iq_auction "${IQ_FUZZ_CORPUS}/agent_heartbeat")
   # What a robot's AuctionClient (the bidder's side, Alg. 12) receives: AuctionClient::Deliver.
   foreach(ch announce assign status plan)
     string(TOUPPER ${ch} up)

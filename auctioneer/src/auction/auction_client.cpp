@@ -149,6 +149,9 @@ struct AuctionClient::Impl {
     a.i_lead = w.winner == options.robot_id;
     a.i_am_member = std::find(w.members.begin(), w.members.end(), options.robot_id) != w.members.end();
     if (a.i_am_member && !ended.count({a.task_id, a.auction_id})) current = a;
+    // The auction this robot's task came from, now with no winner: the auctioneer took the task
+    // back (its winner restarted, and its new run knows nothing of it). This robot is free.
+    else if (current && w.winner.empty() && current->task_id == w.task_id && current->auction_id == w.auction_id) End();
     if (on_assign) on_assign(a);
     else if (options.queue_when_no_callback) assignments.push_back(std::move(a));
   }

@@ -215,6 +215,9 @@ struct Auctioneer::Impl {
   DropCounter dropped;
   std::int64_t received{0};
   std::int64_t busy_bids{0};
+  std::map<std::string, std::int64_t> incarnations;  ///< robot -> the incarnation last heard
+  int winner_restarts{0};
+  int member_restarts{0};
 
   double Rel(double t) const { return t < 0 ? -1.0 : t - start_s; }
   nlohmann::json Time(double t) const { return t < 0 ? nlohmann::json(nullptr) : nlohmann::json(t - start_s); }
@@ -555,6 +558,8 @@ struct Auctioneer::Impl {
   /// A bid or request that is kept (true), or dropped and counted (false).
   bool DoBid(const iq_lcm::bid_t& bid, double now_s);
   bool DoStatus(const iq_lcm::task_status_t& status, double now_s);
+  /// A new incarnation of a robot (true: a record), and what its restart changes.
+  bool DoHeartbeat(const std::string& robot, std::int64_t incarnation, double now_s);
   /// A restart: every assignment not yet DONE is sent again (its winner may have reported
   /// while the auctioneer was down; a robot that finished it reports its end again).
   void DoResume() {
@@ -775,6 +780,63 @@ bool Auctioneer::Impl::DoStatus(const iq_lcm::task_status_t& status, double now_
   return true;
 }
 
+void Auctioneer::HandleHeartbeat(const void* data, std::size_t size, double now_s) {
+  iq_lcm::heartbeat_t m{};
+  if (!SafeDecode(data, size, m)) {
+    ++impl_->received;
+    impl_->dropped.Drop(kHeartbeatChannel, "decode");
+    return;
+  }
+  OnHeartbeat(m, now_s);
+}
+
+void Auctioneer::OnHeartbeat(const iq_lcm::heartbeat_t& hb, double now_s) {
+  ++impl_->received;
+  const std::string why = ValidateHeartbeat(hb);
+  if (!why.empty()) {
+    impl_->dropped.Drop(kHeartbeatChannel, why);
+    return;
+  }
+  if (impl_->DoHeartbeat(hb.robot, hb.incarnation, now_s))
+    impl_->Commit({{"k", "heartbeat"}, {"t", now_s}, {"robot", hb.robot}, {"incarnation", hb.incarnation}});
+}
+
+bool Auctioneer::Impl::DoHeartbeat(const std::string& robot, std::int64_t incarnation, double now_s) {
+  if (incarnation == 0) return false;  // not announced: a restart cannot be told
+  const auto it = incarnations.find(robot);
+  if (it != incarnations.end() && incarnation <= it->second) return false;  // the same run, or a stale beat
+  const bool restart = it != incarnations.end();
+  incarnations[robot] = incarnation;
+  if (!restart) return true;
+  for (int ti = 0; ti < static_cast<int>(tasks.size()); ++ti) {
+    Task& t = tasks[ti];
+    if (t.state != State::kAssigned) continue;
+    if (t.winner == robot) {
+      // Its new run neither executes the task nor will report its end: announced again. The
+      // other members learn from the old auction's assignment with no winner that they are free.
+      ++winner_restarts;
+      Event(t, now_s, "winner-restarted", {{"winner", t.winner}, {"members", t.members}});
+      spdlog::warn("'{}': its winner {} restarted; the task is taken back and announced again",
+                   t.spec.id, t.winner);
+      Free(ti);
+      t.state = State::kReady;
+      t.ready_at = now_s;
+      t.next_ims = false;
+      t.winner.clear();
+      t.members.clear();
+      t.started_at = -1.0;
+      PublishAssign(t);
+      Wake(now_s);
+    } else if (std::find(t.members.begin(), t.members.end(), robot) != t.members.end()) {
+      ++member_restarts;
+      Event(t, now_s, "member-restarted", {{"member", robot}});
+      spdlog::info("'{}': its member {} restarted; the assignment is sent again", t.spec.id, robot);
+      PublishAssign(t);
+    }
+  }
+  return true;
+}
+
 Auctioneer::ReplayReport Auctioneer::Replay(const std::vector<nlohmann::json>& records) {
   Impl& a = *impl_;
   if (a.next_auction_id > 0 || a.received > 0 || a.header_seen || a.journal)
@@ -823,6 +885,8 @@ Auctioneer::ReplayReport Auctioneer::Replay(const std::vector<nlohmann::json>& r
         applied = a.DoBid(BidFromJson(r.at("bid")), t);
       } else if (k == "status") {
         applied = a.DoStatus(StatusFromJson(r.at("status")), t);
+      } else if (k == "heartbeat") {
+        applied = a.DoHeartbeat(r.at("robot").get<std::string>(), r.at("incarnation").get<std::int64_t>(), t);
       } else if (k == "resume") {
         a.DoResume();
       } else {
@@ -866,6 +930,7 @@ void Auctioneer::AttachJournal(JournalSink* journal, double now_s, const std::st
 }
 
 int Auctioneer::restarts() const { return impl_->restarts; }
+int Auctioneer::winner_restarts() const { return impl_->winner_restarts; }
 
 bool Auctioneer::AllDone() const {
   for (const auto& t : impl_->tasks) {
@@ -887,6 +952,7 @@ nlohmann::json Auctioneer::Summary(double now_s) const {
   j["method"] = a.options.allocation.optimum ? "opt" : alloc::MethodName(a.options.allocation.method);
   j["elapsed_s"] = now_s - a.start_s;
   j["restarts"] = a.restarts;
+  j["robot_restarts"] = {{"winners", a.winner_restarts}, {"members", a.member_restarts}};
   j["all_done"] = AllDone();
   j["finished"] = Finished();
   j["tasks"] = nlohmann::json::array();

@@ -195,6 +195,12 @@ std::string ValidateStatus(const iq_lcm::task_status_t& m) {
   return "";
 }
 
+std::string ValidateHeartbeat(const iq_lcm::heartbeat_t& m) {
+  if (!GoodId(m.robot)) return "empty id";
+  if (m.incarnation < 0) return "range";
+  return "";
+}
+
 std::string ValidatePlan(const iq_lcm::ims_plan_t& m) {
   if (!GoodId(m.task_id)) return "empty id";
   if (m.num_steps <= 0 || m.num_steps > kMaxPlanSteps ||

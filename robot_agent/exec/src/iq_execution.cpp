@@ -727,7 +727,10 @@ Command FormationHelper::Step(const std::string& helped, const std::optional<Pos
     place.offset += (Eigen::Vector2d(self_in_helped.x, self_in_helped.y) - place.offset) / place.measured;
     return last_ = Command{};
   }
-  return last_ = MaintainFormation(pose, place.offset, laser_points, params_);
+  Eigen::Vector2d offset = place.offset;
+  const double range = offset.norm();
+  if (range > 1e-6 && range < min_range_) offset *= min_range_ / range;
+  return last_ = MaintainFormation(pose, offset, laser_points, params_);
 }
 
 }  // namespace iq::exec

@@ -91,7 +91,7 @@ MsDeltaDriver::MsDeltaDriver(const ExecutionParams& params, double helper_v_max,
         MotorSchemaParams m = params.schemas;
         m.v_max = helper_v_max;
         return m;
-      }()),
+      }(), params.follow_min_range + params.helper_place_margin),
       rng_(seed) {
   keep_.schemas.v_max = helper_v_max;
 }

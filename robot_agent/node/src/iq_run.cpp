@@ -817,7 +817,7 @@ int main(int argc, char** argv) {
   nlohmann::json restarts = nlohmann::json::array();
   struct AssignLog {
     std::map<std::string, std::set<std::pair<int, std::string>>> won;  // task -> (auction, winner)
-    std::map<std::string, std::set<std::string>> given_back;           // task -> FAILED/RELEASED
+    std::map<std::string, std::set<std::string>> given_back;           // task -> FAILED/RELEASED/taken back
   } assign_log;
   try {
     if (auth_key)
@@ -898,8 +898,16 @@ int main(int argc, char** argv) {
     lcm.subscribeFunction(
         iq::kAssignChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, AssignLog* l) {
           iq_lcm::task_assign_t m{};
-          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, m) || m.winner.empty()) return;
-          l->won[m.task_id].insert({m.auction_id, m.winner});
+          if (!iq_lcm::SafeDecode(rb->data, rb->data_size, m)) return;
+          if (!m.winner.empty()) {
+            l->won[m.task_id].insert({m.auction_id, m.winner});
+            return;
+          }
+          // No winner for an auction the task was won in: taken back (its winner restarted).
+          const auto w = l->won.find(m.task_id);
+          if (w == l->won.end()) return;
+          for (const auto& [auction, winner] : w->second)
+            if (auction == m.auction_id) l->given_back[m.task_id].insert("auctioneer@" + std::to_string(auction));
         }, &assign_log);
     lcm.subscribeFunction(
         iq::kStatusChannel, +[](const lcm::ReceiveBuffer* rb, const std::string&, AssignLog* l) {
@@ -1212,17 +1220,18 @@ int main(int argc, char** argv) {
       report["events"] = fired_events;
       rewrite = true;
     }
+    // Issue 15, items 4 and 5: what the restarts cost. A task assigned twice: won in more
+    // auctions than one plus the times it was given back (FAILED, RELEASED, taken back by the
+    // auctioneer from a restarted winner).
+    nlohmann::json twice = nlohmann::json::array();
+    for (const auto& [task, won] : assign_log.won) {
+      std::set<int> auctions;
+      for (const auto& w : won) auctions.insert(w.first);
+      const auto gb = assign_log.given_back.find(task);
+      const std::size_t allowed = 1 + (gb == assign_log.given_back.end() ? 0 : gb->second.size());
+      if (auctions.size() > allowed) twice.push_back(task);
+    }
     if (!auctioneer_kill_at.empty()) {
-      // Issue 15, item 4: what the restarts cost. A task assigned twice: won in more auctions
-      // than one plus the times it was given back (FAILED, RELEASED).
-      nlohmann::json twice = nlohmann::json::array();
-      for (const auto& [task, won] : assign_log.won) {
-        std::set<int> auctions;
-        for (const auto& w : won) auctions.insert(w.first);
-        const auto gb = assign_log.given_back.find(task);
-        const std::size_t allowed = 1 + (gb == assign_log.given_back.end() ? 0 : gb->second.size());
-        if (auctions.size() > allowed) twice.push_back(task);
-      }
       report["auctioneer_restarts"] = {{"planned_s", auctioneer_kill_at}, {"kills", restarts},
                                        {"down_s", auctioneer_down_s}, {"assigned_twice", twice}};
       rewrite = true;
@@ -1230,6 +1239,7 @@ int main(int argc, char** argv) {
     if (!robot_kills_plan.empty()) {
       report["robot_restarts"] = {{"planned", nlohmann::json::array()}, {"kills", robot_restarts},
                                   {"down_s", robot_down_s}};
+      if (!auction_tasks.empty()) report["robot_restarts"]["assigned_twice"] = twice;
       for (const auto& k : robot_kills_plan)
         report["robot_restarts"]["planned"].push_back({{"robot", k.robot}, {"at_s", k.at_s}});
       rewrite = true;

@@ -150,6 +150,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     x.CheckKeys({"rho1", "rho2", "v_max", "omega_max", "goal_tolerance", "uncertainty_samples", "seed",
                  "relax_cooldown_s", "avoid_radius", "helper_v_max", "quality_filter_s", "relax_persist_s",
                  "restart_after_s", "formation_gain", "keep_view_quality", "follow_min_range",
+                 "helper_place_margin",
                  "max_same_coalition", "progress_m", "look_back_s", "keep_own_views", "reverse_radius",
                  "reverse_speed_fraction"});
     x.Read("rho1", &e.rho1, Range::Closed(0, 1));
@@ -169,6 +170,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     x.Read("relax_persist_s", &e.relax_persist_s, Range::NonNegative());
     x.Read("restart_after_s", &e.restart_after_s, Range::NonNegative());
     x.Read("follow_min_range", &e.follow_min_range, Range::NonNegative());
+    x.Read("helper_place_margin", &e.helper_place_margin, Range::NonNegative());
     x.Read("keep_view_quality", &e.keep_view_quality, Range::Closed(0, 1));
     x.Read("max_same_coalition", &e.max_same_coalition, Range::Closed(1, 100));
     x.Read("progress_m", &e.progress_m, Range::NonNegative());

@@ -177,7 +177,8 @@ class AuctionClient {
   const SuccessModel& success_model() const;
 
   /// The task this robot leads or helps, from the last assignment naming it, until the
-  /// leader's DONE / FAILED / RELEASED (seen on IQ_TASK_STATUS or sent by ReportStatus).
+  /// leader's DONE / FAILED / RELEASED (seen on IQ_TASK_STATUS or sent by ReportStatus), or an
+  /// assignment of the same task and auction with no winner (the auctioneer took it back).
   std::optional<Assignment> current_task() const;
   bool busy() const { return current_task().has_value(); }
 

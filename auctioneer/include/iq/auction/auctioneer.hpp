@@ -99,9 +99,20 @@ class Auctioneer {
   /// A raw IQ_BID / IQ_TASK_STATUS payload: decoded, validated, dropped and counted if bad.
   void HandleBid(const void* data, std::size_t size, double now_s);
   void HandleStatus(const void* data, std::size_t size, double now_s);
+  void HandleHeartbeat(const void* data, std::size_t size, double now_s);
   /// Decoded messages (validated here as well).
   void OnBid(const iq_lcm::bid_t& bid, double now_s);
   void OnStatus(const iq_lcm::task_status_t& status, double now_s);
+  /// A robot's heartbeat (IQ_HEARTBEAT). Only its incarnation is used (issue 15, item 5): a
+  /// larger one than the robot's last is a restart, and its new run knows nothing of the tasks
+  /// of the dead one. A task it won and had not ended is taken back and announced again at once
+  /// (it may win it again); a task_assign_t of the old auction with no winner frees the other
+  /// members. A task it is a member of (not the winner) is assigned again to the same coalition
+  /// once, so that its new run knows it is busy; the winner's coalition replaces it (Alg. 6).
+  /// The first heartbeat of each incarnation is a journal record; later ones change nothing.
+  void OnHeartbeat(const iq_lcm::heartbeat_t& heartbeat, double now_s);
+  /// Tasks taken back from a restarted winner so far.
+  int winner_restarts() const;
 
   /// The journal (issue 15, item 4; journal.hpp, docs/auction_journal.md). Every state change
   /// is one record: a Step that announced, closed a round (assignments, IMS plans) or re-sent

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "iq_lcm/bid_t.hpp"
+#include "iq_lcm/heartbeat_t.hpp"
 #include "iq_lcm/channels.hpp"
 #include "iq_lcm/safe_decode.hpp"
 #include "iq_lcm/ims_plan_t.hpp"
@@ -45,6 +46,7 @@ namespace iq::auction {
 using iq::kAnnounceChannel;  // channel names: iq_lcm/channels.hpp
 using iq::kAssignChannel;
 using iq::kBidChannel;
+using iq::kHeartbeatChannel;
 using iq::kImsPlanChannel;
 using iq::kStatusChannel;
 
@@ -124,6 +126,8 @@ std::string ValidateBid(const iq_lcm::bid_t& m);
 /// winner "" (nobody won, no members) or a winner listed in members.
 std::string ValidateAssign(const iq_lcm::task_assign_t& m);
 std::string ValidateStatus(const iq_lcm::task_status_t& m);
+/// The fields the auctioneer uses of a robot's heartbeat: a robot id and an incarnation >= 0.
+std::string ValidateHeartbeat(const iq_lcm::heartbeat_t& m);
 /// Unique non-empty step ids, `after` naming other steps of the plan, no cycle.
 std::string ValidatePlan(const iq_lcm::ims_plan_t& m);
 

@@ -78,6 +78,11 @@ struct ExecutionParams {
   /// and the detector loses it (perception_probe, docs/results/execution.md, Fig. 7.3).
   double follow_range_fraction{0.9};
   double follow_min_range{1.0};
+  /// MS^Delta (FormationHelper): the place a helper holds is at least follow_min_range + this
+  /// from the robot it helps. A place measured closer (after the helper restarted where the
+  /// helped robot had come near) is pushed out along its bearing: a helper ahead within
+  /// follow_min_range stops the helped robot, which then never comes on, and neither moves.
+  double helper_place_margin{0.3};
   /// A helper keeps the sightings its provisions are built on (KeepViews): a command may not
   /// bring the predicted measure of one below min(keep_view_quality, its measure if the robot
   /// stood still): well above rho2, at which the teammate relaxes. 0 turns the guard off.
@@ -395,14 +400,16 @@ class IqExecutor {
 /// sighting F_R(helped, local) or from F_R(self, helped) that `helped` sends.
 class FormationHelper {
  public:
-  explicit FormationHelper(MotorSchemaParams params) : params_(params) {}
+  explicit FormationHelper(MotorSchemaParams params, double min_range = 0.0)
+      : params_(params), min_range_(min_range) {}
   /// `helped_in_local`: the helped robot's pose in base_link now, if known. Its heading is
   /// filtered (HeadingFilter). The place to hold relative to a robot is measured while standing
   /// still over the first `kMeasureSteps` poses of it (a single frame's heading error would
   /// rotate the place for the whole coalition: 0.6 m sideways at 1.3 m for a 0.5 rad flip) and
   /// kept for that robot: switching to another helped robot and back does not measure it again
   /// (it would measure the place where the robot has come closer in the meantime), unless the
-  /// robot was not helped for `kForgetAfterS`.
+  /// robot was not helped for `kForgetAfterS`. A place measured closer than `min_range` to the
+  /// helped robot is held at `min_range` along the same bearing.
   Command Step(const std::string& helped, const std::optional<Pose2>& helped_in_local,
                const std::vector<Eigen::Vector2d>& laser_points, double now_s);
   /// The command actually executed after Step (it may have been changed, e.g. by KeepViews).
@@ -420,6 +427,7 @@ class FormationHelper {
     HeadingFilter heading;
   };
   MotorSchemaParams params_;
+  double min_range_;
   std::map<std::string, Place> places_;  ///< per helped robot
   Command last_;
 };
