@@ -655,24 +655,30 @@ double Auctioneer::NextEventTime() const {
   return next;
 }
 
-void Auctioneer::HandleBid(const void* data, std::size_t size, double now_s) {
-  iq_lcm::bid_t m{};
+namespace {
+/// Decodes a raw payload into T and hands it to `on`; one that does not decode is counted as
+/// received and dropped ("decode") on `channel`.
+template <typename T, typename On>
+void DecodeOrDrop(const void* data, std::size_t size, const char* channel, std::int64_t& received,
+                  DropCounter& dropped, On on) {
+  T m{};
   if (!SafeDecode(data, size, m)) {
-    ++impl_->received;
-    impl_->dropped.Drop(kBidChannel, "decode");
+    ++received;
+    dropped.Drop(channel, "decode");
     return;
   }
-  OnBid(m, now_s);
+  on(m);
+}
+}  // namespace
+
+void Auctioneer::HandleBid(const void* data, std::size_t size, double now_s) {
+  DecodeOrDrop<iq_lcm::bid_t>(data, size, kBidChannel, impl_->received, impl_->dropped,
+                              [&](const iq_lcm::bid_t& m) { OnBid(m, now_s); });
 }
 
 void Auctioneer::HandleStatus(const void* data, std::size_t size, double now_s) {
-  iq_lcm::task_status_t m{};
-  if (!SafeDecode(data, size, m)) {
-    ++impl_->received;
-    impl_->dropped.Drop(kStatusChannel, "decode");
-    return;
-  }
-  OnStatus(m, now_s);
+  DecodeOrDrop<iq_lcm::task_status_t>(data, size, kStatusChannel, impl_->received, impl_->dropped,
+                                      [&](const iq_lcm::task_status_t& m) { OnStatus(m, now_s); });
 }
 
 void Auctioneer::OnBid(const iq_lcm::bid_t& bid, double now_s) {
@@ -781,13 +787,8 @@ bool Auctioneer::Impl::DoStatus(const iq_lcm::task_status_t& status, double now_
 }
 
 void Auctioneer::HandleHeartbeat(const void* data, std::size_t size, double now_s) {
-  iq_lcm::heartbeat_t m{};
-  if (!SafeDecode(data, size, m)) {
-    ++impl_->received;
-    impl_->dropped.Drop(kHeartbeatChannel, "decode");
-    return;
-  }
-  OnHeartbeat(m, now_s);
+  DecodeOrDrop<iq_lcm::heartbeat_t>(data, size, kHeartbeatChannel, impl_->received, impl_->dropped,
+                                    [&](const iq_lcm::heartbeat_t& m) { OnHeartbeat(m, now_s); });
 }
 
 void Auctioneer::OnHeartbeat(const iq_lcm::heartbeat_t& hb, double now_s) {
