@@ -78,6 +78,7 @@ struct Column {
 /// One robot of the column, run in a child process. Robot 0 is at the back, robot n-1 in front.
 std::size_t g_max_pos = 5000;  ///< AgentConfig::max_potential_solutions (--max-pos)
 double g_unsolved_period_s = 0.5;  ///< AgentConfig::unsolved_period_s (--unsolved-period)
+double g_temporary_period_s = -1.0;  ///< AgentConfig::temporary_provide_period_s (--temporary-period; <0: its default)
 
 /// Shared between the robots of one run (an anonymous shared mapping made before the fork): the
 /// back robot sets it when its coalition forms. The other robots keep running until then (or
@@ -104,6 +105,7 @@ void RunRobot(int index, int n, const std::string& url, double tg, double tc, do
   cfg.search_time_s = 0.0;
   cfg.max_potential_solutions = g_max_pos;
   cfg.unsolved_period_s = g_unsolved_period_s;
+  if (g_temporary_period_s >= 0) cfg.temporary_provide_period_s = g_temporary_period_s;
   iq::agent::LcmTransport transport(url, id, Types());
   if (!transport.good()) _exit(3);
   iq::agent::CoalitionAgent agent(r, iq::SchemaCosts{}, iq::EntityCatalog{}, iq::ReasoningOptions{},
@@ -190,6 +192,10 @@ int main(int argc, char** argv) {
                  "AgentConfig::unsolved_period_s of every robot (0: every provide period; docs/scaling.md "
                  "was measured with 0.5)")
       ->check(CLI::Range(0.0, 10.0));
+  app.add_option("--temporary-period", g_temporary_period_s,
+                 "AgentConfig::temporary_provide_period_s of every robot (0: every provide period; "
+                 "default: the AgentConfig default)")
+      ->check(CLI::Range(0.0, 2.0));
   app.add_option("--max-pos", g_max_pos, "AgentConfig::max_potential_solutions of every robot")->check(CLI::PositiveNumber);
   app.add_option("--port", port, "LCM multicast port (run i uses port + i modulo --port-span)");
   app.add_option("--port-span", port_span, "number of ports the runs cycle through")->check(CLI::PositiveNumber);

@@ -126,7 +126,7 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
   if (const auto a = root["agent"]) {
     a.CheckKeys({"t_g", "t_c", "search_time_s", "request_expiry_s", "resend_initial_s", "resend_max_s",
                  "info_ttl_s", "heartbeat_period_s", "helper_timeout_s", "communication_scale",
-                 "provide_period_s", "unsolved_period_s", "reevaluate_period_s", "provision_hold_s", "predict_horizon_s", "predict_window_s"});
+                 "provide_period_s", "temporary_provide_period_s", "unsolved_period_s", "reevaluate_period_s", "provision_hold_s", "predict_horizon_s", "predict_window_s"});
     const auto time = Range::NonNegative();
     a.Read("t_g", &c.agent.t_g, time);
     a.Read("t_c", &c.agent.t_c, time);
@@ -140,6 +140,10 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     a.Read("communication_scale", &c.agent.communication_scale, Range::Closed(0, 1));
     a.Read("provide_period_s", &c.agent.provide_period_s, Range::Positive());
     a.Read("unsolved_period_s", &c.agent.unsolved_period_s, Range::Closed(0, 10));
+    a.Read("temporary_provide_period_s", &c.agent.temporary_provide_period_s, Range::Closed(0, 2));
+    if (a.Has("temporary_provide_period_s") && c.agent.temporary_provide_period_s >= c.agent.info_ttl_s)
+      a.Fail("temporary_provide_period_s must be below info_ttl_s (" + std::to_string(c.agent.info_ttl_s) +
+             " s): a temporary answer would lapse at its requester between two sends");
     a.Read("reevaluate_period_s", &c.agent.reevaluate_period_s, Range::Closed(0, 10));
     a.Read("provision_hold_s", &c.agent.provision_hold_s, time);
     a.Read("predict_horizon_s", &c.agent.predict_horizon_s, Range::Closed(0, 2));

@@ -91,8 +91,16 @@ void HelperProvisions::Step(double now_s) {
   // rate was most of a helper's CPU (agent_bench sets 0.5 s there); in Fig. 7.2 a teammate
   // sees the target for a second or two (docs/results/monitoring.md).
   const double unsolved_period = config_.unsolved_period_s > 0 ? config_.unsolved_period_s : config_.provide_period_s;
+  // An instance that some requester set up streams at the providing rate; one only searched
+  // with (temporary activations) at temporary_provide_period_s.
+  std::set<std::string> set_up;
+  for (const auto& [k, v] : provisions_)
+    if (v.committed) set_up.insert(v.asked_key);
+  const double temporary_period =
+      config_.temporary_provide_period_s > 0 ? config_.temporary_provide_period_s : config_.provide_period_s;
   for (const auto& [k, v] : provisions_) {
-    const double period = v.problem.best ? config_.provide_period_s : unsolved_period;
+    const double solved_period = set_up.count(v.asked_key) ? config_.provide_period_s : temporary_period;
+    const double period = v.problem.best ? solved_period : unsolved_period;
     if (now_s - v.last_sent_s >= period || (v.dirty && !v.problem.best)) due_now.insert(v.asked_key);
   }
   for (auto it = provisions_.begin(); it != provisions_.end();) {

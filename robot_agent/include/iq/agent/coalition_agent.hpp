@@ -39,6 +39,13 @@ struct AgentConfig {
   double relax_timeout_s{5.0};      ///< a relaxed search finding nothing this long widens to all
   double communication_scale{1.0};  ///< quality factor for communicated information (4.1.3)
   double provide_period_s{0.1};     ///< how often a helper re-sends what it provides
+  /// How often a helper re-sends the value of a provision that no requester has set up (a
+  /// temporary activation, Sec. 3.3: the requester only searches with it). A new solution, or
+  /// one whose cost changed, still goes out at once; a set-up provision streams every
+  /// provide_period_s. Must stay well below info_ttl_s. 0: provide_period_s. Issue 18: on one
+  /// multicast group every robot answers every request, and streaming each temporary answer at
+  /// 10 Hz was most of what a robot received on a column of 20.
+  double temporary_provide_period_s{0.5};
   /// How often a helper evaluates again a provision it has no solution for, besides when new
   /// information arrives (0: every provide period). Larger saves a helper's CPU on a large team
   /// (issue 18's chains of 20-30) but answers a sighting that comes and goes later (Fig. 7.2).
