@@ -37,19 +37,21 @@ struct Net {
 /// One robot: a transport on the bus and an agent, stepped by the net's clock while alive.
 struct Node {
   Node(Net& net, const std::string& id, bool gps, double helper_timeout_s = 1.0, int64_t incarnation = 0,
-       EntityCatalog entities = {})
+       EntityCatalog entities = {}, double temporary_period_s = -1.0)
       : transport(net.bus, id, NavTypes()),
         agent(Robot(id, gps), SchemaCosts{}, std::move(entities), ReasoningOptions{},
-              Config(id, helper_timeout_s, incarnation), transport) {
+              Config(id, helper_timeout_s, incarnation, temporary_period_s), transport) {
     transport.SetSink(&agent);
     net.sim.Add([this](double now) {
       transport.Poll(now);  // injected faults' delayed datagrams (none without faults)
       if (alive) agent.Step(now);
     });
   }
-  static AgentConfig Config(const std::string& id, double helper_timeout_s = 1.0, int64_t incarnation = 0) {
+  static AgentConfig Config(const std::string& id, double helper_timeout_s = 1.0, int64_t incarnation = 0,
+                            double temporary_period_s = -1.0) {
     AgentConfig c;
     c.robot_id = id;
+    if (temporary_period_s >= 0) c.temporary_provide_period_s = temporary_period_s;
     c.incarnation = incarnation;
     c.search_time_s = 0.2;
     c.helper_timeout_s = helper_timeout_s;
@@ -108,6 +110,51 @@ TEST(CoalitionAgent, FollowerFormsExecutableCoalitionWithTheLeaderInView) {
   EXPECT_EQ(r1.agent.stats().executable_two_robot, 1);
   net.RunUntil(0.3, [] { return false; });
   EXPECT_TRUE(r2.agent.Helping(net.Now()).count("r1"));
+}
+
+// Fig. 3.5 again: r2 and r3 both answer r1's request for a global position (F_G(r2), F_G(r3));
+// r1 sets up r2. r2's answer then streams every provide period (0.1 s); r3's, which nobody set
+// up (a temporary activation), only every temporary_provide_period_s (0.5 s), until it expires.
+// With the temporary period 0 both stream at 10 Hz (the behaviour before issue 18's change).
+TEST(CoalitionAgent, AnswersNobodySetUpAreResentEveryTemporaryPeriodSetUpOnesEveryProvidePeriod) {
+  for (const double temporary : {0.5, 0.0}) {
+    SCOPED_TRACE("temporary_provide_period_s " + std::to_string(temporary));
+    Net net;
+    std::map<std::string, int> sent;  // information messages by sender and instance, while counting
+    bool counting = false;
+    net.bus.Attach("tap", [&](const std::string& channel, const std::vector<uint8_t>& bytes, double) {
+      if (!counting || channel != kInfoChannel) return;
+      iq_lcm::info_instance_t m{};
+      if (m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) <= 0) return;
+      std::string k = m.source_robot + ": " + m.type_label;
+      for (const auto& r : m.referents) k += " " + r.name;
+      ++sent[k];
+    });
+    Node r1(net, "r1", false, 1.0, 0, {}, temporary), r2(net, "r2", true, 1.0, 0, {}, temporary),
+        r3(net, "r3", true, 1.0, 0, {}, temporary);
+    auto sense = [&] {
+      r1.agent.UpdateSensed({Sees("r2", 2, 0, M_PI)}, net.Now());
+      r2.agent.UpdateSensed({Gps(5, 0, M_PI)}, net.Now());
+      r3.agent.UpdateSensed({Gps(-4, 7, 0)}, net.Now());
+    };
+    sense();
+    r1.agent.StartMs("goto", {ParseInstance("F_G(local)")}, net.Now());
+    ASSERT_TRUE(net.RunUntil(5.0, [&] {
+      sense();
+      return r1.agent.state() == CoalitionAgent::State::kExecuting;
+    }));
+    EXPECT_EQ(r1.agent.coalition()->members, (std::set<std::string>{"r1", "r2"}));
+    net.RunUntil(0.3, [&] { sense(); return false; });
+    counting = true;
+    net.RunUntil(2.0, [&] { sense(); return false; });
+    EXPECT_NEAR(sent["r2: F_G r2"], 20, 2);  // set up by r1: every 0.1 s
+    if (temporary > 0) {
+      EXPECT_GE(sent["r3: F_G r3"], 3);  // still answering, nobody set it up: every 0.5 s
+      EXPECT_LE(sent["r3: F_G r3"], 5);
+    } else {
+      EXPECT_NEAR(sent["r3: F_G r3"], 20, 2);
+    }
+  }
 }
 
 // Fig. 7.2 with r6 localising: the monitoring robot r1 is the only one that sees the target, and
