@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -26,7 +27,8 @@ double NiceStep(double range, int target) {
 std::string Format(double v, double step) {
   char buf[32];
   const int decimals = step >= 1.0 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  if (std::fabs(v) < 1e-9 * step) v = 0.0;  // a tick at zero reached from below is "-0" otherwise
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v + 0.0);
   return buf;
 }
 
@@ -130,6 +132,7 @@ void DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel) {
   // data, clipped to the axes
   cv::Mat roi = img(cv::Rect(left, top, right - left + 1, bottom - top + 1));
   const cv::Point off(left, top);
+  std::vector<cv::Point> drawn;  // points along every series' line, in image coordinates
   for (const Series& s : panel.series) {
     std::vector<cv::Point> pts;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
@@ -144,23 +147,42 @@ void DrawPanel(cv::Mat& img, const cv::Rect& area, const Panel& panel) {
       }
     }
     if (s.line && pts.size() > 1) cv::polylines(roi, pts, false, s.color, 2, cv::LINE_AA);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      drawn.push_back(pts[i] + off);
+      if (!s.line || i + 1 == pts.size()) continue;
+      for (int k = 1; k < 16; ++k) drawn.push_back(pts[i] + (pts[i + 1] - pts[i]) * (k / 16.0) + off);
+    }
     for (const cv::Point& p : pts) Marker(roi, p, s.marker, s.color);
   }
-  // legend (bottom left inside the axes)
-  int ly = bottom - 10 - 18 * static_cast<int>(panel.series.size() - 1);
+  // legend: inside the axes, in the corner that hides the fewest points of the data
   int lw = 0;
   for (const Series& s : panel.series) {
     int base = 0;
     lw = std::max(lw, cv::getTextSize(s.name, kFont, 0.45, 1, &base).width);
   }
-  if (!panel.series.empty()) {
-    cv::rectangle(img, {left + 6, ly - 12}, {left + 50 + lw, bottom - 2}, cv::Scalar(255, 255, 255), cv::FILLED);
-    cv::rectangle(img, {left + 6, ly - 12}, {left + 50 + lw, bottom - 2}, cv::Scalar(160, 160, 160), 1);
+  if (panel.series.empty()) return;
+  const int box_w = 44 + lw, box_h = 10 + 18 * static_cast<int>(panel.series.size());
+  const cv::Rect corners[] = {{left + 6, bottom - 2 - box_h, box_w, box_h},
+                              {left + 6, top + 4, box_w, box_h},
+                              {right - 6 - box_w, top + 4, box_w, box_h},
+                              {right - 6 - box_w, bottom - 2 - box_h, box_w, box_h}};
+  cv::Rect box = corners[0];
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
+  for (const cv::Rect& c : corners) {
+    const auto n = static_cast<std::size_t>(
+        std::count_if(drawn.begin(), drawn.end(), [&](const cv::Point& p) { return c.contains(p); }));
+    if (n < fewest) {
+      fewest = n;
+      box = c;
+    }
   }
+  cv::rectangle(img, box, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(img, box, cv::Scalar(160, 160, 160), 1);
+  int ly = box.y + 14;
   for (const Series& s : panel.series) {
-    if (s.line) cv::line(img, {left + 12, ly}, {left + 36, ly}, s.color, 2, cv::LINE_AA);
-    Marker(img, {left + 24, ly}, s.marker, s.color);
-    Text(img, s.name, {left + 42, ly}, 0.45, 0, 1);
+    if (s.line) cv::line(img, {box.x + 6, ly}, {box.x + 30, ly}, s.color, 2, cv::LINE_AA);
+    Marker(img, {box.x + 18, ly}, s.marker, s.color);
+    Text(img, s.name, {box.x + 36, ly}, 0.45, 0, 1);
     ly += 18;
   }
 }

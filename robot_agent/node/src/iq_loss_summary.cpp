@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -78,9 +79,12 @@ int main(int argc, char** argv) {
     groups[scenario][loss].push_back(run);
   }
 
+  std::error_code made;
+  std::filesystem::create_directories(out, made);  // like iq_run --out
   std::ofstream csv(out + "/loss.csv");
   if (!csv) {
-    std::cerr << "iq_loss_summary: cannot write " << out << "/loss.csv\n";
+    std::cerr << "iq_loss_summary: cannot write " << out << "/loss.csv"
+              << (made ? " (cannot create the folder: " + made.message() + ")" : "") << "\n";
     return 2;
   }
   csv << "scenario,loss,runs,tasks,tasks_done,median_time_to_coalition_s,max_time_to_coalition_s,"
