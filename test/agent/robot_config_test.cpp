@@ -122,6 +122,22 @@ TEST(RobotConfigAgent, ReadsTheReevaluationPeriodAndRejectsANegativeOne) {
   EXPECT_NE(e.find("reevaluate_period_s"), std::string::npos) << e;
 }
 
+// Issue 18: a temporary answer re-sent no faster than the information lapses at its requester
+// would come and go; refused, whichever of the two keys makes it so.
+TEST(RobotConfigAgent, ATemporaryProvidePeriodMustBeBelowTheInformationTtl) {
+  const std::string hardware = "  camera:\n    range: 4.0\n";
+  EXPECT_DOUBLE_EQ(LoadRobotConfig(WriteConfig("tp_default.yaml", hardware), "r1").agent.temporary_provide_period_s, 0.5);
+  const RobotConfig c =
+      LoadRobotConfig(WriteConfig("tp_ok.yaml", hardware + "agent:\n  temporary_provide_period_s: 0.25\n"), "r1");
+  EXPECT_DOUBLE_EQ(c.agent.temporary_provide_period_s, 0.25);
+  for (const std::string block : {"agent:\n  temporary_provide_period_s: 1.5\n  info_ttl_s: 1.0\n",
+                                  "agent:\n  info_ttl_s: 0.4\n"}) {
+    const std::string e = ErrorOf("tp_bad.yaml", hardware + block);
+    EXPECT_NE(e.find("tp_bad.yaml:17: "), std::string::npos) << e;
+    EXPECT_NE(e.find("must be below info_ttl_s"), std::string::npos) << e;
+  }
+}
+
 TEST(RobotConfigRig, BadRigsAreRejectedWithFileLineAndProblem) {
   struct Case {
     const char* name;

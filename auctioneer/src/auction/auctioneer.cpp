@@ -574,6 +574,15 @@ struct Auctioneer::Impl {
     }
   }
 
+  /// Task `ti` goes back to the auction: its robots are free and it is announced again now.
+  void Reopen(int ti, double now) {
+    Free(ti);
+    Task& t = tasks[ti];
+    t.state = State::kReady;
+    t.ready_at = now;
+    t.next_ims = false;
+  }
+
   /// Freed robots and finished preconditions: blocked tasks whose preconditions are all DONE
   /// become ready, and tasks waiting to be announced again are announced now.
   void Wake(double now) {
@@ -768,15 +777,12 @@ bool Auctioneer::Impl::DoStatus(const iq_lcm::task_status_t& status, double now_
       break;
     default:
       ++t.failures;
-      a.Free(ti);
       a.Event(t, now_s, status.status == iq_lcm::task_status_t::FAILED ? "failed" : "released",
               {{"detail", status.detail}});
       spdlog::warn("'{}' {} by {} ({}); announced again", t.spec.id,
                    status.status == iq_lcm::task_status_t::FAILED ? "failed" : "released", t.winner,
                    status.detail);
-      t.state = State::kReady;
-      t.ready_at = now_s;
-      t.next_ims = false;
+      a.Reopen(ti, now_s);
       if (a.options.max_failures > 0 && t.failures >= a.options.max_failures) {
         a.Unallocatable(ti, now_s, "failed " + std::to_string(t.failures) + " times (last: " + status.detail + ")");
       }
@@ -819,10 +825,7 @@ bool Auctioneer::Impl::DoHeartbeat(const std::string& robot, std::int64_t incarn
       Event(t, now_s, "winner-restarted", {{"winner", t.winner}, {"members", t.members}});
       spdlog::warn("'{}': its winner {} restarted; the task is taken back and announced again",
                    t.spec.id, t.winner);
-      Free(ti);
-      t.state = State::kReady;
-      t.ready_at = now_s;
-      t.next_ims = false;
+      Reopen(ti, now_s);
       t.winner.clear();
       t.members.clear();
       t.started_at = -1.0;
@@ -931,7 +934,6 @@ void Auctioneer::AttachJournal(JournalSink* journal, double now_s, const std::st
 }
 
 int Auctioneer::restarts() const { return impl_->restarts; }
-int Auctioneer::winner_restarts() const { return impl_->winner_restarts; }
 
 bool Auctioneer::AllDone() const {
   for (const auto& t : impl_->tasks) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -141,9 +142,14 @@ RobotConfig LoadRobotConfig(const std::string& path, const std::string& id) {
     a.Read("provide_period_s", &c.agent.provide_period_s, Range::Positive());
     a.Read("unsolved_period_s", &c.agent.unsolved_period_s, Range::Closed(0, 10));
     a.Read("temporary_provide_period_s", &c.agent.temporary_provide_period_s, Range::Closed(0, 2));
-    if (a.Has("temporary_provide_period_s") && c.agent.temporary_provide_period_s >= c.agent.info_ttl_s)
-      a.Fail("temporary_provide_period_s must be below info_ttl_s (" + std::to_string(c.agent.info_ttl_s) +
+    if ((a.Has("temporary_provide_period_s") || a.Has("info_ttl_s")) &&
+        c.agent.temporary_provide_period_s >= c.agent.info_ttl_s)
+    {
+      char ttl[32];
+      std::snprintf(ttl, sizeof ttl, "%g", c.agent.info_ttl_s);
+      a.Fail(std::string("temporary_provide_period_s must be below info_ttl_s (") + ttl +
              " s): a temporary answer would lapse at its requester between two sends");
+    }
     a.Read("reevaluate_period_s", &c.agent.reevaluate_period_s, Range::Closed(0, 10));
     a.Read("provision_hold_s", &c.agent.provision_hold_s, time);
     a.Read("predict_horizon_s", &c.agent.predict_horizon_s, Range::Closed(0, 2));

@@ -111,8 +111,6 @@ class Auctioneer {
   /// once, so that its new run knows it is busy; the winner's coalition replaces it (Alg. 6).
   /// The first heartbeat of each incarnation is a journal record; later ones change nothing.
   void OnHeartbeat(const iq_lcm::heartbeat_t& heartbeat, double now_s);
-  /// Tasks taken back from a restarted winner so far.
-  int winner_restarts() const;
 
   /// The journal (issue 15, item 4; journal.hpp, docs/auction_journal.md). Every state change
   /// is one record: a Step that announced, closed a round (assignments, IMS plans) or re-sent
